@@ -1,0 +1,40 @@
+# The two commands a newcomer needs:
+#   make demo   set up, then run the main job on the built-in Dante II network
+#   make test   set up, then run the whole test suite (slow, exhaustive and pybullet tests included)
+# Set-up creates .venv, installs gaitnet with its test tools, and installs Graphviz and SPIN
+# through the system package manager when it can (as root, or with password-less sudo).
+
+VENV   ?= .venv
+PYTHON ?= python3
+OUT    ?= out
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.gaitnet-installed
+
+.PHONY: setup demo test fast clean
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml
+	@bash .ci/system-deps
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	@touch $(STAMP)
+
+demo: setup
+	$(BIN)/gaitnet validate
+	$(BIN)/gaitnet render -o $(OUT)/dante2.svg
+	$(BIN)/gaitnet render --focus 'free_foot[0]' -o $(OUT)/free_foot.svg
+	$(BIN)/gaitnet render --focus raise_legs -o $(OUT)/raise_legs.svg
+	@echo "demo: diagrams written to $(OUT)/ (open $(OUT)/dante2.svg in a browser)"
+
+# pytest exits 5 when it collects no test; that is not a failure of the suite.
+test: setup
+	@$(BIN)/python -m pytest -m "slow or exhaustive or pybullet or not slow" -p no:cacheprovider; \
+	  rc=$$?; if [ $$rc -eq 5 ]; then echo "pytest collected no tests"; rc=0; fi; exit $$rc
+
+fast: setup
+	$(BIN)/python -m pytest
+
+clean:
+	rm -rf $(VENV) $(OUT) build *.egg-info

@@ -1,0 +1,100 @@
+"""The ``gaitnet`` command line: one subcommand per use, each with an example.
+
+Every subcommand resolves its network the same way (FILE or the built-in Dante
+II network), prints results on stdout (``--json`` for machines) and messages on
+stderr, and exits 0 when all is well, 1 when a property fails and 2 on bad input.
+Bad input never ends in a traceback: every ``NetworkError`` (and anything else a
+user's input can cause) becomes one line naming the file, the entry and the fix.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Callable, Sequence
+
+from network import NetworkError
+
+from . import __version__
+from .exitcodes import BAD_INPUT
+from .loading import add_network_arguments
+from .network_commands import run_export, run_render, run_validate
+
+DESCRIPTION = """\
+gaitnet models behavior-based robot controllers (networks of processes wired by
+exhibit and inhibit links) and checks that their wiring is safe. With no FILE,
+every command uses the built-in Dante II gait controller (24 behaviors).
+
+exit status: 0 valid / holds, 1 a property fails, 2 bad input or usage
+"""
+
+EXAMPLES = {
+    "validate": """\
+examples:
+  gaitnet validate                       # the built-in Dante II network
+  gaitnet validate examples/hexapod.yaml # a network file of your own
+  gaitnet validate my.yaml --json        # machine-readable summary""",
+    "render": """\
+examples:
+  gaitnet render -o dante2.svg                  # whole network, paper notation
+  gaitnet render --focus free_foot[0] -o ff.png # one behavior and its neighbours (Figure 3)
+  gaitnet render --io -o full.svg               # with sensors and actuators
+  gaitnet render my.yaml --format dot           # DOT text, no Graphviz needed
+notation: an exhibit link ends in an open circle, an inhibit link in a filled circle.""",
+    "export": """\
+examples:
+  gaitnet export --format yaml > dante2.yaml    # the built-in network as a file to edit
+  gaitnet export my.yaml --format json -o my.json
+  gaitnet export --format node-link             # networkx node-link data""",
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="gaitnet", description=DESCRIPTION,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"gaitnet {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    def command(name: str, help: str, run: Callable[[argparse.Namespace], int]) -> argparse.ArgumentParser:
+        p = sub.add_parser(name, help=help, description=help, epilog=EXAMPLES.get(name),
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        add_network_arguments(p)
+        p.set_defaults(run=run)
+        return p
+
+    p = command("validate", "check a network file against its types and print a summary", run_validate)
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+    p = command("render", "draw the wiring diagram (SVG, PNG or DOT)", run_render)
+    p.add_argument("-o", "--output", metavar="OUT", help="file to write (default NAME.svg)")
+    p.add_argument("--format", choices=["svg", "png", "dot"],
+                   help="diagram format (default: from OUT's suffix, else svg)")
+    p.add_argument("--focus", metavar="NODE", help="draw only NODE and its neighbours, links labelled")
+    p.add_argument("--io", action="store_true", help="also draw sensors and actuators")
+
+    p = command("export", "write the network as YAML, JSON or networkx node-link data", run_export)
+    p.add_argument("--format", choices=["yaml", "json", "node-link"], default="yaml",
+                   help="output format (default yaml)")
+    p.add_argument("-o", "--output", metavar="OUT", help="file to write (default stdout)")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "run", None):
+        parser.print_help(sys.stderr)
+        return BAD_INPUT
+    try:
+        return args.run(args)
+    except NetworkError as err:
+        print(f"gaitnet {args.command}: {err}", file=sys.stderr)
+        return BAD_INPUT
+    except OSError as err:
+        target = getattr(err, "filename", None) or ""
+        print(f"gaitnet {args.command}: cannot write or read {target}: {err.strerror or err} "
+              "(fix: check the path and its permissions)", file=sys.stderr)
+        return BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"gaitnet {args.command}: interrupted", file=sys.stderr)
+        return 130

@@ -1,0 +1,25 @@
+"""How every command finds its network: a FILE, or the built-in Dante II network."""
+
+from __future__ import annotations
+
+import argparse
+
+from network import DEFAULT_VARIANT, VARIANTS, Network, NetworkError, dante2, load_network
+
+
+def add_network_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("file", nargs="?", metavar="FILE",
+                        help="a network file (YAML or JSON); default: the built-in Dante II network")
+    parser.add_argument("--variant", metavar="NAME", choices=list(VARIANTS),
+                        help=("variant of the built-in Dante II network: "
+                              + "; ".join(f"{k}: {v[0]}" for k, v in VARIANTS.items())
+                              + f" (default {DEFAULT_VARIANT})"))
+
+
+def network_from_arguments(args: argparse.Namespace) -> Network:
+    if args.file is not None:
+        if args.variant is not None:
+            raise NetworkError("--variant chooses a variant of the built-in network only",
+                               entry="--variant", fix="drop --variant, or drop FILE")
+        return load_network(args.file)
+    return dante2(args.variant or DEFAULT_VARIANT)

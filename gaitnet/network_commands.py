@@ -1,0 +1,66 @@
+"""``gaitnet validate``, ``render`` and ``export``: commands on the network alone."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections import Counter
+from pathlib import Path
+
+from network import LinkKind, NodeKind, dumps, render, write_atomic
+
+from .exitcodes import HOLDS
+from .loading import network_from_arguments
+
+
+def summary(network) -> dict:
+    kinds = Counter(n.kind.value for n in network.nodes())
+    links = Counter(l.kind.value for l in network.links())
+    return {
+        "name": network.name,
+        "variant": network.variant,
+        "valid": True,
+        "fingerprint": network.fingerprint(),
+        "nodes": {k.value: kinds.get(k.value, 0) for k in NodeKind},
+        "links": {k.value: links.get(k.value, 0) for k in LinkKind},
+        "behavior_types": sorted({n.type for n in network.behaviors()}),
+    }
+
+
+def run_validate(args: argparse.Namespace) -> int:
+    network = network_from_arguments(args)
+    info = summary(network)
+    if args.json:
+        print(json.dumps(info, indent=2))
+        return HOLDS
+    name = info["name"] + (f" ({info['variant']})" if info["variant"] else "")
+    n, l = info["nodes"], info["links"]
+    print(f"{name}: valid")
+    print(f"  {n['behavior']} behaviors of {len(info['behavior_types'])} types, "
+          f"{n['supervisor']} supervisor(s), {n['sensor']} sensors, {n['actuator']} actuators")
+    print(f"  {l['exhibit']} exhibit and {l['inhibit']} inhibit links, "
+          f"{l['senses']} senses and {l['commands']} commands links")
+    print(f"  fingerprint {info['fingerprint'][:16]}")
+    return HOLDS
+
+
+def run_render(args: argparse.Namespace) -> int:
+    network = network_from_arguments(args)
+    out = Path(args.output or f"{network.name}.{args.format or 'svg'}")
+    written, warning = render(network, out, args.format, focus=args.focus, io=args.io)
+    if warning:
+        print(warning, file=sys.stderr)
+    print(f"wrote {written}")
+    return HOLDS
+
+
+def run_export(args: argparse.Namespace) -> int:
+    network = network_from_arguments(args)
+    text = dumps(network, args.format)
+    if args.output:
+        write_atomic(args.output, text)
+        print(f"wrote {args.output}", file=sys.stderr)
+    else:
+        sys.stdout.write(text)
+    return HOLDS

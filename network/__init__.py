@@ -1,0 +1,26 @@
+"""The typed behavior network: node and link kinds, node types with their ports
+and parameters, the builder, validation, the file format, the built-in Dante II
+network and wiring diagrams.
+
+This is the bottom layer: it imports nothing else of gaitnet's, and every other
+layer reads the ``Network`` it builds.
+"""
+
+from .builder import NetworkBuilder
+from .catalog import BUILTIN_TYPES
+from .dante2 import DEFAULT_VARIANT, VARIANTS, dante2
+from .errors import FileFormatError, NetworkError, SchemaError, ValidationError
+from .fileformat import dumps, load_network, loads, node_link, save_network, write_atomic
+from .graph import Link, Network, Node, Robot
+from .kinds import LinkKind, NodeKind, SignalMode
+from .render import diagram, render
+from .types import NodeType, OutputPort, Parameter
+from .validate import problems, validate
+
+__all__ = [
+    "BUILTIN_TYPES", "DEFAULT_VARIANT", "FileFormatError", "Link", "LinkKind", "Network",
+    "NetworkBuilder", "NetworkError", "Node", "NodeKind", "NodeType", "OutputPort", "Parameter",
+    "Robot", "SchemaError", "SignalMode", "VARIANTS", "ValidationError", "dante2", "diagram",
+    "dumps", "load_network", "loads", "node_link", "problems", "render", "save_network",
+    "validate", "write_atomic",
+]

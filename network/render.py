@@ -1,0 +1,169 @@
+"""Wiring diagrams in the paper's notation, drawn by Graphviz.
+
+An exhibit link ends in an open circle (``arrowhead=odot``) and an inhibit link
+in a filled black circle (``arrowhead=dot``), as in the paper's Figures 3 and 5.
+Behaviors are grouped by layer (stand, step, walk, posture, or a file's own
+layers) and, inside a layer, by frame. The whole-network view shows behaviors
+and the supervisor; ``io=True`` adds sensors and actuators. A focused view
+shows one node with its neighbours and labels every link with its signal.
+
+Without a Graphviz binary the DOT text is still produced, so nobody is left
+without a diagram: ``render`` writes the ``.dot`` file and returns a hint on how
+to install Graphviz.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import graphviz
+
+from .errors import ValidationError
+from .graph import Network
+from .kinds import LinkKind, NodeKind
+
+LAYER_COLOURS = {"stand": "#dbe9f6", "step": "#dcefd9", "walk": "#f6ead2", "posture": "#e7e0f3"}
+FALLBACK_COLOURS = ("#f3dede", "#dff3f1", "#eeeeee", "#f6f2cc")
+ARROWHEADS = {LinkKind.EXHIBIT: "odot", LinkKind.INHIBIT: "dot",
+              LinkKind.SENSES: "vee", LinkKind.COMMANDS: "normal"}
+INSTALL_HINT = ("Graphviz's 'dot' program was not found, so only the DOT text was written. "
+                "Install Graphviz (Debian/Ubuntu: sudo apt-get install graphviz; macOS: "
+                "brew install graphviz) and run the command again for SVG or PNG.")
+FORMATS = ("svg", "png", "dot")
+
+
+def has_graphviz() -> bool:
+    return shutil.which("dot") is not None
+
+
+def _layers(network: Network, names: list[str]) -> list[str]:
+    order: list[str] = []
+    for name in names:
+        node = network.node(name)
+        if node.kind == NodeKind.BEHAVIOR:
+            layer = network.layer_of(name) or "behaviors"
+            if layer not in order:
+                order.append(layer)
+    return order
+
+
+def _colour(layer: str, index: int) -> str:
+    return LAYER_COLOURS.get(layer, FALLBACK_COLOURS[index % len(FALLBACK_COLOURS)])
+
+
+def diagram(network: Network, focus: str | None = None, io: bool = False) -> graphviz.Digraph:
+    """The wiring diagram as a ``graphviz.Digraph`` (whole network, or ``focus`` and neighbours)."""
+    if focus is not None and focus not in network:
+        from .document import _suggest
+        hint = _suggest(focus, [n.name for n in network.nodes()])
+        raise ValidationError(f"no node named '{focus}' to focus on", entry="--focus",
+                              fix=hint or "give the name of a behavior, e.g. free_foot[0]")
+    if focus is not None:
+        shown = network.neighbours(focus)
+    else:
+        shown = [n.name for n in network.nodes()
+                 if io or n.kind in (NodeKind.BEHAVIOR, NodeKind.SUPERVISOR)]
+    shown_set = frozenset(shown)
+    title = network.name + (f" ({network.variant})" if network.variant else "")
+    if focus:
+        title += f": {focus} and its neighbours"
+    dot = graphviz.Digraph(
+        name=network.name,
+        graph_attr={"label": title, "labelloc": "t", "fontname": "Helvetica", "fontsize": "16",
+                    "rankdir": "LR", "nodesep": "0.25", "ranksep": "0.7",
+                    "compound": "true"},
+        node_attr={"fontname": "Helvetica", "fontsize": "11", "shape": "box", "style": "rounded,filled",
+                   "fillcolor": "white", "margin": "0.08,0.04"},
+        edge_attr={"fontname": "Helvetica", "fontsize": "9", "arrowsize": "0.8", "penwidth": "1.1"},
+    )
+
+    def node_attrs(name: str) -> dict[str, str]:
+        node = network.node(name)
+        attrs = {"tooltip": f"{node.type}" + (f" (leg {node.leg})" if node.leg is not None else "")}
+        if name == focus:
+            attrs.update(penwidth="2.5")
+        if node.kind == NodeKind.SENSOR:
+            attrs.update(shape="ellipse", style="filled", fillcolor="#fff8e1", fontsize="9")
+        elif node.kind == NodeKind.ACTUATOR:
+            attrs.update(shape="box3d", style="filled", fillcolor="#eceff1", fontsize="9")
+        elif node.kind == NodeKind.SUPERVISOR:
+            attrs.update(shape="doubleoctagon", style="filled", fillcolor="#fde0dc")
+        return attrs
+
+    layers = _layers(network, shown)
+    for index, layer in enumerate(layers):
+        members = [n for n in shown if network.node(n).kind == NodeKind.BEHAVIOR
+                   and (network.layer_of(n) or "behaviors") == layer]
+        with dot.subgraph(name=f"cluster_{layer}") as cluster:
+            cluster.attr(label=layer, style="rounded,filled", fillcolor=_colour(layer, index),
+                         color="#9e9e9e", fontsize="13")
+            by_frame: dict[str | None, list[str]] = {}
+            for name in members:
+                by_frame.setdefault(network.frame_of(name), []).append(name)
+            for frame, names in by_frame.items():
+                if frame is None:
+                    for name in names:
+                        cluster.node(name, **node_attrs(name))
+                    continue
+                with cluster.subgraph(name=f"cluster_{layer}_{frame}") as sub:
+                    sub.attr(label=f"{frame} frame", style="rounded,dashed", color="#757575",
+                             fontsize="10")
+                    for name in names:
+                        sub.node(name, **node_attrs(name))
+    for name in shown:
+        if network.node(name).kind != NodeKind.BEHAVIOR:
+            dot.node(name, **node_attrs(name))
+
+    for link in network.links():
+        if link.source not in shown_set or link.target not in shown_set:
+            continue
+        attrs = {"arrowhead": ARROWHEADS[link.kind], "tooltip": link.describe()}
+        if link.kind == LinkKind.INHIBIT:
+            attrs["color"] = "#b71c1c"
+        elif link.kind == LinkKind.EXHIBIT:
+            attrs["color"] = "#1b5e20"
+        else:
+            attrs.update(color="#9e9e9e", style="dashed" if link.kind == LinkKind.SENSES else "solid",
+                         arrowsize="0.5")
+        if focus is not None and link.port:
+            attrs["label"] = link.port
+        dot.edge(link.source, link.target, **attrs)
+    return dot
+
+
+def dot_text(network: Network, focus: str | None = None, io: bool = False) -> str:
+    return diagram(network, focus, io).source
+
+
+def svg_text(network: Network, focus: str | None = None) -> str | None:
+    """SVG of the diagram, or None when no Graphviz binary is installed."""
+    if not has_graphviz():
+        return None
+    return diagram(network, focus).pipe(format="svg").decode("utf-8")
+
+
+def render(network: Network, out: str | Path, format: str | None = None,
+           focus: str | None = None, io: bool = False) -> tuple[Path, str | None]:
+    """Write the diagram to ``out``; return the path written and a warning, if any.
+
+    The format comes from ``format`` or the suffix of ``out``. When Graphviz is
+    missing, the DOT text is written beside ``out`` (suffix ``.dot``) and the
+    warning says how to install Graphviz.
+    """
+    from .fileformat import write_atomic
+    out = Path(out)
+    format = format or (out.suffix.lstrip(".").lower() or "svg")
+    if format not in FORMATS:
+        raise ValidationError(f"unknown diagram format '{format}'", entry="--format",
+                              fix=f"use one of: {', '.join(FORMATS)}")
+    graph = diagram(network, focus, io)
+    if format == "dot":
+        write_atomic(out, graph.source)
+        return out, None
+    if not has_graphviz():
+        dot_path = out.with_suffix(".dot")
+        write_atomic(dot_path, graph.source)
+        return dot_path, INSTALL_HINT
+    write_atomic(out, graph.pipe(format=format))
+    return out, None

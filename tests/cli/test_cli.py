@@ -1,0 +1,54 @@
+"""The command line as a user meets it: help that teaches, JSON, exit codes."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import ROOT, run_gaitnet
+
+
+@pytest.mark.parametrize("command", ["validate", "render", "export"])
+def test_help_has_examples(command):
+    result = run_gaitnet(command, "--help")
+    assert result.returncode == 0
+    assert "examples:" in result.stdout and f"gaitnet {command}" in result.stdout
+
+
+def test_top_level_help_and_no_command():
+    assert "exit status" in run_gaitnet("--help").stdout
+    result = run_gaitnet()
+    assert result.returncode == 2
+
+
+def test_validate_prints_a_summary():
+    result = run_gaitnet("validate")
+    assert result.returncode == 0
+    assert "24 behaviors of 10 types" in result.stdout
+
+
+def test_validate_json():
+    result = run_gaitnet("validate", "--json", "--variant", "posture-at-rest")
+    info = json.loads(result.stdout)
+    assert info["valid"] and info["nodes"]["behavior"] == 24
+    assert info["variant"] == "posture-at-rest"
+    assert info["links"]["inhibit"] == 50 + 24
+
+
+def test_export_json_and_node_link(tmp_path):
+    out = tmp_path / "d.json"
+    assert run_gaitnet("export", "--format", "json", "-o", str(out)).returncode == 0
+    assert run_gaitnet("validate", str(out)).returncode == 0
+    data = json.loads(run_gaitnet("export", "--format", "node-link").stdout)
+    assert "links" in data and "nodes" in data
+
+
+def test_usage_errors_exit_2():
+    assert run_gaitnet("render", "--format", "gif").returncode == 2
+    assert run_gaitnet("frobnicate").returncode == 2
+
+
+def test_example_network_validates():
+    result = run_gaitnet("validate", str(ROOT / "examples" / "hexapod.yaml"))
+    assert result.returncode == 0 and "hexapod: valid" in result.stdout

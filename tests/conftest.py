@@ -1,0 +1,38 @@
+"""Shared test helpers: where the repository is, and how to skip on a missing binary.
+
+Outside CI a test that needs Graphviz or SPIN skips with the reason; in CI
+(``CI`` set) the same test fails instead, because CI must run it.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, settings
+
+ROOT = Path(__file__).resolve().parents[1]
+
+settings.register_profile("default", deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("ci", deadline=None, derandomize=True,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("ci" if os.environ.get("CI") else "default")
+
+
+def need_binary(name: str, package: str) -> str:
+    path = shutil.which(name)
+    if path is None:
+        if os.environ.get("CI"):
+            pytest.fail(f"'{name}' is required in CI; .ci/system-deps should install {package}")
+        pytest.skip(f"'{name}' not installed (apt-get install {package})")
+    return path
+
+
+def run_gaitnet(*args: str, env: dict | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    """The real command line in a separate process, as a user runs it."""
+    return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True,
+                          env=env, cwd=cwd or ROOT, timeout=120)

@@ -1,0 +1,6 @@
+# expect: unknown field 'a'
+a: &a ["x","x","x","x","x","x","x","x","x"]
+b: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]
+c: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]
+behaviors: *c
+links: {}

@@ -1,0 +1,4 @@
+# expect: missing field 'type'
+behaviors:
+  - {name: go}
+links: []

@@ -1,0 +1,3 @@
+# expect: missing the 'links:' list
+behaviors:
+  - {name: go, type: move_frame}

@@ -1,0 +1,4 @@
+# expect: unknown field 'behaviours'
+behaviours: []
+behaviors: []
+links: []

@@ -1,0 +1,7 @@
+# expect: has no signal 'lowerin'
+robot: {frames: {body: [0]}}
+behaviors:
+  - {name: stand, type: contact_foot, leg: 0}
+  - {name: go, type: move_frame}
+links:
+  - {from: stand, to: go, kind: inhibit, signal: lowerin}

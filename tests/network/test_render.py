@@ -1,0 +1,98 @@
+"""Wiring diagrams drawn by the real Graphviz, checked in the SVG it writes."""
+
+from __future__ import annotations
+
+import os
+import sys
+import xml.etree.ElementTree as ET
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+from conftest import need_binary, run_gaitnet
+from network import LinkKind, NetworkError, dante2, diagram, render
+
+SVG = "{http://www.w3.org/2000/svg}"
+
+
+def svg_edges(path: Path) -> Counter:
+    """(source, target, head) for every edge Graphviz drew; head is 'open' or 'filled'."""
+    root = ET.parse(path).getroot()
+    drawn = Counter()
+    for group in root.iter(f"{SVG}g"):
+        if group.get("class") != "edge":
+            continue
+        source, target = group.find(f"{SVG}title").text.split("->")
+        heads = [e.get("fill") for e in group.iter(f"{SVG}ellipse")]
+        head = "none" if not heads else ("open" if heads[-1] == "none" else "filled")
+        drawn[(source, target, head)] += 1
+    return drawn
+
+
+def svg_nodes(path: Path) -> list[str]:
+    root = ET.parse(path).getroot()
+    return [g.find(f"{SVG}title").text for g in root.iter(f"{SVG}g") if g.get("class") == "node"]
+
+
+def test_every_signal_link_is_drawn_with_the_papers_arrowhead(tmp_path):
+    need_binary("dot", "graphviz")
+    out = tmp_path / "dante2.svg"
+    result = run_gaitnet("render", "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    net = dante2()
+    behaviors = [n.name for n in net.behaviors()]
+    assert sum(1 for n in svg_nodes(out) if n in behaviors) == 24
+    expected = Counter((l.source, l.target, "open" if l.kind == LinkKind.EXHIBIT else "filled")
+                       for l in net.links() if l.kind.is_signal)
+    assert svg_edges(out) == expected
+
+
+def test_png_and_focused_view(tmp_path):
+    need_binary("dot", "graphviz")
+    png = tmp_path / "ff.png"
+    assert run_gaitnet("render", "--focus", "free_foot[0]", "-o", str(png)).returncode == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    svg = tmp_path / "ff.svg"
+    render(dante2(), svg, focus="free_foot[0]")
+    names = set(svg_nodes(svg))
+    # Figure 3: free foot, what exhibits it, what it inhibits, what it senses and drives
+    assert {"free_foot[0]", "raise_legs", "lower_legs", "move_frame", "turn_frame",
+            "contact_foot[0]", "load[0]", "strain[0]", "leg[0]"} <= names
+    assert "free_foot[1]" not in names
+    assert "freeing" in svg.read_text()
+
+
+def test_io_view_adds_sensors_and_actuators():
+    source = diagram(dante2(), io=True).source
+    assert '"load[3]"' in source and "winch" in source
+    assert '"load[3]"' not in diagram(dante2()).source
+
+
+def test_clusters_by_layer_and_frame():
+    source = diagram(dante2()).source
+    for cluster in ("cluster_stand", "cluster_step", "cluster_walk", "cluster_posture",
+                    "cluster_stand_inner", "cluster_step_outer"):
+        assert f"subgraph {cluster}" in source
+
+
+def test_unknown_focus_is_bad_input():
+    with pytest.raises(NetworkError, match="free_foot"):
+        diagram(dante2(), focus="free_fot[0]")
+    result = run_gaitnet("render", "--focus", "nobody", "--format", "dot", "-o", "/dev/null")
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+
+
+def test_repr_svg_for_notebooks():
+    need_binary("dot", "graphviz")
+    assert dante2()._repr_svg_().lstrip().startswith(("<?xml", "<svg"))
+
+
+def test_without_graphviz_the_dot_is_written_with_a_hint(tmp_path):
+    env = dict(os.environ, PATH=str(Path(sys.executable).parent))
+    if any((Path(p) / "dot").exists() for p in env["PATH"].split(os.pathsep)):
+        pytest.skip("dot lives beside python; cannot hide it")
+    result = run_gaitnet("render", "-o", str(tmp_path / "d.svg"), env=env)
+    assert result.returncode == 0
+    assert "apt-get install graphviz" in result.stderr
+    assert (tmp_path / "d.dot").read_text().startswith("digraph")
