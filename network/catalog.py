@@ -54,7 +54,7 @@ BEHAVIOR_TYPES = (
         parameters=(
             Parameter("contact_force", 500.0, "N", 10.0, 5000.0,
                       "vertical force above which the foot counts as loaded"),
-            Parameter("lower_speed", 0.05, "m/s", 0.005, 0.5, "leg speed while seeking contact"),
+            Parameter("lower_speed", 0.1, "m/s", 0.005, 0.5, "leg speed while seeking contact"),
         ),
     ),
     NodeType(
@@ -93,7 +93,7 @@ BEHAVIOR_TYPES = (
         accepts=BOTH, senses=("stroke_encoder", "tether_tension"), commands=("drive", "winch"),
         parameters=(
             Parameter("stroke", 0.61, "m", 0.05, 1.5, "body translation per step"),
-            Parameter("speed", 0.012, "m/s", 0.001, 0.1, "drive speed along Y"),
+            Parameter("speed", 0.0095, "m/s", 0.001, 0.1, "drive speed along Y"),
         ),
     ),
     NodeType(
@@ -113,7 +113,7 @@ BEHAVIOR_TYPES = (
             OutputPort("release", (IN,), PULSE, "disengages the free_foot of the recovered frame"),
             OutputPort("done", (EX,), PULSE, "all eight feet support again"),
         ),
-        accepts=BOTH, senses=("load_cell",),
+        accepts=BOTH, senses=("load_cell", "leg_encoder", "stroke_encoder", "turn_encoder"),
     ),
     NodeType(
         name="sit_still", kind=NodeKind.BEHAVIOR, layer="walk",

@@ -73,13 +73,15 @@ def _base(builder: NetworkBuilder) -> None:
         cf, ff = leg_name("contact_foot", leg), leg_name("free_foot", leg)
         b.senses(load, cf).senses(ext, cf).commands(cf, servo)
         b.senses(load, ff).senses(strain, ff).senses(ext, ff).commands(ff, servo)
-        b.senses(load, "raise_legs").senses(ext, "raise_legs").senses(load, "lower_legs")
+        b.senses(load, "raise_legs").senses(ext, "raise_legs")
+        b.senses(load, "lower_legs").senses(ext, "lower_legs")
         b.senses(load, "pitch").senses(ext, "pitch").senses(load, "clearance").senses(ext, "clearance")
         for posture in ("roll", "pitch", "clearance"):
             b.commands(posture, servo)
     b.senses("stroke", "move_frame").senses("tension", "move_frame")
     b.commands("move_frame", "drive").commands("move_frame", "winch")
     b.senses("turn_angle", "turn_frame").commands("turn_frame", "turn_drive")
+    b.senses("stroke", "lower_legs").senses("turn_angle", "lower_legs")
     b.senses("inclinometer", "roll").senses("inclinometer", "pitch")
 
 

@@ -1,0 +1,214 @@
+"""The discrete-event engine: one timed run of a transition system.
+
+Like SimPy's core, it is a heap of events and nothing more. An entry is
+``(time, priority, tie-break, sequence, command, version)``, all integers, so
+the order of a run never depends on hashing or on floats. A command is
+scheduled ``delay`` ticks after its guard becomes true; if the guard falls
+first, the entry is cancelled (its version no longer matches); after a command
+fires, every command that reads a variable it changed is re-examined, and the
+command itself is re-scheduled if its guard still holds.
+
+Faults never fire by themselves here (the checker explores them; the engine
+runs a schedule): each scheduled fault falls due at its time and strikes at
+the first instant from then on at which its guard holds.
+"""
+
+from __future__ import annotations
+
+import heapq
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Sequence
+
+from .errors import ScheduleError, SemanticsError
+from .policy import FIFO, TieBreak
+from .schedule import ScheduledFault
+from .system import FAULT, PRIORITY, TransitionSystem
+
+ZENO_LIMIT = 100_000  # events at one instant before the engine calls the run Zeno
+
+
+@dataclass(frozen=True)
+class Event:
+    """One fired command: when, what, and the variables it changed."""
+
+    number: int
+    time: int
+    command: int
+    changes: tuple[tuple[int, int], ...]
+    pick: int = 0
+    among: int = 1
+
+
+@dataclass
+class RunResult:
+    state: tuple[int, ...]
+    time: int
+    events: int
+    steps: int
+    reason: str
+    faults_struck: list[ScheduledFault] = field(default_factory=list)
+    faults_pending: list[ScheduledFault] = field(default_factory=list)
+
+
+class Engine:
+    """Runs ``system`` under a tie-break ``policy`` with a fault ``schedule``."""
+
+    def __init__(self, system: TransitionSystem, policy: TieBreak | None = None,
+                 schedule: Iterable[ScheduledFault] = (),
+                 on_event: Callable[[Event, tuple[int, ...]], None] | None = None,
+                 step_commands: Iterable[int] = ()) -> None:
+        self.ts = system
+        self.policy = policy or FIFO()
+        self.on_event = on_event
+        self.step_commands = frozenset(step_commands)
+        self.state = system.initial
+        self.now = 0
+        self.events = 0
+        self.steps = 0
+        self._heap: list[tuple[int, int, int, int, int, int]] = []
+        self._seq = 0
+        n = len(system.commands)
+        self._version = [0] * n
+        self._scheduled = [False] * n
+        self._faults_by_key = {c.fault: i for i, c in enumerate(system.commands) if c.fault is not None}
+        self.schedule = sorted(schedule)
+        self._due: list[tuple[ScheduledFault, int]] = []
+        self._struck: list[ScheduledFault] = []
+        for fault in self.schedule:
+            if (fault.kind, fault.leg) not in self._faults_by_key:
+                raise ScheduleError(f"fault {fault.describe()} cannot strike this system",
+                                    entry="fault schedule",
+                                    fix="compile with a fault budget covering the schedule and its kinds")
+        self._future = [(round(f.time * system.ticks_per_second), f) for f in self.schedule]
+        self._future.reverse()
+        for ci in range(n):
+            if not system.spontaneous[ci] and system.guards[ci](self.state):
+                self._push(ci)
+
+    def _push(self, ci: int) -> None:
+        self._seq += 1
+        self._scheduled[ci] = True
+        heapq.heappush(self._heap, (self.now + self.ts.commands[ci].delay, PRIORITY[self.ts.commands[ci].klass],
+                                    self.policy.key(), self._seq, ci, self._version[ci]))
+
+    def _cancel(self, ci: int) -> None:
+        self._version[ci] += 1
+        self._scheduled[ci] = False
+
+    def _fire(self, ci: int, pick: int = 0, among: int = 1) -> None:
+        ts, old = self.ts, self.state
+        new = ts.effects[ci](old)
+        self.state = new
+        self.events += 1
+        self._scheduled[ci] = False
+        changed = tuple((i, new[i]) for i in ts.writes[ci] if new[i] != old[i])
+        if ci in self.step_commands:
+            self.steps += 1
+        if self.on_event is not None:
+            self.on_event(Event(self.events, self.now, ci, changed, pick, among), new)
+        guards, spontaneous, scheduled = ts.guards, ts.spontaneous, self._scheduled
+        affected = {ci}
+        for i, _ in changed:
+            affected.update(ts.readers[i])
+        for d in sorted(affected):
+            if spontaneous[d]:
+                continue
+            if guards[d](new):
+                if not scheduled[d]:
+                    self._push(d)
+            elif scheduled[d]:
+                self._cancel(d)
+
+    def _strike_due(self) -> None:
+        """Fire every due fault whose guard holds now, in schedule order."""
+        waiting = []
+        for fault, ci in self._due:
+            if self.ts.guards[ci](self.state):
+                self._fire(ci)
+                self._struck.append(fault)
+            else:
+                waiting.append((fault, ci))
+        self._due = waiting
+
+    def run(self, until: int | None = None, max_events: int | None = None,
+            max_steps: int | None = None) -> RunResult:
+        """Run until a time (ticks), a number of events or of steps, or until nothing is scheduled."""
+        heap, version = self._heap, self._version
+        at_instant, instant = 0, -1
+        reason = "quiescent: no event is scheduled"
+        while True:
+            if max_events is not None and self.events >= max_events:
+                reason = "event limit"
+                break
+            if max_steps is not None and self.steps >= max_steps:
+                reason = "step limit"
+                break
+            while heap and version[heap[0][4]] != heap[0][5]:
+                heapq.heappop(heap)
+            next_event = heap[0][0] if heap else None
+            next_fault = self._future[-1][0] if self._future else None
+            if next_fault is not None and (next_event is None or next_fault <= next_event):
+                if until is not None and next_fault > until:
+                    reason = "time limit"
+                    break
+                self.now = max(self.now, next_fault)
+                fault = self._future.pop()[1]
+                self._due.append((fault, self._faults_by_key[(fault.kind, fault.leg)]))
+                self._strike_due()
+                continue
+            if next_event is None:
+                if until is not None:
+                    self.now = max(self.now, until)
+                break
+            if until is not None and next_event > until:
+                self.now = until
+                reason = "time limit"
+                break
+            entry = heapq.heappop(heap)
+            pick, among = 0, 1
+            if self.policy.external:
+                entry, pick, among = self._choose(entry)
+            self.now = entry[0]
+            if self.now == instant:
+                at_instant += 1
+                if at_instant > ZENO_LIMIT:
+                    raise SemanticsError(f"more than {ZENO_LIMIT} events at tick {self.now}: a zero-delay "
+                                         "loop (Zeno behaviour)", entry=self.ts.commands[entry[4]].name,
+                                         fix="give the looping transition a delay or a guard that it falsifies")
+            else:
+                instant, at_instant = self.now, 0
+            self._fire(entry[4], pick, among)
+            if self._due:
+                self._strike_due()
+        return RunResult(self.state, self.now, self.events, self.steps, reason, list(self._struck),
+                         [f for f, _ in self._due] + [f for _, f in reversed(self._future)])
+
+    def _choose(self, first: tuple) -> tuple[tuple, int, int]:
+        """Gather every valid entry due with ``first`` (same time and priority) and let the policy pick."""
+        heap, version = self._heap, self._version
+        group = [first]
+        while heap and heap[0][0] == first[0] and heap[0][1] == first[1]:
+            entry = heapq.heappop(heap)
+            if version[entry[4]] == entry[5]:
+                group.append(entry)
+        if len(group) == 1:
+            return first, 0, 1
+        if hasattr(self.policy, "event"):
+            self.policy.event = self.events + 1
+        pick = self.policy.choose([self.ts.commands[e[4]].name for e in group])
+        chosen = group.pop(pick)
+        for entry in group:
+            heapq.heappush(heap, entry)
+        return chosen, pick, len(group) + 1
+
+
+def step_commands(system: TransitionSystem, network) -> list[int]:
+    """Commands that complete a step: a ``lower_legs`` behavior finishing (all feet down again)."""
+    owners = {n.name for n in network.behaviors() if n.type == "lower_legs"}
+    found = []
+    for i, c in enumerate(system.commands):
+        if c.owner in owners and c.klass == "behavior":
+            engaged = system.index.get(f"engaged.{c.owner}")
+            if engaged is not None and any(vi == engaged for vi, _ in c.assign):
+                found.append(i)
+    return found

@@ -1,0 +1,186 @@
+"""Behavior machines: what a behavior type does while it exhibits.
+
+A machine has locations (the first is the initial one), level outputs it
+asserts, actuator commands it issues and transitions between locations. Every
+part except the locations is conditional on a *condition* (see
+``semantics.condition``) over the behavior's sensed predicates. Under the
+exhibition rule none of it happens while the behavior does not exhibit: no
+output is asserted, no command issued, no transition taken; the location is
+kept, so a behavior paused by an inhibition resumes where it stopped.
+
+Machines are plain tables, so a network file can declare one for a type of its
+own (``types[].machine``) and the built-in Dante II machines are written in the
+same form (``semantics.library``). The table format is documented in
+docs/semantics.md.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from .errors import MachineError
+
+TABLE_KEYS = ("locations", "outputs", "actions", "transitions", "initially_engaged", "doc")
+OUTPUT_KEYS = ("signal", "in", "when")
+ACTION_KEYS = ("actuator", "command", "in", "when")
+TRANSITION_KEYS = ("from", "to", "when", "emit", "consume", "delay", "label")
+
+
+@dataclass(frozen=True)
+class Output:
+    """A level signal asserted while exhibiting, in ``locations`` (all when empty), if ``when``."""
+
+    signal: str
+    locations: tuple[str, ...] = ()
+    when: str = "true"
+
+
+@dataclass(frozen=True)
+class Action:
+    """An actuator command issued while exhibiting, in ``locations`` (all when empty), if ``when``."""
+
+    actuator: str
+    command: str
+    locations: tuple[str, ...] = ()
+    when: str = "true"
+
+
+@dataclass(frozen=True)
+class Emit:
+    """A pulse sent on every link of ``signal``; ``frame`` keeps only receivers on that frame."""
+
+    signal: str
+    frame: str | None = None
+
+
+@dataclass(frozen=True)
+class Transition:
+    """A move between locations, taken while exhibiting once ``when`` has held for ``delay``.
+
+    ``delay`` is seconds, or the name of one of the behavior's parameters.
+    ``consume`` ends the behavior's engagement: its job is done.
+    """
+
+    source: str
+    target: str
+    when: str = "true"
+    emit: tuple[Emit, ...] = ()
+    consume: bool = False
+    delay: float | str = 0.0
+    label: str = ""
+
+
+@dataclass(frozen=True)
+class Machine:
+    locations: tuple[str, ...]
+    outputs: tuple[Output, ...] = ()
+    actions: tuple[Action, ...] = ()
+    transitions: tuple[Transition, ...] = ()
+    initially_engaged: bool = False
+
+
+def _names(value: Any, entry: str) -> tuple[str, ...]:
+    if value is None:
+        return ()
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+        raise MachineError("expected a location name or a list of them", entry=entry,
+                           fix="write in: moving or in: [ready, moving]")
+    return tuple(value)
+
+
+def _table(value: Any, entry: str, keys: tuple[str, ...]) -> Mapping:
+    if not isinstance(value, Mapping):
+        raise MachineError("expected a mapping", entry=entry, fix="write the entry as 'key: value' pairs")
+    for key in value:
+        if key not in keys:
+            raise MachineError(f"unknown field '{key}'", entry=entry, fix=f"the fields are: {', '.join(keys)}")
+    return value
+
+
+def _when(value: Any, entry: str) -> str:
+    if value is None:
+        return "true"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if not isinstance(value, str):
+        raise MachineError("'when' must be a condition in quotes", entry=entry,
+                           fix='write when: "not loaded"')
+    return value
+
+
+def parse_machine(raw: Any, entry: str = "machine") -> Machine:
+    """A machine from its table; every mistake is a ``MachineError`` naming the entry."""
+    raw = _table(raw, entry, TABLE_KEYS)
+    locations = _names(raw.get("locations"), f"{entry}.locations")
+    if not locations:
+        raise MachineError("a machine needs at least one location", entry=f"{entry}.locations",
+                           fix="add locations: [idle]")
+    if len(set(locations)) != len(locations):
+        raise MachineError("a location is listed twice", entry=f"{entry}.locations", fix="list each once")
+
+    def check_locations(names: tuple[str, ...], where: str) -> None:
+        for name in names:
+            if name not in locations:
+                raise MachineError(f"unknown location '{name}'", entry=where,
+                                   fix=f"the locations are: {', '.join(locations)}")
+
+    def items(key: str) -> list:
+        value = raw.get(key, []) or []
+        if not isinstance(value, list):
+            raise MachineError("expected a list", entry=f"{entry}.{key}", fix=f"write {key} as '- ...' items")
+        return value
+
+    outputs = []
+    for i, item in enumerate(items("outputs")):
+        where = f"{entry}.outputs[{i}]"
+        item = _table(item, where, OUTPUT_KEYS)
+        signal = item.get("signal")
+        if not isinstance(signal, str) or not signal:
+            raise MachineError("missing 'signal'", entry=where, fix="name one of the type's output signals")
+        locs = _names(item.get("in"), where)
+        check_locations(locs, where)
+        outputs.append(Output(signal, locs, _when(item.get("when"), where)))
+    actions = []
+    for i, item in enumerate(items("actions")):
+        where = f"{entry}.actions[{i}]"
+        item = _table(item, where, ACTION_KEYS)
+        for key in ("actuator", "command"):
+            if not isinstance(item.get(key), str) or not item.get(key):
+                raise MachineError(f"missing '{key}'", entry=where,
+                                   fix="write e.g. {actuator: leg_servo, command: up}")
+        locs = _names(item.get("in"), where)
+        check_locations(locs, where)
+        actions.append(Action(item["actuator"], item["command"], locs, _when(item.get("when"), where)))
+    transitions = []
+    for i, item in enumerate(items("transitions")):
+        where = f"{entry}.transitions[{i}]"
+        item = _table(item, where, TRANSITION_KEYS)
+        source, target = item.get("from"), item.get("to")
+        if not isinstance(source, str) or not isinstance(target, str):
+            raise MachineError("a transition needs 'from' and 'to' locations", entry=where,
+                               fix="write e.g. {from: idle, to: moving}")
+        check_locations((source, target), where)
+        emits = []
+        for name in _names(item.get("emit"), where):
+            signal, _, frame = name.partition("@")
+            emits.append(Emit(signal, frame or None))
+        delay = item.get("delay", 0.0)
+        if isinstance(delay, bool) or not isinstance(delay, (int, float, str)) or (
+                isinstance(delay, (int, float)) and (not math.isfinite(delay) or delay < 0)):
+            raise MachineError("'delay' must be seconds (a number >= 0) or a parameter name",
+                               entry=where, fix="write delay: 0.5 or delay: duration")
+        consume = item.get("consume", False)
+        if not isinstance(consume, bool):
+            raise MachineError("'consume' must be true or false", entry=where, fix="write consume: true")
+        transitions.append(Transition(source, target, _when(item.get("when"), where), tuple(emits),
+                                      consume, float(delay) if not isinstance(delay, str) else delay,
+                                      str(item.get("label", ""))))
+    engaged = raw.get("initially_engaged", False)
+    if not isinstance(engaged, bool):
+        raise MachineError("'initially_engaged' must be true or false", entry=entry,
+                           fix="write initially_engaged: true")
+    return Machine(locations, tuple(outputs), tuple(actions), tuple(transitions), engaged)

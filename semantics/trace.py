@@ -1,0 +1,181 @@
+"""Traces: one engine run as JSON Lines, and replay that re-executes and compares.
+
+Schema ``gaitnet.trace`` version 1 (docs/semantics.md, "Traces"):
+
+* line 1, the header: ``schema``, ``version``, ``gaitnet`` (tool version),
+  ``network`` (name, variant, ``sha256`` fingerprint and the whole network
+  ``document``, so a trace replays with nothing else), ``plant`` (name, config,
+  derived parameters), ``options`` (compile options), ``policy`` (name, seed),
+  ``faults`` (the schedule), ``limits``, ``ticks_per_second``, ``system_sha256``
+  and ``initial`` (every variable's initial value);
+* one line per event: ``n`` (1-based), ``t`` (ticks), ``process``,
+  ``transition`` (the command's name), ``changes`` (variable: new value, in
+  variable order), and ``pick``/``among`` where an external chooser picked;
+* the last line: ``end`` with ``events``, ``t``, ``reason``, ``steps``,
+  ``faults_struck``, ``faults_pending`` and ``state_sha256``.
+
+Lines are written with sorted keys and no spaces, so the same run gives the
+same bytes on every machine.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Iterable, TextIO
+
+from network import Network
+from network.document import network_from_document, network_to_document
+
+from .compile import CompileOptions, compile_network
+from .engine import Engine, Event, RunResult, step_commands
+from .errors import ReplayMismatch, SemanticsError
+from .plant_interface import PlantModel
+from .policy import Recorded, TieBreak, make_policy
+from .schedule import ScheduledFault
+from .system import TransitionSystem
+
+SCHEMA, VERSION = "gaitnet.trace", 1
+
+
+def dumps_line(obj: dict) -> str:
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+
+
+def state_sha256(state: tuple[int, ...]) -> str:
+    return hashlib.sha256(",".join(map(str, state)).encode()).hexdigest()
+
+
+@dataclass
+class Run:
+    """What one traced run gives back: the result, the trace text and its hash."""
+
+    result: RunResult
+    lines: list[str]
+    system: TransitionSystem
+
+    @property
+    def text(self) -> str:
+        return "".join(line + "\n" for line in self.lines)
+
+    @property
+    def sha256(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()
+
+
+def _header(network: Network, plant: PlantModel, system: TransitionSystem, options: CompileOptions,
+            policy: TieBreak, schedule: list[ScheduledFault], limits: dict, tool_version: str) -> dict:
+    return {
+        "schema": SCHEMA, "version": VERSION, "gaitnet": tool_version,
+        "network": {"name": network.name, "variant": network.variant, "sha256": network.fingerprint(),
+                    "document": network_to_document(network)},
+        "plant": {"name": plant.name, "config": plant.config(), "parameters": plant.parameters()},
+        "options": options.as_dict(),
+        "policy": policy.describe(),
+        "faults": [f.as_dict() for f in schedule],
+        "limits": limits,
+        "ticks_per_second": system.ticks_per_second,
+        "system_sha256": system.fingerprint(),
+        "initial": system.describe(system.initial),
+    }
+
+
+def event_line(system: TransitionSystem, event: Event) -> dict:
+    command = system.commands[event.command]
+    line = {"n": event.number, "t": event.time, "process": command.owner, "transition": command.name,
+            "changes": {system.variables[i].name: system.variables[i].show(v) for i, v in event.changes}}
+    if event.among > 1:
+        line["pick"], line["among"] = event.pick, event.among
+    return line
+
+
+def run_traced(network: Network, plant: PlantModel, options: CompileOptions, policy: TieBreak,
+               schedule: Iterable[ScheduledFault] = (), until: int | None = None,
+               max_events: int | None = None, max_steps: int | None = None,
+               tool_version: str = "0", system: TransitionSystem | None = None,
+               on_event: Callable[[Event, tuple[int, ...]], None] | None = None) -> Run:
+    """Compile (unless given ``system``), run the engine and record the run as trace lines."""
+    schedule = sorted(schedule)
+    system = system or compile_network(network, plant, options)
+    limits = {"until": until, "events": max_events, "steps": max_steps}
+    lines = [dumps_line(_header(network, plant, system, options, policy, schedule, limits, tool_version))]
+
+    def record(event: Event, state: tuple[int, ...]) -> None:
+        lines.append(dumps_line(event_line(system, event)))
+        if on_event is not None:
+            on_event(event, state)
+
+    engine = Engine(system, policy, schedule, record, step_commands(system, network))
+    result = engine.run(until, max_events, max_steps)
+    lines.append(dumps_line({"end": {
+        "events": result.events, "t": result.time, "reason": result.reason, "steps": result.steps,
+        "faults_struck": [f.as_dict() for f in result.faults_struck],
+        "faults_pending": [f.as_dict() for f in result.faults_pending],
+        "state_sha256": state_sha256(result.state)}}))
+    return Run(result, lines, system)
+
+
+def read_trace(source: str | Path | TextIO) -> list[dict]:
+    """Parse a trace file into its lines; malformed traces are a ``SemanticsError`` naming the line."""
+    name = str(source) if not hasattr(source, "read") else getattr(source, "name", "<trace>")
+    try:
+        text = Path(source).read_text(encoding="utf-8") if not hasattr(source, "read") else source.read()
+    except (OSError, UnicodeDecodeError) as err:
+        raise SemanticsError(f"cannot read the trace ({err})", source=name,
+                             fix="give a .jsonl trace written by gaitnet simulate") from None
+    lines = []
+    for number, raw in enumerate(text.splitlines(), 1):
+        try:
+            lines.append(json.loads(raw))
+        except ValueError:
+            raise SemanticsError("not a JSON line", source=name, entry=f"line {number}",
+                                 fix="give a trace written by gaitnet simulate, unedited") from None
+    if not lines or not isinstance(lines[0], dict) or lines[0].get("schema") != SCHEMA:
+        raise SemanticsError("not a gaitnet trace (no gaitnet.trace header)", source=name, entry="line 1",
+                             fix="give a trace written by gaitnet simulate")
+    if lines[0].get("version") != VERSION:
+        raise SemanticsError(f"trace schema version {lines[0].get('version')} is not supported", source=name,
+                             entry="line 1", fix=f"this gaitnet reads version {VERSION}")
+    return lines
+
+
+def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantModel],
+           tool_version: str = "0") -> Run:
+    """Re-execute a trace from its header and check every line matches; raise ``ReplayMismatch``."""
+    head = lines[0]
+    try:
+        network = network_from_document(head["network"]["document"])
+        if network.fingerprint() != head["network"]["sha256"]:
+            raise ReplayMismatch("the network in the header does not match its fingerprint", entry="line 1",
+                                 fix="the trace was edited; re-record it")
+        plant = make_plant(head["plant"]["name"], network, head["plant"]["config"])
+        opt = head["options"]
+        options = CompileOptions(links=opt["links"], latency=opt["latency"], faults=opt["faults"],
+                                 fault_kinds=tuple(opt["fault_kinds"]), ticks_per_second=opt["ticks_per_second"])
+        policy_doc = head["policy"]
+        if policy_doc["name"] == "external":
+            policy: TieBreak = Recorded({l["n"]: l["pick"] for l in lines[1:] if "pick" in l})
+        else:
+            policy = make_policy(policy_doc["name"], policy_doc.get("seed"))
+        schedule = [ScheduledFault(float(f["time"]), f["kind"], f["leg"]) for f in head["faults"]]
+        limits = head["limits"]
+    except (KeyError, TypeError, ValueError) as err:
+        raise SemanticsError(f"the trace header is incomplete ({err})", entry="line 1",
+                             fix="give a trace written by gaitnet simulate") from None
+    run = run_traced(network, plant, options, policy, schedule, limits["until"], limits["events"],
+                     limits["steps"], tool_version=head.get("gaitnet", tool_version))
+    again = [json.loads(line) for line in run.lines]
+    if again[0]["system_sha256"] != head["system_sha256"]:
+        raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",
+                             entry="line 1", fix="replay with the gaitnet version named in the header")
+    for number, (expected, got) in enumerate(zip(lines, again), 1):
+        if expected != got:
+            raise ReplayMismatch(f"the re-execution differs: expected {dumps_line(expected)[:160]}, "
+                                 f"got {dumps_line(got)[:160]}", entry=f"line {number}",
+                                 fix="the trace was edited or made by another gaitnet version")
+    if len(lines) != len(again):
+        raise ReplayMismatch(f"the trace has {len(lines)} lines, the re-execution {len(again)}",
+                             entry=f"line {min(len(lines), len(again)) + 1}", fix="re-record the trace")
+    return run
