@@ -19,6 +19,7 @@ from . import __version__
 from .exitcodes import BAD_INPUT
 from .loading import add_network_arguments
 from .network_commands import run_export, run_render, run_validate
+from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
 DESCRIPTION = """\
 gaitnet models behavior-based robot controllers (networks of processes wired by
@@ -46,6 +47,18 @@ examples:
   gaitnet export --format yaml > dante2.yaml    # the built-in network as a file to edit
   gaitnet export my.yaml --format json -o my.json
   gaitnet export --format node-link             # networkx node-link data""",
+    "simulate": """\
+examples:
+  gaitnet simulate --seconds 600                      # ten minutes of walking, about 8 steps
+  gaitnet simulate --fault slip@5:30 --plot slip.png  # a supporting foot slips mid-stroke
+  gaitnet simulate --seed 7 --json                    # a shuffled interleaving, summary as JSON
+  gaitnet simulate --links delayed --latency 0.05     # every signal takes 50 ms
+fault kinds: slip, crumble, bump (KIND@LEG:SECONDS); tilt, pitch, sink (KIND:SECONDS).
+the same arguments give the same trace, byte for byte; check it with gaitnet replay.""",
+    "replay": """\
+examples:
+  gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
+exit status: 0 every line re-executed identically, 1 a line differs, 2 not a readable trace.""",
 }
 
 
@@ -76,6 +89,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=["yaml", "json", "node-link"], default="yaml",
                    help="output format (default yaml)")
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default stdout)")
+
+    p = command("simulate", "run the network against the abstract framewalker and record a trace",
+                run_simulate)
+    add_simulate_arguments(p)
+
+    p = sub.add_parser("replay", help="re-execute a trace and check that every line matches",
+                       description="re-execute a trace and check that every line matches",
+                       epilog=EXAMPLES["replay"], formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("trace", metavar="TRACE", help="a .jsonl trace written by gaitnet simulate")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.set_defaults(run=run_replay)
     return parser
 
 
@@ -88,6 +112,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return args.run(args)
     except NetworkError as err:
+        if getattr(args, "file", None):
+            err.with_source(args.file)
         print(f"gaitnet {args.command}: {err}", file=sys.stderr)
         return BAD_INPUT
     except OSError as err:

@@ -48,6 +48,13 @@ class RunResult:
     reason: str
     faults_struck: list[ScheduledFault] = field(default_factory=list)
     faults_pending: list[ScheduledFault] = field(default_factory=list)
+    step_times: list[int] = field(default_factory=list)
+
+    def step_period(self) -> float | None:
+        """Mean ticks between completed steps (None with fewer than two)."""
+        if len(self.step_times) < 2:
+            return None
+        return (self.step_times[-1] - self.step_times[0]) / (len(self.step_times) - 1)
 
 
 class Engine:
@@ -65,6 +72,7 @@ class Engine:
         self.now = 0
         self.events = 0
         self.steps = 0
+        self.step_times: list[int] = []
         self._heap: list[tuple[int, int, int, int, int, int]] = []
         self._seq = 0
         n = len(system.commands)
@@ -104,6 +112,7 @@ class Engine:
         changed = tuple((i, new[i]) for i in ts.writes[ci] if new[i] != old[i])
         if ci in self.step_commands:
             self.steps += 1
+            self.step_times.append(self.now)
         if self.on_event is not None:
             self.on_event(Event(self.events, self.now, ci, changed, pick, among), new)
         guards, spontaneous, scheduled = ts.guards, ts.spontaneous, self._scheduled
@@ -181,7 +190,8 @@ class Engine:
             if self._due:
                 self._strike_due()
         return RunResult(self.state, self.now, self.events, self.steps, reason, list(self._struck),
-                         [f for f, _ in self._due] + [f for _, f in reversed(self._future)])
+                         [f for f, _ in self._due] + [f for _, f in reversed(self._future)],
+                         list(self.step_times))
 
     def _choose(self, first: tuple) -> tuple[tuple, int, int]:
         """Gather every valid entry due with ``first`` (same time and priority) and let the policy pick."""

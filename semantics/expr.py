@@ -189,11 +189,11 @@ def to_python(e: Expr) -> str:
     if isinstance(e, Var):
         return f"s[{int(e.index)}]"
     if isinstance(e, Not):
-        return f"(not {to_python(e.arg)})"
+        return f"(not {_py_truth(e.arg)})"
     if isinstance(e, And):
-        return "(" + " and ".join(to_python(a) for a in e.args) + ")"
+        return "(" + " and ".join(_py_truth(a) for a in e.args) + ")"
     if isinstance(e, Or):
-        return "(" + " or ".join(to_python(a) for a in e.args) + ")"
+        return "(" + " or ".join(_py_truth(a) for a in e.args) + ")"
     if isinstance(e, Cmp):
         assert e.op in CMP_OPS
         return f"({to_python(e.left)} {e.op} {to_python(e.right)})"
@@ -201,8 +201,17 @@ def to_python(e: Expr) -> str:
         assert e.op in ("+", "-")
         return f"({to_python(e.left)} {e.op} {to_python(e.right)})"
     if isinstance(e, Ite):
-        return f"({to_python(e.then)} if {to_python(e.cond)} else {to_python(e.other)})"
+        return f"({to_python(e.then)} if {_py_truth(e.cond)} else {to_python(e.other)})"
     raise TypeError(f"not an expression: {e!r}")
+
+
+def _py_truth(e: Expr) -> str:
+    """Source whose value is a Python bool, so 'and'/'or' yield 0 or 1 and never an operand."""
+    if isinstance(e, (Not, And, Or, Cmp)):
+        return to_python(e)
+    if isinstance(e, Const):
+        return "True" if e.value else "False"
+    return f"({to_python(e)} != 0)"
 
 
 def evaluate(e: Expr, s: tuple[int, ...]) -> int:

@@ -1,0 +1,89 @@
+"""Pictures of a run: leg extensions over time with behavior activity below.
+
+The upper panel has the form of the paper's Figures 4 and 6: one line per leg,
+inner-frame legs dotted and outer-frame legs solid. The abstract framewalker
+knows feet only by level (down, clear, high, or below the terrain after a slip),
+so heights are those levels times the lift height. The lower panel has one lane
+per behavior group, filled while it exhibits (for the reflexes: while they
+assert their pausing signal).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
+from network import Network
+from semantics.system import TransitionSystem
+
+
+def lanes_for(network: Network, system: TransitionSystem) -> list[tuple[str, list[str]]]:
+    """(label, observables any of which fills the lane), in the walk cycle's order."""
+    names = set(system.observables)
+    lanes: list[tuple[str, list[str]]] = []
+    for b in network.behaviors():
+        if b.type in ("contact_foot", "free_foot", "roll", "pitch", "clearance"):
+            continue
+        lanes.append((b.name, [f"exhibits.{b.name}"]))
+    reflex = [("contact_foot lowering", "lowering"), ("free_foot freeing", "freeing")]
+    for label, port in reflex:
+        obs = sorted(n for n in names if n.startswith("asserts.") and n.endswith(f".{port}"))
+        if obs:
+            lanes.append((label, obs))
+    for posture in ("roll", "pitch", "clearance"):
+        obs = [f"commands.leg[{leg}].{posture}" for leg in network.robot.legs]
+        obs = [o for o in obs if o in names]
+        if obs:
+            lanes.append((f"{posture} correcting", obs))
+    return lanes
+
+
+def plot_run(network: Network, system: TransitionSystem, samples: Sequence[tuple[int, tuple[int, ...]]],
+             end_tick: int, out: str | Path, lift_height: float, title: str) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tps = system.ticks_per_second
+    times = [t / tps for t, _ in samples] + [end_tick / tps]
+    lanes = lanes_for(network, system)
+    fig, (ax, lanes_ax) = plt.subplots(2, 1, figsize=(11, 6.5), sharex=True,
+                                       gridspec_kw={"height_ratios": [3, 2]})
+    frames = list(network.robot.frames.items())
+    colours = plt.get_cmap("tab10")
+    for fi, (frame, legs) in enumerate(frames):
+        for li, leg in enumerate(legs):
+            name = f"foot_level[{leg}]"
+            if name not in system.observables:
+                continue
+            values = [system.observe(name, s) * lift_height for _, s in samples]
+            values.append(values[-1])
+            ax.step(times, values, where="post", linestyle=":" if fi == 0 else "-",
+                    color=colours(leg % 10), linewidth=1.4, label=f"leg {leg} ({frame})")
+    ax.set_ylabel("foot height above terrain (m)")
+    ax.set_title(title)
+    ax.legend(ncol=4, fontsize=8, loc="upper right")
+    ax.grid(alpha=0.3)
+    for row, (label, obs) in enumerate(lanes):
+        active = [any(system.observe(o, s) for o in obs) for _, s in samples]
+        start = None
+        for i, on in enumerate(active + [False]):
+            t = times[i] if i < len(times) else times[-1]
+            if on and start is None:
+                start = t
+            elif not on and start is not None:
+                lanes_ax.broken_barh([(start, max(t - start, 1e-3))], (row - 0.4, 0.8), color=colours(row % 10))
+                start = None
+    lanes_ax.set_yticks(range(len(lanes)), [label for label, _ in lanes], fontsize=8)
+    lanes_ax.set_ylim(-0.6, len(lanes) - 0.4)
+    lanes_ax.invert_yaxis()
+    lanes_ax.set_xlabel("time (s)")
+    lanes_ax.grid(axis="x", alpha=0.3)
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    tmp.replace(out)
+    return out

@@ -1,0 +1,125 @@
+"""``gaitnet simulate`` and ``gaitnet replay``: one timed run of the compiled network
+against the abstract framewalker, recorded as a trace, and its exact re-execution."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from network import write_atomic
+from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
+from semantics.compile import CompileOptions
+from semantics.errors import ReplayMismatch, ScheduleError
+from semantics.policy import POLICIES, make_policy
+from semantics.schedule import load_schedule, parse_fault
+from semantics.trace import read_trace, replay, run_traced
+
+from . import __version__
+from .exitcodes import BAD_INPUT, FAILS, HOLDS
+from .loading import network_from_arguments
+
+PER_LEG_FAULTS = ("slip", "bump", "crumble")
+
+
+def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seconds", type=float, default=600.0, help="simulated time to run (default 600)")
+    p.add_argument("--events", type=int, metavar="N", help="stop after N events")
+    p.add_argument("--steps", type=int, metavar="N", help="stop after N completed steps")
+    p.add_argument("--seed", type=int, help="seed of the shuffle tie-break (implies --policy shuffle)")
+    p.add_argument("--policy", choices=POLICIES, help="tie-break among simultaneous events (default fifo)")
+    p.add_argument("--links", choices=["atomic", "delayed"], default="atomic",
+                   help="atomic: receivers see signals at once; delayed: each link has a latency")
+    p.add_argument("--latency", type=float, default=1 / 120, metavar="S",
+                   help="latency of a delayed link in seconds (default one 120 Hz sensing period)")
+    p.add_argument("--fault", action="append", default=[], metavar="KIND@LEG:TIME",
+                   help=f"inject a fault (kinds: {', '.join(FAULT_KINDS)}); e.g. slip@5:30, tilt:12")
+    p.add_argument("--faults-file", metavar="FILE", help="a YAML list of {kind, leg, time} faults")
+    p.add_argument("--stroke-steps", type=int, default=4, metavar="N",
+                   help="resolution of the abstract stroke: drive motions per step (default 4)")
+    p.add_argument("-o", "--output", default="simulate.jsonl", metavar="TRACE",
+                   help="trace file to write (default simulate.jsonl)")
+    p.add_argument("--plot", metavar="OUT.png", help="draw leg heights and behavior activity over time")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+
+def _check_number(value: float | int | None, name: str, minimum: float, fix: str) -> None:
+    if value is not None and not (value >= minimum):
+        raise ScheduleError(f"{name} must be at least {minimum:g}", entry=name, fix=fix)
+
+
+def run_simulate(args: argparse.Namespace) -> int:
+    _check_number(args.seconds, "--seconds", 0, "give a simulated time in seconds, e.g. --seconds 600")
+    _check_number(args.events, "--events", 0, "give a whole number of events")
+    _check_number(args.steps, "--steps", 0, "give a whole number of steps")
+    _check_number(args.latency, "--latency", 0, "give a latency in seconds, e.g. 0.008")
+    if not 1 <= args.stroke_steps <= 64:
+        raise ScheduleError("--stroke-steps must be between 1 and 64", entry="--stroke-steps",
+                            fix="give e.g. --stroke-steps 4")
+    network = network_from_arguments(args)
+    plant = AbstractFramewalker(network, FramewalkerParameters(stroke_steps=args.stroke_steps))
+    legs = network.robot.legs
+    schedule = [parse_fault(text, FAULT_KINDS, legs, PER_LEG_FAULTS) for text in args.fault]
+    if args.faults_file:
+        schedule += load_schedule(args.faults_file, FAULT_KINDS, legs, PER_LEG_FAULTS)
+    kinds = tuple(k for k in FAULT_KINDS if any(f.kind == k for f in schedule))
+    options = CompileOptions(links=args.links, latency=args.latency, faults=len(schedule),
+                             fault_kinds=kinds or CompileOptions().fault_kinds)
+    policy = make_policy(args.policy or ("shuffle" if args.seed is not None else "fifo"), args.seed)
+    samples: list[tuple[int, tuple[int, ...]]] = []
+    run = run_traced(network, plant, options, policy, schedule,
+                     until=round(args.seconds * options.ticks_per_second), max_events=args.events,
+                     max_steps=args.steps, tool_version=__version__,
+                     on_event=(lambda e, s: samples.append((e.time, s))) if args.plot else None)
+    write_atomic(args.output, run.text)
+    result, tps = run.result, options.ticks_per_second
+    seconds = result.time / tps
+    summary = {
+        "network": network.name, "variant": network.variant, "links": args.links,
+        "policy": policy.describe(), "steps_completed": result.steps, "events": result.events,
+        "simulated_seconds": seconds, "stopped": result.reason,
+        "seconds_per_step": (round(result.step_period() / tps, 3) if result.step_period() else None),
+        "faults_struck": [f.describe() for f in result.faults_struck],
+        "faults_pending": [f.describe() for f in result.faults_pending],
+        "trace": args.output, "trace_sha256": run.sha256,
+    }
+    if args.plot:
+        from .plots import plot_run
+        samples.insert(0, (0, run.system.initial))
+        title = f"{network.name}: feet (inner dotted, outer solid) and behaviors, {args.links} links"
+        plot_run(network, run.system, samples, result.time, args.plot, plant.timings()["lift_height"], title)
+        summary["plot"] = args.plot
+    if args.json:
+        print(json.dumps(summary, indent=2))
+        return HOLDS
+    name = network.name + (f" ({network.variant})" if network.variant else "")
+    per_step = f" ({summary['seconds_per_step']} s a step)" if summary["seconds_per_step"] else ""
+    print(f"{name}, {args.links} links: {seconds:g} s simulated, {result.steps} steps completed{per_step}, "
+          f"{result.events} events; stopped: {result.reason}")
+    for fault in result.faults_struck:
+        print(f"  fault {fault.describe()} struck")
+    for fault in result.faults_pending:
+        print(f"  fault {fault.describe()} never found a place to strike")
+    print(f"  trace {args.output} (sha256 {run.sha256[:16]}); replay with: gaitnet replay {args.output}")
+    if args.plot:
+        print(f"  plot {args.plot}")
+    return HOLDS
+
+
+def run_replay(args: argparse.Namespace) -> int:
+    lines = read_trace(args.trace)
+    try:
+        run = replay(lines, make_plant, __version__)
+    except ReplayMismatch as err:
+        err.with_source(args.trace)
+        if args.json:
+            print(json.dumps({"trace": args.trace, "matches": False, "error": str(err)}, indent=2))
+        print(f"gaitnet replay: {err}", file=sys.stderr)
+        return FAILS
+    info = {"trace": args.trace, "matches": True, "lines": len(lines), "events": run.result.events,
+            "trace_sha256": run.sha256}
+    if args.json:
+        print(json.dumps(info, indent=2))
+    else:
+        print(f"{args.trace}: all {len(lines)} lines re-executed identically ({run.result.events} events)")
+    return HOLDS
