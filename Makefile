@@ -10,7 +10,7 @@ OUT    ?= out
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.gaitnet-installed
 
-.PHONY: setup demo test fast clean
+.PHONY: setup demo test fast bench clean
 
 setup: $(STAMP)
 
@@ -18,7 +18,7 @@ $(STAMP): pyproject.toml
 	@bash .ci/system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,bench]'
 	@touch $(STAMP)
 
 demo: setup
@@ -26,7 +26,11 @@ demo: setup
 	$(BIN)/gaitnet render -o $(OUT)/dante2.svg
 	$(BIN)/gaitnet render --focus 'free_foot[0]' -o $(OUT)/free_foot.svg
 	$(BIN)/gaitnet render --focus raise_legs -o $(OUT)/raise_legs.svg
-	@echo "demo: diagrams written to $(OUT)/ (open $(OUT)/dante2.svg in a browser)"
+	$(BIN)/gaitnet simulate --seconds 600 -o $(OUT)/walk.jsonl --plot $(OUT)/walk.png
+	$(BIN)/gaitnet simulate --seconds 200 --fault slip@5:30 --fault bump@6:100 \
+	  -o $(OUT)/slip-and-bump.jsonl --plot $(OUT)/slip-and-bump.png
+	$(BIN)/gaitnet replay $(OUT)/slip-and-bump.jsonl
+	@echo "demo: diagrams, traces and plots written to $(OUT)/ (open $(OUT)/dante2.svg and $(OUT)/slip-and-bump.png)"
 
 # pytest exits 5 when it collects no test; that is not a failure of the suite.
 test: setup
@@ -35,6 +39,9 @@ test: setup
 
 fast: setup
 	$(BIN)/python -m pytest
+
+bench: setup
+	$(BIN)/python bench/engine.py
 
 clean:
 	rm -rf $(VENV) $(OUT) build *.egg-info

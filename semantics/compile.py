@@ -54,8 +54,8 @@ class CompileOptions:
         if self.links not in LINK_MODES:
             raise SemanticsError(f"unknown link mode '{self.links}'", entry="--links",
                                  fix=f"use one of: {', '.join(LINK_MODES)}")
-        if self.faults < 0 or self.faults > 64:
-            raise SemanticsError(f"fault budget {self.faults} is outside 0..64", entry="--faults",
+        if self.faults < 0 or self.faults > 1_000_000:
+            raise SemanticsError(f"fault budget {self.faults} is outside 0..1000000", entry="--faults",
                                  fix="give a small whole number of faults")
         if not (self.latency >= 0):
             raise SemanticsError("latency must be at least 0 seconds", entry="--latency",

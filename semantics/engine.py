@@ -66,6 +66,7 @@ class Engine:
                  step_commands: Iterable[int] = ()) -> None:
         self.ts = system
         self.policy = policy or FIFO()
+        self._key = self.policy.key
         self.on_event = on_event
         self.step_commands = frozenset(step_commands)
         self.state = system.initial
@@ -87,6 +88,16 @@ class Engine:
                 raise ScheduleError(f"fault {fault.describe()} cannot strike this system",
                                     entry="fault schedule",
                                     fix="compile with a fault budget covering the schedule and its kinds")
+        # per command: its delay and priority, and every non-fault command whose guard reads a
+        # variable it may write (a static superset of what one firing can change), in index order
+        self._delay = [c.delay for c in system.commands]
+        self._priority = [PRIORITY[c.klass] for c in system.commands]
+        self._dependents = []
+        for ci in range(n):
+            deps = {ci}
+            for vi in system.writes[ci]:
+                deps.update(system.readers[vi])
+            self._dependents.append(tuple(d for d in sorted(deps) if not system.spontaneous[d]))
         self._future = [(round(f.time * system.ticks_per_second), f) for f in self.schedule]
         self._future.reverse()
         for ci in range(n):
@@ -96,8 +107,8 @@ class Engine:
     def _push(self, ci: int) -> None:
         self._seq += 1
         self._scheduled[ci] = True
-        heapq.heappush(self._heap, (self.now + self.ts.commands[ci].delay, PRIORITY[self.ts.commands[ci].klass],
-                                    self.policy.key(), self._seq, ci, self._version[ci]))
+        heapq.heappush(self._heap, (self.now + self._delay[ci], self._priority[ci],
+                                    self._key(), self._seq, ci, self._version[ci]))
 
     def _cancel(self, ci: int) -> None:
         self._version[ci] += 1
@@ -108,25 +119,22 @@ class Engine:
         new = ts.effects[ci](old)
         self.state = new
         self.events += 1
-        self._scheduled[ci] = False
-        changed = tuple((i, new[i]) for i in ts.writes[ci] if new[i] != old[i])
+        scheduled = self._scheduled
+        scheduled[ci] = False
         if ci in self.step_commands:
             self.steps += 1
             self.step_times.append(self.now)
         if self.on_event is not None:
+            changed = tuple((i, new[i]) for i in ts.writes[ci] if new[i] != old[i])
             self.on_event(Event(self.events, self.now, ci, changed, pick, among), new)
-        guards, spontaneous, scheduled = ts.guards, ts.spontaneous, self._scheduled
-        affected = {ci}
-        for i, _ in changed:
-            affected.update(ts.readers[i])
-        for d in sorted(affected):
-            if spontaneous[d]:
-                continue
+        guards, push, version = ts.guards, self._push, self._version
+        for d in self._dependents[ci]:
             if guards[d](new):
                 if not scheduled[d]:
-                    self._push(d)
+                    push(d)
             elif scheduled[d]:
-                self._cancel(d)
+                version[d] += 1
+                scheduled[d] = False
 
     def _strike_due(self) -> None:
         """Fire every due fault whose guard holds now, in schedule order."""
