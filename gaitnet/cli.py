@@ -19,6 +19,7 @@ from . import __version__
 from .exitcodes import BAD_INPUT
 from .loading import add_network_arguments
 from .network_commands import run_export, run_render, run_validate
+from .check_command import add_check_arguments, run_check
 from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
 DESCRIPTION = """\
@@ -55,6 +56,14 @@ examples:
   gaitnet simulate --links delayed --latency 0.05     # every signal takes 50 ms
 fault kinds: slip, crumble, bump (KIND@LEG:SECONDS); tilt, pitch, sink (KIND:SECONDS).
 the same arguments give the same trace, byte for byte; check it with gaitnet replay.""",
+    "check": """\
+examples:
+  gaitnet check                                   # every property, atomic links, one fault
+  gaitnet check --faults 2 --json                 # a bigger fault budget, verdicts as JSON
+  gaitnet check broken.yaml --property frame-safety --counterexample cex.jsonl
+  gaitnet check --invariant 'not (exhibits.move_frame and not loaded[5])'
+  gaitnet check --promela model.pml               # the same model for SPIN
+exit status: 0 every property holds, 1 one fails, 2 bad input, 3 search cut short (no failure found).""",
     "replay": """\
 examples:
   gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
@@ -93,6 +102,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = command("simulate", "run the network against the abstract framewalker and record a trace",
                 run_simulate)
     add_simulate_arguments(p)
+
+    p = command("check", "model-check safety properties over every reachable state", run_check)
+    add_check_arguments(p)
 
     p = sub.add_parser("replay", help="re-execute a trace and check that every line matches",
                        description="re-execute a trace and check that every line matches",

@@ -155,6 +155,13 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
         options = CompileOptions(links=opt["links"], latency=opt["latency"], faults=opt["faults"],
                                  fault_kinds=tuple(opt["fault_kinds"]), ticks_per_second=opt["ticks_per_second"])
         policy_doc = head["policy"]
+        if policy_doc["name"] == "path":
+            system = compile_network(network, plant, options)
+            if system.fingerprint() != head["system_sha256"]:
+                raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",
+                                     entry="line 1", fix="replay with the gaitnet version named in the header")
+            result = replay_path(lines, network, system)
+            return Run(result, [dumps_line(l) for l in lines], system)
         if policy_doc["name"] == "external":
             policy: TieBreak = Recorded({l["n"]: l["pick"] for l in lines[1:] if "pick" in l})
         else:
@@ -179,3 +186,59 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
         raise ReplayMismatch(f"the trace has {len(lines)} lines, the re-execution {len(again)}",
                              entry=f"line {min(len(lines), len(again)) + 1}", fix="re-record the trace")
     return run
+
+
+def path_trace(network: Network, plant: PlantModel, system: TransitionSystem, options: CompileOptions,
+               path: list[tuple[int | None, tuple[int, ...]]], tool_version: str = "0",
+               note: str = "") -> Run:
+    """A run of the untimed view (a checker's counterexample) written as a trace.
+
+    Its policy is ``path``: events have no time (``t`` is the step number) and
+    replay re-fires each named command in turn, checking it is among the
+    successors of the state reached so far and changes what the line says.
+    """
+    head = _header(network, plant, system, options, TieBreakPath(), [], {"until": None, "events": None,
+                                                                         "steps": None}, tool_version)
+    if note:
+        head["note"] = note
+    lines = [dumps_line(head)]
+    previous = system.initial
+    for n, (command, state) in enumerate(path[1:], 1):
+        changes = tuple((i, state[i]) for i in system.writes[command] if state[i] != previous[i])
+        lines.append(dumps_line(event_line(system, Event(n, n, command, changes))))
+        previous = state
+    final = path[-1][1]
+    lines.append(dumps_line({"end": {"events": len(path) - 1, "t": len(path) - 1, "reason": "counterexample",
+                                     "steps": 0, "faults_struck": [], "faults_pending": [],
+                                     "state_sha256": state_sha256(final)}}))
+    result = RunResult(final, len(path) - 1, len(path) - 1, 0, "counterexample")
+    return Run(result, lines, system)
+
+
+class TieBreakPath(TieBreak):
+    """The policy name of a path trace: the commands themselves are the choices."""
+
+    name = "path"
+
+
+def replay_path(lines: list[dict], network: Network, system: TransitionSystem) -> RunResult:
+    state = system.initial
+    for number, line in enumerate(lines[1:-1], 2):
+        name = line.get("transition")
+        index = system.command_index.get(name)
+        successors = dict(system.successors(state)) if index is not None else {}
+        if index not in successors:
+            raise ReplayMismatch(f"'{name}' is not a possible step here", entry=f"line {number}",
+                                 fix="the trace was edited or made from another network")
+        nxt = successors[index]
+        changes = {system.variables[i].name: system.variables[i].show(nxt[i])
+                   for i in system.writes[index] if nxt[i] != state[i]}
+        if changes != line.get("changes"):
+            raise ReplayMismatch(f"re-firing '{name}' changes {changes}, the trace says {line.get('changes')}",
+                                 entry=f"line {number}", fix="the trace was edited; re-record it")
+        state = nxt
+    end = lines[-1].get("end", {})
+    if end.get("state_sha256") != state_sha256(state):
+        raise ReplayMismatch("the final state differs from the trace's", entry=f"line {len(lines)}",
+                             fix="the trace was edited; re-record it")
+    return RunResult(state, len(lines) - 2, len(lines) - 2, 0, "counterexample")

@@ -1,0 +1,136 @@
+"""``gaitnet check``: exhaustive model checking of the compiled network and the abstract plant."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from network import write_atomic
+from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
+from semantics.compile import CompileOptions, compile_network
+from semantics.errors import SemanticsError
+from semantics.trace import path_trace
+from verify.checker import CheckReport, Limits, Progress, check
+from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
+
+from . import __version__
+from .exitcodes import FAILS, HOLDS
+from .loading import network_from_arguments
+
+INCONCLUSIVE = 3  # the search was cut short (limit or Ctrl-C) and no property failed
+
+
+def add_check_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--property", action="append", default=[], metavar="NAME",
+                   help=f"a property to check (repeatable): {', '.join(LIBRARY)}")
+    p.add_argument("--all", action="store_true", help="check every property of the library (the default)")
+    p.add_argument("--invariant", action="append", default=[], metavar="EXPR",
+                   help="your own invariant over variables and observables, e.g. "
+                        "'not (exhibits.move_frame and not loaded[5])'")
+    p.add_argument("--list-names", action="store_true", help="list the names an invariant may use and exit")
+    p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="link mode (default atomic)")
+    p.add_argument("--latency", type=float, default=1 / 120, metavar="S", help="latency of delayed links")
+    p.add_argument("--faults", type=int, default=1, metavar="N", help="fault budget of the environment (default 1)")
+    p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K",
+                   help=f"which faults the environment may inject (of {', '.join(FAULT_KINDS)})")
+    p.add_argument("--stroke-steps", type=int, default=4, metavar="N", help="resolution of the abstract stroke")
+    p.add_argument("--max-states", type=int, metavar="N", help="stop after N states (partial result)")
+    p.add_argument("--max-memory", type=int, metavar="MB", help="stop when the process uses MB of memory")
+    p.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
+    p.add_argument("--no-reduce", action="store_true",
+                   help="explore without reductions (none are applied yet, see docs/properties.md)")
+    p.add_argument("--counterexample", metavar="OUT.jsonl",
+                   help="write the first counterexample as a trace that gaitnet replay re-executes")
+    p.add_argument("--promela", metavar="OUT.pml", help="also write the model as Promela for SPIN")
+    p.add_argument("--json", action="store_true", help="print the verdicts as JSON")
+
+
+def _options(args: argparse.Namespace) -> CompileOptions:
+    kinds = tuple(k.strip() for k in args.fault_kinds.split(",") if k.strip())
+    for kind in kinds:
+        if kind not in FAULT_KINDS:
+            raise SemanticsError(f"unknown fault kind '{kind}'", entry="--fault-kinds",
+                                 fix=f"use some of: {', '.join(FAULT_KINDS)}")
+    if not 0 <= args.faults <= 16:
+        raise SemanticsError("--faults must be between 0 and 16 for exhaustive checking", entry="--faults",
+                             fix="the state space grows quickly with the budget; try 1 or 2")
+    return CompileOptions(links=args.links, latency=args.latency, faults=args.faults, fault_kinds=kinds)
+
+
+def describe_step(ts, command, before, after) -> str:
+    name = ts.commands[command].name
+    changed = [f"{ts.variables[i].name}={ts.variables[i].show(after[i])}"
+               for i in ts.writes[command] if after[i] != before[i]]
+    return f"{name}" + (f"  [{', '.join(changed)}]" if changed else "")
+
+
+def run_check(args: argparse.Namespace) -> int:
+    network = network_from_arguments(args)
+    options = _options(args)
+    if not 1 <= args.stroke_steps <= 64:
+        raise SemanticsError("--stroke-steps must be between 1 and 64", entry="--stroke-steps", fix="try 4")
+    plant = AbstractFramewalker(network, FramewalkerParameters(stroke_steps=args.stroke_steps))
+    ts = compile_network(network, plant, options)
+    if args.list_names:
+        print("\n".join(names_for_invariants(ts)))
+        return HOLDS
+    names = list(args.property)
+    if args.all or (not names and not args.invariant):
+        names = [n for n in DEFAULT if n not in names] + names
+    properties = [library_property(n, network, ts) for n in dict.fromkeys(names)]
+    properties += [invariant(text, network, ts) for text in args.invariant]
+    if args.promela:
+        from verify.promela import to_promela
+        write_atomic(args.promela, to_promela(ts, properties))
+    limits = Limits(args.max_states, args.max_memory, args.timeout)
+    report = check(ts, properties, limits, Progress(None if not args.json else False))
+    counterexample_path = None
+    failing = [r for r in report.results if r.holds is False]
+    if args.counterexample and failing:
+        first = min(failing, key=lambda r: r.depth or 0)
+        run = path_trace(network, plant, ts, options, first.path, __version__,
+                         note=f"counterexample to {first.name}")
+        write_atomic(args.counterexample, run.text)
+        counterexample_path = args.counterexample
+    if args.json:
+        print(json.dumps(_json(report, ts, options, counterexample_path), indent=2))
+    else:
+        _print(report, ts, network, options, counterexample_path)
+    if report.any_fails:
+        return FAILS
+    return HOLDS if report.complete else INCONCLUSIVE
+
+
+def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str | None) -> dict:
+    results = []
+    for r in report.results:
+        entry = {"name": r.name, "holds": r.holds, "doc": r.doc}
+        if r.path is not None:
+            entry["depth"] = r.depth
+            entry["counterexample"] = [ts.commands[c].name for c, _ in r.path[1:]]
+        results.append(entry)
+    return {"properties": results, "states": report.states, "transitions": report.transitions,
+            "seconds": round(report.seconds, 4), "states_per_second": round(report.states / max(report.seconds, 1e-9)),
+            "depth": report.depth, "complete": report.complete, "stopped": report.reason,
+            "reductions": report.reductions, "options": options.as_dict(), "counterexample_trace": counterexample}
+
+
+def _print(report: CheckReport, ts, network, options: CompileOptions, counterexample: str | None) -> None:
+    name = network.name + (f" ({network.variant})" if network.variant else "")
+    print(f"{name}: {options.links} links, fault budget {options.faults} "
+          f"({', '.join(options.fault_kinds) if options.faults else 'no faults'})")
+    rate = report.states / max(report.seconds, 1e-9)
+    print(f"  {report.states:,} states, {report.transitions:,} transitions, depth {report.depth}, "
+          f"{report.seconds:.2f} s ({rate:,.0f} states/s); reductions: {', '.join(report.reductions) or 'none'}")
+    if not report.complete:
+        print(f"  search incomplete: {report.reason}")
+    for r in report.results:
+        verdict = {True: "holds", False: "FAILS", None: "not violated so far"}[r.holds]
+        print(f"  {r.name:<18} {verdict}")
+        if r.path is not None:
+            print(f"    shortest counterexample, {r.depth} steps:")
+            for k, ((command, state), (_, before)) in enumerate(zip(r.path[1:], r.path), 1):
+                print(f"    {k:>4}. {describe_step(ts, command, before, state)}")
+    if counterexample:
+        print(f"  counterexample trace {counterexample}; re-execute it with: gaitnet replay {counterexample}")

@@ -1,0 +1,138 @@
+"""The checker's verdicts on Dante II and on networks with planted wiring faults."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import run_gaitnet
+from network import LinkKind, dante2, dumps, loads
+from plant import AbstractFramewalker
+from semantics.compile import CompileOptions, compile_network
+from verify.checker import Limits, check
+from verify.properties import DEFAULT, PropertyError, invariant, library_property
+
+
+def without(network, source, target, kind=LinkKind.INHIBIT):
+    """The network with one link removed, through the file format (as a user would edit it)."""
+    doc = json.loads(dumps(network, "json"))
+    before = len(doc["links"])
+    doc["links"] = [l for l in doc["links"] if not (l["from"] == source and l["to"] == target
+                                                    and l["kind"] == kind.value)]
+    assert len(doc["links"]) == before - 1
+    return loads(json.dumps(doc))
+
+
+def verdicts(network, faults=1, kinds=("slip", "bump", "crumble"), links="atomic", names=DEFAULT, limits=None):
+    ts = compile_network(network, AbstractFramewalker(network), CompileOptions(links=links, faults=faults,
+                                                                               fault_kinds=kinds))
+    report = check(ts, [library_property(n, network, ts) for n in names], limits)
+    return ts, report, {r.name: r for r in report.results}
+
+
+@pytest.mark.parametrize("faults,states", [(0, 168), (1, 3000), (2, 24860)])
+def test_dante2_is_safe_with_atomic_links(faults, states):
+    ts, report, r = verdicts(dante2(), faults)
+    assert report.complete and report.states == states
+    assert all(x.holds for x in r.values())
+
+
+def test_posture_at_rest_variant_is_safe_too():
+    ts, report, r = verdicts(dante2("posture-at-rest"), 1, ("slip", "bump", "tilt"))
+    assert report.complete and all(x.holds for x in r.values())
+
+
+def test_removing_a_contact_foot_inhibition_breaks_frame_safety():
+    broken = without(dante2(), "contact_foot[5]", "move_frame")
+    ts, report, r = verdicts(broken, 1, ("slip",), names=("frame-safety",))
+    result = r["frame-safety"]
+    assert result.holds is False
+    steps = [ts.commands[c].name for c, _ in result.path[1:]]
+    assert "fault slip[5]" in steps              # leg 5 slips, and nothing stops the drive
+    assert not ts.observe("loaded[5]", result.path[-1][1])
+    assert ts.observe("commands.drive.advance_outer", result.path[-1][1]) or \
+        ts.observe("commands.drive.advance_inner", result.path[-1][1])
+
+
+def test_removing_a_free_foot_inhibition_breaks_leg_exclusion():
+    broken = without(dante2(), "free_foot[2]", "contact_foot[2]")
+    ts, report, r = verdicts(broken, 0, names=("leg-exclusion",))
+    assert r["leg-exclusion"].holds is False
+
+
+def test_counterexamples_are_shortest():
+    broken = without(dante2(), "contact_foot[5]", "move_frame")
+    ts, report, r = verdicts(broken, 1, ("slip",), names=("frame-safety",))
+    depth = r["frame-safety"].depth
+    # no shorter path exists: every state at a smaller depth satisfies the invariant
+    inv = library_property("frame-safety", broken, ts).expr
+    from semantics.expr import evaluate
+    frontier, seen = [ts.initial], {ts.initial}
+    for _ in range(depth - 1):
+        nxt = []
+        for s in frontier:
+            assert evaluate(inv, s)
+            for _, t in ts.successors(s):
+                if t not in seen:
+                    seen.add(t)
+                    nxt.append(t)
+        frontier = nxt
+
+
+def test_delayed_links_let_both_foot_behaviors_act_at_once():
+    ts, report, r = verdicts(dante2(), 0, links="delayed", names=("leg-exclusion",),
+                             limits=Limits(max_states=20_000))
+    assert r["leg-exclusion"].holds is False and r["leg-exclusion"].depth == 4
+
+
+def test_limits_give_a_partial_result():
+    ts, report, r = verdicts(dante2(), 2, limits=Limits(max_states=2048))
+    assert not report.complete and "state limit" in report.reason
+    assert all(x.holds is None for x in r.values())
+
+
+def test_user_invariants():
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=1, fault_kinds=("slip",)))
+    ok = invariant("not (exhibits.move_frame and not loaded[5] and not exhibits.free_foot[5])", net, ts)
+    bad = invariant("at(raise_legs, idle_inner)", net, ts)
+    report = check(ts, [ok, bad])
+    assert [x.holds for x in report.results] == [True, False]
+    with pytest.raises(PropertyError):
+        library_property("frame-safty", net, ts)
+
+
+def test_check_command_line(tmp_path):
+    result = run_gaitnet("check", "--json", "--faults", "1")
+    info = json.loads(result.stdout)
+    assert result.returncode == 0
+    assert {p["name"] for p in info["properties"]} == set(DEFAULT)
+    assert info["states"] == 3000 and info["complete"]
+
+    broken = tmp_path / "broken.yaml"
+    broken.write_text(dumps(without(dante2(), "contact_foot[5]", "move_frame")))
+    cex = tmp_path / "cex.jsonl"
+    result = run_gaitnet("check", str(broken), "--property", "frame-safety", "--fault-kinds", "slip",
+                         "--counterexample", str(cex))
+    assert result.returncode == 1 and "FAILS" in result.stdout
+    replayed = run_gaitnet("replay", str(cex))
+    assert replayed.returncode == 0, replayed.stderr
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--property", "frame-safty"], "did you mean 'frame-safety'"),
+    (["--invariant", "exhibits.move_frame and"], "column"),
+    (["--invariant", "loadd[3]"], "unknown name"),
+    (["--fault-kinds", "earthquake"], "unknown fault kind"),
+    (["--faults", "99"], "--faults"),
+])
+def test_check_bad_input_exits_2(args, words):
+    result = run_gaitnet("check", *args)
+    assert result.returncode == 2
+    assert words in result.stderr and "Traceback" not in result.stderr
+
+
+def test_inconclusive_search_exits_3():
+    result = run_gaitnet("check", "--faults", "2", "--max-states", "2000")
+    assert result.returncode == 3 and "incomplete" in result.stdout

@@ -1,0 +1,51 @@
+"""SPIN, on the Promela export of the same compiled system, agrees with the checker.
+
+This is the project's strongest evidence that the checker is right: with
+reductions off, SPIN's stored-state count equals ours, and every verdict agrees.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from conftest import need_binary
+from network import dante2
+from plant import AbstractFramewalker
+from semantics.compile import CompileOptions, compile_network
+from verify.checker import check
+from verify.promela import to_promela
+from verify.properties import DEFAULT, library_property
+from verify.spin import run_spin
+
+from test_checker import without
+
+pytestmark = pytest.mark.slow
+
+
+def both(network, faults, kinds=("slip", "bump", "crumble"), names=DEFAULT):
+    need_binary("spin", "spin")
+    ts = compile_network(network, AbstractFramewalker(network), CompileOptions(faults=faults, fault_kinds=kinds))
+    props = [library_property(n, network, ts) for n in names]
+    return check(ts, props), run_spin(to_promela(ts, props))
+
+
+@pytest.mark.parametrize("faults", [0, 1, 2])
+def test_same_states_and_verdicts_on_dante2(faults):
+    ours, spin = both(dante2(), faults)
+    assert ours.complete and ours.all_hold
+    assert spin.stored == ours.states
+    assert spin.errors == 0
+
+
+def test_spin_finds_the_planted_frame_safety_violation():
+    broken = without(dante2(), "contact_foot[5]", "move_frame")
+    ours, spin = both(broken, 1, ("slip",), ("frame-safety",))
+    assert ours.results[0].holds is False
+    assert spin.assertion_violated
+
+
+def test_spin_finds_a_deadlock_when_the_cycle_is_cut():
+    broken = without(dante2(), "lower_legs", "sit_still", kind=__import__("network").LinkKind.EXHIBIT)
+    ours, spin = both(broken, 0, names=("no-deadlock",))
+    assert ours.results[0].holds is False
+    assert spin.deadlock

@@ -1,0 +1,178 @@
+"""The exhaustive checker: breadth-first search of the compiled system's untimed view.
+
+Every reachable state of ``TransitionSystem.successors`` is visited once;
+invariants are evaluated on each, and a state without successors is a
+deadlock. Breadth-first order makes the first violation found for each
+property a shortest counterexample; the search goes on until every property
+has failed or the state space is exhausted, so one run gives every verdict.
+
+A state is stored once, as the key of a dict mapping it to its parent and the
+command that reached it, which is all a counterexample needs. Limits (states,
+memory, seconds) and Ctrl-C end the search with a partial result that says so:
+a property then *holds so far* (``holds`` is None) unless it already failed.
+"""
+
+from __future__ import annotations
+
+import resource
+import sys
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+from semantics.expr import guard_function
+from semantics.system import TransitionSystem
+
+from .properties import Property
+
+
+@dataclass
+class Limits:
+    max_states: int | None = None
+    max_memory_mb: int | None = None
+    timeout: float | None = None
+
+
+@dataclass
+class PropertyResult:
+    name: str
+    doc: str
+    holds: bool | None                       # None: not violated, but the search was cut short
+    path: list[tuple[int | None, tuple[int, ...]]] | None = None  # (command, state) from the initial state
+
+    @property
+    def depth(self) -> int | None:
+        return None if self.path is None else len(self.path) - 1
+
+
+@dataclass
+class CheckReport:
+    results: list[PropertyResult]
+    states: int
+    transitions: int
+    seconds: float
+    depth: int
+    complete: bool
+    reason: str
+    reductions: list[str] = field(default_factory=list)
+
+    @property
+    def all_hold(self) -> bool:
+        return all(r.holds is True for r in self.results)
+
+    @property
+    def any_fails(self) -> bool:
+        return any(r.holds is False for r in self.results)
+
+
+def _rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+class Progress:
+    """A one-line progress display on stderr, only on a terminal."""
+
+    def __init__(self, enabled: bool | None = None, every: float = 0.5) -> None:
+        self.enabled = sys.stderr.isatty() if enabled is None else enabled
+        self.every, self.last, self.start = every, 0.0, time.perf_counter()
+
+    def update(self, states: int, depth: int, force: bool = False) -> None:
+        if not self.enabled:
+            return
+        now = time.perf_counter()
+        if force or now - self.last >= self.every:
+            rate = states / max(now - self.start, 1e-9)
+            sys.stderr.write(f"\r  {states:,} states  {rate:,.0f} states/s  depth {depth}   ")
+            sys.stderr.flush()
+            self.last = now
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+
+
+def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
+          progress: Progress | None = None) -> CheckReport:
+    """Explore every reachable state of ``ts`` and decide each property."""
+    limits = limits or Limits()
+    progress = progress or Progress(False)
+    invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties) if p.expr is not None]
+    deadlock = [i for i, p in enumerate(properties) if p.expr is None]
+    failed: dict[int, tuple[int, ...]] = {}
+    start = time.perf_counter()
+    initial = ts.initial
+    parents: dict[tuple[int, ...], tuple[tuple[int, ...] | None, int | None, int]] = {initial: (None, None, 0)}
+    frontier: deque[tuple[int, ...]] = deque([initial])
+    transitions, depth = 0, 0
+    complete, reason = True, "state space exhausted"
+    successors = ts.successors
+    wanted = len(properties)
+
+    def look(state: tuple[int, ...]) -> None:
+        for i, inv in invariants:
+            if i not in failed and not inv(state):
+                failed[i] = state
+
+    look(initial)
+    try:
+        while frontier:
+            if len(failed) == wanted:
+                complete, reason = False, "every property failed; search stopped"
+                break
+            state = frontier.popleft()
+            d = parents[state][2]
+            if d > depth:
+                depth = d
+            succ = successors(state)
+            transitions += len(succ)
+            if not succ:
+                for i in deadlock:
+                    failed.setdefault(i, state)
+            for command, nxt in succ:
+                if nxt not in parents:
+                    parents[nxt] = (state, command, d + 1)
+                    frontier.append(nxt)
+                    if invariants:
+                        look(nxt)
+            n = len(parents)
+            if n & 1023 == 0:
+                progress.update(n, depth)
+                if limits.max_states is not None and n >= limits.max_states:
+                    complete, reason = False, f"state limit ({limits.max_states:,}) reached"
+                    break
+                if limits.timeout is not None and time.perf_counter() - start > limits.timeout:
+                    complete, reason = False, f"time limit ({limits.timeout:g} s) reached"
+                    break
+                if limits.max_memory_mb is not None and _rss_mb() > limits.max_memory_mb:
+                    complete, reason = False, f"memory limit ({limits.max_memory_mb} MB) reached"
+                    break
+        else:
+            if limits.max_states is not None and len(parents) > limits.max_states:
+                pass
+    except KeyboardInterrupt:
+        complete, reason = False, "interrupted (Ctrl-C)"
+    progress.update(len(parents), depth, force=True)
+    progress.close()
+    seconds = time.perf_counter() - start
+
+    def path_to(state: tuple[int, ...]) -> list[tuple[int | None, tuple[int, ...]]]:
+        out = []
+        cursor: tuple[int, ...] | None = state
+        while cursor is not None:
+            parent, command, _ = parents[cursor]
+            out.append((command, cursor))
+            cursor = parent
+        out.reverse()
+        return out
+
+    results = []
+    for i, prop in enumerate(properties):
+        if i in failed:
+            results.append(PropertyResult(prop.name, prop.doc, False, path_to(failed[i])))
+        else:
+            results.append(PropertyResult(prop.name, prop.doc, True if complete or not frontier else None))
+    if not complete and reason.startswith("every property failed"):
+        pass
+    return CheckReport(results, len(parents), transitions, seconds, depth,
+                       complete and not frontier, reason, [])

@@ -1,0 +1,106 @@
+"""Promela export: the compiled transition system written for SPIN.
+
+The model is one process whose ``do`` loop has one option per command, each an
+``atomic`` block: guard, then the simultaneous assignments (through a scratch
+array that is reset inside the block, so it adds nothing to SPIN's state), then
+an ``assert`` of the invariants being checked. Urgency is written out: a
+command that is not urgent is guarded by ``!URGENT``, the disjunction of the
+urgent commands' guards, exactly as ``TransitionSystem.successors`` does. A
+state with no enabled option is an invalid end state, which SPIN reports as a
+deadlock. With ``-DNOREDUCE`` SPIN's stored states are then the same states
+gaitnet's checker stores; tests/verify compare the counts and the verdicts.
+
+Nothing here interprets the semantics: it prints the same IR the engine runs.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
+from semantics.system import TransitionSystem
+
+from .properties import Property
+
+
+def _ident(name: str) -> str:
+    out = []
+    for ch in name:
+        out.append(ch if ch.isalnum() else "_")
+    text = "".join(out)
+    return text if text[:1].isalpha() else "v_" + text
+
+
+def expression(e: Expr, names: Sequence[str]) -> str:
+    if isinstance(e, Const):
+        return str(int(e.value))
+    if isinstance(e, Var):
+        return names[e.index]
+    if isinstance(e, Not):
+        return f"!({expression(e.arg, names)})"
+    if isinstance(e, And):
+        return "(" + " && ".join(expression(a, names) for a in e.args) + ")"
+    if isinstance(e, Or):
+        return "(" + " || ".join(expression(a, names) for a in e.args) + ")"
+    if isinstance(e, Cmp):
+        return f"({expression(e.left, names)} {e.op} {expression(e.right, names)})"
+    if isinstance(e, Arith):
+        return f"({expression(e.left, names)} {e.op} {expression(e.right, names)})"
+    if isinstance(e, Ite):
+        return f"({expression(e.cond, names)} -> {expression(e.then, names)} : {expression(e.other, names)})"
+    raise TypeError(f"not an expression: {e!r}")
+
+
+def to_promela(ts: TransitionSystem, properties: Sequence[Property] = ()) -> str:
+    names = []
+    taken: set[str] = set()
+    for v in ts.variables:
+        ident = _ident(v.name)
+        while ident in taken:
+            ident += "_"
+        taken.add(ident)
+        names.append(ident)
+    widest = max((len(c.assign) for c in ts.commands), default=0)
+    lines = [
+        "/* gaitnet: Promela export of a compiled transition system.",
+        f"   network sha256 {ts.network_fingerprint}",
+        f"   system sha256  {ts.fingerprint()}",
+        f"   options: {dict(ts.options)}",
+        "   Check with: spin -a model.pml && cc -O2 -DNOREDUCE -o pan pan.c && ./pan -m100000 */",
+        "",
+    ]
+    for name, v in zip(names, ts.variables):
+        kind = "byte" if v.domain <= 256 else "int"
+        comment = f"  /* {v.name}" + (f": {', '.join(v.labels)}" if v.labels else "") + " */"
+        lines.append(f"{kind} {name} = {v.initial};{comment}")
+    if widest:
+        lines.append(f"int scratch[{widest}];")
+    urgent = any_of(c.guard for c in ts.commands if c.urgent and c.klass != "fault")
+    lines.append(f"#define URGENT {expression(urgent, names)}")
+    invariants = [p for p in properties if p.expr is not None]
+    if invariants:
+        for i, p in enumerate(invariants):
+            lines.append(f"#define INV{i} {expression(p.expr, names)}  /* {p.name} */")
+        check = " && ".join(f"INV{i}" for i in range(len(invariants)))
+        lines.append(f"#define INVARIANTS ({check})")
+    # The invariants are asserted after every step. The initial state is not asserted here: an
+    # assert before the loop would be a step of its own and add one state to SPIN's count;
+    # gaitnet's checker evaluates the initial state itself.
+    lines += ["", "active proctype system() {", "  do"]
+    for c in ts.commands:
+        guard = expression(c.guard, names)
+        if not (c.urgent and c.klass != "fault"):
+            guard = f"!URGENT && {guard}"
+        body = []
+        for k, (index, value) in enumerate(c.assign):
+            body.append(f"scratch[{k}] = {expression(value, names)}")
+        for k, (index, _) in enumerate(c.assign):
+            body.append(f"{names[index]} = scratch[{k}]")
+        for k in range(len(c.assign)):
+            body.append(f"scratch[{k}] = 0")
+        if invariants:
+            body.append("assert(INVARIANTS)")
+        statements = "; ".join(body) if body else "skip"
+        lines.append(f"  :: atomic {{ {guard} -> {statements} }}  /* {c.name} */")
+    lines += ["  od", "}", ""]
+    return "\n".join(lines)

@@ -1,0 +1,58 @@
+"""Running SPIN on the Promela export, for the independent cross-check.
+
+``run_spin`` writes the model, generates and compiles the verifier with
+reductions off (``-DNOREDUCE``), runs an exhaustive search and reads back the
+stored-state count and whether an assertion failed or an invalid end state
+(deadlock) was found.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass
+class SpinResult:
+    stored: int
+    transitions: int
+    errors: int
+    assertion_violated: bool
+    deadlock: bool
+    seconds: float          # generation, compilation and search together
+    search_seconds: float
+    output: str
+
+
+class SpinUnavailable(RuntimeError):
+    pass
+
+
+def run_spin(model: str, depth: int = 1_000_000, workdir: str | Path | None = None,
+             deadlock: bool = True, reduce: bool = False) -> SpinResult:
+    spin, cc = shutil.which("spin"), shutil.which("cc") or shutil.which("gcc")
+    if spin is None or cc is None:
+        raise SpinUnavailable("SPIN and a C compiler are needed (apt-get install spin gcc)")
+    with tempfile.TemporaryDirectory(dir=workdir) as tmp:
+        path = Path(tmp) / "model.pml"
+        path.write_text(model)
+        start = time.perf_counter()
+        subprocess.run([spin, "-a", "model.pml"], cwd=tmp, check=True, capture_output=True, text=True)
+        flags = ["-O2"] + ([] if reduce else ["-DNOREDUCE"]) + ["-DVECTORSZ=4096"]
+        subprocess.run([cc, *flags, "-o", "pan", "pan.c"], cwd=tmp, check=True, capture_output=True, text=True)
+        args = ["./pan", f"-m{depth}", "-n"] + ([] if deadlock else ["-E"])
+        search_start = time.perf_counter()
+        done = subprocess.run(args, cwd=tmp, capture_output=True, text=True)
+        end = time.perf_counter()
+    out = done.stdout
+    stored = int(re.search(r"(\d+) states, stored", out).group(1))
+    transitions = re.search(r"(\d+) transitions", out)
+    errors = int(re.search(r"errors: (\d+)", out).group(1))
+    return SpinResult(stored, int(transitions.group(1)) if transitions else 0, errors,
+                      "assertion violated" in out, "invalid end state" in out,
+                      end - start, end - search_start, out)
