@@ -30,6 +30,7 @@ demo: setup
 	$(BIN)/gaitnet simulate --seconds 200 --fault slip@5:30 --fault bump@6:100 \
 	  -o $(OUT)/slip-and-bump.jsonl --plot $(OUT)/slip-and-bump.png
 	$(BIN)/gaitnet replay $(OUT)/slip-and-bump.jsonl
+	$(BIN)/gaitnet check --faults 2
 	@echo "demo: diagrams, traces and plots written to $(OUT)/ (open $(OUT)/dante2.svg and $(OUT)/slip-and-bump.png)"
 
 # pytest exits 5 when it collects no test; that is not a failure of the suite.
@@ -42,6 +43,7 @@ fast: setup
 
 bench: setup
 	$(BIN)/python bench/engine.py
+	$(BIN)/python bench/checker.py
 
 clean:
 	rm -rf $(VENV) $(OUT) build *.egg-info

@@ -88,6 +88,7 @@ class TransitionSystem:
         self.urgent = [c.urgent and c.klass != FAULT for c in self.commands]
         self.spontaneous = [c.klass == FAULT for c in self.commands]
         self._observers = {name: value_function(e, name) for name, e in self.observables.items()}
+        self._successors = None
 
     # --- the untimed view (checker, fuzzer, Promela) -------------------------------------
     def enabled(self, state: Sequence[int]) -> list[int]:
@@ -96,12 +97,25 @@ class TransitionSystem:
     def fire(self, command: int, state: tuple[int, ...]) -> tuple[int, ...]:
         return self.effects[command](state)
 
-    def successors(self, state: tuple[int, ...]) -> list[tuple[int, tuple[int, ...]]]:
-        """Every (command, next state) of the untimed view, urgent commands first and alone."""
+    def successors_reference(self, state: tuple[int, ...]) -> list[tuple[int, tuple[int, ...]]]:
+        """Every (command, next state) of the untimed view: urgent commands, if any is enabled, else all.
+
+        This is the definition; ``successors`` computes the same list with one generated function.
+        """
         enabled = self.enabled(state)
         urgent = [i for i in enabled if self.urgent[i]]
         chosen = urgent or enabled
         return [(i, self.effects[i](state)) for i in chosen]
+
+    @property
+    def successors(self) -> Callable[[tuple[int, ...]], list[tuple[int, tuple[int, ...]]]]:
+        """The successor relation as one generated function (built on first use)."""
+        if self._successors is None:
+            from .successors import successor_function
+            self._successors = successor_function([c.guard for c in self.commands],
+                                                  [dict(c.assign) for c in self.commands],
+                                                  self.urgent, len(self.variables))
+        return self._successors
 
     # --- reading states ----------------------------------------------------------------
     def observe(self, name: str, state: Sequence[int]) -> int:

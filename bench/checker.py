@@ -1,0 +1,78 @@
+"""Checker against SPIN on the same compiled model, side by side.
+
+For each fault budget, the checker explores the Dante II network with the
+abstract framewalker (atomic links, every library property) and SPIN explores
+the Promela export of the same transition system with reductions off
+(``-DNOREDUCE``). Both must store the same number of states and agree on every
+verdict; the script stops with an error if they do not.
+
+Printed per budget: states, our time to verdict, SPIN's time to verdict
+(Promela generation, C compilation and search) and its search time alone, and
+the two ratios the design targets: time to verdict (target: faster than SPIN)
+and states per second against SPIN's search (target: at least half).
+Usage: python bench/checker.py [--faults 1 2 3] [--json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from network import dante2  # noqa: E402
+from plant import AbstractFramewalker  # noqa: E402
+from semantics.compile import CompileOptions, compile_network  # noqa: E402
+from verify.checker import check  # noqa: E402
+from verify.promela import to_promela  # noqa: E402
+from verify.properties import DEFAULT, library_property  # noqa: E402
+from verify.spin import SpinUnavailable, run_spin  # noqa: E402
+
+
+def measure(faults: int) -> dict:
+    net = dante2()
+    start = time.perf_counter()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
+    props = [library_property(n, net, ts) for n in DEFAULT]
+    report = check(ts, props)
+    ours = time.perf_counter() - start
+    spin = run_spin(to_promela(ts, props))
+    if spin.stored != report.states or (spin.errors == 0) != report.all_hold:
+        raise SystemExit(f"disagreement at budget {faults}: SPIN {spin.stored} states, {spin.errors} errors; "
+                         f"gaitnet {report.states} states, all hold: {report.all_hold}")
+    return {"faults": faults, "states": report.states, "gaitnet_seconds": round(ours, 3),
+            "gaitnet_states_per_s": round(report.states / report.seconds),
+            "spin_seconds_to_verdict": round(spin.seconds, 3), "spin_search_seconds": round(spin.search_seconds, 3),
+            "spin_states_per_s": round(spin.stored / max(spin.search_seconds, 1e-6)),
+            "verdict_ratio": round(spin.seconds / ours, 2),
+            "throughput_ratio": round((report.states / report.seconds) /
+                                      (spin.stored / max(spin.search_seconds, 1e-6)), 3)}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--faults", type=int, nargs="+", default=[1, 2, 3])
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args()
+    try:
+        rows = [measure(f) for f in args.faults]
+    except SpinUnavailable as err:
+        print(f"bench/checker.py: {err}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    print("faults   states   gaitnet s   SPIN verdict s   SPIN search s   time-to-verdict ratio   states/s ratio")
+    for r in rows:
+        print(f"{r['faults']:>6} {r['states']:>8} {r['gaitnet_seconds']:>11} {r['spin_seconds_to_verdict']:>16} "
+              f"{r['spin_search_seconds']:>15} {r['verdict_ratio']:>23} {r['throughput_ratio']:>16}")
+    print("time-to-verdict ratio = SPIN / gaitnet (target > 1: faster than SPIN);")
+    print("states/s ratio = gaitnet / SPIN search (target >= 0.5)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,116 @@
+"""One generated function that computes every successor of a state.
+
+The checker calls the successor relation millions of times, and the guards of
+a compiled network share large subexpressions (a behavior's exhibition appears
+in every guard that depends on it). This module turns the whole relation into
+one Python function: each subexpression used more than once is computed once
+per state into a local, then each command's guard is tested and its next state
+built, urgent commands first, exactly as ``TransitionSystem.successors``
+defines. ``tests/semantics/test_successors.py`` checks the two agree on every
+reachable state. The source is generated from the IR only (integers, indices,
+fixed operators), never from user text.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from typing import Callable, Sequence
+
+from .expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+
+
+def _children(e: Expr) -> tuple[Expr, ...]:
+    if isinstance(e, Not):
+        return (e.arg,)
+    if isinstance(e, (And, Or)):
+        return e.args
+    if isinstance(e, (Cmp, Arith)):
+        return (e.left, e.right)
+    if isinstance(e, Ite):
+        return (e.cond, e.then, e.other)
+    return ()
+
+
+class _Emitter:
+    def __init__(self, roots: Sequence[Expr]) -> None:
+        counts: Counter = Counter()
+        stack = list(roots)
+        while stack:
+            e = stack.pop()
+            if isinstance(e, (Var, Const)):
+                continue
+            counts[e] += 1
+            if counts[e] == 1:
+                stack.extend(_children(e))
+        self.shared = {e for e, n in counts.items() if n > 1}
+        self.names: dict[Expr, str] = {}
+        self.lines: list[str] = []
+
+    def value(self, e: Expr) -> str:
+        """Source for ``e`` as an integer-valued expression, hoisting shared subtrees."""
+        if e in self.names:
+            return self.names[e]
+        if isinstance(e, Const):
+            return str(int(e.value))
+        if isinstance(e, Var):
+            return f"s[{int(e.index)}]"
+        if isinstance(e, Not):
+            text = f"(not {self.truth(e.arg)})"
+        elif isinstance(e, And):
+            text = "(" + " and ".join(self.truth(a) for a in e.args) + ")"
+        elif isinstance(e, Or):
+            text = "(" + " or ".join(self.truth(a) for a in e.args) + ")"
+        elif isinstance(e, Cmp):
+            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
+        elif isinstance(e, Arith):
+            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
+        elif isinstance(e, Ite):
+            text = f"({self.value(e.then)} if {self.truth(e.cond)} else {self.value(e.other)})"
+        else:
+            raise TypeError(f"not an expression: {e!r}")
+        if e in self.shared:
+            name = f"x{len(self.names)}"
+            self.lines.append(f"    {name} = {text}")
+            self.names[e] = name
+            return name
+        return text
+
+    def truth(self, e: Expr) -> str:
+        if isinstance(e, (Not, And, Or, Cmp)):
+            return self.value(e)
+        if isinstance(e, Const):
+            return "True" if e.value else "False"
+        return f"({self.value(e)} != 0)"
+
+
+def successor_function(guards: Sequence[Expr], assigns: Sequence[dict[int, Expr]], urgent: Sequence[bool],
+                       width: int) -> Callable[[tuple[int, ...]], list[tuple[int, tuple[int, ...]]]]:
+    roots = list(guards) + [v for a in assigns for v in a.values()]
+    em = _Emitter(roots)
+    tests = [em.truth(g) for g in guards]
+    body = list(em.lines)
+    em.lines = []
+
+    def build(k: int) -> str:
+        parts = [f"int({em.value(assigns[k][i])})" if i in assigns[k] else f"s[{i}]" for i in range(width)]
+        return "(" + ", ".join(parts) + ",)"
+
+    lines = ["def successors(s):"] + body
+    lines.append("    u = []")
+    for k, g in enumerate(tests):
+        if urgent[k]:
+            lines.append(f"    if {g}: u.append(({k}, {build(k)}))")
+    lines.append("    if u: return u")
+    lines.append("    r = []")
+    for k, g in enumerate(tests):
+        if not urgent[k]:
+            lines.append(f"    if {g}: r.append(({k}, {build(k)}))")
+    lines.append("    return r")
+    # values needed only by assignments were hoisted while building; put them before their use
+    hoisted = em.lines
+    if hoisted:
+        lines[1 + len(body):1 + len(body)] = hoisted
+    source = "\n".join(lines)
+    namespace: dict = {"__builtins__": {}, "int": int}
+    exec(compile(source, "<gaitnet successors>", "exec"), namespace)  # noqa: S102 - generated from the IR
+    return namespace["successors"]
