@@ -12,6 +12,7 @@ from semantics.compile import CompileOptions, compile_network
 from semantics.errors import SemanticsError
 from semantics.trace import path_trace
 from verify.checker import CheckReport, Limits, Progress, check
+from verify.symmetry import leg_symmetry
 from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
 
 from . import __version__
@@ -39,7 +40,7 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-memory", type=int, metavar="MB", help="stop when the process uses MB of memory")
     p.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
     p.add_argument("--no-reduce", action="store_true",
-                   help="explore without reductions (none are applied yet, see docs/properties.md)")
+                   help="explore without symmetry reduction (as SPIN does with -DNOREDUCE)")
     p.add_argument("--counterexample", metavar="OUT.jsonl",
                    help="write the first counterexample as a trace that gaitnet replay re-executes")
     p.add_argument("--promela", metavar="OUT.pml", help="also write the model as Promela for SPIN")
@@ -84,7 +85,8 @@ def run_check(args: argparse.Namespace) -> int:
         from verify.promela import to_promela
         write_atomic(args.promela, to_promela(ts, properties))
     limits = Limits(args.max_states, args.max_memory, args.timeout)
-    report = check(ts, properties, limits, Progress(None if not args.json else False))
+    symmetry = None if args.no_reduce else leg_symmetry(network, ts, properties)
+    report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry)
     counterexample_path = None
     failing = [r for r in report.results if r.holds is False]
     if args.counterexample and failing:

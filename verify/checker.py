@@ -93,15 +93,20 @@ class Progress:
 
 
 def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
-          progress: Progress | None = None) -> CheckReport:
-    """Explore every reachable state of ``ts`` and decide each property."""
+          progress: Progress | None = None, symmetry=None) -> CheckReport:
+    """Explore every reachable state of ``ts`` and decide each property.
+
+    With ``symmetry`` (a ``verify.symmetry.LegSymmetry``) only one state per orbit is stored;
+    counterexamples are then rebuilt as real runs by following the orbit path.
+    """
+    canon = symmetry.canonical if symmetry is not None else (lambda s: s)
     limits = limits or Limits()
     progress = progress or Progress(False)
     invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties) if p.expr is not None]
     deadlock = [i for i, p in enumerate(properties) if p.expr is None]
     failed: dict[int, tuple[int, ...]] = {}
     start = time.perf_counter()
-    initial = ts.initial
+    initial = canon(ts.initial)
     parents: dict[tuple[int, ...], tuple[tuple[int, ...] | None, int | None, int]] = {initial: (None, None, 0)}
     frontier: deque[tuple[int, ...]] = deque([initial])
     transitions, depth = 0, 0
@@ -130,6 +135,8 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
                 for i in deadlock:
                     failed.setdefault(i, state)
             for command, nxt in succ:
+                if symmetry is not None:
+                    nxt = canon(nxt)
                 if nxt not in parents:
                     parents[nxt] = (state, command, d + 1)
                     frontier.append(nxt)
@@ -157,14 +164,21 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     seconds = time.perf_counter() - start
 
     def path_to(state: tuple[int, ...]) -> list[tuple[int | None, tuple[int, ...]]]:
-        out = []
+        orbit = []
         cursor: tuple[int, ...] | None = state
         while cursor is not None:
             parent, command, _ = parents[cursor]
-            out.append((command, cursor))
+            orbit.append((command, cursor))
             cursor = parent
-        out.reverse()
-        return out
+        orbit.reverse()
+        if symmetry is None:
+            return orbit
+        # follow the orbits with real states: from each real state some successor lies in the next orbit
+        real = [(None, ts.initial)]
+        for _, representative in orbit[1:]:
+            here = real[-1][1]
+            real.append(next((c, t) for c, t in successors(here) if canon(t) == representative))
+        return real
 
     results = []
     for i, prop in enumerate(properties):
@@ -175,4 +189,4 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     if not complete and reason.startswith("every property failed"):
         pass
     return CheckReport(results, len(parents), transitions, seconds, depth,
-                       complete and not frontier, reason, [])
+                       complete and not frontier, reason, [symmetry.describe()] if symmetry is not None else [])

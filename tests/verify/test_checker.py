@@ -108,7 +108,7 @@ def test_check_command_line(tmp_path):
     info = json.loads(result.stdout)
     assert result.returncode == 0
     assert {p["name"] for p in info["properties"]} == set(DEFAULT)
-    assert info["states"] == 3000 and info["complete"]
+    assert info["complete"] and info["reductions"]
 
     broken = tmp_path / "broken.yaml"
     broken.write_text(dumps(without(dante2(), "contact_foot[5]", "move_frame")))
@@ -134,5 +134,5 @@ def test_check_bad_input_exits_2(args, words):
 
 
 def test_inconclusive_search_exits_3():
-    result = run_gaitnet("check", "--faults", "2", "--max-states", "2000")
+    result = run_gaitnet("check", "--faults", "3", "--max-states", "1024")
     assert result.returncode == 3 and "incomplete" in result.stdout
