@@ -30,7 +30,9 @@ demo: setup
 	$(BIN)/gaitnet simulate --seconds 200 --fault slip@5:30 --fault bump@6:100 \
 	  -o $(OUT)/slip-and-bump.jsonl --plot $(OUT)/slip-and-bump.png
 	$(BIN)/gaitnet replay $(OUT)/slip-and-bump.jsonl
-	$(BIN)/gaitnet check --faults 2
+	@# exit 1 means a property fails (gait-order does; docs/verification.md): that is a result, not an error
+	$(BIN)/gaitnet check --faults 2 --counterexample $(OUT)/gait-order.jsonl; test $$? -le 1
+	$(BIN)/gaitnet replay $(OUT)/gait-order.jsonl
 	@echo "demo: diagrams, traces and plots written to $(OUT)/ (open $(OUT)/dante2.svg and $(OUT)/slip-and-bump.png)"
 
 # pytest exits 5 when it collects no test; that is not a failure of the suite.

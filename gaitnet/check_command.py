@@ -9,6 +9,7 @@ import sys
 from network import write_atomic
 from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
 from semantics.compile import CompileOptions, compile_network
+from semantics.engine import step_commands
 from semantics.errors import SemanticsError
 from semantics.trace import path_trace
 from verify.checker import CheckReport, Limits, Progress, check
@@ -86,7 +87,10 @@ def run_check(args: argparse.Namespace) -> int:
         write_atomic(args.promela, to_promela(ts, properties))
     limits = Limits(args.max_states, args.max_memory, args.timeout)
     symmetry = None if args.no_reduce else leg_symmetry(network, ts, properties)
-    report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry)
+    report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
+                   set(step_commands(ts, network)))
+    if symmetry is not None and any(p.kind == "liveness" for p in properties):
+        report.reductions.append("walk-liveness searched on the full graph")
     counterexample_path = None
     failing = [r for r in report.results if r.holds is False]
     if args.counterexample and failing:
@@ -111,6 +115,11 @@ def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str 
         if r.path is not None:
             entry["depth"] = r.depth
             entry["counterexample"] = [ts.commands[c].name for c, _ in r.path[1:]]
+            if r.loop_start is not None:
+                entry["loop_starts_after_step"] = r.loop_start
+        if r.worst_seconds is not None:
+            entry["worst_case_seconds"] = r.worst_seconds
+            entry["attained_by"] = [ts.commands[c].name for c, _ in (r.witness or [])[1:]]
         results.append(entry)
     return {"properties": results, "states": report.states, "transitions": report.transitions,
             "seconds": round(report.seconds, 4), "states_per_second": round(report.states / max(report.seconds, 1e-9)),
@@ -130,9 +139,14 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
     for r in report.results:
         verdict = {True: "holds", False: "FAILS", None: "not violated so far"}[r.holds]
         print(f"  {r.name:<18} {verdict}")
+        if r.worst_seconds is not None:
+            print(f"    worst-case time from a bump to the leg clearing it: {r.worst_seconds:g} s "
+                  f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")
         if r.path is not None:
-            print(f"    shortest counterexample, {r.depth} steps:")
+            what = "a fair cycle that completes no step" if r.loop_start is not None else "shortest counterexample"
+            print(f"    {what}, {r.depth} steps:")
             for k, ((command, state), (_, before)) in enumerate(zip(r.path[1:], r.path), 1):
-                print(f"    {k:>4}. {describe_step(ts, command, before, state)}")
+                mark = "  <- the cycle starts after this step" if r.loop_start == k else ""
+                print(f"    {k:>4}. {describe_step(ts, command, before, state)}{mark}")
     if counterexample:
         print(f"  counterexample trace {counterexample}; re-execute it with: gaitnet replay {counterexample}")

@@ -40,6 +40,9 @@ class PropertyResult:
     doc: str
     holds: bool | None                       # None: not violated, but the search was cut short
     path: list[tuple[int | None, tuple[int, ...]]] | None = None  # (command, state) from the initial state
+    loop_start: int | None = None            # liveness: the path from this index on repeats forever
+    worst_seconds: float | None = None       # response: the worst-case time (as UPPAAL's sup)
+    witness: list[tuple[int | None, tuple[int, ...]]] | None = None  # response: a run attaining it
 
     @property
     def depth(self) -> int | None:
@@ -93,7 +96,7 @@ class Progress:
 
 
 def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
-          progress: Progress | None = None, symmetry=None) -> CheckReport:
+          progress: Progress | None = None, symmetry=None, step_commands: set[int] | None = None) -> CheckReport:
     """Explore every reachable state of ``ts`` and decide each property.
 
     With ``symmetry`` (a ``verify.symmetry.LegSymmetry``) only one state per orbit is stored;
@@ -103,7 +106,11 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     limits = limits or Limits()
     progress = progress or Progress(False)
     invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties) if p.expr is not None]
-    deadlock = [i for i, p in enumerate(properties) if p.expr is None]
+    deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
+    liveness = [i for i, p in enumerate(properties) if p.kind == "liveness"]
+    response = [i for i, p in enumerate(properties) if p.kind == "response"]
+    bump_vars = [i for i, v in enumerate(ts.variables) if v.name.startswith("leg.bump[")]
+    first_bump: list[tuple[int, ...]] = []
     failed: dict[int, tuple[int, ...]] = {}
     start = time.perf_counter()
     initial = canon(ts.initial)
@@ -112,17 +119,19 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     transitions, depth = 0, 0
     complete, reason = True, "state space exhausted"
     successors = ts.successors
-    wanted = len(properties)
+    wanted = len(properties) - len(liveness)
 
     def look(state: tuple[int, ...]) -> None:
         for i, inv in invariants:
             if i not in failed and not inv(state):
                 failed[i] = state
+        if response and not first_bump and any(state[v] for v in bump_vars):
+            first_bump.append(state)
 
     look(initial)
     try:
         while frontier:
-            if len(failed) == wanted:
+            if wanted and len(failed) == wanted and not liveness:
                 complete, reason = False, "every property failed; search stopped"
                 break
             state = frontier.popleft()
@@ -180,13 +189,58 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
             real.append(next((c, t) for c, t in successors(here) if canon(t) == representative))
         return real
 
+    exhausted = complete and not frontier
     results = []
     for i, prop in enumerate(properties):
-        if i in failed:
+        if i in liveness:
+            results.append(_liveness(ts, prop, step_commands or set(), limits, exhausted))
+        elif i in failed:
             results.append(PropertyResult(prop.name, prop.doc, False, path_to(failed[i])))
         else:
-            results.append(PropertyResult(prop.name, prop.doc, True if complete or not frontier else None))
+            result = PropertyResult(prop.name, prop.doc, True if exhausted else None)
+            if i in response and result.holds:
+                _worst_bump_response(ts, result, path_to(first_bump[0]) if first_bump else None)
+            results.append(result)
     if not complete and reason.startswith("every property failed"):
         pass
     return CheckReport(results, len(parents), transitions, seconds, depth,
                        complete and not frontier, reason, [symmetry.describe()] if symmetry is not None else [])
+
+
+def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], limits: Limits,
+              exhausted: bool) -> PropertyResult:
+    from .liveness import check_walk_liveness
+    if not exhausted:
+        return PropertyResult(prop.name, prop.doc, None)
+    found = check_walk_liveness(ts, step_commands, limits.max_states)
+    if found.holds is False:
+        path = found.stem + found.cycle
+        return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(found.stem) - 1)
+    return PropertyResult(prop.name, prop.doc, found.holds)
+
+
+def _worst_bump_response(ts: TransitionSystem, result: PropertyResult,
+                         to_bump: list[tuple[int | None, tuple[int, ...]]] | None) -> None:
+    """The worst-case time from a bump to the leg clearing it.
+
+    The invariant guarantees that in the bumped state the leg is commanded up and the body
+    paused. The leg's raise command is then enabled, and nothing but its own firing clears the
+    bump or withdraws the command while the free foot exhibits, so it fires exactly its delay
+    after the bump: that delay is both the bound and, on the run that reaches the first bump,
+    the time attained.
+    """
+    if to_bump is None:
+        result.worst_seconds = None
+        return
+    bumped = to_bump[-1][1]
+    leg = next(v.name[len("leg.bump["):-1] for i, v in enumerate(ts.variables)
+               if v.name.startswith("leg.bump[") and bumped[i])
+    raise_cmd = ts.command_index.get(f"leg[{leg}]: raise")
+    delays = [c.delay for c in ts.commands if c.name.startswith("leg[") and c.name.endswith(": raise")]
+    if raise_cmd is None or not delays:
+        return
+    result.worst_seconds = max(delays) / ts.ticks_per_second
+    witness = list(to_bump)
+    if ts.guards[raise_cmd](bumped):
+        witness.append((raise_cmd, ts.fire(raise_cmd, bumped)))
+    result.witness = witness

@@ -32,8 +32,9 @@ class Property:
 
     name: str
     doc: str
-    expr: Expr | None = None       # None for structural properties (no-deadlock)
+    expr: Expr | None = None       # None for structural properties (no-deadlock, walk-liveness)
     symmetric: bool = True         # invariant under swapping legs within a frame and the frames
+    kind: str = "invariant"        # invariant, deadlock, liveness or response
 
 
 class PropertyError(SemanticsError):
@@ -80,14 +81,77 @@ def static_stability(network: Network, ts: TransitionSystem) -> Expr:
     return any_of(planted)
 
 
+def _engaged(ts: TransitionSystem, name: str) -> Expr:
+    return _obs(ts, f"engaged.{name}")
+
+
+def _at(ts: TransitionSystem, behavior: str, location: str) -> Expr:
+    var = ts.index.get(f"loc.{behavior}")
+    if var is None:
+        return FALSE
+    labels = ts.variables[var].labels
+    return eq(Var(var, f"loc.{behavior}"), labels.index(location)) if location in labels else FALSE
+
+
+def gait_order(network: Network, ts: TransitionSystem) -> Expr:
+    """The walk cycle's phase token is unique and the recovering frame is the one raise_legs took."""
+    phases = []
+    for kind in ("sit_still", "raise_legs"):
+        phases += [_engaged(ts, b.name) for b in _behaviors(network, kind)]
+    moving = any_of(_engaged(ts, b.name) for kind in ("move_frame", "turn_frame") for b in _behaviors(network, kind))
+    lowering = any_of(_at(ts, b.name, "lowering") for b in _behaviors(network, "lower_legs"))
+    phases += [or_(moving, lowering)]
+    at_most_one = and_(*(not_(and_(a, b)) for k, a in enumerate(phases) for b in phases[k + 1:]))
+    # lower_legs acts on the sensed end of the stroke, so it may start in the instant move_frame
+    # signals done; before the end of the stroke the two never overlap
+    stroke = ts.index.get("frame.stroke")
+    if stroke is not None:
+        end = ts.variables[stroke].domain - 1
+        var = Var(stroke, "frame.stroke")
+        at_end = or_(eq(var, 0), eq(var, end))
+        at_most_one = and_(at_most_one, or_(not_(and_(moving, lowering)), at_end))
+    frames = list(network.robot.frames)
+    alternation = []
+    for rl in _behaviors(network, "raise_legs"):
+        for k, frame in enumerate(frames):
+            following = frames[(k + 1) % len(frames)]
+            took = or_(_at(ts, rl.name, f"raising_{frame}"), _at(ts, rl.name, f"idle_{following}"))
+            legs = network.robot.frames[frame]
+            engaged = any_of(_engaged(ts, ff.name) for ff in _behaviors(network, "free_foot") if ff.leg in legs)
+            alternation.append(or_(not_(engaged), took))
+    return and_(at_most_one, *alternation)
+
+
+def bump_response(network: Network, ts: TransitionSystem) -> Expr:
+    """In the state a recovering leg is bumped, its free foot is freeing, the leg is commanded up
+    and the body is not commanded to move: the reaction starts at once."""
+    motion = any_of(e for n, e in ts.observables.items()
+                    if n.startswith(("commands.drive.advance_", "commands.turn_drive.advance_")))
+    clauses = []
+    for ff in _behaviors(network, "free_foot"):
+        leg = ff.leg
+        bumped = and_(eq(_obs(ts, f"leg.bump[{leg}]"), 1), _obs(ts, f"exhibits.{ff.name}"))
+        up = any_of(e for n, e in ts.observables.items() if n.startswith("commands.") and n.endswith(".up")
+                    and f"[{leg}]." in n)
+        clauses.append(or_(not_(bumped), and_(_obs(ts, f"asserts.{ff.name}.freeing"), up, not_(motion))))
+    return and_(*clauses)
+
+
 LIBRARY: dict[str, tuple[str, Callable[[Network, TransitionSystem], Expr] | None]] = {
     "frame-safety": ("the frame is never moved or turned while a supporting foot is unloaded "
                      "or a free foot is freeing", frame_safety),
     "leg-exclusion": ("contact_foot[i] and free_foot[i] never exhibit at once", leg_exclusion),
     "static-stability": ("at every moment some frame has all its legs down (none raised)", static_stability),
+    "gait-order": ("one walk phase at a time (sit, raise, move/turn, lower), and the recovering frame is "
+                   "the one raise_legs took, alternating", gait_order),
     "no-deadlock": ("every reachable state has a successor", None),
+    "walk-liveness": ("under weak fairness and finitely many faults, steps complete infinitely often", None),
+    "bump-response": ("a bumped recovering leg is commanded up and the body paused in the same state; "
+                      "the worst-case time to clear the bump is reported", bump_response),
 }
-DEFAULT = ("frame-safety", "leg-exclusion", "static-stability", "no-deadlock")
+KINDS = {"no-deadlock": "deadlock", "walk-liveness": "liveness", "bump-response": "response"}
+DEFAULT = ("frame-safety", "leg-exclusion", "static-stability", "gait-order", "no-deadlock",
+           "walk-liveness", "bump-response")
 
 
 def library_property(name: str, network: Network, ts: TransitionSystem) -> Property:
@@ -97,7 +161,7 @@ def library_property(name: str, network: Network, ts: TransitionSystem) -> Prope
                             fix=(f"did you mean '{close[0]}'? " if close else "") +
                             f"known: {', '.join(LIBRARY)}; or write --invariant 'EXPR'")
     doc, build = LIBRARY[name]
-    return Property(name, doc, None if build is None else build(network, ts))
+    return Property(name, doc, None if build is None else build(network, ts), kind=KINDS.get(name, "invariant"))
 
 
 def invariant(text: str, network: Network, ts: TransitionSystem, name: str | None = None) -> Property:

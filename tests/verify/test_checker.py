@@ -11,7 +11,10 @@ from network import LinkKind, dante2, dumps, loads
 from plant import AbstractFramewalker
 from semantics.compile import CompileOptions, compile_network
 from verify.checker import Limits, check
+from semantics.engine import step_commands
 from verify.properties import DEFAULT, PropertyError, invariant, library_property
+
+HOLD = ("frame-safety", "leg-exclusion", "static-stability", "no-deadlock", "walk-liveness", "bump-response")
 
 
 def without(network, source, target, kind=LinkKind.INHIBIT):
@@ -27,20 +30,44 @@ def without(network, source, target, kind=LinkKind.INHIBIT):
 def verdicts(network, faults=1, kinds=("slip", "bump", "crumble"), links="atomic", names=DEFAULT, limits=None):
     ts = compile_network(network, AbstractFramewalker(network), CompileOptions(links=links, faults=faults,
                                                                                fault_kinds=kinds))
-    report = check(ts, [library_property(n, network, ts) for n in names], limits)
+    report = check(ts, [library_property(n, network, ts) for n in names], limits,
+                   step_commands=set(step_commands(ts, network)))
     return ts, report, {r.name: r for r in report.results}
 
 
 @pytest.mark.parametrize("faults,states", [(0, 168), (1, 3000), (2, 24860)])
 def test_dante2_is_safe_with_atomic_links(faults, states):
-    ts, report, r = verdicts(dante2(), faults)
+    ts, report, r = verdicts(dante2(), faults, names=HOLD)
     assert report.complete and report.states == states
     assert all(x.holds for x in r.values())
+    assert r["bump-response"].worst_seconds == (1.5 if faults else None)
+
+
+def test_gait_order_fails_when_lower_legs_acts_before_move_frame_finishes():
+    ts, report, r = verdicts(dante2(), 0, names=("gait-order",))
+    result = r["gait-order"]
+    assert result.holds is False
+    steps = [ts.commands[c].name for c, _ in result.path[1:]]
+    # lower_legs releases the feet at the sensed end of the stroke before move_frame has signalled;
+    # the lowering feet then inhibit move_frame, so sit_still starts while move_frame is still engaged
+    assert "lower_legs: waiting -> lowering" in steps
+    assert "move_frame: moving_inner -> ready" not in steps
+    assert steps[-1] == "lower_legs: lowering -> waiting"
 
 
 def test_posture_at_rest_variant_is_safe_too():
-    ts, report, r = verdicts(dante2("posture-at-rest"), 1, ("slip", "bump", "tilt"))
+    ts, report, r = verdicts(dante2("posture-at-rest"), 1, ("slip", "bump", "tilt"), names=HOLD)
     assert report.complete and all(x.holds for x in r.values())
+
+
+def test_a_livelock_fails_walk_liveness_with_a_fair_cycle():
+    broken = without(dante2(), "free_foot[2]", "contact_foot[2]")
+    ts, report, r = verdicts(broken, 0, names=("walk-liveness",))
+    result = r["walk-liveness"]
+    assert result.holds is False and result.loop_start is not None
+    cycle = [ts.commands[c].name for c, _ in result.path[result.loop_start + 1:]]
+    assert sorted(cycle) == ["leg[2]: lower", "leg[2]: raise"]   # the leg is raised and lowered forever
+    assert result.path[result.loop_start][1] == result.path[-1][1]
 
 
 def test_removing_a_contact_foot_inhibition_breaks_frame_safety():
@@ -106,8 +133,11 @@ def test_user_invariants():
 def test_check_command_line(tmp_path):
     result = run_gaitnet("check", "--json", "--faults", "1")
     info = json.loads(result.stdout)
-    assert result.returncode == 0
+    assert result.returncode == 1                     # gait-order fails (docs/verification.md)
     assert {p["name"] for p in info["properties"]} == set(DEFAULT)
+    assert {p["name"] for p in info["properties"] if p["holds"]} == set(HOLD)
+    held = run_gaitnet("check", *[a for n in HOLD for a in ("--property", n)])
+    assert held.returncode == 0, held.stdout
     assert info["complete"] and info["reductions"]
 
     broken = tmp_path / "broken.yaml"
@@ -134,5 +164,5 @@ def test_check_bad_input_exits_2(args, words):
 
 
 def test_inconclusive_search_exits_3():
-    result = run_gaitnet("check", "--faults", "3", "--max-states", "1024")
+    result = run_gaitnet("check", "--faults", "3", "--max-states", "1024", "--property", "frame-safety")
     assert result.returncode == 3 and "incomplete" in result.stdout

@@ -17,12 +17,15 @@ from verify.promela import to_promela
 from verify.properties import DEFAULT, library_property
 from verify.spin import run_spin
 
-from test_checker import without
+from test_checker import HOLD, without
 
 pytestmark = pytest.mark.slow
 
 
-def both(network, faults, kinds=("slip", "bump", "crumble"), names=DEFAULT):
+SAFETY = tuple(n for n in HOLD if n != "walk-liveness")   # SPIN checks the safety properties
+
+
+def both(network, faults, kinds=("slip", "bump", "crumble"), names=SAFETY):
     need_binary("spin", "spin")
     ts = compile_network(network, AbstractFramewalker(network), CompileOptions(faults=faults, fault_kinds=kinds))
     props = [library_property(n, network, ts) for n in names]
@@ -35,6 +38,12 @@ def test_same_states_and_verdicts_on_dante2(faults):
     assert ours.complete and ours.all_hold
     assert spin.stored == ours.states
     assert spin.errors == 0
+
+
+def test_spin_finds_the_gait_order_race_too():
+    ours, spin = both(dante2(), 0, names=("gait-order",))
+    assert ours.results[0].holds is False
+    assert spin.assertion_violated
 
 
 def test_spin_finds_the_planted_frame_safety_violation():

@@ -26,7 +26,7 @@ def system(network, faults=1, kinds=("slip", "bump", "crumble"), links="atomic")
 def test_reduced_and_full_searches_agree(faults):
     net = dante2()
     ts = system(net, faults)
-    props = [library_property(n, net, ts) for n in DEFAULT]
+    props = [library_property(n, net, ts) for n in DEFAULT if n != "walk-liveness"]
     sym = leg_symmetry(net, ts, props)
     assert sym is not None and set(sym.frames) == {"inner", "outer"}
     full, reduced = check(ts, props), check(ts, props, symmetry=sym)
