@@ -45,6 +45,7 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--counterexample", metavar="OUT.jsonl",
                    help="write the first counterexample as a trace that gaitnet replay re-executes")
     p.add_argument("--promela", metavar="OUT.pml", help="also write the model as Promela for SPIN")
+    p.add_argument("--plot", metavar="OUT.svg|png", help="draw the first counterexample as a timeline")
     p.add_argument("--json", action="store_true", help="print the verdicts as JSON")
 
 
@@ -93,14 +94,21 @@ def run_check(args: argparse.Namespace) -> int:
         report.reductions.append("walk-liveness searched on the full graph")
     counterexample_path = None
     failing = [r for r in report.results if r.holds is False]
+    first = min(failing, key=lambda r: r.depth or 0) if failing else None
+    if args.plot and first is not None:
+        from .plots import plot_path
+        plot_path(network, ts, first.path, args.plot, f"{network.name}: counterexample to {first.name}",
+                  first.loop_start)
     if args.counterexample and failing:
-        first = min(failing, key=lambda r: r.depth or 0)
         run = path_trace(network, plant, ts, options, first.path, __version__,
                          note=f"counterexample to {first.name}")
         write_atomic(args.counterexample, run.text)
         counterexample_path = args.counterexample
+    _print.plot = args.plot if (args.plot and first is not None) else None
     if args.json:
-        print(json.dumps(_json(report, ts, options, counterexample_path), indent=2))
+        info = _json(report, ts, options, counterexample_path)
+        info["plot"] = _print.plot
+        print(json.dumps(info, indent=2))
     else:
         _print(report, ts, network, options, counterexample_path)
     if report.any_fails:
@@ -150,3 +158,5 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
                 print(f"    {k:>4}. {describe_step(ts, command, before, state)}{mark}")
     if counterexample:
         print(f"  counterexample trace {counterexample}; re-execute it with: gaitnet replay {counterexample}")
+    if getattr(_print, "plot", None):
+        print(f"  timeline {_print.plot}")

@@ -47,7 +47,9 @@ notation: an exhibit link ends in an open circle, an inhibit link in a filled ci
 examples:
   gaitnet export --format yaml > dante2.yaml    # the built-in network as a file to edit
   gaitnet export my.yaml --format json -o my.json
-  gaitnet export --format node-link             # networkx node-link data""",
+  gaitnet export --format node-link             # networkx node-link data
+  gaitnet export --format promela -o dante2.pml # the compiled model for SPIN:
+      spin -a dante2.pml && cc -O2 -DNOREDUCE -o pan pan.c && ./pan -m1000000""",
     "simulate": """\
 examples:
   gaitnet simulate --seconds 600                      # ten minutes of walking, about 8 steps
@@ -94,9 +96,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--focus", metavar="NODE", help="draw only NODE and its neighbours, links labelled")
     p.add_argument("--io", action="store_true", help="also draw sensors and actuators")
 
-    p = command("export", "write the network as YAML, JSON or networkx node-link data", run_export)
-    p.add_argument("--format", choices=["yaml", "json", "node-link"], default="yaml",
-                   help="output format (default yaml)")
+    p = command("export", "write the network as YAML, JSON, networkx node-link data or Promela", run_export)
+    p.add_argument("--format", choices=["yaml", "json", "node-link", "promela"], default="yaml",
+                   help="output format (default yaml); promela: the compiled model for SPIN")
+    p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="promela: link mode")
+    p.add_argument("--faults", type=int, default=1, help="promela: fault budget (default 1)")
+    p.add_argument("--fault-kinds", default="slip,bump,crumble", help="promela: fault kinds")
+    p.add_argument("--property", action="append", default=[], metavar="NAME",
+                   help="promela: properties to assert (default: the safety properties)")
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default stdout)")
 
     p = command("simulate", "run the network against the abstract framewalker and record a trace",

@@ -57,10 +57,29 @@ def run_render(args: argparse.Namespace) -> int:
 
 def run_export(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
-    text = dumps(network, args.format)
+    if args.format == "promela":
+        text = promela_text(network, args)
+    else:
+        text = dumps(network, args.format)
     if args.output:
         write_atomic(args.output, text)
         print(f"wrote {args.output}", file=sys.stderr)
     else:
         sys.stdout.write(text)
     return HOLDS
+
+
+def promela_text(network, args: argparse.Namespace) -> str:
+    """The compiled system (network + abstract framewalker) as Promela, with the safety
+    properties asserted after every step."""
+    from plant import AbstractFramewalker, FramewalkerParameters
+    from semantics.compile import CompileOptions, compile_network
+    from verify.promela import to_promela
+    from verify.properties import DEFAULT, library_property
+
+    kinds = tuple(k for k in args.fault_kinds.split(",") if k)
+    options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds)
+    ts = compile_network(network, AbstractFramewalker(network, FramewalkerParameters()), options)
+    names = args.property or [n for n in DEFAULT if n not in ("walk-liveness", "no-deadlock")]
+    properties = [library_property(n, network, ts) for n in names]
+    return to_promela(ts, [p for p in properties if p.expr is not None])

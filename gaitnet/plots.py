@@ -87,3 +87,56 @@ def plot_run(network: Network, system: TransitionSystem, samples: Sequence[tuple
     plt.close(fig)
     tmp.replace(out)
     return out
+
+
+def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[int | None, tuple[int, ...]]],
+              out: str | Path, title: str, loop_start: int | None = None) -> Path:
+    """A counterexample as a timeline: one lane per behavior (filled while it exhibits), the
+    plant below (each foot's level), one column per step of the untimed run."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    behaviors = [b.name for b in network.behaviors()]
+    legs = [leg for legs in network.robot.frames.values() for leg in legs]
+    steps = len(path)
+    height = 0.22 * (len(behaviors) + len(legs)) + 2.2
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(max(8, 0.32 * steps + 4), height), sharex=True,
+                                      gridspec_kw={"height_ratios": [len(behaviors), max(len(legs), 1) + 1]})
+    for row, name in enumerate(behaviors):
+        for k, (_, state) in enumerate(path):
+            if system.observe(f"exhibits.{name}", state):
+                top.broken_barh([(k - 0.5, 1.0)], (row - 0.4, 0.8), color="#2e7d32")
+    top.set_yticks(range(len(behaviors)), behaviors, fontsize=7)
+    top.set_ylim(len(behaviors) - 0.4, -0.6)
+    top.set_title(title, fontsize=10)
+    top.grid(axis="x", alpha=0.25)
+    cmap = plt.get_cmap("RdYlBu")
+    for row, leg in enumerate(legs):
+        name = f"foot_level[{leg}]"
+        if name not in system.observables:
+            continue
+        for k, (_, state) in enumerate(path):
+            level = system.observe(name, state)
+            colour = cmap(0.5 + 0.22 * level)
+            bottom.broken_barh([(k - 0.5, 1.0)], (row - 0.4, 0.8), color=colour)
+            if level:
+                bottom.text(k, row, str(level), ha="center", va="center", fontsize=6)
+    bottom.set_yticks(range(len(legs)), [f"leg {l} level" for l in legs], fontsize=7)
+    bottom.set_ylim(len(legs) - 0.4, -0.6)
+    labels = ["start"] + [system.commands[c].name for c, _ in path[1:]]
+    bottom.set_xticks(range(steps), labels, rotation=75, ha="right", fontsize=6)
+    bottom.set_xlabel("step of the counterexample (level: 0 down, 1 clear, 2 high, negative: ground fell away)",
+                      fontsize=8)
+    if loop_start is not None:
+        for ax in (top, bottom):
+            ax.axvspan(loop_start + 0.5, steps - 0.5, color="#fff3e0", zorder=0)
+        top.text(loop_start + 0.6, -0.5, "repeats forever", fontsize=7, color="#e65100", va="bottom")
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    tmp.replace(out)
+    return out

@@ -1,0 +1,194 @@
+"""Writes docs/verification.md: what the paper's design does and does not guarantee.
+
+    python -m gaitnet.verification_doc [--out docs] [--delayed-states N]
+
+It checks every library property of the built-in Dante II network under atomic
+and delayed links and fault budgets 0, 1 and 2, draws the first counterexample
+of each failing property, and runs the mutation analysis (each signal link
+removed in turn). Everything in the page is computed by this script from the
+current code, so the page can be regenerated whenever the semantics change.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from network import dante2, write_atomic
+from plant import AbstractFramewalker
+from semantics.compile import CompileOptions, compile_network
+from semantics.engine import step_commands
+from verify.checker import Limits, check
+from verify.mutation import mutants, with_params
+from verify.properties import DEFAULT, LIBRARY, library_property
+from verify.symmetry import leg_symmetry
+
+from .plots import plot_path
+
+KINDS = ("slip", "bump", "crumble")
+MEANING = {
+    "frame-safety": "the body never moves while a reflex has a reason to pause it",
+    "leg-exclusion": "a leg is never driven by its stand and its step behaviors at once",
+    "static-stability": "one frame always stands on all its legs",
+    "gait-order": "the walk cycle passes one phase at a time, alternating frames",
+    "no-deadlock": "the controller and plant can always move",
+    "walk-liveness": "the robot keeps completing steps (weak fairness, finitely many faults)",
+    "bump-response": "a bumped leg is lifted and the body paused at once",
+}
+FAILURE_MEANING = {
+    ("gait-order", "atomic"): (
+        "lower_legs starts on the *sensed* end of the stroke and may release the feet in the same instant, "
+        "before move_frame has signalled done. The lowering feet then inhibit move_frame (contact_foot's "
+        "`lowering`), so move_frame finishes only after the feet are down and sit_still has begun: for a "
+        "moment two phases are active, and move_frame's late `done` engages lower_legs again, so it waits "
+        "through the next step already engaged. The robot still walks (walk-liveness holds, and FIFO runs "
+        "in the engine never take this order), but the cycle is not the clean sequence the paper narrates."),
+    ("leg-exclusion", "delayed"): (
+        "raise_legs engages a free foot, which exhibits at once, while its `free` inhibition of the same "
+        "leg's contact_foot is still on the wire: for one latency both behaviors exhibit. The leg cannot "
+        "move in that window (contact_foot has nothing to lower), so it is a property of the wiring, not a "
+        "hazard to the robot."),
+    ("gait-order", "delayed"): "as with atomic links: lower_legs acts on the sensed end of the stroke.",
+    ("frame-safety", "delayed"): (
+        "The untimed search lets a delivery wait arbitrarily long. Here free_foot[0]'s `free` inhibition has "
+        "not reached contact_foot[0] by the time leg 0 has been raised, so contact_foot lowers it again, the "
+        "foot touches down and free_foot is freeing while the drive runs. Under the real timing (a latency of "
+        "8.3 ms against 1.5 s leg motions) this run cannot happen: the checker has no clocks yet, so a "
+        "delayed-link counterexample reads as *possible if a signal can be slower than a leg motion*. The timed "
+        "hazard that does exist, the drive running for one latency after a slip, is shown by the engine in "
+        "`tests/semantics/test_walk.py`."),
+}
+
+
+def system(network, links: str, faults: int):
+    return compile_network(network, AbstractFramewalker(network),
+                           CompileOptions(links=links, faults=faults, fault_kinds=KINDS))
+
+
+def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[str]]:
+    net = dante2()
+    rows, figures = [], []
+    drawn = set()
+    header = "| property | " + " | ".join(f"{links}, {f} fault{'s' if f != 1 else ''}"
+                                           for links in ("atomic", "delayed") for f in (0, 1, 2)) + " |"
+    rows += [header, "|" + "---|" * 7]
+    cells: dict[str, list[str]] = {n: [] for n in DEFAULT}
+    for links in ("atomic", "delayed"):
+        for faults in (0, 1, 2):
+            start = time.perf_counter()
+            ts = system(net, links, faults)
+            props = [library_property(n, net, ts) for n in DEFAULT]
+            limit = None if links == "atomic" else delayed_states
+            symmetry = leg_symmetry(net, ts, [p for p in props if p.kind != "liveness"])
+            report = check(ts, props, Limits(max_states=limit), None, symmetry, set(step_commands(ts, net)))
+            log(f"  {links} links, {faults} faults: {report.states:,} states, {time.perf_counter() - start:.1f} s")
+            for r in report.results:
+                if r.holds is True:
+                    text = "holds"
+                    if r.worst_seconds is not None:
+                        text += f" (worst {r.worst_seconds:g} s)"
+                elif r.holds is False:
+                    text = f"**fails** ({r.depth} steps)"
+                    key = (r.name, links)
+                    if key not in drawn:
+                        drawn.add(key)
+                        image = f"images/cex-{r.name}-{links}.png"
+                        plot_path(net, ts, r.path, out / image,
+                                  f"{r.name} fails, {links} links, fault budget {faults}", r.loop_start)
+                        steps = "; ".join(ts.commands[c].name for c, _ in r.path[1:])
+                        figures += [f"### {r.name}, {links} links (fault budget {faults})", "",
+                                    FAILURE_MEANING.get(key, ""), "", f"![counterexample to {r.name}]({image})", "",
+                                    f"Steps: {steps}.", ""]
+                else:
+                    text = f"not violated in {report.states:,} states"
+                cells[r.name].append(text)
+    for name in DEFAULT:
+        rows.append(f"| `{name}` | " + " | ".join(cells[name]) + " |")
+    return rows, figures
+
+
+def mutation_table(log) -> list[str]:
+    base = with_params(dante2(), "turn_frame", turn=5.0)
+    names = [n for n in DEFAULT]
+    start = time.perf_counter()
+    results = mutants(base, lambda n: system(n, "atomic", 1), names, step_commands)
+    log(f"  {len(results)} mutants, {time.perf_counter() - start:.1f} s")
+    rows = ["| removed link | properties that fail |", "|---|---|"]
+    for r in results:
+        broken = [n for n in r.broken if n != "gait-order"]
+        extra = " (and gait-order, which fails on the unmutated network too)" if "gait-order" in r.broken else ""
+        text = ", ".join(f"`{n}`" for n in broken) or "none"
+        if r.unknown:
+            text += f"; undecided: {', '.join(r.unknown)}"
+        rows.append(f"| `{r.link.source}` —{r.link.kind.value} ({r.link.port})→ `{r.link.target}` | {text}{extra} |")
+    caught = sum(1 for r in results if [n for n in r.broken if n != "gait-order"])
+    rows += ["", f"{caught} of {len(results)} removals break at least one property besides gait-order."]
+    return rows
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", default="docs", help="the docs folder (default docs)")
+    parser.add_argument("--delayed-states", type=int, default=100_000,
+                        help="state limit for delayed-link searches (default 100000)")
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    log = lambda text: print(text, file=sys.stderr)
+    log("verdicts:")
+    table, figures = verdict_table(out, args.delayed_states, log)
+    log("mutations:")
+    mutations = mutation_table(log)
+    meaning = [f"| `{n}` | {LIBRARY[n][0]} | {MEANING[n]} |" for n in DEFAULT]
+    text = "\n".join([
+        "# What the Dante II design guarantees",
+        "",
+        "This page is generated by `python -m gaitnet.verification_doc` from the current code; do not edit it",
+        "by hand. It checks the built-in Dante II network (docs/dante2.md) composed with the abstract",
+        "framewalker (docs/semantics.md §3), under both link modes and fault budgets 0, 1 and 2 (faults: slip,",
+        "bump, crumble), with every property of docs/properties.md. Atomic-link searches are exhaustive (with",
+        "the verified leg symmetry); delayed-link searches are cut at "
+        f"{args.delayed_states:,} stored states, because their state spaces",
+        "run to millions without partial-order reduction, so a delayed-link \"not violated\" is a bounded",
+        "result, not a proof.",
+        "",
+        "| property | definition | what it means for the robot |",
+        "|---|---|---|",
+        *meaning,
+        "",
+        "## Verdicts",
+        "",
+        *table,
+        "",
+        "**Reading it.** With atomic links the paper's wiring guarantees frame-safety, leg-exclusion,",
+        "static-stability, deadlock freedom, the walk's liveness and an immediate bump response for every",
+        "budget checked: the reflexes pause the body in the very state that gives them a reason to. It does",
+        "not guarantee the clean order of the walk cycle (see gait-order below). With delayed links the",
+        "guarantees that rest on an inhibition arriving in time are lost: leg-exclusion fails with no fault at",
+        "all, for one latency, in a run that is also possible in real time; frame-safety fails too, but the",
+        "counterexample the untimed search finds needs a signal slower than a leg motion (see below). Under",
+        "real timing the drive runs for one latency after a slip before contact_foot's inhibition arrives",
+        "(`tests/semantics/test_walk.py`). What the design does guarantee under delayed links is the",
+        "atomic-link property up to the latency; stating and checking that needs clocks in the checker, which",
+        "it does not have yet.",
+        "",
+        "## Counterexamples",
+        "",
+        *figures,
+        "## Mutations",
+        "",
+        "Each signal link of Dante II (with a turn of 5° a step, so that turn_frame's inhibitions matter) removed",
+        "in turn, checked with atomic links and a fault budget of 1. The posture links break nothing because no",
+        "property speaks of posture yet (the abstract plant's posture is three error bits).",
+        "",
+        *mutations,
+        "",
+    ])
+    write_atomic(out / "verification.md", text)
+    log(f"wrote {out / 'verification.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

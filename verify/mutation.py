@@ -1,0 +1,59 @@
+"""Mutation analysis: remove one signal link at a time and see which properties break.
+
+A property library is only as good as the wiring faults it catches. Removing
+each exhibit and inhibit link of a network in turn, and checking the mutant,
+shows which links each property depends on; ``docs/verification.md`` holds the
+table for Dante II and ``tests/verify/test_mutations.py`` pins the links that
+must be caught.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Callable, Iterable, Sequence
+
+from network import Link, Network, dumps, loads
+
+from .checker import Limits, check
+from .properties import library_property
+from .symmetry import leg_symmetry
+
+
+def without_link(network: Network, link: Link) -> Network:
+    """The network with ``link`` removed, rebuilt through its document so it is validated again."""
+    doc = json.loads(dumps(network, "json"))
+    doc["links"] = [l for l in doc["links"]
+                    if not (l["from"] == link.source and l["to"] == link.target and l["kind"] == link.kind.value
+                            and l.get("signal") == link.port)]
+    return loads(json.dumps(doc))
+
+
+def with_params(network: Network, node: str, **params: float) -> Network:
+    doc = json.loads(dumps(network, "json"))
+    for entry in doc["behaviors"]:
+        if entry["name"] == node:
+            entry.setdefault("params", {}).update(params)
+    return loads(json.dumps(doc))
+
+
+@dataclass
+class MutantResult:
+    link: Link
+    broken: list[str]            # properties that fail on the mutant
+    unknown: list[str]           # properties the search could not decide within its limit
+    states: int
+
+
+def mutants(network: Network, compile_system: Callable, names: Sequence[str], step_commands: Callable,
+            links: Iterable[Link] | None = None, max_states: int | None = 500_000) -> list[MutantResult]:
+    results = []
+    for link in (links if links is not None else [l for l in network.links() if l.kind.is_signal]):
+        mutant = without_link(network, link)
+        ts = compile_system(mutant)
+        props = [library_property(n, mutant, ts) for n in names]
+        symmetry = leg_symmetry(mutant, ts, [p for p in props if p.kind != "liveness"])
+        report = check(ts, props, Limits(max_states=max_states), None, symmetry, set(step_commands(ts, mutant)))
+        results.append(MutantResult(link, [r.name for r in report.results if r.holds is False],
+                                    [r.name for r in report.results if r.holds is None], report.states))
+    return results
