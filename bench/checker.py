@@ -28,7 +28,10 @@ from plant import AbstractFramewalker  # noqa: E402
 from semantics.compile import CompileOptions, compile_network  # noqa: E402
 from verify.checker import check  # noqa: E402
 from verify.promela import to_promela  # noqa: E402
-from verify.properties import DEFAULT, library_property  # noqa: E402
+from verify.properties import library_property  # noqa: E402
+
+# the safety properties both tools decide (SPIN gets them as assertions; liveness is gaitnet's alone)
+SAFETY = ("frame-safety", "leg-exclusion", "static-stability", "no-deadlock", "bump-response")
 from verify.spin import SpinUnavailable, run_spin  # noqa: E402
 
 
@@ -36,10 +39,12 @@ def measure(faults: int) -> dict:
     net = dante2()
     start = time.perf_counter()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
-    props = [library_property(n, net, ts) for n in DEFAULT]
-    report = check(ts, props)
+    props = [library_property(n, net, ts) for n in SAFETY]
+    report = check(ts, props)   # reductions off, as SPIN with -DNOREDUCE
     ours = time.perf_counter() - start
-    spin = run_spin(to_promela(ts, props))
+    model = to_promela(ts, props)
+    spin = run_spin(model)
+    spin_default = run_spin(model, reduce=True)
     if spin.stored != report.states or (spin.errors == 0) != report.all_hold:
         raise SystemExit(f"disagreement at budget {faults}: SPIN {spin.stored} states, {spin.errors} errors; "
                          f"gaitnet {report.states} states, all hold: {report.all_hold}")
@@ -47,7 +52,9 @@ def measure(faults: int) -> dict:
             "gaitnet_states_per_s": round(report.states / report.seconds),
             "spin_seconds_to_verdict": round(spin.seconds, 3), "spin_search_seconds": round(spin.search_seconds, 3),
             "spin_states_per_s": round(spin.stored / max(spin.search_seconds, 1e-6)),
-            "verdict_ratio": round(spin.seconds / ours, 2),
+            "spin_default_seconds_to_verdict": round(spin_default.seconds, 3),
+            "spin_default_states": spin_default.stored,
+            "verdict_ratio": round(min(spin.seconds, spin_default.seconds) / ours, 2),
             "throughput_ratio": round((report.states / report.seconds) /
                                       (spin.stored / max(spin.search_seconds, 1e-6)), 3)}
 
@@ -65,11 +72,12 @@ def main() -> int:
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
-    print("faults   states   gaitnet s   SPIN verdict s   SPIN search s   time-to-verdict ratio   states/s ratio")
+    print("faults   states   gaitnet s   SPIN -DNOREDUCE s   SPIN default s   SPIN search s   verdict ratio   states/s ratio")
     for r in rows:
-        print(f"{r['faults']:>6} {r['states']:>8} {r['gaitnet_seconds']:>11} {r['spin_seconds_to_verdict']:>16} "
-              f"{r['spin_search_seconds']:>15} {r['verdict_ratio']:>23} {r['throughput_ratio']:>16}")
-    print("time-to-verdict ratio = SPIN / gaitnet (target > 1: faster than SPIN);")
+        print(f"{r['faults']:>6} {r['states']:>8} {r['gaitnet_seconds']:>11} {r['spin_seconds_to_verdict']:>19} "
+              f"{r['spin_default_seconds_to_verdict']:>16} {r['spin_search_seconds']:>15} {r['verdict_ratio']:>15} "
+              f"{r['throughput_ratio']:>16}")
+    print("verdict ratio = the faster SPIN run (generate, compile, search) / gaitnet (target > 1: faster than SPIN);")
     print("states/s ratio = gaitnet / SPIN search (target >= 0.5)")
     return 0
 

@@ -28,6 +28,12 @@ types:
   commands: [leg_servo]
   parameters:
   - {name: force, default: 2.0, unit: N, min: 0.1, max: 50.0, doc: load that counts as standing}
+  machine:
+    locations: [standing]
+    outputs:
+    - {signal: pressing, when: not loaded}
+    actions:
+    - {actuator: leg_servo, command: down, when: not loaded}
 - name: up_leg
   kind: behavior
   layer: step
@@ -42,20 +48,29 @@ types:
   commands: [leg_servo]
   parameters:
   - {name: height, default: 0.03, unit: m, min: 0.005, max: 0.1}
+  machine:
+    locations: [lifting]
+    outputs:
+    - {signal: lifting}
+    actions:
+    - {actuator: leg_servo, command: up, when: contact}
 - name: swing_leg
   kind: behavior
   layer: step
   per_leg: true
   doc: swings a raised leg forward
   accepts: [exhibit, inhibit]
-  outputs:
-  - name: swung
-    kinds: [exhibit]
-    mode: pulse
   senses: [hip_encoder]
   commands: [hip_servo]
   parameters:
   - {name: angle, default: 20.0, unit: deg, min: 1.0, max: 40.0}
+  machine:
+    locations: [back, swung]
+    actions:
+    - {actuator: hip_servo, command: forward, in: back, when: raised}
+    transitions:
+    - {from: back, to: swung, when: raised, delay: 0.4, label: swung forward}
+    - {from: swung, to: back, when: loaded, consume: true, label: planted}
 - name: tripod_walk
   kind: behavior
   layer: walk
@@ -70,7 +85,49 @@ types:
     kinds: [exhibit]
     mode: pulse
     doc: starts the stance stroke
+  - name: settle
+    kinds: [inhibit]
+    mode: pulse
+    doc: releases the up_leg of one tripod so its legs are put down
   senses: [hip_encoder]
+  machine:
+    locations: [start_tripod_a, lifting_tripod_a, pushing_tripod_a, placing_tripod_a, start_tripod_b, lifting_tripod_b,
+      pushing_tripod_b, placing_tripod_b]
+    transitions:
+    - from: start_tripod_a
+      to: lifting_tripod_a
+      when: all_loaded
+      emit: [step@tripod_a]
+      label: lift tripod_a
+    - from: lifting_tripod_a
+      to: pushing_tripod_a
+      when: all_raised(tripod_a)
+      emit: [push]
+      label: tripod_a raised
+    - from: pushing_tripod_a
+      to: placing_tripod_a
+      when: engaged
+      emit: [settle@tripod_a]
+      consume: true
+      label: tripod_a pushed
+    - {from: placing_tripod_a, to: start_tripod_b, when: all_loaded, label: tripod_a placed}
+    - from: start_tripod_b
+      to: lifting_tripod_b
+      when: all_loaded
+      emit: [step@tripod_b]
+      label: lift tripod_b
+    - from: lifting_tripod_b
+      to: pushing_tripod_b
+      when: all_raised(tripod_b)
+      emit: [push]
+      label: tripod_b raised
+    - from: pushing_tripod_b
+      to: placing_tripod_b
+      when: engaged
+      emit: [settle@tripod_b]
+      consume: true
+      label: tripod_b pushed
+    - {from: placing_tripod_b, to: start_tripod_a, when: all_loaded, label: tripod_b placed}
 - name: push_back
   kind: behavior
   layer: walk
@@ -82,6 +139,17 @@ types:
     mode: pulse
   senses: [hip_encoder]
   commands: [hip_servo]
+  machine:
+    locations: [pushing]
+    actions:
+    - {actuator: hip_servo, command: back}
+    transitions:
+    - from: pushing
+      to: pushing
+      delay: 1.0
+      emit: [done]
+      consume: true
+      label: stroke done
 - name: prowl
   kind: behavior
   layer: explore
@@ -92,6 +160,12 @@ types:
     kinds: [inhibit]
     mode: level
   senses: [ir_proximity]
+  machine:
+    locations: [waiting, hunting]
+    outputs:
+    - {signal: quiet, in: waiting}
+    transitions:
+    - {from: waiting, to: hunting, delay: 2.0, label: something warm ahead}
 behaviors:
 - {name: 'leg_down[0]', type: leg_down, leg: 0}
 - {name: 'leg_down[1]', type: leg_down, leg: 1}
@@ -149,7 +223,6 @@ links:
 - {from: 'leg_down[0]', to: push_back, kind: inhibit, signal: pressing}
 - {from: tripod_walk, to: 'up_leg[0]', kind: exhibit, signal: step}
 - {from: tripod_walk, to: 'swing_leg[0]', kind: exhibit, signal: step}
-- {from: 'swing_leg[0]', to: push_back, kind: exhibit, signal: swung}
 - {from: 'load[0]', to: 'leg_down[0]', kind: senses}
 - {from: 'load[0]', to: 'up_leg[0]', kind: senses}
 - {from: 'hip[0]', to: 'swing_leg[0]', kind: senses}
@@ -164,7 +237,6 @@ links:
 - {from: 'leg_down[1]', to: push_back, kind: inhibit, signal: pressing}
 - {from: tripod_walk, to: 'up_leg[1]', kind: exhibit, signal: step}
 - {from: tripod_walk, to: 'swing_leg[1]', kind: exhibit, signal: step}
-- {from: 'swing_leg[1]', to: push_back, kind: exhibit, signal: swung}
 - {from: 'load[1]', to: 'leg_down[1]', kind: senses}
 - {from: 'load[1]', to: 'up_leg[1]', kind: senses}
 - {from: 'hip[1]', to: 'swing_leg[1]', kind: senses}
@@ -179,7 +251,6 @@ links:
 - {from: 'leg_down[2]', to: push_back, kind: inhibit, signal: pressing}
 - {from: tripod_walk, to: 'up_leg[2]', kind: exhibit, signal: step}
 - {from: tripod_walk, to: 'swing_leg[2]', kind: exhibit, signal: step}
-- {from: 'swing_leg[2]', to: push_back, kind: exhibit, signal: swung}
 - {from: 'load[2]', to: 'leg_down[2]', kind: senses}
 - {from: 'load[2]', to: 'up_leg[2]', kind: senses}
 - {from: 'hip[2]', to: 'swing_leg[2]', kind: senses}
@@ -194,7 +265,6 @@ links:
 - {from: 'leg_down[3]', to: push_back, kind: inhibit, signal: pressing}
 - {from: tripod_walk, to: 'up_leg[3]', kind: exhibit, signal: step}
 - {from: tripod_walk, to: 'swing_leg[3]', kind: exhibit, signal: step}
-- {from: 'swing_leg[3]', to: push_back, kind: exhibit, signal: swung}
 - {from: 'load[3]', to: 'leg_down[3]', kind: senses}
 - {from: 'load[3]', to: 'up_leg[3]', kind: senses}
 - {from: 'hip[3]', to: 'swing_leg[3]', kind: senses}
@@ -209,7 +279,6 @@ links:
 - {from: 'leg_down[4]', to: push_back, kind: inhibit, signal: pressing}
 - {from: tripod_walk, to: 'up_leg[4]', kind: exhibit, signal: step}
 - {from: tripod_walk, to: 'swing_leg[4]', kind: exhibit, signal: step}
-- {from: 'swing_leg[4]', to: push_back, kind: exhibit, signal: swung}
 - {from: 'load[4]', to: 'leg_down[4]', kind: senses}
 - {from: 'load[4]', to: 'up_leg[4]', kind: senses}
 - {from: 'hip[4]', to: 'swing_leg[4]', kind: senses}
@@ -224,7 +293,6 @@ links:
 - {from: 'leg_down[5]', to: push_back, kind: inhibit, signal: pressing}
 - {from: tripod_walk, to: 'up_leg[5]', kind: exhibit, signal: step}
 - {from: tripod_walk, to: 'swing_leg[5]', kind: exhibit, signal: step}
-- {from: 'swing_leg[5]', to: push_back, kind: exhibit, signal: swung}
 - {from: 'load[5]', to: 'leg_down[5]', kind: senses}
 - {from: 'load[5]', to: 'up_leg[5]', kind: senses}
 - {from: 'hip[5]', to: 'swing_leg[5]', kind: senses}
@@ -239,3 +307,10 @@ links:
 - {from: prowl, to: tripod_walk, kind: inhibit, signal: quiet}
 - {from: push_back, to: tripod_walk, kind: exhibit, signal: done}
 - {from: ir, to: prowl, kind: senses}
+- {from: tripod_walk, to: 'up_leg[0]', kind: inhibit, signal: settle}
+- {from: tripod_walk, to: 'up_leg[1]', kind: inhibit, signal: settle}
+- {from: tripod_walk, to: 'up_leg[2]', kind: inhibit, signal: settle}
+- {from: tripod_walk, to: 'up_leg[3]', kind: inhibit, signal: settle}
+- {from: tripod_walk, to: 'up_leg[4]', kind: inhibit, signal: settle}
+- {from: tripod_walk, to: 'up_leg[5]', kind: inhibit, signal: settle}
+- {from: tripod_walk, to: push_back, kind: exhibit, signal: push}

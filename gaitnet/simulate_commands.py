@@ -86,7 +86,8 @@ def run_simulate(args: argparse.Namespace) -> int:
     if args.plot:
         from .plots import plot_run
         samples.insert(0, (0, run.system.initial))
-        title = f"{network.name}: feet (inner dotted, outer solid) and behaviors, {args.links} links"
+        first, second = (list(network.robot.frames) + ["", ""])[:2]
+        title = f"{network.name}: feet ({first} dotted, {second} solid) and behaviors, {args.links} links"
         plot_run(network, run.system, samples, result.time, args.plot, plant.timings()["lift_height"], title)
         summary["plot"] = args.plot
     if args.json:

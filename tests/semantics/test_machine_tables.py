@@ -86,3 +86,13 @@ def test_machine_mistakes_exit_2_with_the_entry(tmp_path, change, words):
     assert result.returncode == 2
     assert words in result.stderr and "careful" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_the_example_hexapod_walks_on_alternating_tripods(tmp_path):
+    from conftest import ROOT
+    result = run_gaitnet("simulate", str(ROOT / "examples" / "hexapod.yaml"), "--seconds", "30", "--json",
+                         "-o", str(tmp_path / "h.jsonl"))
+    assert result.returncode == 0, result.stderr
+    lines = [json.loads(l) for l in (tmp_path / "h.jsonl").read_text().splitlines()[1:-1]]
+    lifts = [l["transition"] for l in lines if l["transition"].startswith("tripod_walk: lift")]
+    assert lifts[:4] == ["tripod_walk: lift tripod_a", "tripod_walk: lift tripod_b"] * 2

@@ -58,3 +58,12 @@ def test_spin_finds_a_deadlock_when_the_cycle_is_cut():
     ours, spin = both(broken, 0, names=("no-deadlock",))
     assert ours.results[0].holds is False
     assert spin.deadlock
+
+
+def test_same_states_on_the_example_network():
+    from conftest import ROOT
+    from network import load_network
+    hexapod = load_network(ROOT / "examples" / "hexapod.yaml")
+    ours, spin = both(hexapod, 0, names=("static-stability",))
+    assert ours.complete and ours.all_hold
+    assert spin.stored == ours.states and spin.errors == 0
