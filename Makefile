@@ -33,6 +33,7 @@ demo: setup
 	@# exit 1 means a property fails (gait-order does; docs/verification.md): that is a result, not an error
 	$(BIN)/gaitnet check --faults 2 --counterexample $(OUT)/gait-order.jsonl; test $$? -le 1
 	$(BIN)/gaitnet replay $(OUT)/gait-order.jsonl
+	$(BIN)/gaitnet fuzz --seconds 20 --property frame-safety --property leg-exclusion --save $(OUT)/fuzz
 	@echo "demo: diagrams, traces and plots written to $(OUT)/ (open $(OUT)/dante2.svg and $(OUT)/slip-and-bump.png)"
 
 # pytest exits 5 when it collects no test; that is not a failure of the suite.
@@ -46,6 +47,7 @@ fast: setup
 bench: setup
 	$(BIN)/python bench/engine.py
 	$(BIN)/python bench/checker.py
+	$(BIN)/python bench/fuzz.py
 
 clean:
 	rm -rf $(VENV) $(OUT) build *.egg-info

@@ -20,6 +20,7 @@ from .exitcodes import BAD_INPUT
 from .loading import add_network_arguments
 from .network_commands import run_export, run_render, run_validate
 from .check_command import add_check_arguments, run_check
+from .fuzz_command import add_fuzz_arguments, run_fuzz
 from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
 DESCRIPTION = """\
@@ -66,6 +67,14 @@ examples:
   gaitnet check --invariant 'not (exhibits.move_frame and not loaded[5])'
   gaitnet check --promela model.pml               # the same model for SPIN
 exit status: 0 every property holds, 1 one fails, 2 bad input, 3 search cut short (no failure found).""",
+    "fuzz": """\
+examples:
+  gaitnet fuzz --seconds 60                       # a one-minute campaign on Dante II
+  gaitnet fuzz broken.yaml --property frame-safety --seconds 60 --save findings/
+  gaitnet fuzz --profile ci --examples 2000 --json   # derandomized, reproducible
+a failure is shrunk to the normal (FIFO, fault-free) run plus the fewest deviations, printed in
+words and saved as a trace; gaitnet replay re-executes it to the same violation.
+exit status: 0 none found, 1 a property fails, 2 bad input.""",
     "replay": """\
 examples:
   gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
@@ -112,6 +121,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = command("check", "model-check safety properties over every reachable state", run_check)
     add_check_arguments(p)
+
+    p = command("fuzz", "throw hypothesis-chosen schedules (tie-breaks, faults, delays) at the engine", run_fuzz)
+    add_fuzz_arguments(p)
 
     p = sub.add_parser("replay", help="re-execute a trace and check that every line matches",
                        description="re-execute a trace and check that every line matches",

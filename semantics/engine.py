@@ -62,11 +62,17 @@ class Engine:
 
     def __init__(self, system: TransitionSystem, policy: TieBreak | None = None,
                  schedule: Iterable[ScheduledFault] = (),
-                 on_event: Callable[[Event, tuple[int, ...]], None] | None = None,
-                 step_commands: Iterable[int] = ()) -> None:
+                 on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None,
+                 step_commands: Iterable[int] = (),
+                 extra_delay: Callable[[int], int] | None = None) -> None:
+        """``on_event`` may return True to stop the run after that event (a monitor saw a violation);
+        ``extra_delay(command)`` adds ticks to a command's delay each time it is scheduled (the
+        fuzzer's signal delays; it must be deterministic given its own inputs)."""
         self.ts = system
         self.policy = policy or FIFO()
         self._key = self.policy.key
+        self._extra = extra_delay
+        self.stopped = False
         self.on_event = on_event
         self.step_commands = frozenset(step_commands)
         self.state = system.initial
@@ -91,7 +97,10 @@ class Engine:
         # per command: its delay and priority, and every non-fault command whose guard reads a
         # variable it may write (a static superset of what one firing can change), in index order
         self._delay = [c.delay for c in system.commands]
-        self._priority = [PRIORITY[c.klass] for c in system.commands]
+        # urgent commands (no delay) sort before everything else due at the same instant, so a
+        # timed run is always a run of the untimed view (where urgent commands go first)
+        self._priority = [PRIORITY[c.klass] + (0 if system.urgent[i] else 10)
+                          for i, c in enumerate(system.commands)]
         self._dependents = []
         for ci in range(n):
             deps = {ci}
@@ -104,10 +113,21 @@ class Engine:
             if not system.spontaneous[ci] and system.guards[ci](self.state):
                 self._push(ci)
 
+    def inject(self, fault: ScheduledFault) -> None:
+        """Add a fault to the schedule while running (the fuzzer's stateful test does)."""
+        key = (fault.kind, fault.leg)
+        if key not in self._faults_by_key:
+            raise ScheduleError(f"fault {fault.describe()} cannot strike this system", entry="fault",
+                                fix="compile with a fault budget covering its kind")
+        due = max(self.now, round(fault.time * self.ts.ticks_per_second))
+        self._future.append((due, fault))
+        self._future.sort(key=lambda item: (item[0], item[1]), reverse=True)
+
     def _push(self, ci: int) -> None:
         self._seq += 1
         self._scheduled[ci] = True
-        heapq.heappush(self._heap, (self.now + self._delay[ci], self._priority[ci],
+        delay = self._delay[ci] + (self._extra(ci) if self._extra is not None else 0)
+        heapq.heappush(self._heap, (self.now + delay, self._priority[ci],
                                     self._key(), self._seq, ci, self._version[ci]))
 
     def _cancel(self, ci: int) -> None:
@@ -126,7 +146,8 @@ class Engine:
             self.step_times.append(self.now)
         if self.on_event is not None:
             changed = tuple((i, new[i]) for i in ts.writes[ci] if new[i] != old[i])
-            self.on_event(Event(self.events, self.now, ci, changed, pick, among), new)
+            if self.on_event(Event(self.events, self.now, ci, changed, pick, among), new):
+                self.stopped = True
         guards, push, version = ts.guards, self._push, self._version
         for d in self._dependents[ci]:
             if guards[d](new):
@@ -136,8 +157,18 @@ class Engine:
                 version[d] += 1
                 scheduled[d] = False
 
+    def _urgent_pending(self) -> bool:
+        """Is an urgent command due now? Faults wait for it, as in the untimed view."""
+        heap, version = self._heap, self._version
+        while heap and version[heap[0][4]] != heap[0][5]:
+            heapq.heappop(heap)
+        return bool(heap) and heap[0][0] == self.now and heap[0][1] < 10
+
     def _strike_due(self) -> None:
-        """Fire every due fault whose guard holds now, in schedule order."""
+        """Fire every due fault whose guard holds now, in schedule order, unless an urgent
+        command is due first."""
+        if self._urgent_pending():
+            return
         waiting = []
         for fault, ci in self._due:
             if self.ts.guards[ci](self.state):
@@ -160,11 +191,15 @@ class Engine:
             if max_steps is not None and self.steps >= max_steps:
                 reason = "step limit"
                 break
+            if self.stopped:
+                reason = "stopped by a monitor"
+                break
             while heap and version[heap[0][4]] != heap[0][5]:
                 heapq.heappop(heap)
             next_event = heap[0][0] if heap else None
             next_fault = self._future[-1][0] if self._future else None
-            if next_fault is not None and (next_event is None or next_fault <= next_event):
+            urgent_first = next_event is not None and next_event <= (next_fault or 0) and heap[0][1] < 10
+            if next_fault is not None and (next_event is None or next_fault <= next_event) and not urgent_first:
                 if until is not None and next_fault > until:
                     reason = "time limit"
                     break

@@ -95,19 +95,31 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
                schedule: Iterable[ScheduledFault] = (), until: int | None = None,
                max_events: int | None = None, max_steps: int | None = None,
                tool_version: str = "0", system: TransitionSystem | None = None,
-               on_event: Callable[[Event, tuple[int, ...]], None] | None = None) -> Run:
-    """Compile (unless given ``system``), run the engine and record the run as trace lines."""
+               on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None,
+               extra_delays: dict[str, int] | None = None, note: str | None = None) -> Run:
+    """Compile (unless given ``system``), run the engine and record the run as trace lines.
+
+    ``extra_delays`` maps command names to ticks added to their delay (the fuzzer's signal
+    delays); ``on_event`` returning True stops the run there (a monitor's violation).
+    """
     schedule = sorted(schedule)
     system = system or compile_network(network, plant, options)
     limits = {"until": until, "events": max_events, "steps": max_steps}
-    lines = [dumps_line(_header(network, plant, system, options, policy, schedule, limits, tool_version))]
+    head = _header(network, plant, system, options, policy, schedule, limits, tool_version)
+    extra = {name: int(t) for name, t in sorted((extra_delays or {}).items()) if t}
+    if extra:
+        head["extra_delays"] = extra
+    if note:
+        head["note"] = note
+    lines = [dumps_line(head)]
 
-    def record(event: Event, state: tuple[int, ...]) -> None:
+    def record(event: Event, state: tuple[int, ...]) -> bool | None:
         lines.append(dumps_line(event_line(system, event)))
-        if on_event is not None:
-            on_event(event, state)
+        return on_event(event, state) if on_event is not None else None
 
-    engine = Engine(system, policy, schedule, record, step_commands(system, network))
+    by_index = {system.command_index[n]: t for n, t in extra.items() if n in system.command_index}
+    engine = Engine(system, policy, schedule, record, step_commands(system, network),
+                    (lambda ci: by_index.get(ci, 0)) if by_index else None)
     result = engine.run(until, max_events, max_steps)
     lines.append(dumps_line({"end": {
         "events": result.events, "t": result.time, "reason": result.reason, "steps": result.steps,
@@ -172,7 +184,8 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
         raise SemanticsError(f"the trace header is incomplete ({err})", entry="line 1",
                              fix="give a trace written by gaitnet simulate") from None
     run = run_traced(network, plant, options, policy, schedule, limits["until"], limits["events"],
-                     limits["steps"], tool_version=head.get("gaitnet", tool_version))
+                     limits["steps"], tool_version=head.get("gaitnet", tool_version),
+                     extra_delays=head.get("extra_delays"), note=head.get("note"))
     again = [json.loads(line) for line in run.lines]
     if again[0]["system_sha256"] != head["system_sha256"]:
         raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",

@@ -1,0 +1,114 @@
+"""``gaitnet fuzz``: hypothesis campaigns over tie-breaks, faults and reaction delays."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from network import write_atomic
+from plant import FAULT_KINDS, AbstractFramewalker
+from semantics.compile import CompileOptions
+from semantics.errors import SemanticsError
+from verify.checker import Limits, check
+from verify.fuzzing import PROFILES, FuzzTarget, campaign
+from verify.properties import DEFAULT, library_property
+
+from . import __version__
+from .exitcodes import FAILS, HOLDS
+from .loading import network_from_arguments
+
+FUZZABLE = tuple(n for n in DEFAULT if n != "walk-liveness")
+
+
+def add_fuzz_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--property", action="append", default=[], metavar="NAME",
+                   help=f"a property to monitor (repeatable): {', '.join(FUZZABLE)}")
+    p.add_argument("--all", action="store_true", help="monitor every property above (the default)")
+    p.add_argument("--examples", type=int, metavar="N", help="stop after N schedules")
+    p.add_argument("--seconds", type=float, default=60.0, metavar="T", help="stop after T seconds (default 60)")
+    p.add_argument("--profile", choices=list(PROFILES), default="dev",
+                   help="dev: random batches; ci: derandomized, reproducible; nightly: larger batches")
+    p.add_argument("--seed", type=int, default=0, help="seed of the campaign (default 0)")
+    p.add_argument("--save", metavar="DIR", default="fuzz-findings", help="where a failing run's trace goes")
+    p.add_argument("--faults", type=int, default=2, metavar="N", help="at most N faults per schedule (default 2)")
+    p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K", help="fault kinds to draw from")
+    p.add_argument("--horizon", type=float, default=150.0, metavar="S",
+                   help="simulated seconds per schedule (default 150: two steps)")
+    p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="link mode")
+    p.add_argument("--slow-reactions", action="store_true",
+                   help="also delay zero-delay reactions (explores timing outside the model; see docs/fuzzing.md)")
+    p.add_argument("--no-coverage", action="store_true", help="skip counting the reachable states for the share")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+
+
+def run_fuzz(args: argparse.Namespace) -> int:
+    network = network_from_arguments(args)
+    kinds = tuple(k.strip() for k in args.fault_kinds.split(",") if k.strip())
+    for kind in kinds:
+        if kind not in FAULT_KINDS:
+            raise SemanticsError(f"unknown fault kind '{kind}'", entry="--fault-kinds",
+                                 fix=f"use some of: {', '.join(FAULT_KINDS)}")
+    if not 0 <= args.faults <= 16:
+        raise SemanticsError("--faults must be between 0 and 16", entry="--faults", fix="try 2")
+    if args.seconds is not None and args.seconds <= 0 or (args.examples is not None and args.examples < 1):
+        raise SemanticsError("the campaign needs a positive --seconds or --examples", entry="--seconds",
+                             fix="e.g. --seconds 60")
+    if not args.horizon > 0:
+        raise SemanticsError("--horizon must be positive", entry="--horizon", fix="e.g. --horizon 150")
+    names = list(dict.fromkeys(args.property)) or list(FUZZABLE)
+    for name in names:
+        if name == "walk-liveness":
+            raise SemanticsError("walk-liveness is decided by gaitnet check, not by fuzzing", entry="--property",
+                                 fix=f"fuzz one of: {', '.join(FUZZABLE)}")
+    options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds or ("slip",))
+    plant = AbstractFramewalker(network)
+    probe_target = FuzzTarget(network, plant, options, [], args.horizon)
+    properties = [library_property(n, network, probe_target.ts) for n in names]
+    target = FuzzTarget(network, plant, options, properties, args.horizon)
+    tty = sys.stderr.isatty() and not args.json
+
+    def progress(report) -> None:
+        if tty:
+            sys.stderr.write(f"\r  {report.runs:,} schedules  {report.rate:,.0f}/s  "
+                             f"{len(report.visited):,} distinct states   ")
+            sys.stderr.flush()
+
+    report = campaign(target, args.seconds if args.examples is None else None, args.examples, args.seed,
+                      args.profile, args.faults, kinds, progress=progress, include_urgent=args.slow_reactions)
+    if tty:
+        sys.stderr.write("\n")
+    reachable = None
+    if not args.no_coverage and args.links == "atomic":
+        full = check(target.ts, [], Limits(max_states=2_000_000))
+        reachable = full.states if full.complete else None
+    info = {"schedules": report.runs, "seconds": round(report.seconds, 3),
+            "schedules_per_second": round(report.rate), "distinct_states": len(report.visited),
+            "reachable_states": reachable,
+            "coverage": round(len(report.visited) / reachable, 4) if reachable else None,
+            "properties": names, "violated": report.violated, "interrupted": report.interrupted}
+    if report.violated:
+        path = Path(args.save) / f"{network.name}-{report.violated}-seed{args.seed}.jsonl"
+        run = target.trace(report.schedule, report.outcome, __version__)
+        write_atomic(path, run.text)
+        info.update(deviations=report.outcome.deviations, trace=str(path),
+                    replay=f"gaitnet replay {path}")
+    if args.json:
+        print(json.dumps(info, indent=2))
+    else:
+        name = network.name + (f" ({network.variant})" if network.variant else "")
+        print(f"{name}: {report.runs:,} schedules in {report.seconds:.1f} s ({report.rate:,.0f}/s), "
+              f"{len(report.visited):,} distinct states"
+              + (f" of {reachable:,} reachable ({100 * len(report.visited) / reachable:.1f}%)" if reachable else ""))
+        if report.interrupted:
+            print("  interrupted (Ctrl-C): the figures above are what was covered")
+        if report.violated:
+            devs = report.outcome.deviations
+            print(f"  {report.violated} FAILS: the normal run plus {len(devs)} deviation(s):")
+            for d in devs:
+                print(f"    - {d}")
+            print(f"  trace saved: {info['trace']}; reproduce it with: {info['replay']}")
+        else:
+            print(f"  no violation of {', '.join(names)} found")
+    return FAILS if report.violated else HOLDS
