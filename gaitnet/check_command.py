@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 
 from network import write_atomic
 from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
@@ -18,7 +17,7 @@ from verify.properties import DEFAULT, LIBRARY, invariant, library_property, nam
 
 from . import __version__
 from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments
+from .loading import fault_kinds_from, network_from_arguments
 
 INCONCLUSIVE = 3  # the search was cut short (limit or Ctrl-C) and no property failed
 
@@ -50,11 +49,7 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _options(args: argparse.Namespace) -> CompileOptions:
-    kinds = tuple(k.strip() for k in args.fault_kinds.split(",") if k.strip())
-    for kind in kinds:
-        if kind not in FAULT_KINDS:
-            raise SemanticsError(f"unknown fault kind '{kind}'", entry="--fault-kinds",
-                                 fix=f"use some of: {', '.join(FAULT_KINDS)}")
+    kinds = fault_kinds_from(args.fault_kinds)
     if not 0 <= args.faults <= 16:
         raise SemanticsError("--faults must be between 0 and 16 for exhaustive checking", entry="--faults",
                              fix="the state space grows quickly with the budget; try 1 or 2")
@@ -120,6 +115,8 @@ def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str 
     results = []
     for r in report.results:
         entry = {"name": r.name, "holds": r.holds, "doc": r.doc}
+        if r.note:
+            entry["note"] = r.note
         if r.path is not None:
             entry["depth"] = r.depth
             entry["counterexample"] = [ts.commands[c].name for c, _ in r.path[1:]]
@@ -146,7 +143,7 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
         print(f"  search incomplete: {report.reason}")
     for r in report.results:
         verdict = {True: "holds", False: "FAILS", None: "not violated so far"}[r.holds]
-        print(f"  {r.name:<18} {verdict}")
+        print(f"  {r.name:<18} {verdict}" + (f" ({r.note})" if r.note else ""))
         if r.worst_seconds is not None:
             print(f"    worst-case time from a bump to the leg clearing it: {r.worst_seconds:g} s "
                   f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")

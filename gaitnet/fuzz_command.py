@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from network import write_atomic
-from plant import FAULT_KINDS, AbstractFramewalker
+from plant import AbstractFramewalker
 from semantics.compile import CompileOptions
 from semantics.errors import SemanticsError
 from verify.checker import Limits, check
@@ -17,7 +17,7 @@ from verify.properties import DEFAULT, library_property
 
 from . import __version__
 from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments
+from .loading import fault_kinds_from, network_from_arguments
 
 FUZZABLE = tuple(n for n in DEFAULT if n != "walk-liveness")
 
@@ -45,11 +45,7 @@ def add_fuzz_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_fuzz(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
-    kinds = tuple(k.strip() for k in args.fault_kinds.split(",") if k.strip())
-    for kind in kinds:
-        if kind not in FAULT_KINDS:
-            raise SemanticsError(f"unknown fault kind '{kind}'", entry="--fault-kinds",
-                                 fix=f"use some of: {', '.join(FAULT_KINDS)}")
+    kinds = fault_kinds_from(args.fault_kinds)
     if not 0 <= args.faults <= 16:
         raise SemanticsError("--faults must be between 0 and 16", entry="--faults", fix="try 2")
     if args.seconds is not None and args.seconds <= 0 or (args.examples is not None and args.examples < 1):

@@ -23,3 +23,15 @@ def network_from_arguments(args: argparse.Namespace) -> Network:
                                entry="--variant", fix="drop --variant, or drop FILE")
         return load_network(args.file)
     return dante2(args.variant or DEFAULT_VARIANT)
+
+
+def fault_kinds_from(text: str) -> tuple[str, ...]:
+    """``--fault-kinds slip,bump``: known kinds only, in the order given."""
+    from plant import FAULT_KINDS
+    from semantics.errors import SemanticsError
+    kinds = tuple(k.strip() for k in text.split(",") if k.strip())
+    for kind in kinds:
+        if kind not in FAULT_KINDS:
+            raise SemanticsError(f"unknown fault kind '{kind}'", entry="--fault-kinds",
+                                 fix=f"use some of: {', '.join(FAULT_KINDS)}")
+    return kinds

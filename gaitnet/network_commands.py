@@ -77,7 +77,8 @@ def promela_text(network, args: argparse.Namespace) -> str:
     from verify.promela import to_promela
     from verify.properties import DEFAULT, library_property
 
-    kinds = tuple(k for k in args.fault_kinds.split(",") if k)
+    from .loading import fault_kinds_from
+    kinds = fault_kinds_from(args.fault_kinds)
     options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds)
     ts = compile_network(network, AbstractFramewalker(network, FramewalkerParameters()), options)
     names = args.property or [n for n in DEFAULT if n not in ("walk-liveness", "no-deadlock")]

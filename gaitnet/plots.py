@@ -17,6 +17,19 @@ from network import Network
 from semantics.system import TransitionSystem
 
 
+def save_figure(fig, out: str | Path) -> Path:
+    """Write a matplotlib figure atomically (a temporary file, then a rename) and close it."""
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    tmp.replace(out)
+    return out
+
+
 def lanes_for(network: Network, system: TransitionSystem) -> list[tuple[str, list[str]]]:
     """(label, observables any of which fills the lane), in the walk cycle's order."""
     names = set(system.observables)
@@ -79,14 +92,7 @@ def plot_run(network: Network, system: TransitionSystem, samples: Sequence[tuple
     lanes_ax.invert_yaxis()
     lanes_ax.set_xlabel("time (s)")
     lanes_ax.grid(axis="x", alpha=0.3)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    tmp.replace(out)
-    return out
+    return save_figure(fig, out)
 
 
 def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[int | None, tuple[int, ...]]],
@@ -132,11 +138,4 @@ def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[i
         for ax in (top, bottom):
             ax.axvspan(loop_start + 0.5, steps - 0.5, color="#fff3e0", zorder=0)
         top.text(loop_start + 0.6, -0.5, "repeats forever", fontsize=7, color="#e65100", va="bottom")
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    tmp.replace(out)
-    return out
+    return save_figure(fig, out)

@@ -16,7 +16,7 @@ from semantics.schedule import load_schedule, parse_fault
 from semantics.trace import read_trace, replay, run_traced
 
 from . import __version__
-from .exitcodes import BAD_INPUT, FAILS, HOLDS
+from .exitcodes import FAILS, HOLDS
 from .loading import network_from_arguments
 
 PER_LEG_FAULTS = ("slip", "bump", "crumble")

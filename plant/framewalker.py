@@ -29,7 +29,7 @@ from dataclasses import dataclass
 from network import Network, Node
 from semantics.compile import CompileContext
 from semantics.errors import SemanticsError
-from semantics.expr import FALSE, TRUE, Const, Expr, Var, all_of, and_, any_of, arith, cmp, eq, ite, not_, or_
+from semantics.expr import Const, Expr, Var, all_of, and_, any_of, arith, cmp, eq, ite, not_, or_
 from semantics.plant_interface import FaultSpec
 from semantics.system import PLANT
 

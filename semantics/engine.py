@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import heapq
 from dataclasses import dataclass, field
-from typing import Callable, Iterable, Sequence
+from typing import Callable, Iterable
 
 from .errors import ScheduleError, SemanticsError
 from .policy import FIFO, TieBreak
 from .schedule import ScheduledFault
-from .system import FAULT, PRIORITY, TransitionSystem
+from .system import PRIORITY, TransitionSystem
 
 ZENO_LIMIT = 100_000  # events at one instant before the engine calls the run Zeno
 

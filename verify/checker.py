@@ -19,7 +19,7 @@ import sys
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Sequence
 
 from semantics.expr import guard_function
 from semantics.system import TransitionSystem
@@ -43,6 +43,7 @@ class PropertyResult:
     loop_start: int | None = None            # liveness: the path from this index on repeats forever
     worst_seconds: float | None = None       # response: the worst-case time (as UPPAAL's sup)
     witness: list[tuple[int | None, tuple[int, ...]]] | None = None  # response: a run attaining it
+    note: str = ""                           # why a verdict is missing, where it is
 
     @property
     def depth(self) -> int | None:
@@ -163,9 +164,6 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
                 if limits.max_memory_mb is not None and _rss_mb() > limits.max_memory_mb:
                     complete, reason = False, f"memory limit ({limits.max_memory_mb} MB) reached"
                     break
-        else:
-            if limits.max_states is not None and len(parents) > limits.max_states:
-                pass
     except KeyboardInterrupt:
         complete, reason = False, "interrupted (Ctrl-C)"
     progress.update(len(parents), depth, force=True)
@@ -201,8 +199,6 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
             if i in response and result.holds:
                 _worst_bump_response(ts, result, path_to(first_bump[0]) if first_bump else None)
             results.append(result)
-    if not complete and reason.startswith("every property failed"):
-        pass
     return CheckReport(results, len(parents), transitions, seconds, depth,
                        complete and not frontier, reason, [symmetry.describe()] if symmetry is not None else [])
 
@@ -216,7 +212,7 @@ def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], lim
     if found.holds is False:
         path = found.stem + found.cycle
         return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(found.stem) - 1)
-    return PropertyResult(prop.name, prop.doc, found.holds)
+    return PropertyResult(prop.name, prop.doc, found.holds, note=found.reason)
 
 
 def _worst_bump_response(ts: TransitionSystem, result: PropertyResult,

@@ -22,7 +22,7 @@ from typing import Callable
 from network import Network
 from semantics.condition import parse_condition
 from semantics.errors import SemanticsError
-from semantics.expr import FALSE, TRUE, Const, Expr, Var, and_, any_of, eq, not_, or_
+from semantics.expr import FALSE, Expr, Var, and_, any_of, eq, not_, or_
 from semantics.system import TransitionSystem
 
 
@@ -172,7 +172,7 @@ def invariant(text: str, network: Network, ts: TransitionSystem, name: str | Non
         if ident == "at" and len(args) == 2:
             var = locations.get(args[0])
             if var is None or args[1] not in var.labels:
-                raise KeyError(f"at(B, L) needs a behavior with locations and one of its locations")
+                raise KeyError("at(B, L) needs a behavior with locations and one of its locations")
             return eq(Var(ts.index[var.name], var.name), var.labels.index(args[1]))
         if args:
             raise KeyError("only at(BEHAVIOR, LOCATION) takes arguments")

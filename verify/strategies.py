@@ -22,7 +22,7 @@ A drawn ``Schedule`` is "the normal run plus these deviations".
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from hypothesis import strategies as st
 
