@@ -18,7 +18,7 @@ $(STAMP): pyproject.toml
 	@bash .ci/system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev,bench]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,bench,cosim]'
 	@touch $(STAMP)
 
 demo: setup
@@ -33,6 +33,7 @@ demo: setup
 	@# exit 1 means a property fails (gait-order does; docs/verification.md): that is a result, not an error
 	$(BIN)/gaitnet check --faults 2 --counterexample $(OUT)/gait-order.jsonl; test $$? -le 1
 	$(BIN)/gaitnet replay $(OUT)/gait-order.jsonl
+	$(BIN)/gaitnet cosim --scenario slope --minutes 5 --plot $(OUT)/cosim-slope.png
 	$(BIN)/gaitnet fuzz --seconds 20 --property frame-safety --property leg-exclusion --save $(OUT)/fuzz
 	@echo "demo: diagrams, traces and plots written to $(OUT)/ (open $(OUT)/dante2.svg and $(OUT)/slip-and-bump.png)"
 

@@ -20,6 +20,7 @@ from .exitcodes import BAD_INPUT
 from .loading import add_network_arguments
 from .network_commands import run_export, run_render, run_validate
 from .check_command import add_check_arguments, run_check
+from .cosim_command import add_cosim_arguments, run_cosim
 from .fuzz_command import add_fuzz_arguments, run_fuzz
 from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
@@ -75,6 +76,12 @@ examples:
 a failure is shrunk to the normal (FIFO, fault-free) run plus the fewest deviations, printed in
 words and saved as a trace; gaitnet replay re-executes it to the same violation.
 exit status: 0 none found, 1 a property fails, 2 bad input.""",
+    "cosim": """\
+examples:
+  gaitnet cosim --scenario flat --minutes 5 --json     # walk on level ground
+  gaitnet cosim --scenario slope --plot slope.png      # down a 20° slope, tether paid out
+the network decides, pybullet is the plant; exit 1 when the robot tips or a safety monitor fails.
+(early version: see docs/cosim.md for what is and is not modelled yet)""",
     "replay": """\
 examples:
   gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
@@ -124,6 +131,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = command("fuzz", "throw hypothesis-chosen schedules (tie-breaks, faults, delays) at the engine", run_fuzz)
     add_fuzz_arguments(p)
+
+    p = command("cosim", "co-simulate the network driving the pybullet framewalker", run_cosim)
+    add_cosim_arguments(p)
 
     p = sub.add_parser("replay", help="re-execute a trace and check that every line matches",
                        description="re-execute a trace and check that every line matches",

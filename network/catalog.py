@@ -92,8 +92,9 @@ BEHAVIOR_TYPES = (
         outputs=(OutputPort("done", (EX,), PULSE, "the stroke is complete"),),
         accepts=BOTH, senses=("stroke_encoder", "tether_tension"), commands=("drive", "winch"),
         parameters=(
-            Parameter("stroke", 0.61, "m", 0.05, 1.5, "body translation per step"),
-            Parameter("speed", 0.0095, "m/s", 0.001, 0.1, "drive speed along Y"),
+            Parameter("stroke", 1.22, "m", 0.05, 2.0,
+                      "travel of the frames relative to each other per step; the body advances half of it"),
+            Parameter("speed", 0.019, "m/s", 0.001, 0.2, "drive speed (frames relative to each other)"),
         ),
     ),
     NodeType(

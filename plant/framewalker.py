@@ -16,8 +16,8 @@ forward by one stroke.
 
 Durations are parameters whose defaults give the paper's figures (section 4.1:
 111 m in 182 steps over 219 minutes, about 0.61 m and 72 s a step): a
-5 s sit, 1.5 s to free the feet, 64 s to translate 0.61 m, 1.5 s to place the
-feet. The faults (slip, crumble, bump, and the posture disturbances tilt,
+5 s sit, 1.5 s to free the feet, 64 s to run the 1.22 m stroke (the body
+advances half of it, 0.61 m), 1.5 s to place the feet. The faults (slip, crumble, bump, and the posture disturbances tilt,
 pitch, sink) are the environment's moves, bounded by the compile options'
 fault budget.
 """
@@ -75,7 +75,7 @@ class AbstractFramewalker:
     def timings(self) -> dict[str, float]:
         """Seconds per motion, from the behaviors' parameters (docs/semantics.md, plant)."""
         lift = self._param("free_foot", "lift_height", default=self.p.default_lift)
-        stroke, speed = self._param("move_frame", "stroke", default=0.61), self._param("move_frame", "speed", default=0.0095)
+        stroke, speed = self._param("move_frame", "stroke", default=1.22), self._param("move_frame", "speed", default=0.019)
         turn, rate = self._param("turn_frame", "turn"), self._param("turn_frame", "rate", default=0.5)
         return {
             "raise": lift / self._param("free_foot", "raise_speed", default=0.1),

@@ -64,10 +64,12 @@ class Engine:
                  schedule: Iterable[ScheduledFault] = (),
                  on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None,
                  step_commands: Iterable[int] = (),
-                 extra_delay: Callable[[int], int] | None = None) -> None:
+                 extra_delay: Callable[[int], int] | None = None, controller_only: bool = False) -> None:
         """``on_event`` may return True to stop the run after that event (a monitor saw a violation);
         ``extra_delay(command)`` adds ticks to a command's delay each time it is scheduled (the
-        fuzzer's signal delays; it must be deterministic given its own inputs)."""
+        fuzzer's signal delays; it must be deterministic given its own inputs). With
+        ``controller_only`` the plant's commands never fire: a physical simulation writes the
+        plant's variables instead (``write``), as the co-simulation does."""
         self.ts = system
         self.policy = policy or FIFO()
         self._key = self.policy.key
@@ -106,12 +108,40 @@ class Engine:
             deps = {ci}
             for vi in system.writes[ci]:
                 deps.update(system.readers[vi])
-            self._dependents.append(tuple(d for d in sorted(deps) if not system.spontaneous[d]))
+            self._dependents.append(tuple(d for d in sorted(deps) if not system.spontaneous[d]
+                                          and not (controller_only and system.commands[d].klass == "plant")))
         self._future = [(round(f.time * system.ticks_per_second), f) for f in self.schedule]
         self._future.reverse()
+        self._passive = [system.spontaneous[ci] or (controller_only and system.commands[ci].klass == "plant")
+                         for ci in range(n)]
         for ci in range(n):
-            if not system.spontaneous[ci] and system.guards[ci](self.state):
+            if not self._passive[ci] and system.guards[ci](self.state):
                 self._push(ci)
+
+    def write(self, values: dict[int, int]) -> None:
+        """Set plant variables from outside (sensed values) at the current time, and re-examine
+        every command that reads them, exactly as after a firing."""
+        old = self.state
+        new = list(old)
+        for index, value in values.items():
+            new[index] = value
+        new_state = tuple(new)
+        if new_state == old:
+            return
+        self.state = new_state
+        affected = set()
+        for index in values:
+            if old[index] != new_state[index]:
+                affected.update(self.ts.readers[index])
+        guards, scheduled = self.ts.guards, self._scheduled
+        for d in sorted(affected):
+            if self._passive[d]:
+                continue
+            if guards[d](new_state):
+                if not scheduled[d]:
+                    self._push(d)
+            elif scheduled[d]:
+                self._cancel(d)
 
     def inject(self, fault: ScheduledFault) -> None:
         """Add a fault to the schedule while running (the fuzzer's stateful test does)."""

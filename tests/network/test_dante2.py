@@ -85,4 +85,4 @@ def test_sensors_and_actuators_of_section_2(net):
     kinds = Counter(n.kind for n in net.nodes())
     assert kinds[NodeKind.ACTUATOR] == 11  # eight legs, stroke, turn and tether
     assert kinds[NodeKind.SUPERVISOR] == 1
-    assert net.params_of("move_frame")["stroke"] == pytest.approx(0.61)
+    assert net.params_of("move_frame")["stroke"] == pytest.approx(1.22)   # the body advances 0.61 m a step

@@ -1,0 +1,75 @@
+"""Co-simulation on real pybullet: the robot stands, walks on level ground and down a slope,
+and the same run gives the same result in two processes."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import pytest
+
+from conftest import run_gaitnet
+
+pytestmark = pytest.mark.pybullet
+
+
+@pytest.fixture(autouse=True)
+def _pybullet():
+    try:
+        import pybullet  # noqa: F401
+    except ImportError:
+        if os.environ.get("CI"):
+            pytest.fail("pybullet is required in CI; make test installs the cosim extra")
+        pytest.skip("pybullet not installed (pip install pybullet)")
+
+
+def test_the_robot_stands_on_eight_determinate_loads():
+    from plant.physical import PhysicalFramewalker
+    world = PhysicalFramewalker()
+    try:
+        assert {f"leg_joint_{i}" for i in range(8)} | {"stroke", "turn"} == set(world.joints)
+        for leg in range(8):
+            world.hold_leg(leg)
+        world.drive(0.0)
+        for _ in range(480):
+            world.step()
+        r = world.sense()
+        share = world.mass * 9.81 / 8
+        assert all(abs(r.load[leg] - share) < 0.05 * share for leg in range(8))
+        assert abs(r.roll_deg) < 0.5 and abs(r.pitch_deg) < 0.5
+    finally:
+        world.close()
+
+
+def test_walks_on_level_ground_at_the_papers_pace():
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    result = CoSimulation(dante2(), SCENARIOS["flat"]).run(180)
+    assert result.tipped is None and result.violations == []
+    assert result.steps >= 2
+    assert 0.4 <= result.speed_m_per_min <= 0.7          # the paper: 0.51 m/min on average
+
+
+def test_walks_down_a_slope_on_the_tether():
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    result = CoSimulation(dante2(), SCENARIOS["slope"]).run(150)
+    assert result.tipped is None and result.violations == []
+    assert result.steps >= 1 and result.distance_m > 0.5
+    assert result.max_abs_roll_deg < 2 and result.max_abs_pitch_deg < 2
+
+
+def test_same_run_same_result_in_two_processes():
+    runs = []
+    for _ in range(2):
+        result = run_gaitnet("cosim", "--scenario", "flat", "--minutes", "1.5", "--json")
+        assert result.returncode == 0, result.stderr
+        info = json.loads(result.stdout)
+        info.pop("real_time_factor")
+        runs.append(info)
+    assert runs[0] == runs[1]
+
+
+def test_bad_cosim_input_exits_2():
+    result = run_gaitnet("cosim", "--minutes", "-3")
+    assert result.returncode == 2 and "--minutes" in result.stderr and "Traceback" not in result.stderr
