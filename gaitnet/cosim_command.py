@@ -51,9 +51,13 @@ def run_cosim(args: argparse.Namespace) -> int:
         for leg in network.robot.legs:
             inner = leg in list(network.robot.frames.values())[0]
             ax.plot(times, [h[leg] for _, h in result.samples], linestyle=":" if inner else "-", label=f"leg {leg}")
+        for t, leg, reaction in result.bumps:
+            ax.axvline(t / 60, color="#b71c1c", linewidth=0.8)
+            ax.annotate(f"leg {leg} bumps; reflex in {reaction * 1000:.0f} ms", (t / 60, 0.25), fontsize=8,
+                        color="#b71c1c", rotation=90, va="top", ha="right")
         ax.set_xlabel("time (min)")
         ax.set_ylabel("foot height above terrain (m)")
-        ax.set_title(f"{network.name} on {args.scenario}: feet (inner frame dotted), sampled once a second")
+        ax.set_title(f"{network.name} on {args.scenario}: feet (inner frame dotted), events marked")
         ax.legend(ncol=8, fontsize=7)
         save_figure(fig, args.plot)
         info["plot"] = args.plot
@@ -65,6 +69,8 @@ def run_cosim(args: argparse.Namespace) -> int:
               f"pitch within ±{info['max_abs_pitch_deg']}° of the terrain; {info['real_time_factor']}× real time")
         if result.tipped:
             print(f"  {result.tipped}")
+        for t, leg, reaction in result.bumps:
+            print(f"  leg {leg} bumped at {t:.2f} s: lifted and body paused within {reaction * 1000:.0f} ms")
         for v in result.violations:
             print(f"  violation: {v}")
     return FAILS if result.tipped or result.violations else HOLDS

@@ -35,6 +35,7 @@ class Terrain:
     slope_deg: float = 0.0
     cross_slope_deg: float = 0.0
     friction: float = 0.9
+    rocks: tuple[tuple[float, float, float], ...] = ()   # (x, y, height) cubes resting on the surface
 
     def height(self, x: float, y: float) -> float:
         return -math.tan(math.radians(self.slope_deg)) * y + math.tan(math.radians(self.cross_slope_deg)) * x
@@ -72,6 +73,13 @@ class PhysicalFramewalker:
         self.ground = pb.createMultiBody(0, plane, basePosition=[-0.5 * n for n in normal], baseOrientation=tilt,
                                          physicsClientId=c)
         pb.changeDynamics(self.ground, -1, lateralFriction=terrain.friction, physicsClientId=c)
+        self.obstacles = [self.ground]
+        for x, y, size in terrain.rocks:
+            shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[size / 2] * 3, physicsClientId=c)
+            base = [x, y, terrain.height(x, y) + size / 2]
+            rock = pb.createMultiBody(0, shape, basePosition=base, baseOrientation=tilt, physicsClientId=c)
+            pb.changeDynamics(rock, -1, lateralFriction=terrain.friction, physicsClientId=c)
+            self.obstacles.append(rock)
         with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
             handle.write(urdf(robot))
             path = handle.name
@@ -166,11 +174,17 @@ class PhysicalFramewalker:
         pb, c = self.pb, self.client
         r = Readings()
         for leg, j in self.leg_joint.items():
-            normal = lateral = 0.0
-            for point in pb.getContactPoints(self.body, self.ground, linkIndexA=j, physicsClientId=c):
-                normal += point[9]
-                lateral += math.hypot(point[10], point[12])
-            r.load[leg], r.lateral[leg] = normal, lateral
+            force = [0.0, 0.0, 0.0]
+            for obstacle in self.obstacles:
+                for point in pb.getContactPoints(self.body, obstacle, linkIndexA=j, physicsClientId=c):
+                    # the force on the foot: normal force along the contact normal plus both frictions
+                    for magnitude, direction in ((point[9], point[7]), (point[10], point[11]), (point[12], point[13])):
+                        for axis in range(3):
+                            force[axis] += magnitude * direction[axis]
+            n = self.ground_normal
+            vertical = sum(f * k for f, k in zip(force, n))
+            r.load[leg] = vertical
+            r.lateral[leg] = math.sqrt(max(0.0, sum(f * f for f in force) - vertical * vertical))
             state = pb.getLinkState(self.body, j, computeForwardKinematics=True, physicsClientId=c)
             # the foot is the sphere at the bottom of the leg link; its height is measured along
             # the terrain's normal, from the terrain surface to the bottom of the sphere

@@ -45,6 +45,9 @@ class Scenario:
 SCENARIOS = {
     "flat": Scenario("flat", Terrain("flat"), "level ground"),
     "slope": Scenario("slope", Terrain("slope", slope_deg=20.0), "a 20° descent with the tether paid out"),
+    # a 0.2 m rock in the path of inner leg 0, which skims 0.15 m above the ground (Figure 4)
+    "leg-bump": Scenario("leg-bump", Terrain("flat", rocks=((-0.6, 1.05, 0.2),)),
+                         "a raised leg hits a rock while the body advances"),
 }
 
 
@@ -60,6 +63,7 @@ class CosimResult:
     violations: list[str]
     real_time_factor: float
     samples: list[tuple[float, dict[int, float]]] = field(default_factory=list)
+    bumps: list[tuple[float, int, float]] = field(default_factory=list)  # (time, leg, reaction s)
 
     @property
     def speed_m_per_min(self) -> float:
@@ -70,7 +74,9 @@ class CosimResult:
                 "distance_m": round(self.distance_m, 3), "speed_m_per_min": round(self.speed_m_per_min, 3),
                 "steps": self.steps, "max_abs_roll_deg": round(self.max_abs_roll_deg, 2),
                 "max_abs_pitch_deg": round(self.max_abs_pitch_deg, 2), "tipped": self.tipped,
-                "violations": self.violations, "real_time_factor": round(self.real_time_factor, 1)}
+                "violations": self.violations, "real_time_factor": round(self.real_time_factor, 1),
+                "bumps": [{"t": round(t, 3), "leg": leg, "reaction_s": round(dt, 4)} for t, leg, dt in self.bumps],
+                "bump_reaction_s_max": round(max((dt for _, _, dt in self.bumps), default=0.0), 4) if self.bumps else None}
 
 
 class CoSimulation:
@@ -165,6 +171,8 @@ class CoSimulation:
         max_roll = max_pitch = 0.0
         tipped, violations = None, []
         samples = []
+        bumps: list[tuple[float, int, float]] = []
+        touching: dict[int, float] = {}     # leg -> time its lateral load first passed the threshold
         senses = int(seconds * SENSING_HZ)
         for k in range(senses):
             r = w.sense()
@@ -172,25 +180,36 @@ class CoSimulation:
             if abs(r.roll_deg) > 30 or abs(r.pitch_deg) > 30:
                 tipped = f"tipped over at {k / SENSING_HZ:.1f} s (roll {r.roll_deg:.1f}°, pitch {r.pitch_deg:.1f}°)"
                 break
+            now = k / SENSING_HZ
+            for leg in self.legs:
+                if r.lateral[leg] > self.bump_force and r.foot_height[leg] > 0.04:
+                    touching.setdefault(leg, now)
+                elif leg in touching and r.lateral[leg] <= self.bump_force:
+                    del touching[leg]
             engine.write(self.quantize(r))
             engine.run(until=(k + 1) * ticks_per_sense)
             state = engine.state
+            # the reflex has reacted once the leg is commanded up and the drive is off
+            for leg, since in list(touching.items()):
+                moving = any(adv(state) for adv in self.advance.values())
+                if self.up[leg](state) and not moving and not any(b[1] == leg and b[0] == since for b in bumps):
+                    bumps.append((since, leg, now + 1 / SENSING_HZ - since))
             for name, holds in self.monitors:
                 if not holds(state):
                     text = f"{name} at {k / SENSING_HZ:.2f} s"
                     if not any(v.startswith(name) for v in violations):
                         violations.append(text)
-            if k % SENSING_HZ == 0:
+            if k % 12 == 0:                       # 10 Hz samples for plots
                 samples.append((k / SENSING_HZ, dict(r.foot_height)))
-                if progress is not None:
-                    progress(k / SENSING_HZ, seconds)
+            if k % SENSING_HZ == 0 and progress is not None:
+                progress(k / SENSING_HZ, seconds)
             self.actuate(state, r)
             for _ in range(per_sense):
                 w.step()
         elapsed = time.perf_counter() - wall
         simulated = (k + 1) / SENSING_HZ if senses else 0.0
         result = CosimResult(self.scenario.name, simulated, w.body_midpoint_y() - start_y, engine.steps, max_roll,
-                             max_pitch, tipped, violations, simulated / max(elapsed, 1e-9), samples)
+                             max_pitch, tipped, violations, simulated / max(elapsed, 1e-9), samples, bumps)
         w.close()
         return result
 

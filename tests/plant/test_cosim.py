@@ -59,6 +59,17 @@ def test_walks_down_a_slope_on_the_tether():
     assert result.max_abs_roll_deg < 2 and result.max_abs_pitch_deg < 2
 
 
+def test_a_rock_bumps_a_raised_leg_and_the_reflex_answers_within_half_a_second(tmp_path):
+    result = run_gaitnet("cosim", "--scenario", "leg-bump", "--minutes", "0.9", "--json",
+                         "--plot", str(tmp_path / "bump.png"))
+    assert result.returncode == 0, result.stdout + result.stderr
+    info = json.loads(result.stdout)
+    assert [b["leg"] for b in info["bumps"]] == [0]
+    assert info["bump_reaction_s_max"] < 0.5             # the paper: under 0.5 s (Figure 4)
+    assert not info["tipped"] and not info["violations"]
+    assert (tmp_path / "bump.png").read_bytes()[:4] == b"\x89PNG"
+
+
 def test_same_run_same_result_in_two_processes():
     runs = []
     for _ in range(2):
