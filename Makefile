@@ -26,16 +26,14 @@ demo: setup
 	$(BIN)/gaitnet render -o $(OUT)/dante2.svg
 	$(BIN)/gaitnet render --focus 'free_foot[0]' -o $(OUT)/free_foot.svg
 	$(BIN)/gaitnet render --focus raise_legs -o $(OUT)/raise_legs.svg
-	$(BIN)/gaitnet simulate --seconds 600 -o $(OUT)/walk.jsonl --plot $(OUT)/walk.png
 	$(BIN)/gaitnet simulate --seconds 200 --fault slip@5:30 --fault bump@6:100 \
 	  -o $(OUT)/slip-and-bump.jsonl --plot $(OUT)/slip-and-bump.png
 	$(BIN)/gaitnet replay $(OUT)/slip-and-bump.jsonl
 	@# exit 1 means a property fails (gait-order does; docs/verification.md): that is a result, not an error
 	$(BIN)/gaitnet check --faults 2 --counterexample $(OUT)/gait-order.jsonl; test $$? -le 1
 	$(BIN)/gaitnet replay $(OUT)/gait-order.jsonl
-	$(BIN)/gaitnet cosim --scenario slope --minutes 5 --plot $(OUT)/cosim-slope.png
-	$(BIN)/gaitnet fuzz --seconds 20 --property frame-safety --property leg-exclusion --save $(OUT)/fuzz
-	@echo "demo: diagrams, traces and plots written to $(OUT)/ (open $(OUT)/dante2.svg and $(OUT)/slip-and-bump.png)"
+	$(BIN)/gaitnet report -o $(OUT)/report
+	@echo "demo: open $(OUT)/report/index.html in a browser (diagrams, traces and plots are in $(OUT)/)"
 
 # pytest exits 5 when it collects no test; that is not a failure of the suite.
 test: setup

@@ -22,6 +22,7 @@ from .network_commands import run_export, run_render, run_validate
 from .check_command import add_check_arguments, run_check
 from .cosim_command import add_cosim_arguments, run_cosim
 from .fuzz_command import add_fuzz_arguments, run_fuzz
+from .report import add_report_arguments, run_report
 from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
 DESCRIPTION = """\
@@ -82,6 +83,10 @@ examples:
   gaitnet cosim --scenario slope --plot slope.png      # down a 20° slope, tether paid out
 the network decides, pybullet is the plant; exit 1 when the robot tips or a safety monitor fails.
 (early version: see docs/cosim.md for what is and is not modelled yet)""",
+    "report": """\
+examples:
+  gaitnet report -o report          # the whole job on Dante II; open report/index.html
+  gaitnet report my.yaml --quick    # a smaller run on your own network""",
     "replay": """\
 examples:
   gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
@@ -134,6 +139,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = command("cosim", "co-simulate the network driving the pybullet framewalker", run_cosim)
     add_cosim_arguments(p)
+
+    p = command("report", "render, check, simulate, fuzz and co-simulate, written as one HTML report", run_report)
+    add_report_arguments(p)
 
     p = sub.add_parser("replay", help="re-execute a trace and check that every line matches",
                        description="re-execute a trace and check that every line matches",

@@ -67,45 +67,52 @@ def system(network, links: str, faults: int):
                            CompileOptions(links=links, faults=faults, fault_kinds=KINDS))
 
 
-def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[str]]:
-    net = dante2()
-    rows, figures = [], []
-    drawn = set()
-    header = "| property | " + " | ".join(f"{links}, {f} fault{'s' if f != 1 else ''}"
-                                           for links in ("atomic", "delayed") for f in (0, 1, 2)) + " |"
-    rows += [header, "|" + "---|" * 7]
+def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, budgets=(0, 1, 2),
+                 modes=("atomic", "delayed")) -> tuple[list[str], dict[str, list[str]], list[dict]]:
+    """Every library property under each link mode and fault budget: column titles, one text per
+    cell, and the first counterexample of each failing property drawn into ``out/image_dir``."""
+    columns = [f"{links}, {f} fault{'s' if f != 1 else ''}" for links in modes for f in budgets]
     cells: dict[str, list[str]] = {n: [] for n in DEFAULT}
-    for links in ("atomic", "delayed"):
-        for faults in (0, 1, 2):
+    figures: list[dict] = []
+    drawn = set()
+    for links in modes:
+        for faults in budgets:
             start = time.perf_counter()
-            ts = system(net, links, faults)
-            props = [library_property(n, net, ts) for n in DEFAULT]
+            ts = system(network, links, faults)
+            props = [library_property(n, network, ts) for n in DEFAULT]
             limit = None if links == "atomic" else delayed_states
-            symmetry = leg_symmetry(net, ts, [p for p in props if p.kind != "liveness"])
-            report = check(ts, props, Limits(max_states=limit), None, symmetry, set(step_commands(ts, net)))
+            symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
+            report = check(ts, props, Limits(max_states=limit), None, symmetry, set(step_commands(ts, network)))
             log(f"  {links} links, {faults} faults: {report.states:,} states, {time.perf_counter() - start:.1f} s")
             for r in report.results:
                 if r.holds is True:
-                    text = "holds"
-                    if r.worst_seconds is not None:
-                        text += f" (worst {r.worst_seconds:g} s)"
+                    text = "holds" + (f" (worst {r.worst_seconds:g} s)" if r.worst_seconds is not None else "")
                 elif r.holds is False:
-                    text = f"**fails** ({r.depth} steps)"
+                    text = f"fails ({r.depth} steps)"
                     key = (r.name, links)
                     if key not in drawn:
                         drawn.add(key)
-                        image = f"images/cex-{r.name}-{links}.png"
-                        plot_path(net, ts, r.path, out / image,
+                        image = f"{image_dir}/cex-{r.name}-{links}.png"
+                        plot_path(network, ts, r.path, out / image,
                                   f"{r.name} fails, {links} links, fault budget {faults}", r.loop_start)
-                        steps = "; ".join(ts.commands[c].name for c, _ in r.path[1:])
-                        figures += [f"### {r.name}, {links} links (fault budget {faults})", "",
-                                    FAILURE_MEANING.get(key, ""), "", f"![counterexample to {r.name}]({image})", "",
-                                    f"Steps: {steps}.", ""]
+                        figures.append({"property": r.name, "links": links, "faults": faults, "image": image,
+                                        "meaning": FAILURE_MEANING.get(key, ""),
+                                        "steps": [ts.commands[c].name for c, _ in r.path[1:]]})
                 else:
                     text = f"not violated in {report.states:,} states"
                 cells[r.name].append(text)
+    return columns, cells, figures
+
+
+def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[str]]:
+    columns, cells, drawn = verdict_grid(dante2(), out, "images", delayed_states, log)
+    rows = ["| property | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
     for name in DEFAULT:
-        rows.append(f"| `{name}` | " + " | ".join(cells[name]) + " |")
+        rows.append(f"| `{name}` | " + " | ".join(t.replace("fails", "**fails**") for t in cells[name]) + " |")
+    figures = []
+    for f in drawn:
+        figures += [f"### {f['property']}, {f['links']} links (fault budget {f['faults']})", "", f["meaning"], "",
+                    f"![counterexample to {f['property']}]({f['image']})", "", f"Steps: {'; '.join(f['steps'])}.", ""]
     return rows, figures
 
 

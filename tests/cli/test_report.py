@@ -1,0 +1,62 @@
+"""The report: one folder, one page, every image it names present, the verdict table there."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from conftest import run_gaitnet
+
+pytestmark = pytest.mark.slow
+
+
+def test_quick_report_on_dante2(tmp_path):
+    out = tmp_path / "report"
+    result = run_gaitnet("report", "-o", str(out), "--quick")
+    assert result.returncode == 0, result.stderr
+    page = (out / "index.html").read_text()
+    assert "id='verdicts'" in page and "frame-safety" in page and "gait-order" in page
+    images = re.findall(r"src='([^']+)'", page)
+    assert "wiring.svg" in images and "simulation.png" in images
+    assert any(i.startswith("images/cex-") for i in images)
+    for image in images:
+        assert (out / image).stat().st_size > 1000, image
+        assert not image.startswith(("http:", "https:", "/"))     # self-contained
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["simulation"]["steps"] >= 7
+    assert summary["verdicts"]["cells"]["frame-safety"][0] == "holds"
+    assert summary["fuzzing"]["schedules"] > 100
+
+
+def test_report_on_the_example_network(tmp_path):
+    from conftest import ROOT
+    out = tmp_path / "hex"
+    result = run_gaitnet("report", str(ROOT / "examples" / "hexapod.yaml"), "-o", str(out), "--quick")
+    assert result.returncode == 0, result.stderr
+    assert "hexapod" in (out / "index.html").read_text()
+
+
+def test_the_report_opens_in_a_real_browser(tmp_path):
+    import shutil
+    import subprocess
+    from conftest import ROOT, need_binary
+    browser = need_binary("chromium", "chromium")
+    out = tmp_path / "report"
+    assert run_gaitnet("report", "-o", str(out), "--quick").returncode == 0
+    flags = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+             "--disable-background-networking", "--disable-component-update", "--disable-sync",
+             f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000"]
+    dom = subprocess.run(flags + ["--dump-dom", (out / "index.html").as_uri()], capture_output=True, text=True,
+                         timeout=120).stdout
+    assert "id=\"verdicts\"" in dom and "frame-safety" in dom
+    loaded = re.search(r'data-images="(\d+)/(\d+)"', dom)
+    assert loaded and loaded.group(1) == loaded.group(2) and int(loaded.group(2)) >= 4
+    shot = tmp_path / "report.png"
+    subprocess.run(flags + ["--window-size=1200,2400", f"--screenshot={shot}", (out / "index.html").as_uri()],
+                   capture_output=True, timeout=120)
+    assert shot.read_bytes()[:4] == b"\x89PNG"
+    artifacts = ROOT / "out" / "test-artifacts"
+    artifacts.mkdir(parents=True, exist_ok=True)
+    shutil.copy(shot, artifacts / "report.png")      # kept for a person to look at
