@@ -22,6 +22,7 @@ from .network_commands import run_export, run_render, run_validate
 from .check_command import add_check_arguments, run_check
 from .cosim_command import add_cosim_arguments, run_cosim
 from .fuzz_command import add_fuzz_arguments, run_fuzz
+from .regress_command import add_regress_arguments, run_regress
 from .report import add_report_arguments, run_report
 from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
@@ -87,6 +88,12 @@ the network decides, pybullet is the plant; exit 1 when the robot tips or a safe
 examples:
   gaitnet report -o report          # the whole job on Dante II; open report/index.html
   gaitnet report my.yaml --quick    # a smaller run on your own network""",
+    "regress": """\
+examples:
+  gaitnet regress                       # every scenario against its golden metrics
+  gaitnet regress my.yaml --scenario flat
+  gaitnet regress --update-golden       # after a deliberate change
+exit status: 0 within tolerance, 1 a metric drifted, 2 bad input.""",
     "replay": """\
 examples:
   gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
@@ -142,6 +149,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = command("report", "render, check, simulate, fuzz and co-simulate, written as one HTML report", run_report)
     add_report_arguments(p)
+
+    p = command("regress", "compare co-simulation scenarios with their golden metrics", run_regress)
+    add_regress_arguments(p)
 
     p = sub.add_parser("replay", help="re-execute a trace and check that every line matches",
                        description="re-execute a trace and check that every line matches",

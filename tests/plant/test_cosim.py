@@ -84,3 +84,16 @@ def test_same_run_same_result_in_two_processes():
 def test_bad_cosim_input_exits_2():
     result = run_gaitnet("cosim", "--minutes", "-3")
     assert result.returncode == 2 and "--minutes" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_regress_passes_on_the_built_in_network_and_fails_when_a_parameter_changes(tmp_path):
+    result = run_gaitnet("regress", "--scenario", "flat", "--scenario", "leg-bump", "--json")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert json.loads(result.stdout)["passed"]
+    from network import dante2, dumps
+    from verify.mutation import with_params
+    slower = tmp_path / "slower.yaml"
+    slower.write_text(dumps(with_params(dante2(), "move_frame", speed=0.015)))   # a 20 % slower drive
+    result = run_gaitnet("regress", str(slower), "--scenario", "flat")
+    assert result.returncode == 1
+    assert "REGRESSED" in result.stdout and "speed_m_per_min" in result.stdout

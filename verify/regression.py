@@ -1,0 +1,57 @@
+"""Co-simulation regression: every scenario against stored golden metrics, with tolerances.
+
+A golden is the metrics of one scenario run for a fixed time on the built-in
+network. ``compare`` lists every metric that drifted beyond its tolerance; a
+changed behavior parameter that changes how the robot walks shows up here.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+GOLDEN_PATH = Path(__file__).with_name("data") / "cosim-goldens.json"
+RUNS = {"flat": 3.0, "slope": 3.0, "leg-bump": 0.9}   # simulated minutes per scenario
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    metric: str
+    relative: float = 0.0   # allowed |got - golden| / |golden|
+    absolute: float = 0.0   # allowed |got - golden|
+
+
+TOLERANCES = (
+    Tolerance("speed_m_per_min", relative=0.05),
+    Tolerance("distance_m", relative=0.05),
+    Tolerance("steps", absolute=0),
+    Tolerance("max_abs_roll_deg", absolute=1.0),
+    Tolerance("max_abs_pitch_deg", absolute=1.0),
+    Tolerance("bump_reaction_s_max", absolute=0.05),
+)
+
+
+def load_goldens(path: Path = GOLDEN_PATH) -> dict:
+    return json.loads(path.read_text()) if path.exists() else {}
+
+
+def compare(scenario: str, got: dict, golden: dict) -> list[str]:
+    """Every drift beyond tolerance, in words (empty when the run matches its golden)."""
+    drifts = []
+    for key in ("tipped",):
+        if bool(got.get(key)) != bool(golden.get(key)):
+            drifts.append(f"{scenario}: tipped is {got.get(key)!r}, golden {golden.get(key)!r}")
+    if len(got.get("violations", [])) != len(golden.get("violations", [])):
+        drifts.append(f"{scenario}: violations {got.get('violations')}, golden {golden.get('violations')}")
+    for tol in TOLERANCES:
+        a, b = got.get(tol.metric), golden.get(tol.metric)
+        if a is None and b is None:
+            continue
+        if a is None or b is None:
+            drifts.append(f"{scenario}: {tol.metric} is {a}, golden {b}")
+            continue
+        allowed = max(tol.absolute, tol.relative * abs(b))
+        if abs(a - b) > allowed + 1e-12:
+            drifts.append(f"{scenario}: {tol.metric} {a} differs from golden {b} by more than {allowed:g}")
+    return drifts
