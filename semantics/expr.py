@@ -171,47 +171,79 @@ def reads(e: Expr) -> frozenset[int]:
         x = stack.pop()
         if isinstance(x, Var):
             out.add(x.index)
-        elif isinstance(x, Not):
-            stack.append(x.arg)
-        elif isinstance(x, (And, Or)):
-            stack.extend(x.args)
-        elif isinstance(x, (Cmp, Arith)):
-            stack.extend((x.left, x.right))
-        elif isinstance(x, Ite):
-            stack.extend((x.cond, x.then, x.other))
+        else:
+            stack.extend(children(x))
     return frozenset(out)
+
+
+class PythonSource:
+    """Turns expressions into Python source over the state tuple ``s``.
+
+    Subexpressions listed in ``shared`` are computed once into locals named ``x0``, ``x1``...;
+    their assignments collect in ``lines`` in dependency order (the successor function puts
+    them before its tests). With nothing shared this is plain translation (``to_python``).
+    """
+
+    def __init__(self, shared: frozenset | set = frozenset()) -> None:
+        self.shared = shared
+        self.names: dict[Expr, str] = {}
+        self.lines: list[str] = []
+
+    def value(self, e: Expr) -> str:
+        """Source for ``e`` as an integer-valued expression."""
+        if e in self.names:
+            return self.names[e]
+        if isinstance(e, Const):
+            return str(int(e.value))
+        if isinstance(e, Var):
+            return f"s[{int(e.index)}]"
+        if isinstance(e, Not):
+            text = f"(not {self.truth(e.arg)})"
+        elif isinstance(e, And):
+            text = "(" + " and ".join(self.truth(a) for a in e.args) + ")"
+        elif isinstance(e, Or):
+            text = "(" + " or ".join(self.truth(a) for a in e.args) + ")"
+        elif isinstance(e, Cmp):
+            assert e.op in CMP_OPS
+            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
+        elif isinstance(e, Arith):
+            assert e.op in ("+", "-")
+            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
+        elif isinstance(e, Ite):
+            text = f"({self.value(e.then)} if {self.truth(e.cond)} else {self.value(e.other)})"
+        else:
+            raise TypeError(f"not an expression: {e!r}")
+        if e in self.shared:
+            name = f"x{len(self.names)}"
+            self.lines.append(f"    {name} = {text}")
+            self.names[e] = name
+            return name
+        return text
+
+    def truth(self, e: Expr) -> str:
+        """Source whose value is a Python bool, so 'and'/'or' yield 0 or 1 and never an operand."""
+        if isinstance(e, (Not, And, Or, Cmp)):
+            return self.value(e)
+        if isinstance(e, Const):
+            return "True" if e.value else "False"
+        return f"({self.value(e)} != 0)"
 
 
 def to_python(e: Expr) -> str:
     """Python source for ``e`` over the state tuple ``s`` (values, not just truth)."""
-    if isinstance(e, Const):
-        return str(int(e.value))
-    if isinstance(e, Var):
-        return f"s[{int(e.index)}]"
+    return PythonSource().value(e)
+
+
+def children(e: Expr) -> tuple[Expr, ...]:
     if isinstance(e, Not):
-        return f"(not {_py_truth(e.arg)})"
-    if isinstance(e, And):
-        return "(" + " and ".join(_py_truth(a) for a in e.args) + ")"
-    if isinstance(e, Or):
-        return "(" + " or ".join(_py_truth(a) for a in e.args) + ")"
-    if isinstance(e, Cmp):
-        assert e.op in CMP_OPS
-        return f"({to_python(e.left)} {e.op} {to_python(e.right)})"
-    if isinstance(e, Arith):
-        assert e.op in ("+", "-")
-        return f"({to_python(e.left)} {e.op} {to_python(e.right)})"
+        return (e.arg,)
+    if isinstance(e, (And, Or)):
+        return e.args
+    if isinstance(e, (Cmp, Arith)):
+        return (e.left, e.right)
     if isinstance(e, Ite):
-        return f"({to_python(e.then)} if {_py_truth(e.cond)} else {to_python(e.other)})"
-    raise TypeError(f"not an expression: {e!r}")
-
-
-def _py_truth(e: Expr) -> str:
-    """Source whose value is a Python bool, so 'and'/'or' yield 0 or 1 and never an operand."""
-    if isinstance(e, (Not, And, Or, Cmp)):
-        return to_python(e)
-    if isinstance(e, Const):
-        return "True" if e.value else "False"
-    return f"({to_python(e)} != 0)"
+        return (e.cond, e.then, e.other)
+    return ()
 
 
 def evaluate(e: Expr, s: tuple[int, ...]) -> int:

@@ -16,77 +16,27 @@ from __future__ import annotations
 from collections import Counter
 from typing import Callable, Sequence
 
-from .expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from .expr import Const, Expr, PythonSource, Var, children
 
 
-def _children(e: Expr) -> tuple[Expr, ...]:
-    if isinstance(e, Not):
-        return (e.arg,)
-    if isinstance(e, (And, Or)):
-        return e.args
-    if isinstance(e, (Cmp, Arith)):
-        return (e.left, e.right)
-    if isinstance(e, Ite):
-        return (e.cond, e.then, e.other)
-    return ()
-
-
-class _Emitter:
-    def __init__(self, roots: Sequence[Expr]) -> None:
-        counts: Counter = Counter()
-        stack = list(roots)
-        while stack:
-            e = stack.pop()
-            if isinstance(e, (Var, Const)):
-                continue
-            counts[e] += 1
-            if counts[e] == 1:
-                stack.extend(_children(e))
-        self.shared = {e for e, n in counts.items() if n > 1}
-        self.names: dict[Expr, str] = {}
-        self.lines: list[str] = []
-
-    def value(self, e: Expr) -> str:
-        """Source for ``e`` as an integer-valued expression, hoisting shared subtrees."""
-        if e in self.names:
-            return self.names[e]
-        if isinstance(e, Const):
-            return str(int(e.value))
-        if isinstance(e, Var):
-            return f"s[{int(e.index)}]"
-        if isinstance(e, Not):
-            text = f"(not {self.truth(e.arg)})"
-        elif isinstance(e, And):
-            text = "(" + " and ".join(self.truth(a) for a in e.args) + ")"
-        elif isinstance(e, Or):
-            text = "(" + " or ".join(self.truth(a) for a in e.args) + ")"
-        elif isinstance(e, Cmp):
-            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
-        elif isinstance(e, Arith):
-            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
-        elif isinstance(e, Ite):
-            text = f"({self.value(e.then)} if {self.truth(e.cond)} else {self.value(e.other)})"
-        else:
-            raise TypeError(f"not an expression: {e!r}")
-        if e in self.shared:
-            name = f"x{len(self.names)}"
-            self.lines.append(f"    {name} = {text}")
-            self.names[e] = name
-            return name
-        return text
-
-    def truth(self, e: Expr) -> str:
-        if isinstance(e, (Not, And, Or, Cmp)):
-            return self.value(e)
-        if isinstance(e, Const):
-            return "True" if e.value else "False"
-        return f"({self.value(e)} != 0)"
+def _shared(roots: Sequence[Expr]) -> set[Expr]:
+    """Subexpressions (other than variables and constants) that occur more than once."""
+    counts: Counter = Counter()
+    stack = list(roots)
+    while stack:
+        e = stack.pop()
+        if isinstance(e, (Var, Const)):
+            continue
+        counts[e] += 1
+        if counts[e] == 1:
+            stack.extend(children(e))
+    return {e for e, n in counts.items() if n > 1}
 
 
 def successor_function(guards: Sequence[Expr], assigns: Sequence[dict[int, Expr]], urgent: Sequence[bool],
                        width: int) -> Callable[[tuple[int, ...]], list[tuple[int, tuple[int, ...]]]]:
     roots = list(guards) + [v for a in assigns for v in a.values()]
-    em = _Emitter(roots)
+    em = PythonSource(_shared(roots))
     tests = [em.truth(g) for g in guards]
     body = list(em.lines)
     em.lines = []
