@@ -9,7 +9,7 @@ import sys
 from semantics.errors import SemanticsError
 
 from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments
+from .loading import network_from_arguments, require_pybullet
 
 
 def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
@@ -22,10 +22,7 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run_cosim(args: argparse.Namespace) -> int:
-    import importlib.util
-    if importlib.util.find_spec("pybullet") is None:
-        raise SemanticsError("co-simulation needs pybullet", entry="cosim",
-                             fix="pip install pybullet (make test and make demo install it)")
+    require_pybullet("cosim")
     from verify.cosim import SCENARIOS, CoSimulation
     if not 0 < args.minutes <= 600:
         raise SemanticsError("--minutes must be between 0 and 600", entry="--minutes", fix="e.g. --minutes 5")

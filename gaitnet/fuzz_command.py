@@ -13,7 +13,7 @@ from semantics.compile import CompileOptions
 from semantics.errors import SemanticsError
 from verify.checker import Limits, check
 from verify.fuzzing import PROFILES, FuzzTarget, campaign
-from verify.properties import DEFAULT, library_property
+from verify.properties import DEFAULT
 
 from . import __version__
 from .exitcodes import FAILS, HOLDS
@@ -60,9 +60,7 @@ def run_fuzz(args: argparse.Namespace) -> int:
                                  fix=f"fuzz one of: {', '.join(FUZZABLE)}")
     options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds or ("slip",))
     plant = AbstractFramewalker(network)
-    probe_target = FuzzTarget(network, plant, options, [], args.horizon)
-    properties = [library_property(n, network, probe_target.ts) for n in names]
-    target = FuzzTarget(network, plant, options, properties, args.horizon)
+    target = FuzzTarget.for_names(network, plant, options, names, args.horizon)
     tty = sys.stderr.isatty() and not args.json
 
     def progress(report) -> None:

@@ -35,3 +35,16 @@ def fault_kinds_from(text: str) -> tuple[str, ...]:
             raise SemanticsError(f"unknown fault kind '{kind}'", entry="--fault-kinds",
                                  fix=f"use some of: {', '.join(FAULT_KINDS)}")
     return kinds
+
+
+def has_pybullet() -> bool:
+    import importlib.util
+    return importlib.util.find_spec("pybullet") is not None
+
+
+def require_pybullet(what: str) -> None:
+    """Co-simulation needs pybullet; without it, say how to get it (exit 2, no traceback)."""
+    if not has_pybullet():
+        from semantics.errors import SemanticsError
+        raise SemanticsError(f"{what} needs pybullet", entry=what,
+                             fix="pip install pybullet (make test and make demo install it)")

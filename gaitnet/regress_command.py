@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import sys
 
 from network import write_atomic
-from semantics.errors import SemanticsError
 
 from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments
+from .loading import network_from_arguments, require_pybullet
 
 
 def add_regress_arguments(p: argparse.ArgumentParser) -> None:
@@ -23,9 +21,7 @@ def add_regress_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run_regress(args: argparse.Namespace) -> int:
-    if importlib.util.find_spec("pybullet") is None:
-        raise SemanticsError("regression runs the co-simulation, which needs pybullet", entry="regress",
-                             fix="pip install pybullet")
+    require_pybullet("regress")
     from verify.cosim import SCENARIOS, CoSimulation
     from verify.regression import GOLDEN_PATH, RUNS, compare, load_goldens
     network = network_from_arguments(args)

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import html
-import importlib.util
 import json
 import sys
 import time
@@ -28,7 +27,7 @@ from semantics.trace import run_traced
 
 from . import __version__
 from .exitcodes import HOLDS
-from .loading import network_from_arguments
+from .loading import has_pybullet, network_from_arguments
 from .plots import plot_run
 from .verification_doc import MEANING, verdict_grid
 
@@ -108,11 +107,8 @@ def build_report(network, out: Path, quick: bool, log) -> dict:
 
         log("fuzzing")
         from verify.fuzzing import FuzzTarget, campaign
-        from verify.properties import library_property
-        options = CompileOptions(faults=2)
-        target = FuzzTarget(network, plant, options, [], 150.0)
         names = ("frame-safety", "leg-exclusion", "static-stability", "bump-response")
-        target = FuzzTarget(network, plant, options, [library_property(n, network, target.ts) for n in names], 150.0)
+        target = FuzzTarget.for_names(network, plant, CompileOptions(faults=2), names, 150.0)
         fz = campaign(target, seconds=5 if quick else 20, seed=0)
         summary["fuzzing"] = {"schedules": fz.runs, "schedules_per_second": round(fz.rate),
                               "distinct_states": len(fz.visited), "violated": fz.violated}
@@ -123,7 +119,7 @@ def build_report(network, out: Path, quick: bool, log) -> dict:
                         f"<td>{len(fz.visited):,}</td><td>{found}</td></tr></table>")
 
     is_dante = {"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
-    if is_dante and importlib.util.find_spec("pybullet") is not None:
+    if is_dante and has_pybullet():
         from verify.cosim import SCENARIOS, CoSimulation
         rows, plots = [], []
         for name, minutes in (("flat", 1.5 if quick else 3.0), ("leg-bump", 0.9)):

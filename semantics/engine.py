@@ -133,15 +133,19 @@ class Engine:
         for index in values:
             if old[index] != new_state[index]:
                 affected.update(self.ts.readers[index])
-        guards, scheduled = self.ts.guards, self._scheduled
-        for d in sorted(affected):
-            if self._passive[d]:
-                continue
-            if guards[d](new_state):
+        self._reexamine([d for d in sorted(affected) if not self._passive[d]], new_state)
+
+    def _reexamine(self, commands, state: tuple[int, ...]) -> None:
+        """After ``state`` changed: schedule each of ``commands`` that became enabled, cancel
+        each that is no longer (a command that stays enabled keeps its original due time)."""
+        guards, scheduled, version, push = self.ts.guards, self._scheduled, self._version, self._push
+        for d in commands:
+            if guards[d](state):
                 if not scheduled[d]:
-                    self._push(d)
+                    push(d)
             elif scheduled[d]:
-                self._cancel(d)
+                version[d] += 1
+                scheduled[d] = False
 
     def inject(self, fault: ScheduledFault) -> None:
         """Add a fault to the schedule while running (the fuzzer's stateful test does)."""
@@ -178,14 +182,7 @@ class Engine:
             changed = tuple((i, new[i]) for i in ts.writes[ci] if new[i] != old[i])
             if self.on_event(Event(self.events, self.now, ci, changed, pick, among), new):
                 self.stopped = True
-        guards, push, version = ts.guards, self._push, self._version
-        for d in self._dependents[ci]:
-            if guards[d](new):
-                if not scheduled[d]:
-                    push(d)
-            elif scheduled[d]:
-                version[d] += 1
-                scheduled[d] = False
+        self._reexamine(self._dependents[ci], new)
 
     def _urgent_pending(self) -> bool:
         """Is an urgent command due now? Faults wait for it, as in the untimed view."""

@@ -73,6 +73,18 @@ class FuzzTarget:
         self.until = round(horizon * self.ts.ticks_per_second)
         self.steps = step_commands(self.ts, network)
 
+    @classmethod
+    def for_names(cls, network: Network, plant: PlantModel, options: CompileOptions, names: Sequence[str],
+                  horizon: float) -> "FuzzTarget":
+        """A target monitoring the library properties ``names``, compiled once."""
+        from .properties import library_property
+        target = cls(network, plant, options, [], horizon)
+        target.properties = [library_property(n, network, target.ts) for n in names]
+        target.deadlock = any(p.kind == "deadlock" for p in target.properties)
+        target.properties = [p for p in target.properties if p.expr is not None]
+        target.monitors = [(p.name, guard_function(p.expr, p.name)) for p in target.properties]
+        return target
+
     def _violation(self, state) -> str | None:
         for name, holds in self.monitors:
             if not holds(state):

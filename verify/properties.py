@@ -54,9 +54,14 @@ def _behaviors(network: Network, type_name: str) -> list:
     return [b for b in network.behaviors() if b.type == type_name]
 
 
+def body_motion(ts: TransitionSystem) -> Expr:
+    """Some behavior commands the drive or the turn drive to move a frame."""
+    return any_of(e for n, e in ts.observables.items()
+                  if n.startswith(("commands.drive.advance_", "commands.turn_drive.advance_")))
+
+
 def frame_safety(network: Network, ts: TransitionSystem) -> Expr:
-    motion = any_of(e for n, e in ts.observables.items()
-                    if n.startswith(("commands.drive.advance_", "commands.turn_drive.advance_")))
+    motion = body_motion(ts)
     hazards = []
     for ff in _behaviors(network, "free_foot"):
         leg = ff.leg
@@ -125,8 +130,7 @@ def gait_order(network: Network, ts: TransitionSystem) -> Expr:
 def bump_response(network: Network, ts: TransitionSystem) -> Expr:
     """In the state a recovering leg is bumped, its free foot is freeing, the leg is commanded up
     and the body is not commanded to move: the reaction starts at once."""
-    motion = any_of(e for n, e in ts.observables.items()
-                    if n.startswith(("commands.drive.advance_", "commands.turn_drive.advance_")))
+    motion = body_motion(ts)
     clauses = []
     for ff in _behaviors(network, "free_foot"):
         leg = ff.leg
