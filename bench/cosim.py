@@ -31,7 +31,7 @@ def main() -> int:
     world = PhysicalFramewalker(SCENARIOS[args.scenario].terrain)
     for leg in range(8):
         world.hold_leg(leg)
-    world.drive(0.0)
+    world.drive(0.0, world.sense().stroke)
     steps = int(seconds * PHYSICS_HZ)
     start = time.perf_counter()
     for _ in range(steps):

@@ -23,6 +23,7 @@ from .check_command import add_check_arguments, run_check
 from .cosim_command import add_cosim_arguments, run_cosim
 from .fuzz_command import add_fuzz_arguments, run_fuzz
 from .regress_command import add_regress_arguments, run_regress
+from .sweep_command import add_sweep_arguments, run_sweep
 from .report import add_report_arguments, run_report
 from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
@@ -80,10 +81,20 @@ words and saved as a trace; gaitnet replay re-executes it to the same violation.
 exit status: 0 none found, 1 a property fails, 2 bad input.""",
     "cosim": """\
 examples:
-  gaitnet cosim --scenario flat --minutes 5 --json     # walk on level ground
-  gaitnet cosim --scenario slope --plot slope.png      # down a 20° slope, tether paid out
-the network decides, pybullet is the plant; exit 1 when the robot tips or a safety monitor fails.
-(early version: see docs/cosim.md for what is and is not modelled yet)""",
+  gaitnet cosim --scenario slag-heap --minutes 60 --json   # §4.1: 30–40°, ±5° cross-slope, boulders
+  gaitnet cosim --scenario leg-bump --plot bump.png        # Figure 4: the bump reflex
+  gaitnet cosim --scenario pitch-raise --plot fig6.png     # Figure 6: pitch, then raise, downhill
+  gaitnet cosim --scenario gravel-pit --seed 3 --trace run.jsonl
+the network decides, pybullet is the plant (docs/cosim.md); speed, steps, roll, pitch to the
+terrain and bump reactions are measured; the safety properties are monitored on the run.
+exit status: 0 walked without tipping or violation, 1 tipped or a monitor failed, 2 bad input,
+3 interrupted (Ctrl-C: the metrics, plot and trace cover the part that ran).""",
+    "sweep": """\
+examples:
+  gaitnet sweep --scenario slag-heap --seeds 8 --minutes 5      # eight boulder fields, two at a time
+  gaitnet sweep --scenario gravel-pit --scenario snow-chute --json
+on a cluster, call verify.sweep.sweep(network, runs, executor=...) with a Dask or Ray executor
+(docs/cosim.md). exit status: 0 every run walked, 1 some run tipped or violated, 2 bad input.""",
     "report": """\
 examples:
   gaitnet report -o report          # the whole job on Dante II; open report/index.html
@@ -93,7 +104,9 @@ examples:
   gaitnet regress                       # every scenario against its golden metrics
   gaitnet regress my.yaml --scenario flat
   gaitnet regress --update-golden       # after a deliberate change
-exit status: 0 within tolerance, 1 a metric drifted, 2 bad input.""",
+every scenario (flat, slope, leg-bump, pitch-raise, slag-heap, gravel-pit, snow-chute) runs in
+parallel processes; tolerances are in docs/cosim.md.
+exit status: 0 within tolerance, 1 a metric drifted, 2 bad input, 3 interrupted.""",
     "replay": """\
 examples:
   gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
@@ -146,6 +159,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = command("cosim", "co-simulate the network driving the pybullet framewalker", run_cosim)
     add_cosim_arguments(p)
+
+    p = command("sweep", "co-simulate many seeds and scenarios in parallel processes", run_sweep)
+    add_sweep_arguments(p)
 
     p = command("report", "render, check, simulate, fuzz and co-simulate, written as one HTML report", run_report)
     add_report_arguments(p)

@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
+import os
 
+from network import write_atomic
 from semantics.errors import SemanticsError
 
 from .exitcodes import FAILS, HOLDS
 from .loading import network_from_arguments, require_pybullet
+from .progress import ProgressBar
+
+CUT_SHORT = 3   # as for check: the run was interrupted, the metrics cover what ran
 
 
 def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
@@ -17,57 +21,55 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scenario", choices=list(SCENARIOS), default="flat",
                    help="; ".join(f"{k}: {v.doc}" for k, v in SCENARIOS.items()))
     p.add_argument("--minutes", type=float, default=5.0, help="simulated minutes (default 5)")
-    p.add_argument("--plot", metavar="OUT.png", help="draw foot heights over time (inner frame dotted)")
+    p.add_argument("--seed", type=int, default=0,
+                   help="moves the terrain's seeded boulders and roughness and the sensor noise (default 0)")
+    p.add_argument("--gui", action="store_true", help="watch in pybullet's window (needs a display)")
+    p.add_argument("--plot", metavar="OUT.png", help="leg extensions over time as in Figures 4 and 6, events marked")
+    p.add_argument("--trace", metavar="OUT.jsonl", help="write the run's samples, events and metrics")
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
 
 
 def run_cosim(args: argparse.Namespace) -> int:
     require_pybullet("cosim")
-    from verify.cosim import SCENARIOS, CoSimulation
+    from verify.cosim import SCENARIOS, CoSimulation, trace_text
     if not 0 < args.minutes <= 600:
         raise SemanticsError("--minutes must be between 0 and 600", entry="--minutes", fix="e.g. --minutes 5")
+    if args.gui and not os.environ.get("DISPLAY"):
+        raise SemanticsError("--gui needs a display and none is set (DISPLAY is empty)", entry="--gui",
+                             fix="run without --gui and use --plot, or run on a desktop session")
     network = network_from_arguments(args)
-    tty = sys.stderr.isatty() and not args.json
-
-    def progress(done: float, total: float) -> None:
-        if tty:
-            sys.stderr.write(f"\r  {done / 60:5.1f} of {total / 60:.1f} simulated minutes   ")
-            sys.stderr.flush()
-
-    result = CoSimulation(network, SCENARIOS[args.scenario]).run(args.minutes * 60, progress)
-    if tty:
-        sys.stderr.write("\n")
+    bar = ProgressBar(f"cosim {args.scenario}", args.minutes, "simulated min", enabled=None if not args.json else False)
+    result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui).run(
+        args.minutes * 60, lambda done, total: bar.update(round(done / 60, 1)))
+    bar.close()
     info = result.as_dict()
     if args.plot:
-        from .plots import save_figure
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(11, 4))
-        times = [t / 60 for t, _ in result.samples]
-        for leg in network.robot.legs:
-            inner = leg in list(network.robot.frames.values())[0]
-            ax.plot(times, [h[leg] for _, h in result.samples], linestyle=":" if inner else "-", label=f"leg {leg}")
-        for t, leg, reaction in result.bumps:
-            ax.axvline(t / 60, color="#b71c1c", linewidth=0.8)
-            ax.annotate(f"leg {leg} bumps; reflex in {reaction * 1000:.0f} ms", (t / 60, 0.25), fontsize=8,
-                        color="#b71c1c", rotation=90, va="top", ha="right")
-        ax.set_xlabel("time (min)")
-        ax.set_ylabel("foot height above terrain (m)")
-        ax.set_title(f"{network.name} on {args.scenario}: feet (inner frame dotted), events marked")
-        ax.legend(ncol=8, fontsize=7)
-        save_figure(fig, args.plot)
+        from .plots import plot_cosim, save_figure
+        save_figure(plot_cosim(network, result, f"{network.name} on {args.scenario} (seed {args.seed}): "
+                                                f"leg extensions, inner frame dotted, events marked"), args.plot)
         info["plot"] = args.plot
+    if args.trace:
+        write_atomic(args.trace, trace_text(network, result))
+        info["trace"] = args.trace
     if args.json:
         print(json.dumps(info, indent=2))
     else:
+        period = f", {info['step_period_s']} s a step" if info["step_period_s"] else ""
         print(f"{network.name} on {args.scenario}: {info['distance_m']} m in {info['simulated_minutes']} min "
-              f"({info['speed_m_per_min']} m/min), {info['steps']} steps; roll within ±{info['max_abs_roll_deg']}°, "
-              f"pitch within ±{info['max_abs_pitch_deg']}° of the terrain; {info['real_time_factor']}× real time")
+              f"({info['speed_m_per_min']} m/min), {info['steps']} steps{period}; |roll| ≤ "
+              f"{info['max_abs_roll_deg']}°, |pitch to terrain| ≤ {info['max_abs_pitch_deg']}°; "
+              f"{info['real_time_factor']}× real time")
         if result.tipped:
             print(f"  {result.tipped}")
         for t, leg, reaction in result.bumps:
             print(f"  leg {leg} bumped at {t:.2f} s: lifted and body paused within {reaction * 1000:.0f} ms")
         for v in result.violations:
             print(f"  violation: {v}")
+        for key in ("plot", "trace"):
+            if key in info:
+                print(f"  {key} written to {info[key]}")
+    if result.interrupted:
+        print(f"interrupted after {info['simulated_minutes']} simulated minutes; the metrics cover that part"
+              + (" and the plot/trace were written" if args.plot or args.trace else ""))
+        return CUT_SHORT
     return FAILS if result.tipped or result.violations else HOLDS

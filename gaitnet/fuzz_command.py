@@ -16,6 +16,7 @@ from verify.fuzzing import PROFILES, FuzzTarget, campaign
 from verify.properties import DEFAULT
 
 from . import __version__
+from .progress import ProgressBar
 from .exitcodes import FAILS, HOLDS
 from .loading import fault_kinds_from, network_from_arguments
 
@@ -63,15 +64,21 @@ def run_fuzz(args: argparse.Namespace) -> int:
     target = FuzzTarget.for_names(network, plant, options, names, args.horizon)
     tty = sys.stderr.isatty() and not args.json
 
+    bar = ProgressBar("fuzz", args.seconds, "s", enabled=tty) if args.examples is None else None
+
     def progress(report) -> None:
-        if tty:
+        if bar is not None:
+            bar.update(round(report.seconds, 1), f"{report.runs:,} schedules, {len(report.visited):,} states")
+        elif tty:
             sys.stderr.write(f"\r  {report.runs:,} schedules  {report.rate:,.0f}/s  "
                              f"{len(report.visited):,} distinct states   ")
             sys.stderr.flush()
 
     report = campaign(target, args.seconds if args.examples is None else None, args.examples, args.seed,
                       args.profile, args.faults, kinds, progress=progress, include_urgent=args.slow_reactions)
-    if tty:
+    if bar is not None:
+        bar.close()
+    elif tty:
         sys.stderr.write("\n")
     reachable = None
     if not args.no_coverage and args.links == "atomic":

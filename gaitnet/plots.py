@@ -139,3 +139,44 @@ def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[i
             ax.axvspan(loop_start + 0.5, steps - 0.5, color="#fff3e0", zorder=0)
         top.text(loop_start + 0.6, -0.5, "repeats forever", fontsize=7, color="#e65100", va="bottom")
     return save_figure(fig, out)
+
+
+EVENT_COLOURS = {"bump": "#b71c1c", "pitch": "#1565c0", "roll": "#6a1b9a", "clearance": "#2e7d32",
+                 "tip-over": "#000000", "violation": "#e65100", "pitch-capped": "#1565c0"}
+
+
+def plot_cosim(network: Network, result, title: str):
+    """A co-simulation in the form of Figures 4 and 6: leg extensions, inner frame dotted, events marked.
+
+    The upper panel is each leg's extension (what the paper plots); the lower one
+    the body's roll and its pitch relative to the terrain, with the ±2° band the
+    paper reports holding. Steps are ticks on the time axis; bumps, posture
+    corrections and violations are labelled vertical lines.
+    """
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (ax, low) = plt.subplots(2, 1, figsize=(11, 5.5), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
+    times = [s["t"] / 60 for s in result.samples]
+    first = list(network.robot.frames.values())[0]
+    for i, leg in enumerate(network.robot.legs):
+        ax.plot(times, [-s["extension"][i] for s in result.samples], linestyle=":" if leg in first else "-",
+                linewidth=1.2, label=f"leg {leg}")
+    top = max((-min(s["extension"]) for s in result.samples), default=0.0)
+    for t, kind, words in result.events:
+        if kind == "step":
+            ax.axvline(t / 60, color="#bbbbbb", linewidth=0.6, zorder=0)
+            continue
+        colour = EVENT_COLOURS.get(kind, "#555555")
+        ax.axvline(t / 60, color=colour, linewidth=0.9)
+        ax.annotate(words, (t / 60, top), fontsize=7, color=colour, rotation=90, va="top", ha="right")
+    ax.set_ylabel("foot below frame (m; up = raised)")
+    ax.set_title(title)
+    ax.legend(ncol=8, fontsize=7, loc="lower left")
+    low.plot(times, [s["roll"] for s in result.samples], label="roll (inclinometer)", color="#6a1b9a")
+    low.plot(times, [s["pitch"] for s in result.samples], label="pitch relative to terrain", color="#1565c0")
+    low.axhspan(-2, 2, color="#e8f5e9", zorder=0)
+    low.set_ylabel("degrees")
+    low.set_xlabel("time (min); grey lines: steps complete")
+    low.legend(fontsize=7, loc="lower left", ncol=2)
+    return fig

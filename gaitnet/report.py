@@ -29,6 +29,7 @@ from . import __version__
 from .exitcodes import HOLDS
 from .loading import has_pybullet, network_from_arguments
 from .plots import plot_run
+from .progress import ProgressBar
 from .verification_doc import MEANING, verdict_grid
 
 STYLE = """
@@ -52,41 +53,47 @@ def _cell_class(text: str) -> str:
     return "holds" if text.startswith("holds") else "fails" if text.startswith("fails") else "open"
 
 
-def build_report(network, out: Path, quick: bool, log) -> dict:
+PAPER = {"speed_m_per_min": "0.51 m/min on the slag heap (§4.1)", "step_period_s": "72 s (219 min / 182 steps)",
+         "step_length_m": "0.61 m (111 m / 182 steps)", "max_abs_roll_deg": "within ±2° (§4.1)",
+         "max_abs_pitch_deg": "within ±2° (§4.1)", "bump_reaction_s_max": "under 0.5 s (§3.3)"}
+
+
+def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
+    """Write the report; Ctrl-C stops after the stage that is running and writes what is done."""
     out.mkdir(parents=True, exist_ok=True)
     summary: dict = {"network": network.name, "variant": network.variant, "fingerprint": network.fingerprint(),
                      "gaitnet": __version__}
     sections: list[str] = []
 
-    log("rendering the wiring diagram")
-    diagram, warning = render(network, out / "wiring.svg")
-    summary["diagram"] = diagram.name
-    sections.append("<h2>Wiring</h2><p class='note'>Exhibit links end in an open circle, inhibit links in a "
-                    f"filled circle.</p><img id='diagram' src='{diagram.name}' alt='wiring diagram'>"
-                    + (f"<p class='note'>{html.escape(warning)}</p>" if warning else ""))
+    def wiring() -> None:
+        diagram, warning = render(network, out / "wiring.svg")
+        summary["diagram"] = diagram.name
+        sections.append("<h2>Wiring</h2><p class='note'>Exhibit links end in an open circle, inhibit links in a "
+                        f"filled circle.</p><img id='diagram' src='{diagram.name}' alt='wiring diagram'>"
+                        + (f"<p class='note'>{html.escape(warning)}</p>" if warning else ""))
 
-    log("checking every property")
-    budgets = (0, 1) if quick else (0, 1, 2)
-    columns, cells, figures = verdict_grid(network, out, "images", 5_000 if quick else 20_000, log, budgets)
-    summary["verdicts"] = {"columns": columns, "cells": cells}
-    rows = "".join(f"<tr><td><code>{html.escape(name)}</code><br><span class='note'>{html.escape(MEANING.get(name, ''))}"
-                   f"</span></td>" + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
-                   + "</tr>" for name, texts in cells.items())
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
-    sections.append("<h2>Verdicts</h2><p class='note'>Atomic-link searches are exhaustive; delayed-link searches "
-                    "are bounded, so 'not violated' there is not a proof. See docs/verification.md.</p>"
-                    f"<table id='verdicts'><tr><th>property</th>{head}</tr>{rows}</table>")
-    if figures:
-        parts = ["<h2>Counterexamples</h2>"]
-        for f in figures:
-            parts.append(f"<h3>{html.escape(f['property'])}, {f['links']} links, fault budget {f['faults']}</h3>"
-                         f"<p>{html.escape(f['meaning'])}</p><img class='counterexample' src='{f['image']}' "
-                         f"alt='counterexample to {html.escape(f['property'])}'>")
-        sections.append("".join(parts))
-        summary["counterexamples"] = figures
+    def verdicts() -> None:
+        budgets = (0, 1) if quick else (0, 1, 2)
+        columns, cells, figures = verdict_grid(network, out, "images", 5_000 if quick else 20_000, log, budgets)
+        summary["verdicts"] = {"columns": columns, "cells": cells}
+        rows = "".join(f"<tr><td><code>{html.escape(name)}</code><br><span class='note'>"
+                       f"{html.escape(MEANING.get(name, ''))}</span></td>"
+                       + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
+                       + "</tr>" for name, texts in cells.items())
+        head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+        sections.append("<h2>Verdicts</h2><p class='note'>Atomic-link searches are exhaustive; delayed-link "
+                        "searches are bounded, so 'not violated' there is not a proof. See docs/verification.md.</p>"
+                        f"<table id='verdicts'><tr><th>property</th>{head}</tr>{rows}</table>")
+        if figures:
+            parts = ["<h2>Counterexamples</h2>"]
+            for f in figures:
+                parts.append(f"<h3>{html.escape(f['property'])}, {f['links']} links, fault budget {f['faults']}</h3>"
+                             f"<p>{html.escape(f['meaning'])}</p><img class='counterexample' src='{f['image']}' "
+                             f"alt='counterexample to {html.escape(f['property'])}'>")
+            sections.append("".join(parts))
+            summary["counterexamples"] = figures
 
-    if len(network.robot.frames) == 2:
-        log("simulating ten minutes with a slip and a bump")
+    def simulation() -> None:
         plant = AbstractFramewalker(network)
         legs = network.robot.legs
         faults = [ScheduledFault(30.0, "slip", legs[-3]), ScheduledFault(100.0, "bump", legs[-2])]
@@ -105,8 +112,9 @@ def build_report(network, out: Path, quick: bool, log) -> dict:
                         + ". The trace is <code>simulation.jsonl</code>; <code>gaitnet replay simulation.jsonl"
                         "</code> re-executes it.</p><img src='simulation.png' alt='simulation'>")
 
-        log("fuzzing")
+    def fuzzing() -> None:
         from verify.fuzzing import FuzzTarget, campaign
+        plant = AbstractFramewalker(network)
         names = ("frame-safety", "leg-exclusion", "static-stability", "bump-response")
         target = FuzzTarget.for_names(network, plant, CompileOptions(faults=2), names, 150.0)
         fz = campaign(target, seconds=5 if quick else 20, seed=0)
@@ -118,55 +126,75 @@ def build_report(network, out: Path, quick: bool, log) -> dict:
                         f"<th>distinct states</th><th>result</th></tr><tr><td>{fz.runs:,}</td><td>{fz.rate:,.0f}</td>"
                         f"<td>{len(fz.visited):,}</td><td>{found}</td></tr></table>")
 
-    is_dante = {"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
-    if is_dante and has_pybullet():
+    def cosimulation() -> None:
         from verify.cosim import SCENARIOS, CoSimulation
-        rows, plots = [], []
-        for name, minutes in (("flat", 1.5 if quick else 3.0), ("leg-bump", 0.9)):
+        runs = ([("flat", 1.5), ("leg-bump", 0.9), ("slag-heap", 1.5)] if quick else
+                [("flat", 3.0), ("leg-bump", 0.9), ("pitch-raise", 3.0), ("slag-heap", 5.0)])
+        rows, plots, results = [], [], {}
+        for name, minutes in runs:
             log(f"co-simulating '{name}' for {minutes:g} minutes")
             result = CoSimulation(network, SCENARIOS[name]).run(minutes * 60)
             info = result.as_dict()
             summary.setdefault("cosim", {})[name] = info
-            rows.append(f"<tr><td>{name}</td><td>{info['speed_m_per_min']}</td><td>{info['steps']}</td>"
+            results[name] = info
+            bump = info["bump_reaction_s_max"]
+            rows.append(f"<tr><td>{name}</td><td>{info['simulated_minutes']}</td><td>{info['speed_m_per_min']}</td>"
+                        f"<td>{info['steps']}</td><td>{info['step_period_s'] or '—'}</td>"
                         f"<td>{info['max_abs_roll_deg']}</td><td>{info['max_abs_pitch_deg']}</td>"
-                        f"<td>{info['bump_reaction_s_max'] if info['bump_reaction_s_max'] is not None else '—'}</td>"
+                        f"<td>{bump if bump is not None else '—'}</td>"
                         f"<td>{html.escape(result.tipped or 'no')}</td><td>{len(result.violations)}</td></tr>")
             plots.append(_cosim_plot(network, result, out / f"cosim-{name}.png", name))
-        sections.append("<h2>Co-simulation</h2><p class='note'>Early version: see docs/cosim.md.</p>"
-                        "<table id='cosim'><tr><th>scenario</th><th>m/min (paper 0.51)</th><th>steps</th>"
-                        "<th>|roll| max °</th><th>|pitch| max °</th><th>bump reaction s (paper &lt; 0.5)</th>"
+        slag = results.get("slag-heap", {})
+        bump = results.get("leg-bump", {})
+        paper = "".join(f"<tr><td>{key}</td><td>{(bump if key.startswith('bump') else slag).get(key, '—')}</td>"
+                        f"<td>{html.escape(text)}</td></tr>" for key, text in PAPER.items())
+        sections.append("<h2>Co-simulation</h2><p class='note'>The checked network drives the pybullet "
+                        "framewalker (docs/cosim.md). Roll is the inclinometer's; pitch is relative to the terrain "
+                        "under the feet.</p>"
+                        "<table id='cosim'><tr><th>scenario</th><th>min</th><th>m/min</th><th>steps</th>"
+                        "<th>s/step</th><th>|roll| max °</th><th>|pitch| max °</th><th>bump reaction s</th>"
                         "<th>tipped</th><th>violations</th></tr>" + "".join(rows) + "</table>"
+                        "<h3>Against the paper</h3><table id='paper'><tr><th>figure</th><th>simulated "
+                        "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
                         + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))
+
+    is_dante = {"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
+    stages = [("rendering the wiring diagram", wiring), ("checking every property", verdicts)]
+    if len(network.robot.frames) == 2:
+        stages += [("simulating ten minutes with a slip and a bump", simulation), ("fuzzing", fuzzing)]
+    if is_dante and has_pybullet():
+        stages.append(("co-simulating", cosimulation))
     elif is_dante:
         sections.append("<h2>Co-simulation</h2><p>pybullet is not installed: pip install pybullet.</p>")
-
+    interrupted = None
+    for i, (words, stage) in enumerate(stages):
+        log(words)
+        if progress is not None:
+            progress(i, len(stages), words)
+        try:
+            stage()
+        except KeyboardInterrupt:
+            interrupted = words
+            break
+    if progress is not None and interrupted is None:
+        progress(len(stages), len(stages), "done")
+    summary["interrupted"] = interrupted
+    banner = (f"<p class='note' id='interrupted'><b>Interrupted while {html.escape(interrupted)}</b>: this report "
+              "holds the stages finished before it.</p>" if interrupted else "")
     title = f"gaitnet report: {network.name}" + (f" ({network.variant})" if network.variant else "")
     page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
             f"<style>{STYLE}</style></head><body><h1>{html.escape(title)}</h1>"
             f"<p class='note'>network fingerprint {network.fingerprint()[:16]}, gaitnet {__version__}</p>"
-            + "".join(sections) + LOADED_SCRIPT + "</body></html>\n")
+            + banner + "".join(sections) + LOADED_SCRIPT + "</body></html>\n")
     write_atomic(out / "index.html", page)
     write_atomic(out / "summary.json", json.dumps(summary, indent=2, default=str) + "\n")
     return summary
 
 
 def _cosim_plot(network, result, path: Path, name: str) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from .plots import save_figure
-    fig, ax = plt.subplots(figsize=(11, 3.5))
-    times = [t / 60 for t, _ in result.samples]
-    first = list(network.robot.frames.values())[0]
-    for leg in network.robot.legs:
-        ax.plot(times, [h[leg] for _, h in result.samples], linestyle=":" if leg in first else "-", label=f"leg {leg}")
-    for t, leg, reaction in result.bumps:
-        ax.axvline(t / 60, color="#b71c1c", linewidth=0.8)
-    ax.set_title(f"{name}: foot heights (inner frame dotted), bumps marked")
-    ax.set_xlabel("time (min)")
-    ax.set_ylabel("m above terrain")
-    ax.legend(ncol=8, fontsize=7)
-    return save_figure(fig, path)
+    from .plots import plot_cosim, save_figure
+    return save_figure(plot_cosim(network, result, f"{name}: leg extensions (inner frame dotted), events marked"),
+                       path)
 
 
 def add_report_arguments(p: argparse.ArgumentParser) -> None:
@@ -178,7 +206,20 @@ def run_report(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
     out = Path(args.output)
     start = time.perf_counter()
-    log = lambda text: print(f"  {text}", file=sys.stderr)  # noqa: E731
-    build_report(network, out, args.quick, log)
+    bar = ProgressBar("report", 1, "stages")
+    if bar.enabled:
+        log = lambda text: None  # noqa: E731 - the bar names the stage
+    else:
+        log = lambda text: print(f"  {text}", file=sys.stderr)  # noqa: E731
+
+    def progress(done: int, total: int, words: str) -> None:
+        bar.total = total
+        bar.update(done, words)
+
+    summary = build_report(network, out, args.quick, log, progress)
+    bar.close()
+    if summary["interrupted"]:
+        print(f"interrupted while {summary['interrupted']}; the stages before it are in {out / 'index.html'}")
+        return 3
     print(f"report written to {out / 'index.html'} ({time.perf_counter() - start:.0f} s); open it in a browser")
     return HOLDS

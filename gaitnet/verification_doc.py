@@ -83,6 +83,8 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
             limit = None if links == "atomic" else delayed_states
             symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
             report = check(ts, props, Limits(max_states=limit), None, symmetry, set(step_commands(ts, network)))
+            if report.reason.startswith("interrupted"):
+                raise KeyboardInterrupt   # the checker kept its partial search; the grid stops here
             log(f"  {links} links, {faults} faults: {report.states:,} states, {time.perf_counter() - start:.1f} s")
             for r in report.results:
                 if r.holds is True:

@@ -52,7 +52,7 @@ BEHAVIOR_TYPES = (
                             "asserted while lowering the foot; pauses body motion"),),
         accepts=BOTH, senses=("load_cell", "leg_encoder"), commands=("leg_servo",),
         parameters=(
-            Parameter("contact_force", 500.0, "N", 10.0, 5000.0,
+            Parameter("contact_force", 200.0, "N", 10.0, 5000.0,
                       "vertical force above which the foot counts as loaded"),
             Parameter("lower_speed", 0.1, "m/s", 0.005, 0.5, "leg speed while seeking contact"),
         ),

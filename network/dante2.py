@@ -45,9 +45,12 @@ def _base(builder: NetworkBuilder) -> None:
         b.behavior(leg_name("contact_foot", leg), "contact_foot", leg)
     for leg in LEGS:
         b.behavior(leg_name("free_foot", leg), "free_foot", leg)
-    for name in ("raise_legs", "move_frame", "turn_frame", "lower_legs", "sit_still",
-                 "roll", "pitch", "clearance"):
+    for name in ("raise_legs", "move_frame", "turn_frame", "lower_legs", "sit_still", "clearance"):
         b.behavior(name, name)
+    # the paper reports roll and pitch held within ±2° (§4.1); a correction must start before
+    # that bound: the supervisor's sensitivity is 1.5° for roll and 1.0° for pitch, whose estimate
+    # (supporting feet only) lags the terrain while a frame recovers (docs/dante2.md)
+    b.behavior("roll", "roll", tolerance=1.5).behavior("pitch", "pitch", tolerance=1.0)
 
     # stand: innate, so the operator holds every contact_foot enabled
     for leg in LEGS:

@@ -4,15 +4,16 @@ and servos.
 This module is only physics: it knows nothing of behaviors. ``sense`` returns
 the raw readings (per-leg vertical and lateral foot load from the contact
 points, foot height above the terrain, leg extension, stroke and turn
-positions, roll and pitch); ``actuate`` takes leg, drive and turn commands;
-``step`` advances the world by one physics step. The co-simulation master
-(``verify.cosim``) turns readings into the compiled network's sensed variables
-and the network's actuator commands into calls here.
+positions, the inclinometer's roll and pitch, the feet's positions in the body
+frame as the encoders give them); the actuator methods take leg, drive and
+turn commands; ``step`` advances the world by one physics step. The
+co-simulation master (``verify.cosim``) turns readings into the compiled
+network's sensed variables and the network's actuator commands into calls here.
 
 Practices from DESIGN.md §6: DIRECT mode, a fixed time step, 50 solver
 iterations, ``deterministicOverlappingPairs``, a fresh connection per run,
 compliant feet, friction set on both bodies, joints looked up by name, the
-tether force re-applied after every step.
+tether force re-applied after every step, a heightfield offset by its centre.
 """
 
 from __future__ import annotations
@@ -23,22 +24,13 @@ import tempfile
 from dataclasses import dataclass, field
 
 from .robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf
+from .terrain import Rock, Terrain
+
+__all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain"]
 
 PHYSICS_HZ = 240
-
-
-@dataclass(frozen=True)
-class Terrain:
-    """A plane inclined by ``slope_deg`` (downhill towards +Y) and ``cross_slope_deg`` (about Y)."""
-
-    name: str = "flat"
-    slope_deg: float = 0.0
-    cross_slope_deg: float = 0.0
-    friction: float = 0.9
-    rocks: tuple[tuple[float, float, float], ...] = ()   # (x, y, height) cubes resting on the surface
-
-    def height(self, x: float, y: float) -> float:
-        return -math.tan(math.radians(self.slope_deg)) * y + math.tan(math.radians(self.cross_slope_deg)) * x
+ROCK_DENSITY = 2000.0    # kg/m³, for loose rocks
+TETHER_SHARE = 0.9       # of the downslope component of the robot's weight the tether carries
 
 
 @dataclass
@@ -47,53 +39,58 @@ class Readings:
     lateral: dict[int, float] = field(default_factory=dict)     # N, tangential force at the foot
     foot_height: dict[int, float] = field(default_factory=dict)  # m above the terrain
     extension: dict[int, float] = field(default_factory=dict)   # leg joint position (m, + is up)
+    foot_in_body: dict[int, tuple[float, float, float]] = field(default_factory=dict)  # from the encoders
     stroke: float = 0.0
     turn: float = 0.0
-    roll_deg: float = 0.0
-    pitch_deg: float = 0.0
+    roll_deg: float = 0.0        # inclinometer: about the body's Y axis, + when the +X side is up
+    pitch_deg: float = 0.0       # inclinometer: about the body's X axis, + when the front (+Y) is up
+    terrain_roll_deg: float = 0.0    # ground truth: the body's roll relative to the terrain beneath it
+    terrain_pitch_deg: float = 0.0   # ground truth: the body's pitch relative to the terrain beneath it
+    body_x: float = 0.0
     body_y: float = 0.0
     body_z: float = 0.0
 
 
 class PhysicalFramewalker:
     def __init__(self, terrain: Terrain = Terrain(), robot: RobotParameters = RobotParameters(),
-                 tether: bool = True) -> None:
+                 tether: bool = True, gui: bool = False) -> None:
         import pybullet as pb
         self.pb, self.terrain, self.robot, self.tether = pb, terrain, robot, tether
-        self.client = pb.connect(pb.DIRECT)
+        # GUI only to watch: the run is the same, stepped by the same fixed time step
+        self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
+        if self.client < 0:
+            raise RuntimeError("pybullet could not open its window (is there a display?)")
         c = self.client
         pb.resetSimulation(physicsClientId=c)
         pb.setPhysicsEngineParameter(fixedTimeStep=1.0 / PHYSICS_HZ, numSolverIterations=50,
                                      deterministicOverlappingPairs=1, physicsClientId=c)
         pb.setGravity(0, 0, -9.81, physicsClientId=c)
-        # downhill towards +Y: the surface turns about X by minus the slope, about Y by the cross-slope
-        tilt = pb.getQuaternionFromEuler([-math.radians(terrain.slope_deg), -math.radians(terrain.cross_slope_deg), 0])
-        plane = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[50, 50, 0.5], physicsClientId=c)
-        normal = pb.rotateVector(tilt, [0, 0, 1]) if hasattr(pb, "rotateVector") else self._normal(tilt)
-        self.ground = pb.createMultiBody(0, plane, basePosition=[-0.5 * n for n in normal], baseOrientation=tilt,
-                                         physicsClientId=c)
-        pb.changeDynamics(self.ground, -1, lateralFriction=terrain.friction, physicsClientId=c)
+        self.ground = self._ground()
         self.obstacles = [self.ground]
-        for x, y, size in terrain.rocks:
-            shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[size / 2] * 3, physicsClientId=c)
-            base = [x, y, terrain.height(x, y) + size / 2]
-            rock = pb.createMultiBody(0, shape, basePosition=base, baseOrientation=tilt, physicsClientId=c)
-            pb.changeDynamics(rock, -1, lateralFriction=terrain.friction, physicsClientId=c)
-            self.obstacles.append(rock)
+        self.loose: list[int] = []
+        for rock in terrain.all_rocks():
+            self._place(rock)
         with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
             handle.write(urdf(robot))
             path = handle.name
-        # the body starts parallel to the terrain, its feet just touching
+        # the body starts parallel to the terrain at the origin, its feet just touching
+        tilt = self._tilt(0.0, 0.0)
+        normal = self._normal(tilt)
         lift = robot.leg_travel + robot.foot_radius - 0.25
-        self.body = pb.loadURDF(path, [lift * n for n in normal], baseOrientation=tilt, physicsClientId=c)
+        origin = [0.0, 0.0, terrain.height(0.0, 0.0)]
+        self.body = pb.loadURDF(path, [o + lift * n for o, n in zip(origin, normal)], baseOrientation=tilt,
+                                physicsClientId=c)
         os.unlink(path)
         self.joints = {pb.getJointInfo(self.body, i, physicsClientId=c)[1].decode(): i
                        for i in range(pb.getNumJoints(self.body, physicsClientId=c))}
         self.leg_joint = {leg: self.joints[f"leg_joint_{leg}"] for leg in INNER_LEGS + OUTER_LEGS}
+        self.leg_order = list(self.leg_joint)
+        self.leg_of_link = {j: leg for leg, j in self.leg_joint.items()}
         self.inner_link = self.joints["turn"]
         for leg, j in self.leg_joint.items():
             pb.changeDynamics(self.body, j, lateralFriction=robot.friction, contactStiffness=robot.contact_stiffness,
                               contactDamping=robot.contact_damping, physicsClientId=c)
+        self._sent: dict[int, tuple] = {}
         for name, j in self.joints.items():
             pb.setJointMotorControl2(self.body, j, pb.VELOCITY_CONTROL, targetVelocity=0, force=0, physicsClientId=c)
         # legs start extended by what the frames' heights need; the inner frame is higher
@@ -103,10 +100,48 @@ class PhysicalFramewalker:
             pb.resetJointState(self.body, self.leg_joint[leg], 0.25, physicsClientId=c)
         pb.resetJointState(self.body, self.joints["stroke"], -robot.stroke_limit + 0.09, physicsClientId=c)
         self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
-        self.ground_normal = normal
+        self.drive_hold: float | None = None
         self.mass = sum(pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0]
                         for i in [-1] + list(self.joints.values()))
         self.steps = 0
+        self._pull = [0.0, 0.0, 0.0]
+
+    # --- building the world ----------------------------------------------------------
+    def _tilt(self, x: float, y: float):
+        """The orientation of a body lying on the terrain at (x, y), unturned."""
+        t = self.terrain
+        return self.pb.getQuaternionFromEuler([-math.radians(t.slope_at(y)), -math.radians(t.cross_at(y)), 0])
+
+    def _ground(self) -> int:
+        pb, c, t = self.pb, self.client, self.terrain
+        if t.planar:
+            tilt = self._tilt(0.0, 0.0)
+            normal = self._normal(tilt)
+            plane = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[50, 50, 0.5], physicsClientId=c)
+            ground = pb.createMultiBody(0, plane, basePosition=[-0.5 * n for n in normal], baseOrientation=tilt,
+                                        physicsClientId=c)
+        else:
+            field_ = t.heightfield()
+            shape = pb.createCollisionShape(pb.GEOM_HEIGHTFIELD, meshScale=[field_.resolution, field_.resolution, 1],
+                                            heightfieldData=field_.data, numHeightfieldRows=field_.columns,
+                                            numHeightfieldColumns=field_.rows, physicsClientId=c)
+            ground = pb.createMultiBody(0, shape, basePosition=field_.centre, physicsClientId=c)
+        pb.changeDynamics(ground, -1, lateralFriction=t.friction, physicsClientId=c)
+        return ground
+
+    def _place(self, rock: Rock) -> None:
+        pb, c, t = self.pb, self.client, self.terrain
+        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[rock.size / 2] * 3, physicsClientId=c)
+        tilt = self._tilt(rock.x, rock.y)
+        normal = self._normal(tilt)
+        base = [rock.x + normal[0] * rock.size / 2, rock.y + normal[1] * rock.size / 2,
+                t.height(rock.x, rock.y) + normal[2] * rock.size / 2 + 0.002]
+        mass = ROCK_DENSITY * rock.size ** 3 if rock.loose else 0.0
+        body = pb.createMultiBody(mass, shape, basePosition=base, baseOrientation=tilt, physicsClientId=c)
+        pb.changeDynamics(body, -1, lateralFriction=1.0, physicsClientId=c)   # rock, whatever it lies on
+        self.obstacles.append(body)
+        if rock.loose:
+            self.loose.append(body)
 
     def _normal(self, quaternion) -> list[float]:
         m = self.pb.getMatrixFromQuaternion(quaternion)
@@ -119,85 +154,145 @@ class PhysicalFramewalker:
             pass
 
     # --- actuators ----------------------------------------------------------------------
-    def hold_leg(self, leg: int) -> None:
-        pb = self.pb
-        pb.setJointMotorControl2(self.body, self.leg_joint[leg], pb.POSITION_CONTROL, targetPosition=self.targets[leg],
-                                 maxVelocity=0.2, force=20000, physicsClientId=self.client)
+    def _command(self, joint: int, mode: int, **kw: float) -> None:
+        """Send a motor command unless the joint already has exactly this one (they persist)."""
+        key = (mode, tuple(sorted(kw.items())))
+        if self._sent.get(joint) == key:
+            return
+        self._sent[joint] = key
+        self.pb.setJointMotorControl2(self.body, joint, mode, physicsClientId=self.client, **kw)
 
-    def move_leg(self, leg: int, velocity: float) -> None:
-        """Velocity servo (+ raises the foot); the hold target follows the leg."""
+    def hold_leg(self, leg: int) -> None:
+        self._command(self.leg_joint[leg], self.pb.POSITION_CONTROL, targetPosition=self.targets[leg],
+                      maxVelocity=0.2, force=20000)
+
+    def move_leg(self, leg: int, velocity: float, position: float | None = None, force: float = 20000.0) -> None:
+        """Velocity servo (+ raises the foot) with at most ``force``; the hold target follows the leg."""
         pb = self.pb
-        pb.setJointMotorControl2(self.body, self.leg_joint[leg], pb.VELOCITY_CONTROL, targetVelocity=velocity,
-                                 force=20000, physicsClientId=self.client)
-        self.targets[leg] = pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
+        self._command(self.leg_joint[leg], pb.VELOCITY_CONTROL, targetVelocity=velocity, force=force)
+        if position is None:
+            position = pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
+        self.targets[leg] = position
 
     def set_leg_target(self, leg: int, position: float, speed: float) -> None:
-        self.targets[leg] = position
-        pb = self.pb
-        pb.setJointMotorControl2(self.body, self.leg_joint[leg], pb.POSITION_CONTROL, targetPosition=position,
-                                 maxVelocity=speed, force=20000, physicsClientId=self.client)
+        low, high = self.robot.leg_limits
+        self.targets[leg] = position = min(high, max(low, position))
+        self._command(self.leg_joint[leg], self.pb.POSITION_CONTROL, targetPosition=position, maxVelocity=speed,
+                      force=20000)
 
-    def drive(self, velocity: float) -> None:
+    def drive(self, velocity: float, position: float) -> None:
+        """Run the drive at ``velocity``; at zero it holds where it stopped (the drive's brake)."""
         pb = self.pb
-        pb.setJointMotorControl2(self.body, self.joints["stroke"], pb.VELOCITY_CONTROL, targetVelocity=velocity,
-                                 force=40000, physicsClientId=self.client)
+        j = self.joints["stroke"]
+        if velocity:
+            self.drive_hold = None
+            self._command(j, pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
+        elif self.drive_hold is None:
+            self.drive_hold = position
+            self._command(j, pb.POSITION_CONTROL, targetPosition=position, maxVelocity=0.05, force=40000)
 
     def turn(self, velocity: float) -> None:
-        pb = self.pb
-        pb.setJointMotorControl2(self.body, self.joints["turn"], pb.VELOCITY_CONTROL, targetVelocity=velocity,
-                                 force=40000, physicsClientId=self.client)
+        self._command(self.joints["turn"], self.pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
 
     # --- the world ----------------------------------------------------------------------
+    def update_tether(self, pitch_deg: float) -> None:
+        """Set the tether's pull for the robot's inclination: most of its downslope weight.
+
+        The winch pays out under a tension that follows the robot's own pitch (the
+        tether runs up the slope behind it), so over a change of slope the pull
+        changes as the body does, not before.
+        """
+        downhill = max(0.0, -pitch_deg) if self.tether else 0.0
+        pull = TETHER_SHARE * self.mass * 9.81 * math.sin(math.radians(downhill))
+        self._pull = [0.0, -pull, 0.0]
+
     def step(self) -> None:
         pb = self.pb
-        if self.tether and self.terrain.slope_deg:
-            # the tether takes most of the downslope component of gravity; re-applied every
-            # step because pybullet clears external forces after each one
-            pull = 0.9 * self.mass * 9.81 * math.sin(math.radians(self.terrain.slope_deg))
-            pb.applyExternalForce(self.body, self.inner_link, [0, -pull, 0], [0, 0, 0], pb.LINK_FRAME,
+        if self._pull[1]:
+            # re-applied every step because pybullet clears external forces after each one; in
+            # the body's frame -Y is uphill along the surface
+            pb.applyExternalForce(self.body, self.inner_link, self._pull, [0, 0, 0], pb.LINK_FRAME,
                                   physicsClientId=self.client)
         pb.stepSimulation(physicsClientId=self.client)
         self.steps += 1
 
-    def _above_ground(self, point) -> float:
-        n = self.ground_normal
-        return sum(a * b for a, b in zip(point, n))
-
-    def body_midpoint_y(self) -> float:
-        """Where the body is along Y: midway between the two frames."""
+    def body_midpoint(self) -> tuple[float, float, float]:
+        """Where the body is: midway between the two frames' centres (world frame)."""
         pb, c = self.pb, self.client
-        outer = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)[0][1]
-        inner = pb.getLinkState(self.body, self.inner_link, physicsClientId=c)[4][1]
-        return (outer + inner) / 2
+        outer = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)[0]
+        inner = pb.getLinkState(self.body, self.inner_link, physicsClientId=c)[4]
+        return tuple((a + b) / 2 for a, b in zip(outer, inner))
 
-    def sense(self) -> Readings:
-        pb, c = self.pb, self.client
+    def loose_rock_positions(self) -> list[tuple[float, float, float]]:
+        return [self.pb.getBasePositionAndOrientation(b, physicsClientId=self.client)[0] for b in self.loose]
+
+    def sense(self, truth: bool = True) -> Readings:
+        """The sensors' readings; with ``truth`` also the ground-truth posture relative to the terrain."""
+        pb, c, t = self.pb, self.client, self.terrain
         r = Readings()
-        for leg, j in self.leg_joint.items():
-            force = [0.0, 0.0, 0.0]
-            for obstacle in self.obstacles:
-                for point in pb.getContactPoints(self.body, obstacle, linkIndexA=j, physicsClientId=c):
-                    # the force on the foot: normal force along the contact normal plus both frictions
-                    for magnitude, direction in ((point[9], point[7]), (point[10], point[11]), (point[12], point[13])):
-                        for axis in range(3):
-                            force[axis] += magnitude * direction[axis]
-            n = self.ground_normal
-            vertical = sum(f * k for f, k in zip(force, n))
-            r.load[leg] = vertical
-            r.lateral[leg] = math.sqrt(max(0.0, sum(f * f for f in force) - vertical * vertical))
-            state = pb.getLinkState(self.body, j, computeForwardKinematics=True, physicsClientId=c)
-            # the foot is the sphere at the bottom of the leg link; its height is measured along
-            # the terrain's normal, from the terrain surface to the bottom of the sphere
-            centre = pb.multiplyTransforms(state[4], state[5], [0, 0, -self.robot.leg_travel], [0, 0, 0, 1])[0]
-            r.foot_height[leg] = self._above_ground(centre) - self.robot.foot_radius
-            r.extension[leg] = pb.getJointState(self.body, j, physicsClientId=c)[0]
-        r.stroke = pb.getJointState(self.body, self.joints["stroke"], physicsClientId=c)[0]
-        r.turn = pb.getJointState(self.body, self.joints["turn"], physicsClientId=c)[0]
         position, orientation = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)
-        about_x, about_y, _ = pb.getEulerFromQuaternion(orientation)
-        # the paper's convention: roll is about the longitudinal (Y) axis, pitch about the lateral (X)
-        # axis; both are reported relative to the terrain (a body parallel to the slope reads 0)
-        r.roll_deg = math.degrees(about_y) + self.terrain.cross_slope_deg
-        r.pitch_deg = math.degrees(about_x) + self.terrain.slope_deg
-        r.body_y, r.body_z = position[1], position[2]
+        m = pb.getMatrixFromQuaternion(orientation)
+        forces = {leg: [0.0, 0.0, 0.0] for leg in self.leg_order}
+        for point in pb.getContactPoints(bodyA=self.body, physicsClientId=c):
+            leg = self.leg_of_link.get(point[3])
+            if leg is None or point[2] == self.body:
+                continue
+            # the force on the foot: normal force along the contact normal plus both frictions
+            f = forces[leg]
+            for magnitude, direction in ((point[9], point[7]), (point[10], point[11]), (point[12], point[13])):
+                f[0] += magnitude * direction[0]
+                f[1] += magnitude * direction[1]
+                f[2] += magnitude * direction[2]
+        joints = self.leg_order
+        states = pb.getJointStates(self.body, [self.leg_joint[l] for l in joints] +
+                                   [self.joints["stroke"], self.joints["turn"]], physicsClientId=c)
+        links = pb.getLinkStates(self.body, [self.leg_joint[l] for l in joints], computeForwardKinematics=True,
+                                 physicsClientId=c)
+        reach = self.robot.leg_travel
+        feet_world = []
+        for i, leg in enumerate(joints):
+            link_pos, link_orn = links[i][4], links[i][5]
+            lm = pb.getMatrixFromQuaternion(link_orn)
+            centre = (link_pos[0] - lm[2] * reach, link_pos[1] - lm[5] * reach, link_pos[2] - lm[8] * reach)
+            feet_world.append(centre)
+            n = t.normal(centre[0], centre[1])
+            f = forces[leg]
+            vertical = f[0] * n[0] + f[1] * n[1] + f[2] * n[2]
+            r.load[leg] = vertical
+            r.lateral[leg] = math.sqrt(max(0.0, f[0] * f[0] + f[1] * f[1] + f[2] * f[2] - vertical * vertical))
+            # the foot is the sphere at the bottom of the leg; its height is measured along the
+            # terrain's normal, from the surface to the bottom of the sphere
+            r.foot_height[leg] = (centre[2] - t.height(centre[0], centre[1])) * n[2] - self.robot.foot_radius
+            r.extension[leg] = states[i][0]
+            d = (centre[0] - position[0], centre[1] - position[1], centre[2] - position[2])
+            r.foot_in_body[leg] = (m[0] * d[0] + m[3] * d[1] + m[6] * d[2], m[1] * d[0] + m[4] * d[1] + m[7] * d[2],
+                                   m[2] * d[0] + m[5] * d[1] + m[8] * d[2])
+        r.stroke, r.turn = states[-2][0], states[-1][0]
+        # the inclinometer: gravity-relative; the body's X axis is (m0, m3, m6), its Y axis (m1, m4, m7)
+        r.roll_deg = math.degrees(math.asin(max(-1.0, min(1.0, m[6]))))
+        r.pitch_deg = math.degrees(math.asin(max(-1.0, min(1.0, m[7]))))
+        # ground truth: the plane of what the eight feet stand on (a loaded foot's own contact, so a
+        # boulder under it counts; the terrain beneath a raised one), against the body's axes
+        radius = self.robot.foot_radius
+        ground = _plane_slopes([(p[0], p[1], p[2] - radius if r.load[leg] > 50.0 else t.height(p[0], p[1]))
+                                for leg, p in zip(joints, feet_world)]) if truth else None
+        if ground is not None:
+            r.terrain_roll_deg = r.roll_deg - math.degrees(math.atan(ground[0]))
+            r.terrain_pitch_deg = r.pitch_deg - math.degrees(math.atan(ground[1]))
+        r.body_x, r.body_y, r.body_z = position
         return r
+
+
+def _plane_slopes(points: list[tuple[float, float, float]]) -> tuple[float, float] | None:
+    """dz/dx and dz/dy of the least-squares plane through ``points`` (world frame)."""
+    n = len(points)
+    mx, my, mz = (sum(p[i] for p in points) / n for i in range(3))
+    sxx = sum((p[0] - mx) ** 2 for p in points)
+    syy = sum((p[1] - my) ** 2 for p in points)
+    sxy = sum((p[0] - mx) * (p[1] - my) for p in points)
+    sxz = sum((p[0] - mx) * (p[2] - mz) for p in points)
+    syz = sum((p[1] - my) * (p[2] - mz) for p in points)
+    det = sxx * syy - sxy * sxy
+    if abs(det) < 1e-9:
+        return None
+    return (sxz * syy - syz * sxy) / det, (syz * sxx - sxz * sxy) / det

@@ -29,7 +29,8 @@ class RobotParameters:
     outer_mass: float = 300.0
     inner_mass: float = 300.0
     leg_mass: float = 20.0
-    leg_travel: float = 1.6          # how far a leg reaches below its frame (m)
+    leg_travel: float = 1.6          # from a leg's hip to its foot's centre at joint position 0 (m)
+    leg_limits: tuple[float, float] = (-0.675, 0.925)   # joint travel (m, + raises the foot): 1.6 m in all
     foot_radius: float = 0.12
     stroke_limit: float = 0.7        # the drive's travel either side of centre (m)
     turn_limit_deg: float = 7.5
@@ -47,6 +48,15 @@ def _box(size, mass, rgba, xyz="0 0 0"):
       <inertia ixx="{ixx:.4f}" iyy="{iyy:.4f}" izz="{izz:.4f}" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><origin xyz="{xyz}"/><geometry><box size="{x} {y} {z}"/></geometry>
       <material name="m{abs(hash(rgba)) % 997}"><color rgba="{rgba}"/></material></visual>"""
+
+
+def extension(p: RobotParameters, joint: float) -> float:
+    """A leg's extension as its encoder reports it: how far it is out from fully retracted (m).
+
+    This is the quantity the clearance behavior averages (paper §3.3); with the
+    default geometry a robot standing level on eight feet reads about 0.85 m.
+    """
+    return p.leg_limits[1] - joint
 
 
 def leg_positions(size) -> list[tuple[float, float]]:
@@ -80,5 +90,5 @@ def urdf(p: RobotParameters = RobotParameters()) -> str:
         <damping value="{p.contact_damping}"/></contact></link>""")
             joints.append(f"""<joint name="leg_joint_{leg}" type="prismatic"><parent link="{frame}"/><child link="leg_{leg}"/>
       <origin xyz="{x} {y} {z0}"/><axis xyz="0 0 1"/>
-      <limit lower="{-0.2}" upper="{p.leg_travel - 0.3}" effort="30000" velocity="0.2"/></joint>""")
+      <limit lower="{p.leg_limits[0]}" upper="{p.leg_limits[1]}" effort="30000" velocity="0.2"/></joint>""")
     return '<?xml version="1.0"?>\n<robot name="dante2">\n' + "\n".join(links + joints) + "\n</robot>\n"

@@ -32,6 +32,16 @@ def need_binary(name: str, package: str) -> str:
     return path
 
 
+def need_pybullet() -> None:
+    """Skip without pybullet, except in CI, where its absence is a failure."""
+    try:
+        import pybullet  # noqa: F401
+    except ImportError:
+        if os.environ.get("CI"):
+            pytest.fail("pybullet is required in CI; make test installs the cosim extra")
+        pytest.skip("pybullet not installed (pip install pybullet)")
+
+
 def run_gaitnet(*args: str, env: dict | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
     """The real command line in a separate process, as a user runs it."""
     return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True,

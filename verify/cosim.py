@@ -4,56 +4,57 @@ The transition system is the one the checker checks (the network compiled with
 the abstract framewalker); here its plant commands never fire. Instead, at
 every 120 Hz sensing tick the master reads the physical sensors, writes the
 abstract plant variables they amount to (a foot's level, whether it is loaded
-or bumped, the stroke position), lets the engine run the behaviors up to that
-instant, and turns the behaviors' actuator commands into servo set-points:
+or bumped, the stroke position, the three posture error bits), lets the engine
+run the behaviors up to that instant, and turns the behaviors' actuator
+commands into servo set-points:
 
 * ``up`` on a leg starts a raise by the lift height (the servo finishes it);
 * ``down`` lowers the leg at the contact-seeking speed while it is commanded;
+* ``roll``, ``pitch``, ``clearance`` move the commanded legs continuously
+  (``verify.posture``);
 * otherwise the leg holds its position;
 * ``advance_F`` on the drive translates frame F forward at the drive speed.
 
-The safety properties are monitored on the same state at every tick.
+The safety properties are monitored on the same state at every tick, with the
+physical monitors (tip-over, pitch correction per step).
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
+import math
+import random
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from network import Network
 from plant.framewalker import AbstractFramewalker
-from plant.physical import PHYSICS_HZ, PhysicalFramewalker, Terrain
-from plant.robot import RobotParameters
+from plant.physical import PHYSICS_HZ, PhysicalFramewalker
+from plant.robot import RobotParameters, extension
 from semantics.compile import CompileOptions, compile_network
 from semantics.engine import Engine, step_commands
-from semantics.expr import guard_function
+from semantics.expr import FALSE, guard_function
 
+from .cosim_scenarios import SCENARIOS, Scenario
+from .posture import PostureSensing, PostureSettings
 from .properties import library_property
 
+__all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
+
 SENSING_HZ = 120
+SAMPLE_EVERY = 12   # sensing ticks between the 10 Hz samples kept for plots and traces
 HALF_STEP = 0.61    # the 1.22 m stroke runs between -0.61 and +0.61 m; the body advances 0.61 m a step
 MONITORED = ("frame-safety", "leg-exclusion", "static-stability")
-
-
-@dataclass(frozen=True)
-class Scenario:
-    name: str
-    terrain: Terrain
-    doc: str
-
-
-SCENARIOS = {
-    "flat": Scenario("flat", Terrain("flat"), "level ground"),
-    "slope": Scenario("slope", Terrain("slope", slope_deg=20.0), "a 20° descent with the tether paid out"),
-    # a 0.2 m rock in the path of inner leg 0, which skims 0.15 m above the ground (Figure 4)
-    "leg-bump": Scenario("leg-bump", Terrain("flat", rocks=((-0.6, 1.05, 0.2),)),
-                         "a raised leg hits a rock while the body advances"),
-}
+WARMUP_S = 10.0     # the robot starts parallel to the terrain; roll and pitch are judged after it levels
+TIP_DEG = 25.0      # beyond this roll, or pitch relative to the terrain, the robot has tipped over
+POSTURE = ("roll", "pitch", "clearance")
 
 
 @dataclass
 class CosimResult:
     scenario: str
+    seed: int
     simulated_seconds: float
     distance_m: float
     steps: int
@@ -62,58 +63,120 @@ class CosimResult:
     tipped: str | None
     violations: list[str]
     real_time_factor: float
-    samples: list[tuple[float, dict[int, float]]] = field(default_factory=list)
+    samples: list[dict] = field(default_factory=list)
     bumps: list[tuple[float, int, float]] = field(default_factory=list)  # (time, leg, reaction s)
+    events: list[tuple[float, str, str]] = field(default_factory=list)   # (time, kind, words)
+    step_times: list[float] = field(default_factory=list)
+    step_places: list[tuple[float, float, float]] = field(default_factory=list)   # body at each step's end
+    max_pitch_correction_deg: float = 0.0
+    interrupted: bool = False
+    controller_seconds: float = 0.0
+    physics_seconds: float = 0.0
 
     @property
     def speed_m_per_min(self) -> float:
         return self.distance_m / (self.simulated_seconds / 60) if self.simulated_seconds else 0.0
 
+    @property
+    def step_period_s(self) -> float | None:
+        t = self.step_times
+        return (t[-1] - t[0]) / (len(t) - 1) if len(t) >= 2 else None
+
+    @property
+    def step_length_m(self) -> float | None:
+        """Distance between the first and last completed steps over the steps between them."""
+        p = self.step_places
+        return math.dist(p[-1], p[0]) / (len(p) - 1) if len(p) >= 2 else None
+
+    @property
+    def trace_hash(self) -> str:
+        """SHA-256 of the run's samples and events: equal runs give equal hashes."""
+        digest = hashlib.sha256()
+        for row in self.samples:
+            digest.update(json.dumps(row, sort_keys=True).encode())
+        for event in self.events:
+            digest.update(json.dumps(event).encode())
+        return digest.hexdigest()
+
     def as_dict(self) -> dict:
-        return {"scenario": self.scenario, "simulated_minutes": round(self.simulated_seconds / 60, 3),
+        period = self.step_period_s
+        return {"scenario": self.scenario, "seed": self.seed,
+                "simulated_minutes": round(self.simulated_seconds / 60, 3),
                 "distance_m": round(self.distance_m, 3), "speed_m_per_min": round(self.speed_m_per_min, 3),
-                "steps": self.steps, "max_abs_roll_deg": round(self.max_abs_roll_deg, 2),
-                "max_abs_pitch_deg": round(self.max_abs_pitch_deg, 2), "tipped": self.tipped,
-                "violations": self.violations, "real_time_factor": round(self.real_time_factor, 1),
+                "steps": self.steps,
+                "step_length_m": round(self.step_length_m, 3) if self.step_length_m else None,
+                "step_period_s": round(period, 1) if period else None,
+                "max_abs_roll_deg": round(self.max_abs_roll_deg, 2),
+                "max_abs_pitch_deg": round(self.max_abs_pitch_deg, 2),
+                "max_pitch_correction_deg": round(self.max_pitch_correction_deg, 2),
+                "tipped": self.tipped, "violations": self.violations,
+                "real_time_factor": round(self.real_time_factor, 1),
+                "controller_share": round(self.controller_seconds / max(1e-9, self.controller_seconds +
+                                                                       self.physics_seconds), 3),
                 "bumps": [{"t": round(t, 3), "leg": leg, "reaction_s": round(dt, 4)} for t, leg, dt in self.bumps],
-                "bump_reaction_s_max": round(max((dt for _, _, dt in self.bumps), default=0.0), 4) if self.bumps else None}
+                "bump_reaction_s_max": round(max(dt for _, _, dt in self.bumps), 4) if self.bumps else None,
+                "events": len(self.events), "interrupted": self.interrupted, "trace_sha256": self.trace_hash}
 
 
 class CoSimulation:
-    def __init__(self, network: Network, scenario: Scenario, robot: RobotParameters = RobotParameters()) -> None:
-        self.network, self.scenario = network, scenario
+    def __init__(self, network: Network, scenario: Scenario, seed: int = 0,
+                 robot: RobotParameters = RobotParameters(), gui: bool = False) -> None:
+        self.network, self.scenario, self.seed = network, scenario, seed
         self.model = AbstractFramewalker(network)
         self.ts = compile_network(network, self.model, CompileOptions())
         self.engine = Engine(self.ts, None, (), None, step_commands(self.ts, network), controller_only=True)
-        self.world = PhysicalFramewalker(scenario.terrain, robot)
+        terrain = replace(scenario.terrain, seed=scenario.terrain.seed + seed)
+        self.robot = robot
+        self.world = PhysicalFramewalker(terrain, robot, gui=gui)
+        self.noise = random.Random(seed) if scenario.noise else None
         timings = self.model.timings()
         self.lift = timings["lift_height"]
         params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
-        self.contact_force = params("contact_foot", "contact_force", 500.0)
+        self.contact_force = params("contact_foot", "contact_force", 200.0)
         self.bump_force = params("free_foot", "bump_force", 4.4)
         self.raise_speed = params("free_foot", "raise_speed", 0.1)
         self.lower_speed = params("contact_foot", "lower_speed", 0.1)
         self.drive_speed = params("move_frame", "speed", 0.019)
+        self.seek_force = 2 * self.contact_force    # N, the servo's limit while a leg seeks contact
+        self.posture = PostureSensing(PostureSettings(
+            params("roll", "target", 0.0), params("roll", "tolerance", 2.0), params("pitch", "tolerance", 2.0),
+            params("pitch", "max_correction", 20.0), params("clearance", "minimum", 0.5),
+            params("clearance", "maximum", 1.2)))
         self.legs = list(network.robot.legs)
         self.frames = list(network.robot.frames)
         ix = self.ts.index
         self.var = {name: ix[name] for name in ix}
         self.S = self.ts.variables[ix["frame.stroke"]].domain - 1
         self.raising: dict[int, float] = {}
+        self.planted: set[int] = set()     # legs commanded down that found their load and now hold
+        self.lifted: set[int] = set()      # legs raised since their foot last carried load
         obs = self.ts.observables
-        self.up = {leg: guard_function(obs.get(f"commands.leg[{leg}].up", _false()), f"up{leg}") for leg in self.legs}
-        self.down = {leg: guard_function(obs.get(f"commands.leg[{leg}].down", _false()), f"down{leg}")
-                     for leg in self.legs}
-        self.advance = {f: guard_function(obs.get(f"commands.drive.advance_{f}", _false()), f"adv{f}")
-                        for f in self.frames}
+
+        def command(name: str):
+            return guard_function(obs.get(name, FALSE), name)
+
+        self.up = {leg: command(f"commands.leg[{leg}].up") for leg in self.legs}
+        self.down = {leg: command(f"commands.leg[{leg}].down") for leg in self.legs}
+        self.corrects = {(kind, leg): command(f"commands.leg[{leg}].{kind}") for kind in POSTURE for leg in self.legs}
+        self.advance = {f: command(f"commands.drive.advance_{f}") for f in self.frames}
         self.monitors = [(n, guard_function(library_property(n, network, self.ts).expr, n)) for n in MONITORED]
+        self.posture_vars = {bit: ix.get(f"posture.{bit}") for bit in ("roll_error", "pitch_error", "clearance_error")}
+        self.pitch_at_step_start = 0.0
+        self.pitch_capped = False
 
     # sensed readings -> the abstract plant's variables
     def quantize(self, r) -> dict[int, int]:
         values = {}
+        loaded = []
         for leg in self.legs:
             if r.load[leg] > self.contact_force:
                 h, gap = 0, 0
+                loaded.append(leg)
+                self.lifted.discard(leg)
+            elif leg not in self.lifted:
+                # a supporting foot that lost its load without being raised: the ground went from
+                # under it (the abstract plant's slip, or crumble when it fell further than a lift)
+                h, gap = 0, 1 if r.foot_height[leg] < 1.5 * self.lift else 2
             elif r.foot_height[leg] < 0.04:
                 h, gap = 0, 1
             elif r.foot_height[leg] < 1.5 * self.lift:
@@ -131,89 +194,237 @@ class CoSimulation:
         else:
             p = min(self.S - 1, max(1, 1 + int((r.stroke + HALF_STEP) / (2 * HALF_STEP) * (self.S - 1))))
         values[self.var["frame.stroke"]] = p
+        extensions = {leg: extension(self.robot, r.extension[leg]) for leg in self.legs}
+        bits = self.posture.update(r.roll_deg, r.foot_in_body, extensions, loaded)
+        if self.pitch_capped:
+            bits["pitch_error"] = 0
+        for bit, value in bits.items():
+            if self.posture_vars[bit] is not None:
+                values[self.posture_vars[bit]] = value
         return values
 
-    def actuate(self, state, r) -> None:
+    def commanded_posture(self, state) -> dict[str, list[int]]:
+        """Per posture command, the legs it is commanded on in ``state``."""
+        return {kind: [leg for leg in self.legs if self.corrects[(kind, leg)](state)] for kind in POSTURE}
+
+    def actuate(self, state, r, posture: dict[str, list[int]] | None = None) -> None:
         w = self.world
+        dt = 1.0 / SENSING_HZ
+        shift = {leg: 0.0 for leg in self.legs}
+        posture = self.commanded_posture(state) if posture is None else posture
+        for kind in POSTURE:
+            commanded = posture[kind]
+            if commanded and not (kind == "pitch" and self.pitch_capped):
+                for leg, rate in self.posture.rates(kind, {leg: r.foot_in_body[leg] for leg in commanded}).items():
+                    shift[leg] += rate * dt
         for leg in self.legs:
             target = self.raising.get(leg)
             if target is not None and abs(r.extension[leg] - target) < 0.004:
                 del self.raising[leg]
                 target = None
-            if self.up[leg](state) and target is None:
+            up, down = self.up[leg](state), self.down[leg](state)
+            if up and down:      # the abstract plant moves a leg only on one of the two (its guards)
+                up = down = False
+            if up and target is None:
+                self.lifted.add(leg)
                 self.raising[leg] = r.extension[leg] + self.lift
                 w.set_leg_target(leg, self.raising[leg], self.raise_speed)
-            elif target is None:
-                if self.down[leg](state):
-                    w.move_leg(leg, -self.lower_speed)
-                else:
-                    w.hold_leg(leg)
+            elif target is not None:
+                if shift[leg]:
+                    self.raising[leg] = target + shift[leg]
+                    w.set_leg_target(leg, self.raising[leg], self.raise_speed)
+            elif down and r.load[leg] <= self.contact_force:
+                # lowering stops once the foot is loaded, as the abstract plant's lower does; a leg
+                # seeking contact pushes with a limited force, so it finds the ground but cannot
+                # jack the body up (at full force, legs of a rocking frame lift it in turn)
+                w.move_leg(leg, -self.lower_speed, r.extension[leg], self.seek_force)
+            elif down and leg not in self.planted:
+                self.planted.add(leg)
+                w.set_leg_target(leg, r.extension[leg], 0.2)
+            elif shift[leg]:
+                self.planted.discard(leg)
+                w.set_leg_target(leg, w.targets[leg] + shift[leg], 0.2)
+            elif not down:
+                self.planted.discard(leg)
+                w.hold_leg(leg)
         inner, outer = self.frames[0], self.frames[1]
         if self.advance[inner](state) and r.stroke < HALF_STEP:
-            w.drive(self.drive_speed)
+            w.drive(self.drive_speed, r.stroke)
         elif self.advance[outer](state) and r.stroke > -HALF_STEP:
-            w.drive(-self.drive_speed)
+            w.drive(-self.drive_speed, r.stroke)
         else:
-            w.drive(0.0)
+            w.drive(0.0, r.stroke)
         w.turn(0.0)
 
     def run(self, seconds: float, progress=None) -> CosimResult:
+        """Walk for ``seconds`` of simulated time; Ctrl-C ends the run early with what it has."""
         w, ts, engine = self.world, self.ts, self.engine
         per_sense = PHYSICS_HZ // SENSING_HZ
         ticks_per_sense = ts.ticks_per_second // SENSING_HZ
-        for leg in self.legs:
-            w.hold_leg(leg)
-        w.drive(0.0)
-        for _ in range(PHYSICS_HZ):       # settle on eight feet before the controller starts
-            w.step()
-        start_y = w.body_midpoint_y()
+        w.drive(0.0, w.sense().stroke)
+        w.update_tether(w.sense().pitch_deg)
+        self._stand(w)
+        start = w.body_midpoint()
+        self.pitch_at_step_start = w.sense().pitch_deg
         wall = time.perf_counter()
-        max_roll = max_pitch = 0.0
-        tipped, violations = None, []
-        samples = []
+        controller = physics = 0.0
+        max_roll = max_pitch = max_correction = 0.0
+        tipped, violations, interrupted = None, [], False
+        samples: list[dict] = []
+        events: list[tuple[float, str, str]] = []
+        step_times: list[float] = []
+        step_places: list[tuple[float, float, float]] = []
         bumps: list[tuple[float, int, float]] = []
         touching: dict[int, float] = {}     # leg -> time its lateral load first passed the threshold
+        correcting = {kind: -10.0 for kind in POSTURE}   # when each correction last acted
+        steps_seen = 0
         senses = int(seconds * SENSING_HZ)
-        for k in range(senses):
-            r = w.sense()
-            max_roll, max_pitch = max(max_roll, abs(r.roll_deg)), max(max_pitch, abs(r.pitch_deg))
-            if abs(r.roll_deg) > 30 or abs(r.pitch_deg) > 30:
-                tipped = f"tipped over at {k / SENSING_HZ:.1f} s (roll {r.roll_deg:.1f}°, pitch {r.pitch_deg:.1f}°)"
-                break
-            now = k / SENSING_HZ
-            for leg in self.legs:
-                if r.lateral[leg] > self.bump_force and r.foot_height[leg] > 0.04:
-                    touching.setdefault(leg, now)
-                elif leg in touching and r.lateral[leg] <= self.bump_force:
-                    del touching[leg]
-            engine.write(self.quantize(r))
-            engine.run(until=(k + 1) * ticks_per_sense)
-            state = engine.state
-            # the reflex has reacted once the leg is commanded up and the drive is off
-            for leg, since in list(touching.items()):
-                moving = any(adv(state) for adv in self.advance.values())
-                if self.up[leg](state) and not moving and not any(b[1] == leg and b[0] == since for b in bumps):
-                    bumps.append((since, leg, now + 1 / SENSING_HZ - since))
-            for name, holds in self.monitors:
-                if not holds(state):
-                    text = f"{name} at {k / SENSING_HZ:.2f} s"
-                    if not any(v.startswith(name) for v in violations):
-                        violations.append(text)
-            if k % 12 == 0:                       # 10 Hz samples for plots
-                samples.append((k / SENSING_HZ, dict(r.foot_height)))
-            if k % SENSING_HZ == 0 and progress is not None:
-                progress(k / SENSING_HZ, seconds)
-            self.actuate(state, r)
-            for _ in range(per_sense):
-                w.step()
+        k = -1
+        try:
+            for k in range(senses):
+                t0 = time.perf_counter()
+                now = k / SENSING_HZ
+                r = w.sense(truth=k % SAMPLE_EVERY == 0)
+                if self.noise is not None:
+                    self._add_noise(r)
+                if now >= WARMUP_S:
+                    max_roll = max(max_roll, abs(r.roll_deg - self.posture.s.roll_target_deg))
+                    max_pitch = max(max_pitch, abs(r.terrain_pitch_deg))
+                if abs(r.roll_deg) > TIP_DEG or abs(r.terrain_pitch_deg) > TIP_DEG:
+                    tipped = (f"tipped over at {now:.1f} s: roll {r.roll_deg:.1f}°, pitch {r.terrain_pitch_deg:.1f}° "
+                              f"to the terrain (limit {TIP_DEG:.0f}°)")
+                    events.append((round(now, 3), "tip-over", tipped))
+                    break
+                for leg in self.legs:
+                    # a bump is a recovering leg meeting terrain sideways (a foot standing on a
+                    # rock also feels lateral load, and that is no bump)
+                    if leg in self.lifted and r.lateral[leg] > self.bump_force and r.foot_height[leg] > 0.04:
+                        touching.setdefault(leg, now)
+                    elif leg in touching and r.lateral[leg] <= self.bump_force:
+                        del touching[leg]
+                engine.write(self.quantize(r))
+                engine.run(until=(k + 1) * ticks_per_sense)
+                state = engine.state
+                if engine.steps != steps_seen:
+                    steps_seen = engine.steps
+                    step_times.append(now)
+                    step_places.append(w.body_midpoint())
+                    events.append((round(now, 3), "step", f"step {steps_seen} complete"))
+                    self.pitch_at_step_start, self.pitch_capped = r.pitch_deg, False
+                correction = abs(r.pitch_deg - self.pitch_at_step_start)
+                max_correction = max(max_correction, correction)
+                if correction >= self.posture.s.max_pitch_correction_deg and not self.pitch_capped:
+                    self.pitch_capped = True
+                    events.append((round(now, 3), "pitch-capped",
+                                   f"pitch corrections held until the next step after {correction:.1f}°"))
+                # the reflex has reacted once the leg is commanded up and the drive is off
+                for leg, since in list(touching.items()):
+                    moving = any(adv(state) for adv in self.advance.values())
+                    recent = any(b[1] == leg and since - b[0] < 2.0 for b in bumps)   # one bump per contact
+                    if self.up[leg](state) and not moving and not recent:
+                        bumps.append((since, leg, now + 1 / SENSING_HZ - since))
+                        events.append((round(since, 3), "bump", f"leg {leg} bumped; lifted and body paused in "
+                                                                f"{(now + 1 / SENSING_HZ - since) * 1000:.0f} ms"))
+                posture = self.commanded_posture(state)
+                for kind in POSTURE:
+                    # a correction "starts" after at least a second without one: the error bit
+                    # flickers at the edge of its band and each flicker is not an event
+                    if posture[kind]:
+                        if now - correcting[kind] > 1.0:
+                            words = {"roll": "roll correction", "pitch": "pitch correction",
+                                     "clearance": "clearance correction"}[kind]
+                            c = self.posture.estimate.clearance_m
+                            if kind == "clearance" and c is not None:
+                                middle = (self.posture.s.clearance_min_m + self.posture.s.clearance_max_m) / 2
+                                words = "body raises" if c < middle else "body lowers"
+                            events.append((round(now, 3), kind, words if kind == "clearance" else f"{words} starts"))
+                        correcting[kind] = now
+                for name, holds in self.monitors:
+                    if not holds(state) and not any(v.startswith(name) for v in violations):
+                        violations.append(f"{name} at {now:.2f} s")
+                        events.append((round(now, 3), "violation", name))
+                if k % SAMPLE_EVERY == 0:
+                    samples.append(self._sample(now, r))
+                if k % SENSING_HZ == 0 and progress is not None:
+                    progress(now, seconds)
+                self.actuate(state, r, posture)
+                if k % (SENSING_HZ // 10) == 0:
+                    w.update_tether(r.pitch_deg)
+                t1 = time.perf_counter()
+                for _ in range(per_sense):
+                    w.step()
+                controller += t1 - t0
+                physics += time.perf_counter() - t1
+        except KeyboardInterrupt:
+            interrupted = True
         elapsed = time.perf_counter() - wall
-        simulated = (k + 1) / SENSING_HZ if senses else 0.0
-        result = CosimResult(self.scenario.name, simulated, w.body_midpoint_y() - start_y, engine.steps, max_roll,
-                             max_pitch, tipped, violations, simulated / max(elapsed, 1e-9), samples, bumps)
+        simulated = (k + 1) / SENSING_HZ if k >= 0 else 0.0
+        if max_correction > self.posture.s.max_pitch_correction_deg + 0.5:
+            violations.append(f"pitch corrected by {max_correction:.1f}° in one step "
+                              f"(more than {self.posture.s.max_pitch_correction_deg:.0f}° is harmful)")
+        result = CosimResult(self.scenario.name, self.seed, simulated, math.dist(w.body_midpoint(), start), engine.steps,
+                             max_roll, max_pitch, tipped, violations, simulated / max(elapsed, 1e-9), samples, bumps,
+                             events, step_times, step_places, max_correction, interrupted, controller, physics)
         w.close()
         return result
 
+    def _stand(self, w: PhysicalFramewalker) -> None:
+        """Put the robot down on eight loaded feet before the controller starts.
 
-def _false():
-    from semantics.expr import FALSE
-    return FALSE
+        It is placed parallel to the terrain with its feet at the surface's mean
+        height; on rough ground some feet hang, so each unloaded leg is lowered until
+        it carries load, then everything settles for a second.
+        """
+        for _ in range(3 * SENSING_HZ):
+            r = w.sense()
+            hanging = [leg for leg in self.legs if r.load[leg] <= self.contact_force]
+            for leg in self.legs:
+                if leg in hanging:
+                    w.move_leg(leg, -self.lower_speed, r.extension[leg], self.seek_force)
+                else:
+                    w.hold_leg(leg)
+            for _ in range(PHYSICS_HZ // SENSING_HZ):
+                w.step()
+            if not hanging:
+                break
+        r = w.sense()
+        for leg in self.legs:
+            w.set_leg_target(leg, r.extension[leg], 0.2)
+        for _ in range(PHYSICS_HZ):
+            w.step()
+
+    def _add_noise(self, r) -> None:
+        n, s = self.noise, self.scenario.noise
+        for leg in self.legs:
+            r.load[leg] += n.gauss(0.0, s.load_n)
+            r.lateral[leg] = abs(r.lateral[leg] + n.gauss(0.0, s.lateral_n))
+        r.roll_deg += n.gauss(0.0, s.inclinometer_deg)
+        r.pitch_deg += n.gauss(0.0, s.inclinometer_deg)
+
+    def _sample(self, now: float, r) -> dict:
+        return {"t": round(now, 3), "stroke": round(r.stroke, 4), "roll": round(r.roll_deg, 3),
+                "pitch": round(r.terrain_pitch_deg, 3), "y": round(r.body_y, 4),
+                "pitch_estimate": (round(self.posture.estimate.pitch_error_deg, 3)
+                                   if self.posture.estimate.pitch_error_deg is not None else None),
+                "extension": [round(extension(self.robot, r.extension[leg]), 4) for leg in self.legs],
+                "foot": [round(r.foot_height[leg], 4) for leg in self.legs],
+                "load": [round(r.load[leg], 1) for leg in self.legs]}
+
+
+TRACE_SCHEMA = "gaitnet.cosim-trace"
+
+
+def trace_text(network: Network, result: CosimResult) -> str:
+    """A co-simulation run as JSON lines: a header, the 10 Hz samples, the events, the metrics.
+
+    Two runs of the same scenario and seed give the same lines except the wall-clock
+    fields of the metrics (``real_time_factor``, ``controller_share``).
+    """
+    lines = [json.dumps({"schema": TRACE_SCHEMA, "version": 1, "scenario": result.scenario, "seed": result.seed,
+                         "network": network.name, "fingerprint": network.fingerprint(),
+                         "sensing_hz": SENSING_HZ, "physics_hz": PHYSICS_HZ}, sort_keys=True)]
+    lines += [json.dumps({"sample": row}, sort_keys=True) for row in result.samples]
+    lines += [json.dumps({"event": {"t": t, "kind": kind, "words": words}}, sort_keys=True)
+              for t, kind, words in result.events]
+    lines.append(json.dumps({"metrics": result.as_dict()}, sort_keys=True))
+    return "\n".join(lines) + "\n"

@@ -12,7 +12,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 GOLDEN_PATH = Path(__file__).with_name("data") / "cosim-goldens.json"
-RUNS = {"flat": 3.0, "slope": 3.0, "leg-bump": 0.9}   # simulated minutes per scenario
+VOLATILE = ("real_time_factor", "controller_share", "trace_sha256", "events", "interrupted")
+
+
+def runs() -> dict[str, float]:
+    """Simulated minutes per scenario, from the scenarios themselves."""
+    from .cosim_scenarios import SCENARIOS
+    return {name: s.regress_minutes for name, s in SCENARIOS.items()}
 
 
 @dataclass(frozen=True)
@@ -26,6 +32,8 @@ TOLERANCES = (
     Tolerance("speed_m_per_min", relative=0.05),
     Tolerance("distance_m", relative=0.05),
     Tolerance("steps", absolute=0),
+    Tolerance("step_period_s", relative=0.05),
+    Tolerance("step_length_m", relative=0.05),
     Tolerance("max_abs_roll_deg", absolute=1.0),
     Tolerance("max_abs_pitch_deg", absolute=1.0),
     Tolerance("bump_reaction_s_max", absolute=0.05),

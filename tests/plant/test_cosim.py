@@ -4,23 +4,17 @@ and the same run gives the same result in two processes."""
 from __future__ import annotations
 
 import json
-import os
 
 import pytest
 
-from conftest import run_gaitnet
+from conftest import need_pybullet, run_gaitnet
 
 pytestmark = pytest.mark.pybullet
 
 
 @pytest.fixture(autouse=True)
 def _pybullet():
-    try:
-        import pybullet  # noqa: F401
-    except ImportError:
-        if os.environ.get("CI"):
-            pytest.fail("pybullet is required in CI; make test installs the cosim extra")
-        pytest.skip("pybullet not installed (pip install pybullet)")
+    need_pybullet()
 
 
 def test_the_robot_stands_on_eight_determinate_loads():
@@ -30,7 +24,7 @@ def test_the_robot_stands_on_eight_determinate_loads():
         assert {f"leg_joint_{i}" for i in range(8)} | {"stroke", "turn"} == set(world.joints)
         for leg in range(8):
             world.hold_leg(leg)
-        world.drive(0.0)
+        world.drive(0.0, world.sense().stroke)
         for _ in range(480):
             world.step()
         r = world.sense()
@@ -39,6 +33,63 @@ def test_the_robot_stands_on_eight_determinate_loads():
         assert abs(r.roll_deg) < 0.5 and abs(r.pitch_deg) < 0.5
     finally:
         world.close()
+
+
+def test_a_heightfield_terrain_is_where_its_height_function_says():
+    from plant.physical import PhysicalFramewalker
+    from verify.cosim_scenarios import SCENARIOS
+    terrain = SCENARIOS["gravel-pit"].terrain
+    world = PhysicalFramewalker(terrain)
+    try:
+        for x, y in ((0.0, 0.0), (2.0, 1.0), (-3.0, 5.0), (1.5, 12.0)):
+            hit = world.pb.rayTest([x, y, 50], [x, y, -80], physicsClientId=world.client)[0]
+            assert hit[0] == world.ground
+            assert abs(hit[3][2] - terrain.height(x, y)) < 0.02
+    finally:
+        world.close()
+
+
+def test_cross_slope_the_roll_behavior_levels_the_body():
+    """On a 20° slope with 5° of cross-slope, roll starts at 5° and is held within ±2° while walking."""
+    from network import dante2
+    from plant.terrain import Terrain
+    from verify.cosim import CoSimulation
+    from verify.cosim_scenarios import Scenario
+    scenario = Scenario("cross", Terrain("cross", slope_deg=20.0, cross_slope_deg=5.0), "cross-slope")
+    result = CoSimulation(dante2(), scenario).run(150)
+    assert result.tipped is None and result.violations == []
+    assert result.steps >= 2
+    assert any(kind == "roll" for _, kind, _ in result.events)
+    assert result.max_abs_roll_deg < 2 and result.max_abs_pitch_deg < 2
+
+
+def test_pitch_raise_pitches_then_raises_as_in_figure_6():
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    result = CoSimulation(dante2(), SCENARIOS["pitch-raise"]).run(160)
+    assert result.tipped is None and result.violations == []
+    kinds = [kind for _, kind, _ in result.events]
+    assert "pitch" in kinds and "clearance" in kinds
+    assert kinds.index("pitch") < kinds.index("clearance")
+
+
+def test_a_loose_rock_on_the_snow_chute_is_cleared_when_bumped():
+    """Leg 1 meets the loose rock in its path, the reflex lifts it over, and the walk goes on; the rock
+    is a free body (it shifts when touched) yet stays on the 25° chute instead of sliding away."""
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    cosim = CoSimulation(dante2(), SCENARIOS["snow-chute"])
+    before = cosim.world.loose_rock_positions()[0]
+    world = cosim.world
+    positions = {}
+    original = world.close
+    world.close = lambda: (positions.setdefault("after", world.loose_rock_positions()[0]), original())
+    result = cosim.run(80)
+    assert [b[1] for b in result.bumps][:1] == [1]
+    assert result.steps >= 1
+    moved = sum((a - b) ** 2 for a, b in zip(positions["after"], before)) ** 0.5
+    assert 0.0 < moved < 0.1
+    assert result.tipped is None and result.violations == []
 
 
 def test_walks_on_level_ground_at_the_papers_pace():
@@ -70,15 +121,30 @@ def test_a_rock_bumps_a_raised_leg_and_the_reflex_answers_within_half_a_second(t
     assert (tmp_path / "bump.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_same_run_same_result_in_two_processes():
+def test_same_scenario_and_seed_give_the_same_trace_hash_in_two_processes(tmp_path):
     runs = []
-    for _ in range(2):
-        result = run_gaitnet("cosim", "--scenario", "flat", "--minutes", "1.5", "--json")
+    for i in range(2):
+        result = run_gaitnet("cosim", "--scenario", "slag-heap", "--seed", "4", "--minutes", "0.5", "--json",
+                             "--trace", str(tmp_path / f"run{i}.jsonl"))
         assert result.returncode == 0, result.stderr
         info = json.loads(result.stdout)
-        info.pop("real_time_factor")
+        for key in ("real_time_factor", "controller_share", "trace"):
+            info.pop(key)
         runs.append(info)
-    assert runs[0] == runs[1]
+    assert runs[0] == runs[1] and len(runs[0]["trace_sha256"]) == 64
+    lines = [(tmp_path / f"run{i}.jsonl").read_text().splitlines() for i in range(2)]
+    assert lines[0][:-1] == lines[1][:-1] and json.loads(lines[0][0])["schema"] == "gaitnet.cosim-trace"
+    other = run_gaitnet("cosim", "--scenario", "slag-heap", "--seed", "5", "--minutes", "0.5", "--json")
+    assert json.loads(other.stdout)["trace_sha256"] != runs[0]["trace_sha256"]   # the seed moves the boulders
+
+
+def test_a_sweep_runs_seeds_in_parallel_processes_in_order():
+    from network import dante2
+    from verify.sweep import plan, sweep
+    runs = plan(["flat", "leg-bump"], [0, 1], 0.2)
+    results = sweep(dante2(), runs, workers=2)
+    assert [(r["scenario"], r["seed"]) for r in results] == [("flat", 0), ("flat", 1), ("leg-bump", 0), ("leg-bump", 1)]
+    assert all(r["tipped"] is None for r in results)
 
 
 def test_bad_cosim_input_exits_2():

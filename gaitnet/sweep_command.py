@@ -1,0 +1,52 @@
+"""``gaitnet sweep``: many co-simulation runs (scenarios × seeds) in parallel processes."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from semantics.errors import SemanticsError
+
+from .exitcodes import FAILS, HOLDS
+from .loading import network_from_arguments, require_pybullet
+from .progress import ProgressBar
+
+
+def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
+    from verify.cosim_scenarios import SCENARIOS
+    p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
+                   help="a scenario to sweep (repeatable; default slag-heap)")
+    p.add_argument("--seeds", type=int, default=4, help="seeds 0..N-1 per scenario (default 4)")
+    p.add_argument("--minutes", type=float, default=3.0, help="simulated minutes per run (default 3)")
+    p.add_argument("--jobs", type=int, default=0, help="parallel processes (default: one per core)")
+    p.add_argument("--json", action="store_true", help="print every run's metrics as JSON")
+
+
+def run_sweep(args: argparse.Namespace) -> int:
+    require_pybullet("sweep")
+    from verify.sweep import plan, sweep
+    if not 1 <= args.seeds <= 1000 or not 0 < args.minutes <= 600:
+        raise SemanticsError("--seeds must be 1..1000 and --minutes 0..600", entry="--seeds/--minutes",
+                             fix="e.g. --seeds 8 --minutes 3")
+    network = network_from_arguments(args)
+    runs = plan(args.scenario or ["slag-heap"], range(args.seeds), args.minutes)
+    bar = ProgressBar("sweep", len(runs), "runs", enabled=None if not args.json else False)
+    try:
+        results = sweep(network, runs, workers=args.jobs or None, progress=lambda done, total: bar.update(done))
+    except KeyboardInterrupt:
+        bar.close()
+        print("interrupted: no run of the sweep is reported (each is seconds to minutes; rerun with fewer --seeds)")
+        return 3
+    bar.close()
+    failed = [r for r in results if r["tipped"] or r["violations"]]
+    if args.json:
+        print(json.dumps({"runs": results, "failed": len(failed)}, indent=2))
+    else:
+        print(f"{'scenario':<12} {'seed':>4} {'m/min':>6} {'steps':>5} {'roll°':>6} {'pitch°':>6}  result")
+        for r in results:
+            verdict = r["tipped"] or ("; ".join(r["violations"]) if r["violations"] else "ok")
+            print(f"{r['scenario']:<12} {r['seed']:>4} {r['speed_m_per_min']:>6} {r['steps']:>5} "
+                  f"{r['max_abs_roll_deg']:>6} {r['max_abs_pitch_deg']:>6}  {verdict}")
+        speeds = [r["speed_m_per_min"] for r in results]
+        print(f"{len(results)} runs: speed {min(speeds)}–{max(speeds)} m/min, {len(failed)} tipped or violated")
+    return FAILS if failed else HOLDS

@@ -1,0 +1,53 @@
+"""Ctrl-C on the long commands: each stops, keeps what it has, says so, and exits 3."""
+
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from conftest import ROOT, need_pybullet
+
+
+def _interrupt(*args: str, after: float) -> subprocess.CompletedProcess:
+    process = subprocess.Popen([sys.executable, "-m", "gaitnet", *args], cwd=ROOT, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    time.sleep(after)
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=120)
+    return subprocess.CompletedProcess(process.args, process.returncode, out, err)
+
+
+@pytest.mark.pybullet
+def test_cosim_interrupted_keeps_its_metrics_plot_and_trace(tmp_path):
+    need_pybullet()
+    trace, plot = tmp_path / "run.jsonl", tmp_path / "run.png"
+    result = _interrupt("cosim", "--scenario", "flat", "--minutes", "30", "--json", "--trace", str(trace),
+                        "--plot", str(plot), after=6)
+    assert result.returncode == 3, result.stderr
+    info = json.loads(result.stdout[:result.stdout.rindex("}") + 1])
+    assert info["interrupted"] and 0 < info["simulated_minutes"] < 30
+    assert "interrupted after" in result.stdout
+    assert json.loads(trace.read_text().splitlines()[-1])["metrics"]["interrupted"]
+    assert plot.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.slow
+def test_report_interrupted_writes_the_stages_it_finished(tmp_path):
+    out = tmp_path / "report"
+    result = _interrupt("report", "-o", str(out), after=8)
+    assert result.returncode == 3, result.stdout + result.stderr
+    page = (out / "index.html").read_text()
+    assert "id='interrupted'" in page and "id='diagram'" in page
+    assert "interrupted while" in result.stdout
+    assert json.loads((out / "summary.json").read_text())["interrupted"]
+
+
+def test_progress_bars_stay_out_of_pipes(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "gaitnet", "fuzz", "--seconds", "2", "--save", str(tmp_path)],
+                            cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert "\r" not in result.stderr and "[#" not in result.stderr

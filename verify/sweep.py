@@ -1,0 +1,60 @@
+"""Sweeps: many co-simulation runs (scenarios × seeds) at once.
+
+On one machine the runs go to a pool of processes (each run opens its own
+pybullet connection, as DESIGN.md §6 asks, so runs never share a world). On a
+cluster, pass any executor with the ``concurrent.futures`` shape — ``submit(fn,
+*args)`` returning futures with ``result()`` — for example Dask's
+``distributed.Client`` or ``client.get_executor()``, or Ray through the
+three-line adapter in docs/cosim.md. A run is described
+by plain data (the network as its document, the scenario's name, the seed and
+the minutes), so it pickles to any worker that has gaitnet installed.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import Executor, ProcessPoolExecutor
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable
+
+from network import Network
+from network.document import network_from_document, network_to_document
+
+
+@dataclass(frozen=True)
+class SweepRun:
+    scenario: str
+    seed: int
+    minutes: float
+
+
+def run_one(document: dict, run: SweepRun) -> dict:
+    """One co-simulation in this process; the metrics as ``CosimResult.as_dict`` gives them."""
+    from .cosim import SCENARIOS, CoSimulation
+    network = network_from_document(document)
+    return CoSimulation(network, SCENARIOS[run.scenario], seed=run.seed).run(run.minutes * 60).as_dict()
+
+
+def plan(scenarios: Iterable[str], seeds: Iterable[int], minutes: float) -> list[SweepRun]:
+    return [SweepRun(name, seed, minutes) for name in scenarios for seed in seeds]
+
+
+def sweep(network: Network, runs: list[SweepRun], workers: int | None = None, executor: Executor | Any = None,
+          progress: Callable[[int, int], None] | None = None) -> list[dict]:
+    """Run every ``run``; results come back in the order of ``runs`` whatever order they finish in."""
+    document = network_to_document(network)
+    own = executor is None
+    if own:
+        workers = workers or max(1, min(len(runs), os.cpu_count() or 1))
+        executor = ProcessPoolExecutor(max_workers=workers)
+    try:
+        futures = [executor.submit(run_one, document, run) for run in runs]
+        results = []
+        for future in futures:          # in submission order: any future with result() will do
+            results.append(future.result())
+            if progress is not None:
+                progress(len(results), len(runs))
+        return results
+    finally:
+        if own:
+            executor.shutdown(cancel_futures=True)
