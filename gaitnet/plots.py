@@ -163,13 +163,19 @@ def plot_cosim(network: Network, result, title: str):
         ax.plot(times, [-s["extension"][i] for s in result.samples], linestyle=":" if leg in first else "-",
                 linewidth=1.2, label=f"leg {leg}")
     top = max((-min(s["extension"]) for s in result.samples), default=0.0)
+    marked = [e for e in result.events if e[1] != "step"]
+    words_fit = len(marked) <= 12      # a long run gets coloured lines and a key instead of labels
+    kinds_seen: list[str] = []
     for t, kind, words in result.events:
         if kind == "step":
             ax.axvline(t / 60, color="#bbbbbb", linewidth=0.6, zorder=0)
             continue
         colour = EVENT_COLOURS.get(kind, "#555555")
-        ax.axvline(t / 60, color=colour, linewidth=0.9)
-        ax.annotate(words, (t / 60, top), fontsize=7, color=colour, rotation=90, va="top", ha="right")
+        first = kind not in kinds_seen
+        kinds_seen.append(kind)
+        ax.axvline(t / 60, color=colour, linewidth=0.9, label=kind if (first and not words_fit) else None)
+        if words_fit:
+            ax.annotate(words, (t / 60, top), fontsize=7, color=colour, rotation=90, va="top", ha="right")
     ax.set_ylabel("foot below frame (m; up = raised)")
     ax.set_title(title)
     ax.legend(ncol=8, fontsize=7, loc="lower left")

@@ -24,11 +24,12 @@ import tempfile
 from dataclasses import dataclass, field
 
 from .robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf
+from .servo import TrapezoidalProfile
 from .terrain import Rock, Terrain
 
 __all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain"]
 
-PHYSICS_HZ = 240
+PHYSICS_HZ = 120      # one physics step per sensing tick; 240 Hz gives the same metrics (docs/cosim.md)
 ROCK_DENSITY = 2000.0    # kg/m³, for loose rocks
 TETHER_SHARE = 0.9       # of the downslope component of the robot's weight the tether carries
 
@@ -53,8 +54,9 @@ class Readings:
 
 class PhysicalFramewalker:
     def __init__(self, terrain: Terrain = Terrain(), robot: RobotParameters = RobotParameters(),
-                 tether: bool = True, gui: bool = False) -> None:
+                 tether: bool = True, gui: bool = False, physics_hz: int = PHYSICS_HZ) -> None:
         import pybullet as pb
+        self.hz = physics_hz
         self.pb, self.terrain, self.robot, self.tether = pb, terrain, robot, tether
         # GUI only to watch: the run is the same, stepped by the same fixed time step
         self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
@@ -62,7 +64,7 @@ class PhysicalFramewalker:
             raise RuntimeError("pybullet could not open its window (is there a display?)")
         c = self.client
         pb.resetSimulation(physicsClientId=c)
-        pb.setPhysicsEngineParameter(fixedTimeStep=1.0 / PHYSICS_HZ, numSolverIterations=50,
+        pb.setPhysicsEngineParameter(fixedTimeStep=1.0 / physics_hz, numSolverIterations=50,
                                      deterministicOverlappingPairs=1, physicsClientId=c)
         pb.setGravity(0, 0, -9.81, physicsClientId=c)
         self.ground = self._ground()
@@ -91,6 +93,8 @@ class PhysicalFramewalker:
             pb.changeDynamics(self.body, j, lateralFriction=robot.friction, contactStiffness=robot.contact_stiffness,
                               contactDamping=robot.contact_damping, physicsClientId=c)
         self._sent: dict[int, tuple] = {}
+        self.profiles: dict[int, TrapezoidalProfile] = {}      # legs moving to a position target
+        self.goals: dict[int, tuple[float, float]] = {}        # their target and speed
         for name, j in self.joints.items():
             pb.setJointMotorControl2(self.body, j, pb.VELOCITY_CONTROL, targetVelocity=0, force=0, physicsClientId=c)
         # legs start extended by what the frames' heights need; the inner frame is higher
@@ -163,12 +167,18 @@ class PhysicalFramewalker:
         self.pb.setJointMotorControl2(self.body, joint, mode, physicsClientId=self.client, **kw)
 
     def hold_leg(self, leg: int) -> None:
-        self._command(self.leg_joint[leg], self.pb.POSITION_CONTROL, targetPosition=self.targets[leg],
-                      maxVelocity=0.2, force=20000)
+        """Hold the leg on its target (a profile under way finishes first)."""
+        if leg in self.profiles:
+            self.goals[leg] = (self.targets[leg], self.goals.get(leg, (0.0, 0.2))[1])
+        else:
+            self._command(self.leg_joint[leg], self.pb.POSITION_CONTROL, targetPosition=self.targets[leg],
+                          maxVelocity=0.2, force=20000)
 
     def move_leg(self, leg: int, velocity: float, position: float | None = None, force: float = 20000.0) -> None:
         """Velocity servo (+ raises the foot) with at most ``force``; the hold target follows the leg."""
         pb = self.pb
+        self.profiles.pop(leg, None)
+        self.goals.pop(leg, None)
         self._command(self.leg_joint[leg], pb.VELOCITY_CONTROL, targetVelocity=velocity, force=force)
         if position is None:
             position = pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
@@ -177,8 +187,10 @@ class PhysicalFramewalker:
     def set_leg_target(self, leg: int, position: float, speed: float) -> None:
         low, high = self.robot.leg_limits
         self.targets[leg] = position = min(high, max(low, position))
-        self._command(self.leg_joint[leg], self.pb.POSITION_CONTROL, targetPosition=position, maxVelocity=speed,
-                      force=20000)
+        if leg not in self.profiles:
+            now = self.pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
+            self.profiles[leg] = TrapezoidalProfile(now)
+        self.goals[leg] = (position, speed)
 
     def drive(self, velocity: float, position: float) -> None:
         """Run the drive at ``velocity``; at zero it holds where it stopped (the drive's brake)."""
@@ -213,6 +225,12 @@ class PhysicalFramewalker:
             # the body's frame -Y is uphill along the surface
             pb.applyExternalForce(self.body, self.inner_link, self._pull, [0, 0, 0], pb.LINK_FRAME,
                                   physicsClientId=self.client)
+        dt, accel = 1.0 / self.hz, self.robot.leg_acceleration
+        for leg, profile in self.profiles.items():
+            goal, speed = self.goals[leg]
+            if not profile.at_rest_on(goal):
+                setpoint = profile.advance(goal, speed, accel, dt)
+                self._command(self.leg_joint[leg], pb.POSITION_CONTROL, targetPosition=setpoint, force=20000)
         pb.stepSimulation(physicsClientId=self.client)
         self.steps += 1
 

@@ -38,6 +38,7 @@ class RobotParameters:
     contact_stiffness: float = 3e5
     contact_damping: float = 1.2e4
     friction: float = 0.9
+    leg_acceleration: float = 0.5    # m/s², the leg servos' trapezoidal profile (the paper gives none)
 
 
 def _box(size, mass, rgba, xyz="0 0 0"):

@@ -72,6 +72,7 @@ class CosimResult:
     interrupted: bool = False
     controller_seconds: float = 0.0
     physics_seconds: float = 0.0
+    physics_hz: int = PHYSICS_HZ
 
     @property
     def speed_m_per_min(self) -> float:
@@ -120,14 +121,15 @@ class CosimResult:
 
 class CoSimulation:
     def __init__(self, network: Network, scenario: Scenario, seed: int = 0,
-                 robot: RobotParameters = RobotParameters(), gui: bool = False) -> None:
+                 robot: RobotParameters = RobotParameters(), gui: bool = False,
+                 physics_hz: int = PHYSICS_HZ) -> None:
         self.network, self.scenario, self.seed = network, scenario, seed
         self.model = AbstractFramewalker(network)
         self.ts = compile_network(network, self.model, CompileOptions())
         self.engine = Engine(self.ts, None, (), None, step_commands(self.ts, network), controller_only=True)
         terrain = replace(scenario.terrain, seed=scenario.terrain.seed + seed)
         self.robot = robot
-        self.world = PhysicalFramewalker(terrain, robot, gui=gui)
+        self.world = PhysicalFramewalker(terrain, robot, gui=gui, physics_hz=physics_hz)
         self.noise = random.Random(seed) if scenario.noise else None
         timings = self.model.timings()
         self.lift = timings["lift_height"]
@@ -259,11 +261,11 @@ class CoSimulation:
     def run(self, seconds: float, progress=None) -> CosimResult:
         """Walk for ``seconds`` of simulated time; Ctrl-C ends the run early with what it has."""
         w, ts, engine = self.world, self.ts, self.engine
-        per_sense = PHYSICS_HZ // SENSING_HZ
+        per_sense = max(1, w.hz // SENSING_HZ)
         ticks_per_sense = ts.ticks_per_second // SENSING_HZ
         w.drive(0.0, w.sense().stroke)
         w.update_tether(w.sense().pitch_deg)
-        self._stand(w)
+        self.stand(w)
         start = w.body_midpoint()
         self.pitch_at_step_start = w.sense().pitch_deg
         wall = time.perf_counter()
@@ -364,11 +366,11 @@ class CoSimulation:
                               f"(more than {self.posture.s.max_pitch_correction_deg:.0f}° is harmful)")
         result = CosimResult(self.scenario.name, self.seed, simulated, math.dist(w.body_midpoint(), start), engine.steps,
                              max_roll, max_pitch, tipped, violations, simulated / max(elapsed, 1e-9), samples, bumps,
-                             events, step_times, step_places, max_correction, interrupted, controller, physics)
+                             events, step_times, step_places, max_correction, interrupted, controller, physics, w.hz)
         w.close()
         return result
 
-    def _stand(self, w: PhysicalFramewalker) -> None:
+    def stand(self, w: PhysicalFramewalker) -> None:
         """Put the robot down on eight loaded feet before the controller starts.
 
         It is placed parallel to the terrain with its feet at the surface's mean
@@ -383,14 +385,14 @@ class CoSimulation:
                     w.move_leg(leg, -self.lower_speed, r.extension[leg], self.seek_force)
                 else:
                     w.hold_leg(leg)
-            for _ in range(PHYSICS_HZ // SENSING_HZ):
+            for _ in range(max(1, w.hz // SENSING_HZ)):
                 w.step()
             if not hanging:
                 break
         r = w.sense()
         for leg in self.legs:
             w.set_leg_target(leg, r.extension[leg], 0.2)
-        for _ in range(PHYSICS_HZ):
+        for _ in range(w.hz):
             w.step()
 
     def _add_noise(self, r) -> None:
@@ -422,7 +424,7 @@ def trace_text(network: Network, result: CosimResult) -> str:
     """
     lines = [json.dumps({"schema": TRACE_SCHEMA, "version": 1, "scenario": result.scenario, "seed": result.seed,
                          "network": network.name, "fingerprint": network.fingerprint(),
-                         "sensing_hz": SENSING_HZ, "physics_hz": PHYSICS_HZ}, sort_keys=True)]
+                         "sensing_hz": SENSING_HZ, "physics_hz": result.physics_hz}, sort_keys=True)]
     lines += [json.dumps({"sample": row}, sort_keys=True) for row in result.samples]
     lines += [json.dumps({"event": {"t": t, "kind": kind, "words": words}}, sort_keys=True)
               for t, kind, words in result.events]
