@@ -24,7 +24,7 @@ def add_regress_arguments(p: argparse.ArgumentParser) -> None:
 def run_regress(args: argparse.Namespace) -> int:
     require_pybullet("regress")
     from verify.regression import GOLDEN_PATH, VOLATILE, compare, load_goldens, runs
-    from verify.sweep import SweepRun, sweep
+    from verify.sweep import SweepInterrupted, SweepRun, sweep
     network = network_from_arguments(args)
     goldens = load_goldens()
     minutes = runs()
@@ -33,22 +33,22 @@ def run_regress(args: argparse.Namespace) -> int:
     bar = ProgressBar("regress", len(plan), "scenarios", enabled=None if not args.json else False)
     results, drifts, interrupted = {}, [], False
     try:
-        for run, info in zip(plan, sweep(network, plan, workers=args.jobs or None,
-                                         progress=lambda done, total: bar.update(done))):
-            for key in VOLATILE:
-                info.pop(key, None)
-            results[run.scenario] = info
-    except KeyboardInterrupt:
-        interrupted = True
+        finished = sweep(network, plan, workers=args.jobs or None, progress=lambda done, total: bar.update(done))
+    except SweepInterrupted as stop:
+        finished, interrupted = stop.results, True
     bar.close()
+    for run, info in zip(plan, finished):
+        for key in VOLATILE:
+            info.pop(key, None)
+        results[run.scenario] = info
     for name, info in results.items():
         if not args.update_golden:
             if name not in goldens:
                 drifts.append(f"{name}: no golden stored (run gaitnet regress --update-golden)")
             else:
                 drifts += compare(name, info, goldens[name])
-    if interrupted:
-        print(f"interrupted: {len(results)} of {len(plan)} scenarios finished; nothing was stored")
+    if interrupted and args.update_golden:
+        print(f"interrupted: {len(results)} of {len(plan)} scenarios finished; no golden was stored")
         return 3
     if args.update_golden:
         goldens.update(results)
@@ -56,7 +56,8 @@ def run_regress(args: argparse.Namespace) -> int:
         print(f"goldens updated in {GOLDEN_PATH}")
         return HOLDS
     if args.json:
-        print(json.dumps({"scenarios": results, "drifts": drifts, "passed": not drifts}, indent=2))
+        print(json.dumps({"scenarios": results, "drifts": drifts, "passed": not drifts and not interrupted,
+                          "interrupted": interrupted}, indent=2))
     else:
         print(f"{'scenario':<12} {'m/min':>6} {'steps':>5} {'s/step':>6} {'roll°':>6} {'pitch°':>6} {'bump s':>7}  result")
         for name, info in results.items():
@@ -67,4 +68,7 @@ def run_regress(args: argparse.Namespace) -> int:
                   f"{'REGRESSED' if bad else 'ok'}")
         for d in drifts:
             print(f"  {d}")
+    if interrupted:
+        print(f"interrupted: the {len(results)} of {len(plan)} scenarios above finished and were compared")
+        return 3
     return FAILS if drifts else HOLDS

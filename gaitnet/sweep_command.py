@@ -24,23 +24,22 @@ def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_sweep(args: argparse.Namespace) -> int:
     require_pybullet("sweep")
-    from verify.sweep import plan, sweep
+    from verify.sweep import SweepInterrupted, plan, sweep
     if not 1 <= args.seeds <= 1000 or not 0 < args.minutes <= 600:
         raise SemanticsError("--seeds must be 1..1000 and --minutes 0..600", entry="--seeds/--minutes",
                              fix="e.g. --seeds 8 --minutes 3")
     network = network_from_arguments(args)
     runs = plan(args.scenario or ["slag-heap"], range(args.seeds), args.minutes)
     bar = ProgressBar("sweep", len(runs), "runs", enabled=None if not args.json else False)
+    interrupted = False
     try:
         results = sweep(network, runs, workers=args.jobs or None, progress=lambda done, total: bar.update(done))
-    except KeyboardInterrupt:
-        bar.close()
-        print("interrupted: no run of the sweep is reported (each is seconds to minutes; rerun with fewer --seeds)")
-        return 3
+    except SweepInterrupted as stop:
+        results, interrupted = stop.results, True
     bar.close()
     failed = [r for r in results if r["tipped"] or r["violations"]]
     if args.json:
-        print(json.dumps({"runs": results, "failed": len(failed)}, indent=2))
+        print(json.dumps({"runs": results, "failed": len(failed), "interrupted": interrupted}, indent=2))
     else:
         print(f"{'scenario':<12} {'seed':>4} {'m/min':>6} {'steps':>5} {'roll°':>6} {'pitch°':>6}  result")
         for r in results:
@@ -48,5 +47,9 @@ def run_sweep(args: argparse.Namespace) -> int:
             print(f"{r['scenario']:<12} {r['seed']:>4} {r['speed_m_per_min']:>6} {r['steps']:>5} "
                   f"{r['max_abs_roll_deg']:>6} {r['max_abs_pitch_deg']:>6}  {verdict}")
         speeds = [r["speed_m_per_min"] for r in results]
-        print(f"{len(results)} runs: speed {min(speeds)}–{max(speeds)} m/min, {len(failed)} tipped or violated")
+        if speeds:
+            print(f"{len(results)} runs: speed {min(speeds)}–{max(speeds)} m/min, {len(failed)} tipped or violated")
+    if interrupted:
+        print(f"interrupted: the {len(results)} of {len(runs)} runs above finished")
+        return 3
     return FAILS if failed else HOLDS

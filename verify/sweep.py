@@ -21,6 +21,14 @@ from network import Network
 from network.document import network_from_document, network_to_document
 
 
+class SweepInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a sweep: ``results`` holds the runs that finished, in plan order."""
+
+    def __init__(self, results: list[dict]) -> None:
+        super().__init__(f"{len(results)} runs finished")
+        self.results = results
+
+
 @dataclass(frozen=True)
 class SweepRun:
     scenario: str
@@ -49,11 +57,17 @@ def sweep(network: Network, runs: list[SweepRun], workers: int | None = None, ex
         executor = ProcessPoolExecutor(max_workers=workers)
     try:
         futures = [executor.submit(run_one, document, run) for run in runs]
-        results = []
-        for future in futures:          # in submission order: any future with result() will do
-            results.append(future.result())
-            if progress is not None:
-                progress(len(results), len(runs))
+        results: list[dict] = []
+        try:
+            for future in futures:          # in submission order: any future with result() will do
+                result = future.result()
+                if result.get("interrupted"):   # the worker saw the Ctrl-C too: its run is partial
+                    raise KeyboardInterrupt
+                results.append(result)
+                if progress is not None:
+                    progress(len(results), len(runs))
+        except KeyboardInterrupt:
+            raise SweepInterrupted(results) from None
         return results
     finally:
         if own:

@@ -51,3 +51,11 @@ def test_progress_bars_stay_out_of_pipes(tmp_path):
     result = subprocess.run([sys.executable, "-m", "gaitnet", "fuzz", "--seconds", "2", "--save", str(tmp_path)],
                             cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert "\r" not in result.stderr and "[#" not in result.stderr
+
+
+@pytest.mark.pybullet
+def test_regress_interrupted_reports_the_scenarios_that_finished():
+    need_pybullet()
+    result = _interrupt("regress", "--scenario", "flat", "--scenario", "slag-heap", "--jobs", "1", after=12)
+    assert result.returncode == 3, result.stdout + result.stderr
+    assert "interrupted: the" in result.stdout and "Traceback" not in result.stderr
