@@ -23,6 +23,10 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--minutes", type=float, default=5.0, help="simulated minutes (default 5)")
     p.add_argument("--seed", type=int, default=0,
                    help="moves the terrain's seeded boulders and roughness and the sensor noise (default 0)")
+    noise = p.add_mutually_exclusive_group()
+    noise.add_argument("--noise", dest="noise", action="store_true", default=None,
+                       help="noisy load cells, strain gauges and inclinometer (the field scenarios have it)")
+    noise.add_argument("--no-noise", dest="noise", action="store_false", help="exact sensors")
     p.add_argument("--gui", action="store_true", help="watch in pybullet's window (needs a display)")
     p.add_argument("--plot", metavar="OUT.png", help="leg extensions over time as in Figures 4 and 6, events marked")
     p.add_argument("--trace", metavar="OUT.jsonl", help="write the run's samples, events and metrics")
@@ -39,7 +43,7 @@ def run_cosim(args: argparse.Namespace) -> int:
                              fix="run without --gui and use --plot, or run on a desktop session")
     network = network_from_arguments(args)
     bar = ProgressBar(f"cosim {args.scenario}", args.minutes, "simulated min", enabled=None if not args.json else False)
-    result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui).run(
+    result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui, noise=args.noise).run(
         args.minutes * 60, lambda done, total: bar.update(round(done / 60, 1)))
     bar.close()
     info = result.as_dict()

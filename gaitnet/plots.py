@@ -179,6 +179,12 @@ def plot_cosim(network: Network, result, title: str):
     ax.set_ylabel("foot below frame (m; up = raised)")
     ax.set_title(title)
     ax.legend(ncol=8, fontsize=7, loc="lower left")
+    # the drive's stroke on its own scale: where it is flat, the body has paused
+    stroke = ax.twinx()
+    stroke.plot(times, [s["stroke"] for s in result.samples], color="#000000", linewidth=0.7, linestyle="--",
+                alpha=0.6)
+    stroke.set_ylabel("stroke (m, dashed)", fontsize=8)
+    stroke.tick_params(labelsize=7)
     low.plot(times, [s["roll"] for s in result.samples], label="roll (inclinometer)", color="#6a1b9a")
     low.plot(times, [s["pitch"] for s in result.samples], label="pitch relative to terrain", color="#1565c0")
     low.axhspan(-2, 2, color="#e8f5e9", zorder=0)

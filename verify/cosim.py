@@ -36,7 +36,7 @@ from semantics.compile import CompileOptions, compile_network
 from semantics.engine import Engine, step_commands
 from semantics.expr import FALSE, guard_function
 
-from .cosim_scenarios import SCENARIOS, Scenario
+from .cosim_scenarios import NOISY, SCENARIOS, Scenario
 from .posture import PostureSensing, PostureSettings
 from .properties import library_property
 
@@ -122,7 +122,7 @@ class CosimResult:
 class CoSimulation:
     def __init__(self, network: Network, scenario: Scenario, seed: int = 0,
                  robot: RobotParameters = RobotParameters(), gui: bool = False,
-                 physics_hz: int = PHYSICS_HZ) -> None:
+                 physics_hz: int = PHYSICS_HZ, noise: bool | None = None) -> None:
         self.network, self.scenario, self.seed = network, scenario, seed
         self.model = AbstractFramewalker(network)
         self.ts = compile_network(network, self.model, CompileOptions())
@@ -130,7 +130,9 @@ class CoSimulation:
         terrain = replace(scenario.terrain, seed=scenario.terrain.seed + seed)
         self.robot = robot
         self.world = PhysicalFramewalker(terrain, robot, gui=gui, physics_hz=physics_hz)
-        self.noise = random.Random(seed) if scenario.noise else None
+        # sensor noise as the scenario says, unless asked for (the default noise model) or not
+        self.noise_model = (scenario.noise or NOISY) if noise else None if noise is False else scenario.noise
+        self.noise = random.Random(seed) if self.noise_model else None
         timings = self.model.timings()
         self.lift = timings["lift_height"]
         params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
@@ -396,7 +398,7 @@ class CoSimulation:
             w.step()
 
     def _add_noise(self, r) -> None:
-        n, s = self.noise, self.scenario.noise
+        n, s = self.noise, self.noise_model
         for leg in self.legs:
             r.load[leg] += n.gauss(0.0, s.load_n)
             r.lateral[leg] = abs(r.lateral[leg] + n.gauss(0.0, s.lateral_n))

@@ -163,3 +163,15 @@ def test_regress_passes_on_the_built_in_network_and_fails_when_a_parameter_chang
     result = run_gaitnet("regress", str(slower), "--scenario", "flat")
     assert result.returncode == 1
     assert "REGRESSED" in result.stdout and "speed_m_per_min" in result.stdout
+
+
+def test_sensor_noise_is_optional_and_seeded():
+    def sha(*extra):
+        result = run_gaitnet("cosim", "--scenario", "flat", "--minutes", "0.3", "--json", *extra)
+        assert result.returncode == 0, result.stderr
+        return json.loads(result.stdout)["trace_sha256"]
+    exact = sha()
+    assert sha("--no-noise") == exact                      # level ground has exact sensors by default
+    noisy = sha("--noise")
+    assert noisy != exact and sha("--noise") == noisy      # noise changes the run, the seed fixes it
+    assert sha("--noise", "--seed", "1") != noisy
