@@ -158,7 +158,8 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                         "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
                         + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))
 
-    is_dante = {"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
+    is_dante = ({"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
+                and [list(v) for v in network.robot.frames.values()] == [[0, 1, 2, 3], [4, 5, 6, 7]])
     stages = [("rendering the wiring diagram", wiring), ("checking every property", verdicts)]
     if len(network.robot.frames) == 2:
         stages += [("simulating ten minutes with a slip and a bump", simulation), ("fuzzing", fuzzing)]

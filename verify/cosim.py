@@ -31,9 +31,10 @@ from dataclasses import dataclass, field, replace
 from network import Network
 from plant.framewalker import AbstractFramewalker
 from plant.physical import PHYSICS_HZ, PhysicalFramewalker
-from plant.robot import RobotParameters, extension
+from plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension
 from semantics.compile import CompileOptions, compile_network
 from semantics.engine import Engine, step_commands
+from semantics.errors import SemanticsError
 from semantics.expr import FALSE, guard_function
 
 from .cosim_scenarios import NOISY, SCENARIOS, Scenario
@@ -124,6 +125,14 @@ class CoSimulation:
                  robot: RobotParameters = RobotParameters(), gui: bool = False,
                  physics_hz: int = PHYSICS_HZ, noise: bool | None = None) -> None:
         self.network, self.scenario, self.seed = network, scenario, seed
+        frames = [list(legs) for legs in network.robot.frames.values()]
+        if frames != [list(INNER_LEGS), list(OUTER_LEGS)]:
+            raise SemanticsError(
+                f"the pybullet framewalker is Dante II's body: an inner frame of legs {list(INNER_LEGS)} and an "
+                f"outer frame of legs {list(OUTER_LEGS)}; this network's robot has frames {frames}",
+                entry="robot.frames",
+                fix="co-simulate a network of Dante II's shape, or check and fuzz this one against the abstract "
+                    "framewalker (gaitnet check / fuzz), which takes any two frames")
         self.model = AbstractFramewalker(network)
         self.ts = compile_network(network, self.model, CompileOptions())
         self.engine = Engine(self.ts, None, (), None, step_commands(self.ts, network), controller_only=True)

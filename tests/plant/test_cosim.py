@@ -150,6 +150,8 @@ def test_a_sweep_runs_seeds_in_parallel_processes_in_order():
 def test_bad_cosim_input_exits_2():
     result = run_gaitnet("cosim", "--minutes", "-3")
     assert result.returncode == 2 and "--minutes" in result.stderr and "Traceback" not in result.stderr
+    result = run_gaitnet("cosim", "examples/hexapod.yaml", "--minutes", "0.2")   # not Dante II's body
+    assert result.returncode == 2 and "robot.frames" in result.stderr and "Traceback" not in result.stderr
 
 
 def test_regress_passes_on_the_built_in_network_and_fails_when_a_parameter_changes(tmp_path):
