@@ -105,6 +105,7 @@ class PhysicalFramewalker:
         pb.resetJointState(self.body, self.joints["stroke"], -robot.stroke_limit + 0.09, physicsClientId=c)
         self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
         self.drive_hold: float | None = None
+        self.turn_hold: float | None = None
         self.mass = sum(pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0]
                         for i in [-1] + list(self.joints.values()))
         self.steps = 0
@@ -203,8 +204,27 @@ class PhysicalFramewalker:
             self.drive_hold = position
             self._command(j, pb.POSITION_CONTROL, targetPosition=position, maxVelocity=0.05, force=40000)
 
-    def turn(self, velocity: float) -> None:
-        self._command(self.joints["turn"], self.pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
+    def turn(self, velocity: float, position: float) -> None:
+        """Turn the inner frame at ``velocity`` (rad/s); at zero it holds where it stopped."""
+        pb = self.pb
+        j = self.joints["turn"]
+        if velocity:
+            self.turn_hold = None
+            self._command(j, pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
+        elif self.turn_hold is None:
+            self.turn_hold = position
+            self._command(j, pb.POSITION_CONTROL, targetPosition=position, maxVelocity=0.05, force=40000)
+
+    def set_turn(self, angle: float) -> None:
+        """Place the turn joint before the run starts (the frames' relative heading, radians)."""
+        self.pb.resetJointState(self.body, self.joints["turn"], angle, physicsClientId=self.client)
+        self.turn_hold = None
+
+    def heading_deg(self) -> float:
+        """The outer frame's heading about the vertical (0: downhill along +Y)."""
+        orientation = self.pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)[1]
+        m = self.pb.getMatrixFromQuaternion(orientation)
+        return math.degrees(math.atan2(-m[1], m[4]))
 
     # --- the world ----------------------------------------------------------------------
     def update_tether(self, pitch_deg: float) -> None:

@@ -74,6 +74,7 @@ class CosimResult:
     controller_seconds: float = 0.0
     physics_seconds: float = 0.0
     physics_hz: int = PHYSICS_HZ
+    heading_change_deg: float = 0.0
 
     @property
     def speed_m_per_min(self) -> float:
@@ -111,6 +112,7 @@ class CosimResult:
                 "max_abs_roll_deg": round(self.max_abs_roll_deg, 2),
                 "max_abs_pitch_deg": round(self.max_abs_pitch_deg, 2),
                 "max_pitch_correction_deg": round(self.max_pitch_correction_deg, 2),
+                "heading_change_deg": round(self.heading_change_deg, 2),
                 "tipped": self.tipped, "violations": self.violations,
                 "real_time_factor": round(self.real_time_factor, 1),
                 "controller_share": round(self.controller_seconds / max(1e-9, self.controller_seconds +
@@ -172,6 +174,14 @@ class CoSimulation:
         self.down = {leg: command(f"commands.leg[{leg}].down") for leg in self.legs}
         self.corrects = {(kind, leg): command(f"commands.leg[{leg}].{kind}") for kind in POSTURE for leg in self.legs}
         self.advance = {f: command(f"commands.drive.advance_{f}") for f in self.frames}
+        self.turn_advance = {f: command(f"commands.turn_drive.advance_{f}") for f in self.frames}
+        # turning: the joint runs between -turn (the outer end) and +turn (the inner end) at
+        # turn_frame's rate, so the body's heading changes by ``turn`` every step and the joint's
+        # ±7.5° is the parameter's limit, as the catalog says
+        self.K = self.ts.variables[ix["frame.turn"]].domain - 1
+        self.turn_inner = math.radians(params("turn_frame", "turn", 0.0))   # the joint at the inner end
+        self.turn_rate = math.radians(params("turn_frame", "rate", 0.5))
+        self.q = 0
         self.monitors = [(n, guard_function(library_property(n, network, self.ts).expr, n)) for n in MONITORED]
         self.posture_vars = {bit: ix.get(f"posture.{bit}") for bit in ("roll_error", "pitch_error", "clearance_error")}
         self.pitch_at_step_start = 0.0
@@ -207,6 +217,13 @@ class CoSimulation:
         else:
             p = min(self.S - 1, max(1, 1 + int((r.stroke + HALF_STEP) / (2 * HALF_STEP) * (self.S - 1))))
         values[self.var["frame.stroke"]] = p
+        if self.K:
+            # the turn position moves in the abstract plant only when a turn completes
+            if abs(r.turn - self.turn_inner) < 0.002:
+                self.q = self.K
+            elif abs(r.turn + self.turn_inner) < 0.002:
+                self.q = 0
+            values[self.var["frame.turn"]] = self.q
         extensions = {leg: extension(self.robot, r.extension[leg]) for leg in self.legs}
         bits = self.posture.update(r.roll_deg, r.foot_in_body, extensions, loaded)
         if self.pitch_capped:
@@ -267,7 +284,15 @@ class CoSimulation:
             w.drive(-self.drive_speed, r.stroke)
         else:
             w.drive(0.0, r.stroke)
-        w.turn(0.0)
+        if self.K:
+            goal = (self.turn_inner if self.turn_advance[inner](state) else
+                    -self.turn_inner if self.turn_advance[outer](state) else None)
+            if goal is not None and abs(goal - r.turn) >= 0.002:
+                w.turn(math.copysign(min(self.turn_rate, 10 * abs(goal - r.turn)), goal - r.turn), r.turn)
+            else:
+                w.turn(0.0, r.turn)
+        else:
+            w.turn(0.0, r.turn)
 
     def run(self, seconds: float, progress=None) -> CosimResult:
         """Walk for ``seconds`` of simulated time; Ctrl-C ends the run early with what it has."""
@@ -275,8 +300,11 @@ class CoSimulation:
         per_sense = max(1, w.hz // SENSING_HZ)
         ticks_per_sense = ts.ticks_per_second // SENSING_HZ
         w.drive(0.0, w.sense().stroke)
+        if self.K:
+            w.set_turn(-self.turn_inner)     # the abstract plant starts at the outer end of the turn
         w.update_tether(w.sense().pitch_deg)
         self.stand(w)
+        heading = w.heading_deg()
         start = w.body_midpoint()
         self.pitch_at_step_start = w.sense().pitch_deg
         wall = time.perf_counter()
@@ -377,7 +405,8 @@ class CoSimulation:
                               f"(more than {self.posture.s.max_pitch_correction_deg:.0f}° is harmful)")
         result = CosimResult(self.scenario.name, self.seed, simulated, math.dist(w.body_midpoint(), start), engine.steps,
                              max_roll, max_pitch, tipped, violations, simulated / max(elapsed, 1e-9), samples, bumps,
-                             events, step_times, step_places, max_correction, interrupted, controller, physics, w.hz)
+                             events, step_times, step_places, max_correction, interrupted, controller, physics, w.hz,
+                             w.heading_deg() - heading)
         w.close()
         return result
 

@@ -177,3 +177,12 @@ def test_sensor_noise_is_optional_and_seeded():
     noisy = sha("--noise")
     assert noisy != exact and sha("--noise") == noisy      # noise changes the run, the seed fixes it
     assert sha("--noise", "--seed", "1") != noisy
+
+
+def test_a_network_that_turns_changes_heading_by_its_turn_each_step():
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    from verify.mutation import with_params
+    result = CoSimulation(with_params(dante2(), "turn_frame", turn=5.0), SCENARIOS["flat"]).run(150)
+    assert result.tipped is None and result.violations == [] and result.steps >= 2
+    assert abs(result.heading_change_deg - 5.0 * result.steps) < 1.5
