@@ -104,8 +104,7 @@ class PhysicalFramewalker:
             pb.resetJointState(self.body, self.leg_joint[leg], 0.25, physicsClientId=c)
         pb.resetJointState(self.body, self.joints["stroke"], -robot.stroke_limit + 0.09, physicsClientId=c)
         self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
-        self.drive_hold: float | None = None
-        self.turn_hold: float | None = None
+        self.holds: dict[str, float | None] = {}   # per drive joint: where it was stopped and is held
         self.mass = sum(pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0]
                         for i in [-1] + list(self.joints.values()))
         self.steps = 0
@@ -195,30 +194,25 @@ class PhysicalFramewalker:
 
     def drive(self, velocity: float, position: float) -> None:
         """Run the drive at ``velocity``; at zero it holds where it stopped (the drive's brake)."""
-        pb = self.pb
-        j = self.joints["stroke"]
-        if velocity:
-            self.drive_hold = None
-            self._command(j, pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
-        elif self.drive_hold is None:
-            self.drive_hold = position
-            self._command(j, pb.POSITION_CONTROL, targetPosition=position, maxVelocity=0.05, force=40000)
+        self._run_or_hold("stroke", velocity, position)
 
     def turn(self, velocity: float, position: float) -> None:
         """Turn the inner frame at ``velocity`` (rad/s); at zero it holds where it stopped."""
-        pb = self.pb
-        j = self.joints["turn"]
+        self._run_or_hold("turn", velocity, position)
+
+    def _run_or_hold(self, joint: str, velocity: float, position: float) -> None:
+        pb, j = self.pb, self.joints[joint]
         if velocity:
-            self.turn_hold = None
+            self.holds[joint] = None
             self._command(j, pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
-        elif self.turn_hold is None:
-            self.turn_hold = position
+        elif self.holds.get(joint) is None:
+            self.holds[joint] = position
             self._command(j, pb.POSITION_CONTROL, targetPosition=position, maxVelocity=0.05, force=40000)
 
     def set_turn(self, angle: float) -> None:
         """Place the turn joint before the run starts (the frames' relative heading, radians)."""
         self.pb.resetJointState(self.body, self.joints["turn"], angle, physicsClientId=self.client)
-        self.turn_hold = None
+        self.holds["turn"] = None
 
     def heading_deg(self) -> float:
         """The outer frame's heading about the vertical (0: downhill along +Y)."""
