@@ -37,6 +37,7 @@ from semantics.engine import Engine, step_commands
 from semantics.errors import SemanticsError
 from semantics.expr import FALSE, guard_function
 
+from .cosim_record import POSTURE, RunRecord
 from .cosim_scenarios import NOISY, SCENARIOS, Scenario
 from .posture import PostureSensing, PostureSettings
 from .properties import library_property
@@ -47,9 +48,6 @@ SENSING_HZ = 120
 SAMPLE_EVERY = 12   # sensing ticks between the 10 Hz samples kept for plots and traces
 HALF_STEP = 0.61    # the 1.22 m stroke runs between -0.61 and +0.61 m; the body advances 0.61 m a step
 MONITORED = ("frame-safety", "leg-exclusion", "static-stability")
-WARMUP_S = 10.0     # the robot starts parallel to the terrain; roll and pitch are judged after it levels
-TIP_DEG = 25.0      # beyond this roll, or pitch relative to the terrain, the robot has tipped over
-POSTURE = ("roll", "pitch", "clearance")
 
 
 @dataclass
@@ -299,6 +297,7 @@ class CoSimulation:
         w, ts, engine = self.world, self.ts, self.engine
         per_sense = max(1, w.hz // SENSING_HZ)
         ticks_per_sense = ts.ticks_per_second // SENSING_HZ
+        tick = 1 / SENSING_HZ
         w.drive(0.0, w.sense().stroke)
         if self.K:
             w.set_turn(-self.turn_inner)     # the abstract plant starts at the outer end of the turn
@@ -309,16 +308,8 @@ class CoSimulation:
         self.pitch_at_step_start = w.sense().pitch_deg
         wall = time.perf_counter()
         controller = physics = 0.0
-        max_roll = max_pitch = max_correction = 0.0
-        tipped, violations, interrupted = None, [], False
-        samples: list[dict] = []
-        events: list[tuple[float, str, str]] = []
-        step_times: list[float] = []
-        step_places: list[tuple[float, float, float]] = []
-        bumps: list[tuple[float, int, float]] = []
-        touching: dict[int, float] = {}     # leg -> time its lateral load first passed the threshold
-        correcting = {kind: -10.0 for kind in POSTURE}   # when each correction last acted
-        steps_seen = 0
+        log = RunRecord(roll_target_deg=self.posture.s.roll_target_deg)
+        interrupted = False
         senses = int(seconds * SENSING_HZ)
         k = -1
         try:
@@ -328,64 +319,23 @@ class CoSimulation:
                 r = w.sense(truth=k % SAMPLE_EVERY == 0)
                 if self.noise is not None:
                     self._add_noise(r)
-                if now >= WARMUP_S:
-                    max_roll = max(max_roll, abs(r.roll_deg - self.posture.s.roll_target_deg))
-                    max_pitch = max(max_pitch, abs(r.terrain_pitch_deg))
-                if abs(r.roll_deg) > TIP_DEG or abs(r.terrain_pitch_deg) > TIP_DEG:
-                    tipped = (f"tipped over at {now:.1f} s: roll {r.roll_deg:.1f}°, pitch {r.terrain_pitch_deg:.1f}° "
-                              f"to the terrain (limit {TIP_DEG:.0f}°)")
-                    events.append((round(now, 3), "tip-over", tipped))
+                if log.posture_bounds(now, r):
                     break
-                for leg in self.legs:
-                    # a bump is a recovering leg meeting terrain sideways (a foot standing on a
-                    # rock also feels lateral load, and that is no bump)
-                    if leg in self.lifted and r.lateral[leg] > self.bump_force and r.foot_height[leg] > 0.04:
-                        touching.setdefault(leg, now)
-                    elif leg in touching and r.lateral[leg] <= self.bump_force:
-                        del touching[leg]
+                log.contacts(now, r, self.legs, self.lifted, self.bump_force)
                 engine.write(self.quantize(r))
                 engine.run(until=(k + 1) * ticks_per_sense)
                 state = engine.state
-                if engine.steps != steps_seen:
-                    steps_seen = engine.steps
-                    step_times.append(now)
-                    step_places.append(w.body_midpoint())
-                    events.append((round(now, 3), "step", f"step {steps_seen} complete"))
+                if engine.steps != log.steps_seen:
+                    log.step(now, engine.steps, w.body_midpoint())
                     self.pitch_at_step_start, self.pitch_capped = r.pitch_deg, False
-                correction = abs(r.pitch_deg - self.pitch_at_step_start)
-                max_correction = max(max_correction, correction)
-                if correction >= self.posture.s.max_pitch_correction_deg and not self.pitch_capped:
-                    self.pitch_capped = True
-                    events.append((round(now, 3), "pitch-capped",
-                                   f"pitch corrections held until the next step after {correction:.1f}°"))
-                # the reflex has reacted once the leg is commanded up and the drive is off
-                for leg, since in list(touching.items()):
-                    moving = any(adv(state) for adv in self.advance.values())
-                    recent = any(b[1] == leg and since - b[0] < 2.0 for b in bumps)   # one bump per contact
-                    if self.up[leg](state) and not moving and not recent:
-                        bumps.append((since, leg, now + 1 / SENSING_HZ - since))
-                        events.append((round(since, 3), "bump", f"leg {leg} bumped; lifted and body paused in "
-                                                                f"{(now + 1 / SENSING_HZ - since) * 1000:.0f} ms"))
+                self._cap_pitch(now, r, log)
+                log.reactions(now, tick, lambda leg: self.up[leg](state),
+                              any(adv(state) for adv in self.advance.values()))
                 posture = self.commanded_posture(state)
-                for kind in POSTURE:
-                    # a correction "starts" after at least a second without one: the error bit
-                    # flickers at the edge of its band and each flicker is not an event
-                    if posture[kind]:
-                        if now - correcting[kind] > 1.0:
-                            words = {"roll": "roll correction", "pitch": "pitch correction",
-                                     "clearance": "clearance correction"}[kind]
-                            c = self.posture.estimate.clearance_m
-                            if kind == "clearance" and c is not None:
-                                middle = (self.posture.s.clearance_min_m + self.posture.s.clearance_max_m) / 2
-                                words = "body raises" if c < middle else "body lowers"
-                            events.append((round(now, 3), kind, words if kind == "clearance" else f"{words} starts"))
-                        correcting[kind] = now
-                for name, holds in self.monitors:
-                    if not holds(state) and not any(v.startswith(name) for v in violations):
-                        violations.append(f"{name} at {now:.2f} s")
-                        events.append((round(now, 3), "violation", name))
+                log.corrections(now, posture, self.posture)
+                log.monitors(now, state, self.monitors)
                 if k % SAMPLE_EVERY == 0:
-                    samples.append(self._sample(now, r))
+                    log.samples.append(self._sample(now, r))
                 if k % SENSING_HZ == 0 and progress is not None:
                     progress(now, seconds)
                 self.actuate(state, r, posture)
@@ -400,15 +350,25 @@ class CoSimulation:
             interrupted = True
         elapsed = time.perf_counter() - wall
         simulated = (k + 1) / SENSING_HZ if k >= 0 else 0.0
-        if max_correction > self.posture.s.max_pitch_correction_deg + 0.5:
-            violations.append(f"pitch corrected by {max_correction:.1f}° in one step "
-                              f"(more than {self.posture.s.max_pitch_correction_deg:.0f}° is harmful)")
-        result = CosimResult(self.scenario.name, self.seed, simulated, math.dist(w.body_midpoint(), start), engine.steps,
-                             max_roll, max_pitch, tipped, violations, simulated / max(elapsed, 1e-9), samples, bumps,
-                             events, step_times, step_places, max_correction, interrupted, controller, physics, w.hz,
+        limit = self.posture.s.max_pitch_correction_deg
+        if log.max_correction > limit + 0.5:
+            log.violations.append(f"pitch corrected by {log.max_correction:.1f}° in one step "
+                                  f"(more than {limit:.0f}° is harmful)")
+        result = CosimResult(self.scenario.name, self.seed, simulated, math.dist(w.body_midpoint(), start),
+                             engine.steps, log.max_roll, log.max_pitch, log.tipped, log.violations,
+                             simulated / max(elapsed, 1e-9), log.samples, log.bumps, log.events, log.step_times,
+                             log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
                              w.heading_deg() - heading)
         w.close()
         return result
+
+    def _cap_pitch(self, now: float, r, log: RunRecord) -> None:
+        """Hold pitch corrections for the rest of a step once its pitch has changed by max_correction."""
+        correction = abs(r.pitch_deg - self.pitch_at_step_start)
+        log.max_correction = max(log.max_correction, correction)
+        if correction >= self.posture.s.max_pitch_correction_deg and not self.pitch_capped:
+            self.pitch_capped = True
+            log.event(now, "pitch-capped", f"pitch corrections held until the next step after {correction:.1f}°")
 
     def stand(self, w: PhysicalFramewalker) -> None:
         """Put the robot down on eight loaded feet before the controller starts.
