@@ -278,6 +278,11 @@ def guard_function(e: Expr, name: str = "guard") -> Callable[[tuple[int, ...]], 
     return compile_function(f"lambda s: bool({to_python(e)})", name)
 
 
+def bits_function(exprs: list[Expr], name: str = "bits") -> Callable[[tuple[int, ...]], tuple[bool, ...]]:
+    """One function evaluating many guards on a state at once (one call instead of many)."""
+    return compile_function("lambda s: (" + "".join(f"bool({to_python(e)}), " for e in exprs) + ")", name)
+
+
 def value_function(e: Expr, name: str = "value") -> Callable[[tuple[int, ...]], int]:
     return compile_function(f"lambda s: int({to_python(e)})", name)
 

@@ -35,7 +35,7 @@ from plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension
 from semantics.compile import CompileOptions, compile_network
 from semantics.engine import Engine, step_commands
 from semantics.errors import SemanticsError
-from semantics.expr import FALSE, guard_function
+from semantics.expr import FALSE, bits_function, guard_function
 
 from .cosim_record import POSTURE, RunRecord
 from .cosim_scenarios import NOISY, SCENARIOS, Scenario
@@ -165,14 +165,13 @@ class CoSimulation:
         self.lifted: set[int] = set()      # legs raised since their foot last carried load
         obs = self.ts.observables
 
-        def command(name: str):
-            return guard_function(obs.get(name, FALSE), name)
-
-        self.up = {leg: command(f"commands.leg[{leg}].up") for leg in self.legs}
-        self.down = {leg: command(f"commands.leg[{leg}].down") for leg in self.legs}
-        self.corrects = {(kind, leg): command(f"commands.leg[{leg}].{kind}") for kind in POSTURE for leg in self.legs}
-        self.advance = {f: command(f"commands.drive.advance_{f}") for f in self.frames}
-        self.turn_advance = {f: command(f"commands.turn_drive.advance_{f}") for f in self.frames}
+        # every actuator command the master reads, evaluated in one call per tick
+        names = ([f"commands.leg[{leg}].{word}" for word in ("up", "down") + POSTURE for leg in self.legs] +
+                 [f"commands.{drive}.advance_{f}" for drive in ("drive", "turn_drive") for f in self.frames])
+        self.slot = {name: i for i, name in enumerate(names)}
+        self.command_bits = bits_function([obs.get(name, FALSE) for name in names], "cosim commands")
+        self.up_slot = {leg: self.slot[f"commands.leg[{leg}].up"] for leg in self.legs}
+        self.down_slot = {leg: self.slot[f"commands.leg[{leg}].down"] for leg in self.legs}
         # turning: the joint runs between -turn (the outer end) and +turn (the inner end) at
         # turn_frame's rate, so the body's heading changes by ``turn`` every step and the joint's
         # ±7.5° is the parameter's limit, as the catalog says
@@ -231,15 +230,20 @@ class CoSimulation:
                 values[self.posture_vars[bit]] = value
         return values
 
-    def commanded_posture(self, state) -> dict[str, list[int]]:
-        """Per posture command, the legs it is commanded on in ``state``."""
-        return {kind: [leg for leg in self.legs if self.corrects[(kind, leg)](state)] for kind in POSTURE}
+    def commanded(self, bits: tuple[bool, ...], actuator: str, word: str) -> bool:
+        return bits[self.slot[f"commands.{actuator}.{word}"]]
 
-    def actuate(self, state, r, posture: dict[str, list[int]] | None = None) -> None:
+    def commanded_posture(self, bits: tuple[bool, ...]) -> dict[str, list[int]]:
+        """Per posture command, the legs it is commanded on."""
+        return {kind: [leg for leg in self.legs if bits[self.slot[f"commands.leg[{leg}].{kind}"]]] for kind in POSTURE}
+
+    def actuate(self, state, r, posture: dict[str, list[int]] | None = None,
+                bits: tuple[bool, ...] | None = None) -> None:
         w = self.world
         dt = 1.0 / SENSING_HZ
         shift = {leg: 0.0 for leg in self.legs}
-        posture = self.commanded_posture(state) if posture is None else posture
+        bits = self.command_bits(state) if bits is None else bits
+        posture = self.commanded_posture(bits) if posture is None else posture
         for kind in POSTURE:
             commanded = posture[kind]
             if commanded and not (kind == "pitch" and self.pitch_capped):
@@ -250,7 +254,7 @@ class CoSimulation:
             if target is not None and abs(r.extension[leg] - target) < 0.004:
                 del self.raising[leg]
                 target = None
-            up, down = self.up[leg](state), self.down[leg](state)
+            up, down = bits[self.up_slot[leg]], bits[self.down_slot[leg]]
             if up and down:      # the abstract plant moves a leg only on one of the two (its guards)
                 up = down = False
             if up and target is None:
@@ -276,15 +280,15 @@ class CoSimulation:
                 self.planted.discard(leg)
                 w.hold_leg(leg)
         inner, outer = self.frames[0], self.frames[1]
-        if self.advance[inner](state) and r.stroke < HALF_STEP:
+        if self.commanded(bits, "drive", f"advance_{inner}") and r.stroke < HALF_STEP:
             w.drive(self.drive_speed, r.stroke)
-        elif self.advance[outer](state) and r.stroke > -HALF_STEP:
+        elif self.commanded(bits, "drive", f"advance_{outer}") and r.stroke > -HALF_STEP:
             w.drive(-self.drive_speed, r.stroke)
         else:
             w.drive(0.0, r.stroke)
         if self.K:
-            goal = (self.turn_inner if self.turn_advance[inner](state) else
-                    -self.turn_inner if self.turn_advance[outer](state) else None)
+            goal = (self.turn_inner if self.commanded(bits, "turn_drive", f"advance_{inner}") else
+                    -self.turn_inner if self.commanded(bits, "turn_drive", f"advance_{outer}") else None)
             if goal is not None and abs(goal - r.turn) >= 0.002:
                 w.turn(math.copysign(min(self.turn_rate, 10 * abs(goal - r.turn)), goal - r.turn), r.turn)
             else:
@@ -329,16 +333,17 @@ class CoSimulation:
                     log.step(now, engine.steps, w.body_midpoint())
                     self.pitch_at_step_start, self.pitch_capped = r.pitch_deg, False
                 self._cap_pitch(now, r, log)
-                log.reactions(now, tick, lambda leg: self.up[leg](state),
-                              any(adv(state) for adv in self.advance.values()))
-                posture = self.commanded_posture(state)
+                bits = self.command_bits(state)
+                log.reactions(now, tick, lambda leg: bits[self.up_slot[leg]],
+                              any(self.commanded(bits, "drive", f"advance_{f}") for f in self.frames))
+                posture = self.commanded_posture(bits)
                 log.corrections(now, posture, self.posture)
                 log.monitors(now, state, self.monitors)
                 if k % SAMPLE_EVERY == 0:
                     log.samples.append(self._sample(now, r))
                 if k % SENSING_HZ == 0 and progress is not None:
                     progress(now, seconds)
-                self.actuate(state, r, posture)
+                self.actuate(state, r, posture, bits)
                 if k % (SENSING_HZ // 10) == 0:
                     w.update_tether(r.pitch_deg)
                 t1 = time.perf_counter()
