@@ -186,3 +186,23 @@ def test_a_network_that_turns_changes_heading_by_its_turn_each_step():
     result = CoSimulation(with_params(dante2(), "turn_frame", turn=5.0), SCENARIOS["flat"]).run(150)
     assert result.tipped is None and result.violations == [] and result.steps >= 2
     assert abs(result.heading_change_deg - 5.0 * result.steps) < 1.5
+
+
+def test_a_sweep_takes_any_executor_with_submit_as_a_cluster_client_would():
+    """The shape Dask's client and the Ray adapter in docs/cosim.md have: submit(fn, *args) -> future."""
+    from concurrent.futures import Future
+
+    from network import dante2
+    from verify.sweep import plan, sweep
+
+    class Inline:
+        submitted = 0
+
+        def submit(self, fn, *args):
+            Inline.submitted += 1
+            future: Future = Future()
+            future.set_result(fn(*args))
+            return future
+
+    results = sweep(dante2(), plan(["leg-bump"], [0, 3], 0.1), executor=Inline())
+    assert Inline.submitted == 2 and [r["seed"] for r in results] == [0, 3]
