@@ -147,27 +147,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help="promela: properties to assert (default: the safety properties)")
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default stdout)")
 
-    p = command("simulate", "run the network against the abstract framewalker and record a trace",
-                run_simulate)
-    add_simulate_arguments(p)
-
-    p = command("check", "model-check safety properties over every reachable state", run_check)
-    add_check_arguments(p)
-
-    p = command("fuzz", "throw hypothesis-chosen schedules (tie-breaks, faults, delays) at the engine", run_fuzz)
-    add_fuzz_arguments(p)
-
-    p = command("cosim", "co-simulate the network driving the pybullet framewalker", run_cosim)
-    add_cosim_arguments(p)
-
-    p = command("sweep", "co-simulate many seeds and scenarios in parallel processes", run_sweep)
-    add_sweep_arguments(p)
-
-    p = command("report", "render, check, simulate, fuzz and co-simulate, written as one HTML report", run_report)
-    add_report_arguments(p)
-
-    p = command("regress", "compare co-simulation scenarios with their golden metrics", run_regress)
-    add_regress_arguments(p)
+    # the commands whose options live beside their implementation: (name, help, run, add options)
+    for name, help, run, add_arguments in (
+        ("simulate", "run the network against the abstract framewalker and record a trace", run_simulate,
+         add_simulate_arguments),
+        ("check", "model-check safety properties over every reachable state", run_check, add_check_arguments),
+        ("fuzz", "throw hypothesis-chosen schedules (tie-breaks, faults, delays) at the engine", run_fuzz,
+         add_fuzz_arguments),
+        ("cosim", "co-simulate the network driving the pybullet framewalker", run_cosim, add_cosim_arguments),
+        ("sweep", "co-simulate many seeds and scenarios in parallel processes", run_sweep, add_sweep_arguments),
+        ("report", "render, check, simulate, fuzz and co-simulate, written as one HTML report", run_report,
+         add_report_arguments),
+        ("regress", "compare co-simulation scenarios with their golden metrics", run_regress, add_regress_arguments),
+    ):
+        add_arguments(command(name, help, run))
 
     p = sub.add_parser("replay", help="re-execute a trace and check that every line matches",
                        description="re-execute a trace and check that every line matches",
