@@ -48,3 +48,39 @@ def require_pybullet(what: str) -> None:
         from semantics.errors import SemanticsError
         raise SemanticsError(f"{what} needs pybullet", entry=what,
                              fix="pip install pybullet (make test and make demo install it)")
+
+
+TIMED_LATENCY = "1t:0.008333"   # the timed model's default: one tick to one 120 Hz sensing period
+TIMED_JITTER = 0.1              # and motions within +-10 % of their nominal time
+
+
+def add_timing_arguments(parser: argparse.ArgumentParser, latency_default: str, jitter_default: float) -> None:
+    parser.add_argument("--latency", metavar="LO:HI", default=None,
+                        help=("latency window of delayed links: seconds, or ticks with t (600 a second); "
+                              f"one value for an exact latency (default {latency_default}; "
+                              "a file's timing: section gives its own)"))
+    parser.add_argument("--jitter", type=float, default=None, metavar="F",
+                        help=f"tolerance of plant motion times, a fraction (default {jitter_default:g})")
+    parser.set_defaults(latency_default=latency_default, jitter_default=jitter_default)
+
+
+def timing_fields(args: argparse.Namespace) -> dict:
+    """CompileOptions fields from --latency and --jitter (with the command's defaults)."""
+    from semantics.timing import parse_window
+    import math
+    given = args.latency is not None
+    text = args.latency if given else args.latency_default
+    if isinstance(text, float):
+        text = repr(text)
+    window = parse_window(text, "--latency")
+    jitter = args.jitter if args.jitter is not None else args.jitter_default
+    if not (isinstance(jitter, float) and math.isfinite(jitter) and 0 <= jitter < 1):
+        from semantics.errors import SemanticsError
+        raise SemanticsError(f"--jitter {jitter} is outside 0..1", entry="--jitter",
+                             fix="give a fraction of the nominal time, e.g. 0.1 for +-10 %")
+    lo, hi = window.ticks(600)
+    fields = {"latency": hi / 600 if window.hi_ticks is not None else window.hi,
+              "jitter": jitter, "latency_given": given}
+    if not window.is_point:
+        fields["latency_min"] = lo / 600 if window.lo_ticks is not None else window.lo
+    return fields

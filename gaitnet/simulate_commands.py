@@ -9,6 +9,7 @@ import sys
 
 from network import write_atomic
 from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
+from semantics.timing import Drawn
 from semantics.compile import CompileOptions
 from semantics.errors import ReplayMismatch, ScheduleError
 from semantics.policy import POLICIES, make_policy
@@ -17,7 +18,7 @@ from semantics.trace import read_trace, replay, run_traced
 
 from . import __version__
 from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments
+from .loading import add_timing_arguments, network_from_arguments, timing_fields
 
 PER_LEG_FAULTS = ("slip", "bump", "crumble")
 
@@ -30,8 +31,9 @@ def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--policy", choices=POLICIES, help="tie-break among simultaneous events (default fifo)")
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic",
                    help="atomic: receivers see signals at once; delayed: each link has a latency")
-    p.add_argument("--latency", type=float, default=1 / 120, metavar="S",
-                   help="latency of a delayed link in seconds (default one 120 Hz sensing period)")
+    add_timing_arguments(p, "0.008333", 0.0)
+    p.add_argument("--timing-seed", type=int, default=0, metavar="N",
+                   help="seed of the delays drawn inside interval windows (--latency LO:HI, --jitter)")
     p.add_argument("--fault", action="append", default=[], metavar="KIND@LEG:TIME",
                    help=f"inject a fault (kinds: {', '.join(FAULT_KINDS)}); e.g. slip@5:30, tilt:12")
     p.add_argument("--faults-file", metavar="FILE", help="a YAML list of {kind, leg, time} faults")
@@ -52,7 +54,6 @@ def run_simulate(args: argparse.Namespace) -> int:
     _check_number(args.seconds, "--seconds", 0, "give a simulated time in seconds, e.g. --seconds 600")
     _check_number(args.events, "--events", 0, "give a whole number of events")
     _check_number(args.steps, "--steps", 0, "give a whole number of steps")
-    _check_number(args.latency, "--latency", 0, "give a latency in seconds, e.g. 0.008")
     if not 1 <= args.stroke_steps <= 64:
         raise ScheduleError("--stroke-steps must be between 1 and 64", entry="--stroke-steps",
                             fix="give e.g. --stroke-steps 4")
@@ -63,13 +64,13 @@ def run_simulate(args: argparse.Namespace) -> int:
     if args.faults_file:
         schedule += load_schedule(args.faults_file, FAULT_KINDS, legs, PER_LEG_FAULTS)
     kinds = tuple(k for k in FAULT_KINDS if any(f.kind == k for f in schedule))
-    options = CompileOptions(links=args.links, latency=args.latency, faults=len(schedule),
-                             fault_kinds=kinds or CompileOptions().fault_kinds)
+    options = CompileOptions(links=args.links, faults=len(schedule),
+                             fault_kinds=kinds or CompileOptions().fault_kinds, **timing_fields(args))
     policy = make_policy(args.policy or ("shuffle" if args.seed is not None else "fifo"), args.seed)
     samples: list[tuple[int, tuple[int, ...]]] = []
     run = run_traced(network, plant, options, policy, schedule,
                      until=round(args.seconds * options.ticks_per_second), max_events=args.events,
-                     max_steps=args.steps, tool_version=__version__,
+                     max_steps=args.steps, tool_version=__version__, delays=Drawn(args.timing_seed),
                      on_event=(lambda e, s: samples.append((e.time, s))) if args.plot else None)
     write_atomic(args.output, run.text)
     result, tps = run.result, options.ticks_per_second

@@ -28,7 +28,9 @@ NODE_SECTIONS = {
     "actuators": NodeKind.ACTUATOR,
     "supervisors": NodeKind.SUPERVISOR,
 }
-TOP_KEYS = ("gaitnet", "name", "description", "variant", "robot", "types", *NODE_SECTIONS, "links")
+TOP_KEYS = ("gaitnet", "name", "description", "variant", "robot", "types", *NODE_SECTIONS, "links", "timing")
+TIMING_KEYS = ("latency", "links")
+TIMING_LINK_KEYS = ("from", "to", "signal", "latency")
 NODE_KEYS = ("name", "type", "leg", "params")
 LINK_KEYS = ("from", "to", "kind", "signal")
 TYPE_KEYS = ("name", "kind", "doc", "layer", "per_leg", "accepts", "outputs", "senses",
@@ -278,8 +280,52 @@ def network_from_document(doc: Any) -> Network:
     description = doc.get("description", "")
     network = Network(name, Robot(frames), types, nodes, links,
                       description=str(description or ""), declared_types=tuple(declared),
-                      variant=variant)
+                      variant=variant, timing=_parse_timing(doc.get("timing"), links))
     return validate(network)
+
+
+def _parse_timing(raw: Any, links: list[Link]) -> dict:
+    """The ``timing:`` section: a default link latency and per-link windows (docs/file-format.md).
+
+    Windows are checked here (lo <= hi, not negative, readable) and every entry must name a
+    signal link of the file, so a typo is reported instead of silently ignored.
+    """
+    if raw is None:
+        return {}
+    from .timing import parse_window
+    raw = _mapping(raw, "timing", "the timing section")
+    _keys(raw, TIMING_KEYS, "timing")
+    out: dict[str, Any] = {}
+    if raw.get("latency") is not None:
+        parse_window(raw["latency"], "timing.latency")
+        out["latency"] = raw["latency"] if not isinstance(raw["latency"], tuple) else list(raw["latency"])
+    entries = []
+    signal_links = [l for l in links if l.kind.is_signal]
+    for i, item in enumerate(_list(raw.get("links", []) or [], "timing.links")):
+        entry = f"timing.links[{i}]"
+        item = _mapping(item, entry, "a link's timing")
+        _keys(item, TIMING_LINK_KEYS, entry)
+        source, target = _text(item.get("from"), entry, "from"), _text(item.get("to"), entry, "to")
+        port = _text(item.get("signal"), entry, "signal", required=False)
+        if "latency" not in item:
+            raise SchemaError("a link's timing needs its latency", entry=entry,
+                              fix="add latency: [LO, HI] in seconds, e.g. [0.001, 0.01]")
+        parse_window(item["latency"], f"{entry}.latency")
+        found = [l for l in signal_links if l.source == source and l.target == target
+                 and (port is None or l.port in (None, port))]
+        if not found:
+            raise SchemaError(f"no signal link {source} -> {target}" + (f" ({port})" if port else ""),
+                              entry=entry, fix="name a link listed under links: (from, to and its signal)")
+        if len(found) > 1:
+            raise SchemaError(f"{source} -> {target} carries several signals", entry=entry,
+                              fix=f"add signal: one of {', '.join(str(l.port) for l in found)}")
+        clean = {"from": source, "to": target, "latency": item["latency"]}
+        if port is not None:
+            clean["signal"] = port
+        entries.append(clean)
+    if entries:
+        out["links"] = entries
+    return out
 
 
 def network_to_document(network: Network) -> dict:
@@ -309,4 +355,6 @@ def network_to_document(network: Network) -> dict:
         if link.port:
             entry["signal"] = link.port
         doc["links"].append(entry)
+    if network.timing:
+        doc["timing"] = network.timing
     return doc

@@ -80,8 +80,10 @@ class Network:
 
     def __init__(self, name: str, robot: Robot, types: Mapping[str, NodeType],
                  nodes: list[Node], links: list[Link], *, description: str = "",
-                 declared_types: tuple[str, ...] = (), variant: str | None = None) -> None:
+                 declared_types: tuple[str, ...] = (), variant: str | None = None,
+                 timing: Mapping | None = None) -> None:
         self.name = name
+        self.timing: dict = dict(timing or {})  # the file's timing: section (docs/file-format.md)
         self.description = description
         self.robot = robot
         self.variant = variant

@@ -176,12 +176,12 @@ class AbstractFramewalker:
             ctx.add_command(f"leg[{leg}]: raise", f"leg[{leg}]", PLANT,
                             and_(up, not_(down), cmp("<", h, Const(2))),
                             {h.index: arith("+", h, Const(1)), gap.index: ite(eq(h, 0), Const(0), gap),
-                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.servo_ticks(t["raise"]))
+                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(t["raise"]))
             ctx.add_command(f"leg[{leg}]: lower", f"leg[{leg}]", PLANT,
                             and_(down, not_(up), not_(self.loaded(leg))),
                             {h.index: ite(cmp(">", h, Const(0)), arith("-", h, Const(1)), h),
                              gap.index: ite(eq(h, 0), arith("-", gap, Const(1)), gap),
-                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.servo_ticks(t["lower"]))
+                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(t["lower"]))
         for actuator, var, steps, unit in (("drive", "p", self.p.stroke_steps, t["stroke_unit"]),
                                            ("turn_drive", "q", self.turn_steps, t["turn_unit"])):
             if steps == 0:
@@ -194,12 +194,12 @@ class AbstractFramewalker:
                 else:
                     guard, value = and_(go, cmp(">", pos, Const(0))), arith("-", pos, Const(1))
                 ctx.add_command(f"{actuator}: advance {frame}", actuator, PLANT, guard, {pos.index: value},
-                                ctx.servo_ticks(unit))
+                                ctx.motion(unit))
         for command, error, _ in POSTURE:
             var = self.vars[error]
             ctx.add_command(f"posture: correct {command}", "posture", PLANT,
                             and_(eq(var, 1), ctx.commanded_any("leg_servo", command)), {var.index: Const(0)},
-                            ctx.servo_ticks(t["posture"]))
+                            ctx.motion(t["posture"]))
 
     def faults(self, ctx: CompileContext, kinds: tuple[str, ...]) -> list[FaultSpec]:
         specs = []

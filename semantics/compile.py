@@ -34,6 +34,7 @@ from .library import builtin_machine
 from .machine import Machine, parse_machine
 from .plant_interface import PlantModel
 from .system import BEHAVIOR, FAULT, LINK, Command, TransitionSystem, Variable
+from .timing import jittered, parse_window
 
 TICKS_PER_SECOND = 600          # the least common multiple of 120 Hz sensing and 150 Hz servo loops
 SENSING_HZ, SERVO_HZ = 120, 150
@@ -45,10 +46,13 @@ class CompileOptions:
     """How a network is compiled; recorded in every trace header."""
 
     links: str = "atomic"
-    latency: float = 1.0 / SENSING_HZ   # seconds, for delayed links: one sensing period
+    latency: float = 1.0 / SENSING_HZ   # seconds, for delayed links: one sensing period (the window's hi)
     faults: int = 0                     # the fault budget: how many faults the environment may inject
     fault_kinds: tuple[str, ...] = ("slip", "bump", "crumble")
     ticks_per_second: int = TICKS_PER_SECOND
+    latency_min: float | None = None    # the latency window's lo (None: a point window at ``latency``)
+    jitter: float = 0.0                 # relative tolerance of plant motion times (0.1: +-10 %)
+    latency_given: bool = False         # the latency was asked for (command line): it replaces the file's
 
     def __post_init__(self) -> None:
         if self.links not in LINK_MODES:
@@ -57,13 +61,38 @@ class CompileOptions:
         if self.faults < 0 or self.faults > 1_000_000:
             raise SemanticsError(f"fault budget {self.faults} is outside 0..1000000", entry="--faults",
                                  fix="give a small whole number of faults")
-        if not (self.latency >= 0):
-            raise SemanticsError("latency must be at least 0 seconds", entry="--latency",
+        if not (0 <= self.latency <= 86_400):
+            raise SemanticsError("latency must be between 0 seconds and a day", entry="--latency",
                                  fix="give a latency in seconds, e.g. 0.008")
+        if self.latency_min is not None and not (0 <= self.latency_min <= self.latency + 1e-12):
+            raise SemanticsError(f"the latency window {self.latency_min:g}:{self.latency:g} has lo > hi "
+                                 "or is negative", entry="--latency", fix="write LO:HI with 0 <= LO <= HI")
+        if not (0 <= self.jitter < 1):
+            raise SemanticsError(f"jitter {self.jitter} is outside 0..1", entry="--jitter",
+                                 fix="give a fraction of the nominal time, e.g. 0.1 for +-10 %")
+
+    @property
+    def latency_window(self) -> tuple[float, float]:
+        return (self.latency if self.latency_min is None else self.latency_min, self.latency)
 
     def as_dict(self) -> dict:
-        return {"links": self.links, "latency": self.latency, "faults": self.faults,
-                "fault_kinds": list(self.fault_kinds), "ticks_per_second": self.ticks_per_second}
+        out = {"links": self.links, "latency": self.latency, "faults": self.faults,
+               "fault_kinds": list(self.fault_kinds), "ticks_per_second": self.ticks_per_second}
+        if self.latency_min is not None:
+            out["latency_min"] = self.latency_min
+        if self.jitter:
+            out["jitter"] = self.jitter
+        if self.latency_given:
+            out["latency_given"] = True
+        return out
+
+    @classmethod
+    def from_dict(cls, doc: Mapping) -> "CompileOptions":
+        """The options a trace header records (``as_dict``), rebuilt."""
+        return cls(links=doc["links"], latency=doc["latency"], faults=doc["faults"],
+                   fault_kinds=tuple(doc["fault_kinds"]), ticks_per_second=doc["ticks_per_second"],
+                   latency_min=doc.get("latency_min"), jitter=doc.get("jitter", 0.0),
+                   latency_given=bool(doc.get("latency_given", False)))
 
 
 @dataclass
@@ -79,6 +108,10 @@ class CompileContext:
 
     def ticks(self, seconds: float) -> int:
         return max(0, round(seconds * self.options.ticks_per_second))
+
+    def motion(self, seconds: float) -> tuple[int, int]:
+        """The window of a plant motion of nominal ``seconds``: servo-rounded, widened by the jitter."""
+        return jittered(self.servo_ticks(seconds), seconds, self.options.jitter, self.options.ticks_per_second)
 
     def servo_ticks(self, seconds: float) -> int:
         """A motion's duration rounded up to whole servo periods (at least one)."""
@@ -115,14 +148,16 @@ class CompileContext:
         return any_of(self.commanded(a.name, command) for a in self.actuators(actuator_type, leg))
 
     def add_command(self, name: str, owner: str, klass: str, guard: Expr,
-                    assign: Mapping[int, Expr] | list[tuple[int, Expr]], delay: int = 0,
+                    assign: Mapping[int, Expr] | list[tuple[int, Expr]], delay: int | tuple[int, int] = 0,
                     fault: tuple[str, int | None] | None = None) -> None:
+        """``delay`` is ticks, or a window (lo, hi) of ticks."""
+        lo, hi = (delay, None) if isinstance(delay, int) else (delay[0], delay[1] if delay[1] != delay[0] else None)
         items = list(assign.items()) if isinstance(assign, Mapping) else list(assign)
         taken = {c.name for c in self.commands}
         unique, k = name, 2
         while unique in taken:
             unique, k = f"{name} #{k}", k + 1
-        self.commands.append(Command(unique, owner, klass, guard, tuple(items), delay, fault))
+        self.commands.append(Command(unique, owner, klass, guard, tuple(items), lo, fault, hi))
 
 
 class _Compiler:
@@ -312,9 +347,29 @@ class _Compiler:
                 self.ctx.add_command(f"{node.name}: {label}", node.name, BEHAVIOR, guard, assign,
                                      self.ctx.ticks(seconds))
 
-    def link_commands(self) -> None:
-        latency = self.ctx.ticks(self.opt.latency)
+    def link_windows(self) -> dict[tuple, tuple[int, int]]:
+        """Each delayed link's latency window in ticks: its own timing entry, else the default
+        (``--latency``, else the file's ``timing.latency``, else the compile options)."""
+        tps = self.opt.ticks_per_second
+        lo_s, hi_s = self.opt.latency_window
+        default = (max(0, round(lo_s * tps)), max(0, round(hi_s * tps)))
+        if self.net.timing.get("latency") is not None and not self.opt.latency_given:
+            default = parse_window(self.net.timing["latency"], "timing.latency", ticks_per_second=tps).ticks(tps)
+        windows = {}
         for link in self.net.links():
+            windows[link.key] = default
+        for i, item in enumerate(self.net.timing.get("links", [])):
+            window = parse_window(item["latency"], f"timing.links[{i}].latency", ticks_per_second=tps).ticks(tps)
+            for link in self.net.links():
+                if link.source == item["from"] and link.target == item["to"] and link.kind.is_signal \
+                        and item.get("signal", link.port) == link.port:
+                    windows[link.key] = window
+        return windows
+
+    def link_commands(self) -> None:
+        windows = self.link_windows()
+        for link in self.net.links():
+            latency = windows[link.key]
             if link.key in self.view:
                 view, level = self.view[link.key], self.asserts(link.source, link.port or "")
                 self.ctx.add_command(f"deliver {link.source}.{link.port} -> {link.target}", link.target,
@@ -388,5 +443,9 @@ class _Compiler:
 
 
 def compile_network(network: Network, plant: PlantModel, options: CompileOptions | None = None) -> TransitionSystem:
-    """The one transition system of ``network`` driving ``plant`` (see the module docstring)."""
+    """The one transition system of ``network`` driving ``plant`` (see the module docstring).
+
+    The link latency of ``options`` applies to links without a ``timing:`` entry of their own;
+    a network file's ``timing.latency`` replaces it unless ``options.latency_given`` (the user
+    asked for a latency on the command line)."""
     return _Compiler(network, plant, options or CompileOptions()).run()

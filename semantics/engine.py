@@ -23,6 +23,7 @@ from .errors import ScheduleError, SemanticsError
 from .policy import FIFO, TieBreak
 from .schedule import ScheduledFault
 from .system import PRIORITY, TransitionSystem
+from .timing import DelaySource, Drawn
 
 ZENO_LIMIT = 100_000  # events at one instant before the engine calls the run Zeno
 
@@ -64,12 +65,15 @@ class Engine:
                  schedule: Iterable[ScheduledFault] = (),
                  on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None,
                  step_commands: Iterable[int] = (),
-                 extra_delay: Callable[[int], int] | None = None, controller_only: bool = False) -> None:
+                 extra_delay: Callable[[int], int] | None = None, controller_only: bool = False,
+                 delays: DelaySource | None = None) -> None:
         """``on_event`` may return True to stop the run after that event (a monitor saw a violation);
         ``extra_delay(command)`` adds ticks to a command's delay each time it is scheduled (the
         fuzzer's signal delays; it must be deterministic given its own inputs). With
         ``controller_only`` the plant's commands never fire: a physical simulation writes the
-        plant's variables instead (``write``), as the co-simulation does."""
+        plant's variables instead (``write``), as the co-simulation does. ``delays`` gives each
+        scheduled command its delay inside its window (default: drawn from seed 0 where a
+        window is an interval, the exact delay where it is a point)."""
         self.ts = system
         self.policy = policy or FIFO()
         self._key = self.policy.key
@@ -98,6 +102,12 @@ class Engine:
                                     fix="compile with a fault budget covering the schedule and its kinds")
         # per command: its delay and priority, and every non-fault command whose guard reads a
         # variable it may write (a static superset of what one firing can change), in index order
+        self.delays = delays if delays is not None else Drawn(0)
+        self.delays.bind([c.window for c in system.commands])
+        self.delays.fault = [c.klass == "fault" for c in system.commands]
+        # a scripted run schedules faults like any command, at the times its script gives
+        scripted = self._scripted = getattr(self.delays, "group_by_time", False)
+        self._draw = self.delays.delay
         self._delay = [c.delay for c in system.commands]
         # urgent commands (no delay) sort before everything else due at the same instant, so a
         # timed run is always a run of the untimed view (where urgent commands go first)
@@ -108,12 +118,12 @@ class Engine:
             deps = {ci}
             for vi in system.writes[ci]:
                 deps.update(system.readers[vi])
-            self._dependents.append(tuple(d for d in sorted(deps) if not system.spontaneous[d]
+            self._dependents.append(tuple(d for d in sorted(deps) if (scripted or not system.spontaneous[d])
                                           and not (controller_only and system.commands[d].klass == "plant")))
         self._future = [(round(f.time * system.ticks_per_second), f) for f in self.schedule]
         self._future.reverse()
-        self._passive = [system.spontaneous[ci] or (controller_only and system.commands[ci].klass == "plant")
-                         for ci in range(n)]
+        self._passive = [(system.spontaneous[ci] and not scripted)
+                         or (controller_only and system.commands[ci].klass == "plant") for ci in range(n)]
         for ci in range(n):
             if not self._passive[ci] and system.guards[ci](self.state):
                 self._push(ci)
@@ -160,7 +170,7 @@ class Engine:
     def _push(self, ci: int) -> None:
         self._seq += 1
         self._scheduled[ci] = True
-        delay = self._delay[ci] + (self._extra(ci) if self._extra is not None else 0)
+        delay = self._draw(ci, self.now) + (self._extra(ci) if self._extra is not None else 0)
         heapq.heappush(self._heap, (self.now + delay, self._priority[ci],
                                     self._key(), self._seq, ci, self._version[ci]))
 
@@ -173,6 +183,9 @@ class Engine:
         new = ts.effects[ci](old)
         self.state = new
         self.events += 1
+        self.delays.fired(ci, self.now)
+        if self._scripted:
+            self.delays.check_deadlines(self.now, self._scheduled)
         scheduled = self._scheduled
         scheduled[ci] = False
         if ci in self.step_commands:
@@ -267,7 +280,9 @@ class Engine:
         """Gather every valid entry due with ``first`` (same time and priority) and let the policy pick."""
         heap, version = self._heap, self._version
         group = [first]
-        while heap and heap[0][0] == first[0] and heap[0][1] == first[1]:
+        by_time = getattr(self.policy, "group_by_time", False)
+        while heap and heap[0][0] == first[0] and (heap[0][1] == first[1] or
+                                                   (by_time and (heap[0][1] < 10) == (first[1] < 10))):
             entry = heapq.heappop(heap)
             if version[entry[4]] == entry[5]:
                 group.append(entry)
@@ -275,6 +290,8 @@ class Engine:
             return first, 0, 1
         if hasattr(self.policy, "event"):
             self.policy.event = self.events + 1
+        if by_time:
+            self.policy.candidate_indices = [e[4] for e in group]
         pick = self.policy.choose([self.ts.commands[e[4]].name for e in group])
         chosen = group.pop(pick)
         for entry in group:

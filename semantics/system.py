@@ -44,16 +44,22 @@ class Command:
     klass: str             # behavior, link, plant or fault
     guard: Expr
     assign: tuple[tuple[int, Expr], ...]
-    delay: int = 0         # ticks the guard must hold before the command fires
+    delay: int = 0         # ticks the guard must hold before the command fires (the window's lo)
     fault: tuple[str, int | None] | None = None  # (kind, leg) for environment faults
+    hi: int | None = None  # the window's hi where it is an interval; None: a point window [delay, delay]
 
     @property
     def priority(self) -> int:
         return PRIORITY[self.klass]
 
     @property
+    def window(self) -> tuple[int, int]:
+        """[lo, hi]: the command fires once its guard has held for some time in this window."""
+        return (self.delay, self.delay if self.hi is None else self.hi)
+
+    @property
     def urgent(self) -> bool:
-        return self.delay == 0
+        return self.delay == 0 and not self.hi
 
 
 @dataclass
@@ -118,6 +124,11 @@ class TransitionSystem:
         return self._successors
 
     # --- reading states ----------------------------------------------------------------
+    @property
+    def timed(self) -> bool:
+        """Does any command have an interval window (not a point)?"""
+        return any(c.hi is not None for c in self.commands)
+
     def observe(self, name: str, state: Sequence[int]) -> int:
         return self._observers[name](state)
 
@@ -131,7 +142,7 @@ class TransitionSystem:
         """Hash of the compiled system (variables, commands, options): what a trace was made from."""
         text = json.dumps({"vars": [(v.name, v.domain, v.initial) for v in self.variables],
                            "cmds": [(c.name, c.klass, c.delay, repr(c.guard), repr(c.assign))
-                                    for c in self.commands],
+                                    + ((c.hi,) if c.hi is not None else ()) for c in self.commands],
                            "net": self.network_fingerprint, "plant": self.plant,
                            "options": {k: str(v) for k, v in sorted(self.options.items())}},
                           sort_keys=True)

@@ -36,6 +36,7 @@ from .plant_interface import PlantModel
 from .policy import Recorded, TieBreak, make_policy
 from .schedule import ScheduledFault
 from .system import TransitionSystem
+from .timing import DelaySource, Drawn
 
 SCHEMA, VERSION = "gaitnet.trace", 1
 
@@ -96,7 +97,8 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
                max_events: int | None = None, max_steps: int | None = None,
                tool_version: str = "0", system: TransitionSystem | None = None,
                on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None,
-               extra_delays: dict[str, int] | None = None, note: str | None = None) -> Run:
+               extra_delays: dict[str, int] | None = None, note: str | None = None,
+               delays: DelaySource | None = None) -> Run:
     """Compile (unless given ``system``), run the engine and record the run as trace lines.
 
     ``extra_delays`` maps command names to ticks added to their delay (the fuzzer's signal
@@ -111,6 +113,9 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
         head["extra_delays"] = extra
     if note:
         head["note"] = note
+    delays = delays if delays is not None else Drawn(0)
+    if system.timed or not isinstance(delays, Drawn):
+        head["timing"] = delays.describe()
     lines = [dumps_line(head)]
 
     def record(event: Event, state: tuple[int, ...]) -> bool | None:
@@ -119,7 +124,7 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
 
     by_index = {system.command_index[n]: t for n, t in extra.items() if n in system.command_index}
     engine = Engine(system, policy, schedule, record, step_commands(system, network),
-                    (lambda ci: by_index.get(ci, 0)) if by_index else None)
+                    (lambda ci: by_index.get(ci, 0)) if by_index else None, delays=delays)
     result = engine.run(until, max_events, max_steps)
     lines.append(dumps_line({"end": {
         "events": result.events, "t": result.time, "reason": result.reason, "steps": result.steps,
@@ -164,8 +169,7 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
                                  fix="the trace was edited; re-record it")
         plant = make_plant(head["plant"]["name"], network, head["plant"]["config"])
         opt = head["options"]
-        options = CompileOptions(links=opt["links"], latency=opt["latency"], faults=opt["faults"],
-                                 fault_kinds=tuple(opt["fault_kinds"]), ticks_per_second=opt["ticks_per_second"])
+        options = CompileOptions.from_dict(opt)
         policy_doc = head["policy"]
         if policy_doc["name"] == "path":
             system = compile_network(network, plant, options)
@@ -174,18 +178,28 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
                                      entry="line 1", fix="replay with the gaitnet version named in the header")
             result = replay_path(lines, network, system)
             return Run(result, [dumps_line(l) for l in lines], system)
-        if policy_doc["name"] == "external":
+        if policy_doc["name"] == "scripted":
+            from .scripted import Scripted
+            system = compile_network(network, plant, options)
+            script = Scripted.from_lines(lines)
+            script.resolve(system.command_index)
+            policy = script
+            delays_given: DelaySource | None = script
+        elif policy_doc["name"] == "external":
             policy: TieBreak = Recorded({l["n"]: l["pick"] for l in lines[1:] if "pick" in l})
         else:
             policy = make_policy(policy_doc["name"], policy_doc.get("seed"))
+        if policy_doc["name"] != "scripted":
+            delays_given = None
         schedule = [ScheduledFault(float(f["time"]), f["kind"], f["leg"]) for f in head["faults"]]
         limits = head["limits"]
+        delays = delays_given or delays_from_header(head.get("timing"), lines)
     except (KeyError, TypeError, ValueError) as err:
         raise SemanticsError(f"the trace header is incomplete ({err})", entry="line 1",
                              fix="give a trace written by gaitnet simulate") from None
     run = run_traced(network, plant, options, policy, schedule, limits["until"], limits["events"],
                      limits["steps"], tool_version=head.get("gaitnet", tool_version),
-                     extra_delays=head.get("extra_delays"), note=head.get("note"))
+                     extra_delays=head.get("extra_delays"), note=head.get("note"), delays=delays)
     again = [json.loads(line) for line in run.lines]
     if again[0]["system_sha256"] != head["system_sha256"]:
         raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",
@@ -198,6 +212,34 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
     if len(lines) != len(again):
         raise ReplayMismatch(f"the trace has {len(lines)} lines, the re-execution {len(again)}",
                              entry=f"line {min(len(lines), len(again)) + 1}", fix="re-record the trace")
+    return run
+
+
+def delays_from_header(timing: dict | None, lines: list[dict]) -> DelaySource:
+    """The delay source a trace header names: drawn from a seed, or the recorded firing times."""
+    if timing is None:
+        return Drawn(0)
+    if timing.get("name") == "drawn":
+        seed = timing.get("seed", 0)
+        if isinstance(seed, bool) or not isinstance(seed, int):
+            raise SemanticsError(f"timing seed {seed!r} is not a whole number", entry="line 1: timing",
+                                 fix="the trace was edited; re-record it")
+        return Drawn(seed)
+    raise SemanticsError(f"unknown timing source {timing.get('name')!r}", entry="line 1: timing",
+                         fix="give a trace written by gaitnet simulate or gaitnet check --timed")
+
+
+def timed_trace(network: Network, plant: PlantModel, system: TransitionSystem, options: CompileOptions,
+                firings: list[tuple[int, int]], end: int, tool_version: str = "0", note: str = "",
+                on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None) -> Run:
+    """A run of the timed model with the given (command, tick) firings, executed by the engine."""
+    from .scripted import Scripted
+    script = Scripted(firings)
+    run = run_traced(network, plant, options, script, (), until=end, tool_version=tool_version,
+                     system=system, note=note, delays=script, on_event=on_event)
+    if script.position != len(firings):
+        raise ReplayMismatch(f"the engine stopped after {script.position} of {len(firings)} scripted firings",
+                             entry=f"event {script.position + 1}", fix="the run is not one of the timed model's")
     return run
 
 

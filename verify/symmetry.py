@@ -84,7 +84,7 @@ def _command_forms(ts: TransitionSystem, perm: Sequence[int] | None) -> list:
     forms = []
     for c in ts.commands:
         assign = tuple(sorted(((perm[i] if perm else i), repr(_normal(v, perm))) for i, v in c.assign))
-        forms.append((c.klass, c.delay, repr(_normal(c.guard, perm)), assign))
+        forms.append((c.klass, c.window, repr(_normal(c.guard, perm)), assign))
     return sorted(forms)
 
 

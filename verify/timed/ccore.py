@@ -1,0 +1,257 @@
+"""The compiled timed core: the zone-graph search of ``search.py`` generated as C and run.
+
+Why C: the zone graph of Dante II with delayed links and two faults has millions of
+symbolic states, each a 20 x 20 matrix; Python's interpreter costs a hundred times
+more per matrix entry than the arithmetic. The model part (guards, effects, windows,
+invariants, the observer, the symmetry tables) is generated here from the compiled
+system's IR, as ``semantics/successors.py`` generates the Python successor function:
+one transition system, two executors, and tests check they give the same counts and
+verdicts. The fixed part is ``core.c``. A binary is built once per model (cached by
+the hash of its source) with the C compiler on the PATH (``cc``, or ``$CC``); without
+one, ``available()`` is False and the checker uses the Python search.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from itertools import permutations
+from pathlib import Path
+from typing import Sequence
+
+from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from semantics.system import FAULT, TransitionSystem
+
+from .observers import Episode
+from .symmetry import LEG
+
+CORE = Path(__file__).with_name("core.c")
+
+
+def compiler() -> str | None:
+    for name in (os.environ.get("CC"), "cc", "gcc", "clang"):
+        if name and shutil.which(name):
+            return shutil.which(name)
+    return None
+
+
+def available() -> bool:
+    return compiler() is not None
+
+
+def c_expr(e: Expr, s: str = "s") -> str:
+    if isinstance(e, Const):
+        return str(int(e.value))
+    if isinstance(e, Var):
+        return f"{s}[{e.index}]"
+    if isinstance(e, Not):
+        return f"!({c_expr(e.arg, s)})"
+    if isinstance(e, And):
+        return "(" + " && ".join(c_expr(a, s) for a in e.args) + ")"
+    if isinstance(e, Or):
+        return "(" + " || ".join(c_expr(a, s) for a in e.args) + ")"
+    if isinstance(e, (Cmp, Arith)):
+        return f"({c_expr(e.left, s)} {e.op} {c_expr(e.right, s)})"
+    if isinstance(e, Ite):
+        return f"({c_expr(e.cond, s)} ? {c_expr(e.then, s)} : {c_expr(e.other, s)})"
+    raise TypeError(f"not an expression: {e!r}")
+
+
+def _array(ctype: str, name: str, values: Sequence[int]) -> str:
+    body = ", ".join(str(int(v)) for v in values) or "0"
+    return f"static const {ctype} {name}[] = {{{body}}};"
+
+
+def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Episode | None, cap: int,
+                 symmetry, step_commands: Sequence[int] = ()) -> str:
+    """model.h for ``core.c``: every part generated from the IR of ``ts``."""
+    n, w = len(ts.commands), len(ts.variables)
+    out = [f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}"]
+    out.append(_array("int", "INIT", ts.initial))
+    out.append(_array("int", "LO", [c.window[0] for c in ts.commands]))
+    out.append(_array("int", "HI", [c.window[1] for c in ts.commands]))
+    urgent = list(ts.urgent)
+    out.append(_array("unsigned char", "URG", urgent))
+    out.append(_array("unsigned char", "CLK", [not urgent[i] and c.klass != FAULT for i, c in enumerate(ts.commands)]))
+    steps = set(step_commands)
+    out.append(_array("unsigned char", "STEP", [i in steps for i in range(n)]))
+    out.append("static void guards(const V *s, unsigned char *en) {")
+    for i, c in enumerate(ts.commands):
+        out.append(f"    en[{i}] = {c_expr(c.guard)};")
+    out.append("}")
+    out.append("static void effect(int c, const V *s, V *t) {\n    memcpy(t, s, W);\n    switch (c) {")
+    for i, c in enumerate(ts.commands):
+        assigns = " ".join(f"t[{v}] = (V)({c_expr(e)});" for v, e in c.assign)
+        out.append(f"    case {i}: {assigns} break;")
+    out.append("    }\n}")
+    out.append("static int invariant(int k, const V *s) {\n    switch (k) {")
+    for k, e in enumerate(invariants):
+        out.append(f"    case {k}: return {c_expr(e)};")
+    out.append("    }\n    return 1;\n}")
+    if episode is not None:
+        tags = list(episode.during)
+        out += ["#define OBS_ON 1", f"#define OBS_BRANCH {int(episode.branch)}", f"#define OBS_CAP {cap}",
+                f"#define NOBS_TAGS {len(tags)}", _array("int", "OBS_TAGS", tags)]
+        out.append("static int obs_p(int tag, const V *s) {\n    switch (tag) {")
+        for tag, e in episode.during.items():
+            out.append(f"    case {tag}: return {c_expr(e)};")
+        out.append("    }\n    return 0;\n}")
+        after = sorted(episode.after)
+        if after:
+            cases = " ".join(f"case {c}:" for c in after)
+            out.append("static int obs_start(int tag, int c, const V *b, const V *a) {\n"
+                       f"    (void)b; switch (c) {{ {cases} return obs_p(tag, a); }}\n    return 0;\n}}")
+        else:
+            out.append("static int obs_start(int tag, int c, const V *b, const V *a) {\n"
+                       "    (void)c; return obs_p(tag, a) && !obs_p(tag, b);\n}")
+        out.append("static int obs_ends(int tag, const V *a) { return !obs_p(tag, a); }")
+    else:
+        out += ["#define OBS_ON 0", "#define OBS_BRANCH 0", "#define OBS_CAP 0", "#define NOBS_TAGS 1",
+                "static const int OBS_TAGS[] = {0};",
+                "static int obs_start(int t, int c, const V *b, const V *a) { (void)t; (void)c; (void)b; (void)a; return 0; }",
+                "static int obs_ends(int t, const V *a) { (void)t; (void)a; return 1; }"]
+    legs = list(ts_legs(ts))
+    out.append(f"#define NLEGS {max(legs) + 1 if legs else 0}")
+    if symmetry is not None:
+        frames = symmetry.frames
+        k = len(frames[0])
+        out.append(f"#define NFRAMES {len(frames)}")
+        out.append(f"#define BLOCKLEN {len(next(iter(symmetry.blocks.values())))}")
+        out.append(_array("int", "FRAME_K", [len(f) for f in frames]))
+        width = max(len(f) for f in frames)
+        rows = ", ".join("{" + ", ".join(str(x) for x in list(f) + [0] * (width - len(f))) + "}" for f in frames)
+        out.append(f"static const int FRAME_LEGS[][{width}] = {{{rows}}};")
+        nlegs = max(legs) + 1
+        blen = len(next(iter(symmetry.blocks.values())))
+        block_rows = []
+        for leg in range(nlegs):
+            b = symmetry.blocks.get(leg, (0,) * blen)
+            block_rows.append("{" + ", ".join(str(x) for x in b) + "}")
+        out.append(f"static const int BLOCK[][{blen}] = {{{', '.join(block_rows)}}};")
+        tables = []
+        for f in frames:
+            perms = []
+            for pos_of in permutations(range(len(f))):
+                # pos_of[i] = new position of the leg at position i
+                pi = {f[i]: f[pos_of[i]] for i in range(len(f))}
+                perms.extend(symmetry.command_perm(pi))
+            tables.append(_array("int16_t", f"CPERM_{len(tables)}", perms))
+        out += tables
+        out.append("static const int16_t *CPERM[] = {" + ", ".join(f"CPERM_{i}" for i in range(len(frames))) + "};")
+        del k
+    else:
+        out.append("#define NFRAMES 0")
+    return "\n".join(out) + "\n"
+
+
+def ts_legs(ts: TransitionSystem) -> list[int]:
+    found = set()
+    for v in ts.variables:
+        for m in LEG.finditer(v.name):
+            found.add(int(m.group(1)))
+    for c in ts.commands:
+        for m in LEG.finditer(c.name):
+            found.add(int(m.group(1)))
+    return sorted(found)
+
+
+def build(source: str) -> Path:
+    """Compile core.c with ``source`` as model.h; cached by the hash of both."""
+    core = CORE.read_text()
+    digest = hashlib.sha256((core + "\0" + source).encode()).hexdigest()[:24]
+    root = Path(os.environ.get("GAITNET_CACHE", Path.home() / ".cache" / "gaitnet")) / "timed"
+    binary = root / f"core-{digest}"
+    if binary.exists():
+        return binary
+    root.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=root) as work:
+        Path(work, "model.h").write_text(source)
+        Path(work, "core.c").write_text(core)
+        out = Path(work, "core")
+        cc = compiler()
+        if cc is None:
+            raise RuntimeError("no C compiler")
+        done = subprocess.run([cc, "-O2", "-std=c99", "-o", str(out), str(Path(work, "core.c"))],
+                              capture_output=True, text=True)
+        if done.returncode != 0:
+            raise RuntimeError(f"the timed core did not compile: {done.stderr[:2000]}")
+        os.replace(out, binary)
+    return binary
+
+
+@dataclass
+class CorePath:
+    commands: list[int]
+    perms: list[tuple[int, ...]]      # per node on the path: leg -> leg of its canonicalization
+
+
+@dataclass
+class CoreResult:
+    nodes: int
+    discrete: int
+    transitions: int
+    seconds: float
+    complete: bool
+    reason: str
+    found: dict[int, CorePath] = field(default_factory=dict)
+    deadlock: CorePath | None = None
+    sup: int | None = None
+    sup_path: CorePath | None = None
+    live: bool | None = None
+    stem: CorePath | None = None
+    cycle: list[int] | None = None
+
+
+def _path(fields: list[str]) -> CorePath:
+    count = int(fields[0])
+    commands = [int(x) for x in fields[1:1 + count]]
+    bar = fields.index("|")
+    perms = [tuple(int(x) for x in p.split(",")) if p != "-" else () for p in fields[bar + 1:]]
+    return CorePath(commands, perms)
+
+
+def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, max_memory_mb: int | None,
+        symmetry: bool, sup_threshold: int | None = None, stop_when_found: bool = False,
+        progress=None) -> CoreResult:
+    args = [str(binary), str(mode), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
+            str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found))]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        if progress is not None:
+            for line in proc.stderr:
+                parts = line.split()
+                if parts and parts[0] == "progress":
+                    progress.update(int(parts[1]), int(parts[2]))
+        out, err = proc.communicate()
+    except KeyboardInterrupt:
+        proc.send_signal(2)
+        out, err = proc.communicate()
+    result = None
+    for line in out.splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "error":
+            raise MemoryError(line)
+        if parts[0] == "stats":
+            result = CoreResult(int(parts[1]), int(parts[2]), int(parts[3]), float(parts[4]), parts[5] == "1",
+                                " ".join(parts[6:]))
+        elif parts[0] == "found":
+            result.found[int(parts[1])] = _path(parts[2:])
+        elif parts[0] == "deadlock":
+            result.deadlock = _path(parts[2:])
+        elif parts[0] == "sup":
+            result.sup, result.sup_path = int(parts[1]), _path(parts[2:])
+        elif parts[0] == "stem":
+            result.stem = _path(parts[2:])
+        elif parts[0] == "cycle":
+            result.cycle = [int(x.split(":")[0]) for x in parts[2:]]
+        elif parts[0] == "live":
+            result.live = parts[1] == "1"
+    if result is None:
+        raise RuntimeError(f"the timed core gave no result (exit {proc.returncode}): {err[-500:]}")
+    return result

@@ -1,0 +1,495 @@
+/* The compiled zone-graph search: the same algorithm as search.py and zone_graph.py, in C.
+ *
+ * gaitnet generates the model part (guards, effects, windows, invariants, observer,
+ * symmetry tables) from the compiled system's IR into model.h and compiles this file
+ * with it; nothing here knows Dante II. search.py is the reference: tests check that
+ * both give the same node counts and verdicts. Output is line-oriented text that
+ * ccore.py reads back (docs/verification.md, "Timed verification").
+ *
+ * Modes: 0 = reachability with zone inclusion (safety, deadlock, sup);
+ *        1 = exact zone graph (zone equality) with edges kept, then the liveness
+ *            search for a reachable cycle of non-step edges that lets time diverge.
+ */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <signal.h>
+
+typedef unsigned char V;
+typedef int32_t B;
+#define INF 1000000000
+
+#include "model.h"
+
+static volatile sig_atomic_t interrupted = 0;
+static void on_signal(int sig) { (void)sig; interrupted = 1; }
+
+/* ---------------------------------------------------------------- growable arrays */
+#define GROW(ptr, cap, need, type) do { if ((need) > (cap)) { size_t nc = (cap) ? (cap) : 1024; \
+    while (nc < (need)) nc *= 2; ptr = (type *)realloc(ptr, nc * sizeof(type)); \
+    if (!ptr) { printf("error out of memory\n"); exit(3); } cap = nc; } } while (0)
+
+static V *st; static size_t st_cap;                 /* W bytes per node */
+static int8_t *tagv; static size_t tag_cap;
+static uint8_t *nact; static size_t nact_cap;
+static uint64_t *act_off; static size_t act_off_cap;
+static uint16_t *acts; static size_t acts_cap, acts_len;
+static uint64_t *z_off; static size_t z_off_cap;
+static B *zones; static size_t zones_cap, zones_len;
+static int32_t *parent; static size_t parent_cap;
+static int16_t *cmdv; static size_t cmd_cap;
+static int32_t *depth; static size_t depth_cap;
+static uint8_t *alive; static size_t alive_cap;
+static int32_t *same_next; static size_t same_cap;  /* next node with the same key */
+static uint8_t *permv; static size_t perm_cap;       /* per node: the leg permutation used, NLEGS bytes */
+static size_t nodes;
+static int32_t *queue; static size_t queue_cap, queue_len;
+static uint8_t *queued; static size_t queued_cap;
+static void enqueue(int32_t id) { GROW(queue, queue_cap, queue_len + 1, int32_t); queue[queue_len++] = id; GROW(queued, queued_cap, nodes, uint8_t); queued[id] = 1; }
+
+static int32_t *table; static size_t table_size, table_used;
+
+static uint64_t hash_key(const V *s, int tag) {
+    uint64_t h = 1469598103934665603ULL ^ (uint64_t)(tag + 7);
+    for (int i = 0; i < W; i++) { h ^= s[i]; h *= 1099511628211ULL; }
+    return h ^ (h >> 29);
+}
+
+static int same_key(size_t node, const V *s, int tag) {
+    return tagv[node] == tag && memcmp(st + node * W, s, W) == 0;
+}
+
+static void table_grow(void);
+
+/* find the first node with this key, or -1; *slot gets the table slot */
+static int32_t table_find(const V *s, int tag, size_t *slot) {
+    size_t mask = table_size - 1, i = hash_key(s, tag) & mask;
+    while (table[i] >= 0) {
+        if (same_key((size_t)table[i], s, tag)) { *slot = i; return table[i]; }
+        i = (i + 1) & mask;
+    }
+    *slot = i;
+    return -1;
+}
+
+static void table_grow(void) {
+    size_t old = table_size; int32_t *t = table;
+    table_size = old ? old * 2 : 1 << 16;
+    table = (int32_t *)malloc(table_size * sizeof(int32_t));
+    if (!table) { printf("error out of memory\n"); exit(3); }
+    for (size_t i = 0; i < table_size; i++) table[i] = -1;
+    for (size_t i = 0; i < old; i++) if (t[i] >= 0) {
+        size_t slot; int32_t n = t[i];
+        table_find(st + (size_t)n * W, tagv[n], &slot);
+        table[slot] = n;
+    }
+    free(t);
+}
+
+/* ---------------------------------------------------------------- zones */
+static int empty(const B *z) { return z[0] < 0; }
+
+static void up(B *z, int n) { int m = n + 1; for (int i = 1; i < m; i++) z[i * m] = INF; }
+
+static void constrain(B *z, int n, int i, int j, B c) {
+    int m = n + 1;
+    if (z[i * m + j] <= c) return;
+    if (z[j * m + i] < INF && z[j * m + i] + c < 0) { z[0] = -1; return; }
+    B coli[64], rowj[64];
+    for (int k = 0; k < m; k++) { coli[k] = z[k * m + i]; rowj[k] = z[j * m + k]; }
+    for (int k = 0; k < m; k++) {
+        B a = coli[k];
+        if (a >= INF) continue;
+        a += c;
+        B *row = z + k * m;
+        for (int l = 0; l < m; l++) { B b = rowj[l]; if (b < INF && a + b < row[l]) row[l] = a + b; }
+    }
+}
+
+static void upper_bounds(B *z, int n, const B *bounds) {
+    int m = n + 1;
+    B col[64];
+    for (int k = 0; k < m; k++) {
+        B best = k == 0 ? z[0] : INF;
+        const B *row = z + k * m;
+        for (int i = 1; i < m; i++) { B v = row[i]; if (v < INF) { v += bounds[i - 1]; if (v < best) best = v; } }
+        col[k] = best;
+    }
+    if (col[0] < 0) { z[0] = -1; return; }
+    for (int k = 0; k < m; k++) z[k * m] = col[k];
+    for (int k = 1; k < m; k++) {
+        B ck = col[k];
+        if (ck >= INF) continue;
+        B *row = z + k * m;
+        for (int l = 1; l < m; l++) { B v = z[l]; if (v < INF && ck + v < row[l]) row[l] = ck + v; }
+    }
+}
+
+static void rebuild(const B *z, int n, const int *src, int k, B *out) {
+    int m = n + 1;
+    for (int a = 0; a < k; a++) for (int b = 0; b < k; b++) out[a * k + b] = z[src[a] * m + src[b]];
+}
+
+static int includes(const B *big, const B *small, int len) {
+    for (int i = 0; i < len; i++) if (small[i] > big[i]) return 0;
+    return 1;
+}
+
+/* ---------------------------------------------------------------- symmetry */
+#if NFRAMES > 0
+static int perm_index(const int *order, int k) {   /* Lehmer code of a permutation of 0..k-1 */
+    int idx = 0, used[16] = {0};
+    for (int i = 0; i < k; i++) {
+        int smaller = 0;
+        for (int j = 0; j < order[i]; j++) if (!used[j]) smaller++;
+        used[order[i]] = 1;
+        int f = 1; for (int j = 2; j <= k - 1 - i; j++) f *= j;
+        idx += smaller * f;
+    }
+    return idx;
+}
+
+/* canonical form: sort each frame's leg blocks (with the watched flag), rename clocks */
+static void canonical(V *s, int *tag, int *n, uint16_t *act, B *z, uint8_t *legmap) {
+    int watched = *tag > 0 ? *tag - 1 : -1;
+    int cp[NC]; for (int c = 0; c < NC; c++) cp[c] = c;
+    int moved = 0;
+    for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
+    V copy[W]; memcpy(copy, s, W);
+    for (int f = 0; f < NFRAMES; f++) {
+        int k = FRAME_K[f], order[16];
+        for (int i = 0; i < k; i++) order[i] = i;
+        for (int i = 1; i < k; i++) {            /* insertion sort of legs by (block, watched) */
+            int cur = order[i], j = i - 1;
+            while (j >= 0) {
+                int a = FRAME_LEGS[f][order[j]], b = FRAME_LEGS[f][cur], cmpv = 0;
+                for (int q = 0; q < BLOCKLEN && !cmpv; q++)
+                    cmpv = (int)copy[BLOCK[a][q]] - (int)copy[BLOCK[b][q]];
+                if (!cmpv) cmpv = (a == watched) - (b == watched);
+                if (cmpv <= 0) break;
+                order[j + 1] = order[j]; j--;
+            }
+            order[j + 1] = cur;
+        }
+        int identity = 1;
+        for (int i = 0; i < k; i++) if (order[i] != i) identity = 0;
+        if (identity) continue;
+        moved = 1;
+        /* leg at position order[j] moves to position j */
+        int pos_of[16];
+        for (int j = 0; j < k; j++) pos_of[order[j]] = j;
+        for (int j = 0; j < k; j++) {
+            int to = FRAME_LEGS[f][j], from = FRAME_LEGS[f][order[j]];
+            for (int q = 0; q < BLOCKLEN; q++) s[BLOCK[to][q]] = copy[BLOCK[from][q]];
+            legmap[from] = (uint8_t)to;
+        }
+        int p = perm_index(pos_of, k);
+        const int16_t *tab = CPERM[f] + (size_t)p * NC;
+        for (int c = 0; c < NC; c++) cp[c] = tab[cp[c]];
+    }
+    if (!moved) return;
+    if (watched >= 0) *tag = legmap[watched] + 1;
+    int na = *n - (*tag ? 1 : 0);
+    int src[64], order2[64];
+    uint16_t newc[64];
+    for (int i = 0; i < na; i++) { newc[i] = (uint16_t)cp[act[i]]; order2[i] = i; }
+    for (int i = 1; i < na; i++) {              /* sort renamed clocks by command index */
+        int cur = order2[i], j = i - 1;
+        while (j >= 0 && newc[order2[j]] > newc[cur]) { order2[j + 1] = order2[j]; j--; }
+        order2[j + 1] = cur;
+    }
+    int ident = 1;
+    src[0] = 0;
+    for (int i = 0; i < na; i++) { src[i + 1] = order2[i] + 1; if (order2[i] != i) ident = 0; }
+    if (*tag) src[na + 1] = na + 1;
+    uint16_t sorted_c[64];
+    for (int i = 0; i < na; i++) sorted_c[i] = newc[order2[i]];
+    memcpy(act, sorted_c, sizeof(uint16_t) * na);
+    if (!ident) {
+        int m = *n + 1; B tmp[64 * 64];
+        rebuild(z, *n, src, m, tmp);
+        memcpy(z, tmp, sizeof(B) * m * m);
+    }
+}
+#endif
+
+/* ---------------------------------------------------------------- nodes */
+static size_t add_node(const V *s, int tag, int na_total, const uint16_t *act, int nclocks, const B *z,
+                       int32_t par, int cmd, int32_t dep, const uint8_t *legmap) {
+    size_t id = nodes++;
+    GROW(st, st_cap, nodes * W, V); memcpy(st + id * W, s, W);
+    GROW(tagv, tag_cap, nodes, int8_t); tagv[id] = (int8_t)tag;
+    GROW(nact, nact_cap, nodes, uint8_t); nact[id] = (uint8_t)nclocks;
+    GROW(act_off, act_off_cap, nodes, uint64_t); act_off[id] = acts_len;
+    GROW(acts, acts_cap, acts_len + nclocks + 1, uint16_t); memcpy(acts + acts_len, act, sizeof(uint16_t) * nclocks);
+    acts_len += nclocks;
+    int m = na_total + 1;
+    GROW(z_off, z_off_cap, nodes, uint64_t); z_off[id] = zones_len;
+    GROW(zones, zones_cap, zones_len + (size_t)m * m, B); memcpy(zones + zones_len, z, sizeof(B) * m * m);
+    zones_len += (size_t)m * m;
+    GROW(parent, parent_cap, nodes, int32_t); parent[id] = par;
+    GROW(cmdv, cmd_cap, nodes, int16_t); cmdv[id] = (int16_t)cmd;
+    GROW(depth, depth_cap, nodes, int32_t); depth[id] = dep;
+    GROW(alive, alive_cap, nodes, uint8_t); alive[id] = 1;
+    GROW(same_next, same_cap, nodes, int32_t); same_next[id] = -1;
+    GROW(permv, perm_cap, nodes * (NLEGS > 0 ? NLEGS : 1), uint8_t);
+    for (int l = 0; l < NLEGS; l++) permv[id * NLEGS + l] = legmap ? legmap[l] : (uint8_t)l;
+    return id;
+}
+
+static int zone_dim(size_t node) { return nact[node] + (tagv[node] ? 1 : 0); }
+
+/* edges of the exact graph (mode 1) */
+static int32_t *e_from, *e_to; static int16_t *e_cmd; static size_t e_cap1, e_cap2, e_cap3, e_len;
+static void add_edge(int32_t a, int32_t b, int c) {
+    GROW(e_from, e_cap1, e_len + 1, int32_t); GROW(e_to, e_cap2, e_len + 1, int32_t); GROW(e_cmd, e_cap3, e_len + 1, int16_t);
+    e_from[e_len] = a; e_to[e_len] = b; e_cmd[e_len] = (int16_t)c; e_len++;
+}
+
+static void print_path(const char *what, long extra, size_t node) {
+    size_t len = 0; for (int64_t x = (int64_t)node; x >= 0; x = parent[x]) len++;
+    int64_t *p = (int64_t *)malloc(sizeof(int64_t) * len);
+    size_t k = len; for (int64_t x = (int64_t)node; x >= 0; x = parent[x]) p[--k] = x;
+    printf("%s %ld %zu", what, extra, len - 1);
+    for (size_t i = 1; i < len; i++) printf(" %d", cmdv[p[i]]);
+    printf(" |");
+    for (size_t i = 0; i < len; i++) {
+        printf(" ");
+        for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[p[i] * NLEGS + l]);
+        if (NLEGS == 0) printf("-");
+    }
+    printf("\n");
+    free(p);
+}
+
+int main(int argc, char **argv) {
+    int mode = argc > 1 ? atoi(argv[1]) : 0;
+    long max_states = argc > 2 ? atol(argv[2]) : 0;
+    double timeout = argc > 3 ? atof(argv[3]) : 0;
+    long long max_bytes = argc > 4 ? atoll(argv[4]) * 1024LL * 1024LL : 0;
+    int use_sym = argc > 5 ? atoi(argv[5]) : 1;
+    long sup_threshold = argc > 6 ? atol(argv[6]) : -1;
+    int stop_when_found = argc > 7 ? atoi(argv[7]) : 0;
+    signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
+    clock_t t0 = clock();
+    setvbuf(stdout, NULL, _IOFBF, 1 << 16);
+    table_grow();
+
+    V s[W], t[W]; unsigned char en[NC + 1], ent[NC + 1];
+    uint16_t act[64], tact[64]; B z[64 * 64], z2[64 * 64], z3[64 * 64];
+    uint8_t legmap[NLEGS > 0 ? NLEGS : 1];
+    for (int i = 0; i < W; i++) s[i] = INIT[i];
+    guards(s, en);
+    int na = 0, anyurg = 0;
+    for (int c = 0; c < NC; c++) if (en[c]) { if (CLK[c]) act[na++] = (uint16_t)c; if (URG[c]) anyurg = 1; }
+    for (int i = 0; i < (na + 1) * (na + 1); i++) z[i] = 0;
+    if (!anyurg) { B bnd[64]; for (int i = 0; i < na; i++) bnd[i] = HI[act[i]]; up(z, na); upper_bounds(z, na, bnd); }
+    int tag = 0, nn = na;
+    for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
+#if NFRAMES > 0
+    if (use_sym) canonical(s, &tag, &nn, act, z, legmap);
+#endif
+    add_node(s, tag, nn, act, na, z, -1, -1, 0, legmap);
+    enqueue(0);
+    { size_t slot; table_find(s, tag, &slot); table[slot] = 0; table_used = 1; }
+
+    int32_t found[NINV + 2]; for (int k = 0; k < NINV + 2; k++) found[k] = -1;
+    int32_t deadlock = -1; long sup = -1; int32_t sup_node = -1;
+    long transitions = 0; size_t head = 0; int complete = 1; const char *reason = "zone graph exhausted";
+    int watches = NINV + (sup_threshold >= 0 ? 1 : 0);
+    int nfound = 0;
+
+#define LOOK(id) do { \
+        const V *ls = st + (size_t)(id) * W; \
+        for (int k = 0; k < NINV; k++) if (found[k] < 0 && !invariant(k, ls)) { found[k] = (int32_t)(id); nfound++; } \
+        if (tagv[id]) { int dd = zone_dim(id); B top = zones[z_off[id] + (size_t)dd * (dd + 1)]; \
+            if (top > sup) { sup = top; sup_node = (int32_t)(id); } \
+            if (sup_threshold >= 0 && top > sup_threshold && found[NINV] < 0) { found[NINV] = (int32_t)(id); nfound++; } } \
+    } while (0)
+    LOOK(0);
+
+    int hull = mode >= 2, keep_edges = (mode == 1 || mode == 3);
+    while (head < queue_len) {
+        if (interrupted) { complete = 0; reason = "interrupted (Ctrl-C)"; break; }
+        if (stop_when_found && watches && nfound == watches) { complete = 0; reason = "every watched property failed; search stopped"; break; }
+        size_t id = (size_t)queue[head++];
+        queued[id] = 0;
+        if (!alive[id] && mode == 0) continue;
+        memcpy(s, st + id * W, W);
+        tag = tagv[id];
+        na = nact[id];
+        memcpy(act, acts + act_off[id], sizeof(uint16_t) * na);
+        int n = na + (tag ? 1 : 0), m = n + 1;
+        memcpy(z, zones + z_off[id], sizeof(B) * m * m);
+        guards(s, en);
+        int urg = 0, nen = 0;
+        for (int c = 0; c < NC; c++) if (en[c]) { nen++; if (URG[c]) urg = 1; }
+        if (!nen && deadlock < 0) deadlock = (int32_t)id;
+        int pos[NC]; for (int c = 0; c < NC; c++) pos[c] = 0;
+        for (int i = 0; i < na; i++) pos[act[i]] = i + 1;
+        for (int c = 0; c < NC; c++) {
+            if (!en[c] || (urg && !URG[c])) continue;
+            memcpy(z2, z, sizeof(B) * m * m);
+            if (pos[c] && LO[c]) { constrain(z2, n, 0, pos[c], -LO[c]); if (empty(z2)) continue; }
+            effect(c, s, t);
+            guards(t, ent);
+            int tna = 0, turg = 0;
+            for (int d = 0; d < NC; d++) if (ent[d]) { if (CLK[d]) tact[tna++] = (uint16_t)d; if (URG[d]) turg = 1; }
+            int tags[NOBS_TAGS + 2], ntags = 0;
+            int cur = tag;
+            if (OBS_ON) {
+                if (cur && obs_ends(cur, t)) cur = 0;
+                int started[NOBS_TAGS + 1], ns = 0;
+                for (int q = 0; q < NOBS_TAGS; q++) if (obs_start(OBS_TAGS[q], c, s, t)) started[ns++] = OBS_TAGS[q];
+                if (ns && cur == 0) {
+                    if (OBS_BRANCH) { tags[ntags++] = 0; for (int q = 0; q < ns; q++) tags[ntags++] = started[q]; }
+                    else tags[ntags++] = started[0];
+                } else tags[ntags++] = cur;
+            } else tags[ntags++] = 0;
+            for (int q = 0; q < ntags; q++) {
+                int ntag = tags[q];
+                int src[66], k = 1; src[0] = 0;
+                for (int i = 0; i < tna; i++) src[k++] = (tact[i] != c) ? pos[tact[i]] : 0;
+                if (ntag) src[k++] = (tag && ntag == tag) ? n : 0;
+                rebuild(z2, n, src, k, z3);
+                int tn = k - 1;
+                if (!turg) {
+                    B bnd[66];
+                    for (int i = 0; i < tna; i++) bnd[i] = HI[tact[i]];
+                    if (ntag) bnd[tna] = OBS_CAP;
+                    up(z3, tn); upper_bounds(z3, tn, bnd);
+                    if (empty(z3)) continue;
+                }
+                transitions++;
+                V cs[W]; memcpy(cs, t, W);
+                uint16_t cact[64]; memcpy(cact, tact, sizeof(uint16_t) * tna);
+                int ctag = ntag, cn = tn;
+                for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
+#if NFRAMES > 0
+                if (use_sym) canonical(cs, &ctag, &cn, cact, z3, legmap);
+#endif
+                size_t slot; int32_t first = table_find(cs, ctag, &slot);
+                int len = (cn + 1) * (cn + 1);
+                int32_t target = -1;
+                if (first >= 0) {
+                    int covered = 0;
+                    if (hull) {                 /* one zone per discrete state: widen to the hull */
+                        B *old = zones + z_off[first];
+                        int grew = 0;
+                        for (int i = 0; i < len; i++) if (z3[i] > old[i]) { old[i] = z3[i]; grew = 1; }
+                        if (keep_edges) add_edge((int32_t)id, first, c);
+                        if (grew) { if (!queued[first]) enqueue(first); LOOK(first); }
+                        continue;
+                    }
+                    for (int32_t o = first; o >= 0; o = same_next[o]) {
+                        if (mode == 0) {
+                            if (alive[o] && includes(zones + z_off[o], z3, len)) { covered = 1; target = o; break; }
+                        } else if (memcmp(zones + z_off[o], z3, sizeof(B) * len) == 0) { covered = 1; target = o; break; }
+                    }
+                    if (covered) {
+                        if (keep_edges) add_edge((int32_t)id, target, c);
+                        continue;
+                    }
+                    if (mode == 0)
+                        for (int32_t o = first; o >= 0; o = same_next[o])
+                            if (alive[o] && includes(z3, zones + z_off[o], len)) alive[o] = 0;
+                }
+                size_t nid = add_node(cs, ctag, cn, cact, tna, z3, (int32_t)id, c, depth[id] + 1, legmap);
+                if (first >= 0) { same_next[nid] = same_next[first]; same_next[first] = (int32_t)nid; }
+                else {
+                    table[slot] = (int32_t)nid;
+                    if (++table_used * 2 > table_size) table_grow();
+                }
+                if (keep_edges) add_edge((int32_t)id, (int32_t)nid, c);
+                enqueue((int32_t)nid);
+                LOOK(nid);
+            }
+        }
+        if ((head & 4095) == 0 || head == queue_len) {
+            double secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
+            if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %d %.1f\n", nodes, depth[id], secs); fflush(stderr); }
+            if (max_states && (long)nodes >= max_states) { complete = 0; reason = "state limit reached"; break; }
+            if (timeout > 0 && secs > timeout) { complete = 0; reason = "time limit reached"; break; }
+            if (max_bytes && (long long)(zones_cap * sizeof(B) + st_cap + acts_cap * 2 + nodes * 24 + e_cap1 * 10) > max_bytes) {
+                complete = 0; reason = "memory limit reached"; break;
+            }
+        }
+    }
+    double secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
+    printf("stats %zu %zu %ld %.3f %d %s\n", nodes, table_used, transitions, secs, complete, reason);
+    for (int k = 0; k < NINV + 1; k++) if (found[k] >= 0) print_path("found", k, (size_t)found[k]);
+    if (deadlock >= 0) print_path("deadlock", 0, (size_t)deadlock);
+    if (sup_node >= 0) print_path("sup", sup, (size_t)sup_node);
+
+    if (keep_edges && complete) {
+        /* liveness: Tarjan's SCCs over non-step edges; an SCC with an edge whose command has
+           lo >= 1 lets time diverge around it (each lap waits lo for that command) */
+        size_t N = nodes;
+        int32_t *first_e = (int32_t *)malloc(sizeof(int32_t) * N), *next_e = (int32_t *)malloc(sizeof(int32_t) * (e_len + 1));
+        for (size_t i = 0; i < N; i++) first_e[i] = -1;
+        for (size_t e = 0; e < e_len; e++) if (!STEP[e_cmd[e]]) { next_e[e] = first_e[e_from[e]]; first_e[e_from[e]] = (int32_t)e; }
+        int32_t *index = (int32_t *)malloc(sizeof(int32_t) * N), *low = (int32_t *)malloc(sizeof(int32_t) * N);
+        int32_t *comp = (int32_t *)malloc(sizeof(int32_t) * N), *stk = (int32_t *)malloc(sizeof(int32_t) * N);
+        int32_t *cs_node = (int32_t *)malloc(sizeof(int32_t) * N), *cs_edge = (int32_t *)malloc(sizeof(int32_t) * N);
+        uint8_t *on = (uint8_t *)calloc(N, 1);
+        for (size_t i = 0; i < N; i++) { index[i] = -1; comp[i] = -1; }
+        int32_t idx = 0, sp = 0, ncomp = 0, live_comp = -1; int32_t live_edge = -1;
+        for (size_t root = 0; root < N; root++) {
+            if (index[root] >= 0) continue;
+            int32_t csp = 0; cs_node[csp] = (int32_t)root; cs_edge[csp] = first_e[root]; csp++;
+            index[root] = low[root] = idx++; stk[sp++] = (int32_t)root; on[root] = 1;
+            while (csp > 0) {
+                int32_t v = cs_node[csp - 1], e = cs_edge[csp - 1];
+                if (e >= 0) {
+                    cs_edge[csp - 1] = next_e[e];
+                    int32_t w = e_to[e];
+                    if (index[w] < 0) {
+                        index[w] = low[w] = idx++; stk[sp++] = w; on[w] = 1;
+                        cs_node[csp] = w; cs_edge[csp] = first_e[w]; csp++;
+                    } else if (on[w] && index[w] < low[v]) low[v] = index[w];
+                } else {
+                    csp--;
+                    if (csp > 0) { int32_t u = cs_node[csp - 1]; if (low[v] < low[u]) low[u] = low[v]; }
+                    if (low[v] == index[v]) {
+                        int32_t w;
+                        do { w = stk[--sp]; on[w] = 0; comp[w] = ncomp; } while (w != v);
+                        ncomp++;
+                    }
+                }
+            }
+        }
+        for (size_t e = 0; e < e_len && live_comp < 0; e++) {   /* a timed edge inside one SCC */
+            if (STEP[e_cmd[e]] || comp[e_from[e]] < 0 || comp[e_from[e]] != comp[e_to[e]]) continue;
+            if (LO[e_cmd[e]] >= 1) { live_comp = comp[e_from[e]]; live_edge = (int32_t)e; }
+        }
+        if (live_comp >= 0) {
+            /* the cycle: from e_to back to e_from inside the SCC (BFS), then the edge itself */
+            int32_t src = e_to[live_edge], dst = e_from[live_edge];
+            int32_t *prev = (int32_t *)malloc(sizeof(int32_t) * N); for (size_t i = 0; i < N; i++) prev[i] = -2;
+            int32_t *q = (int32_t *)malloc(sizeof(int32_t) * N); size_t qh = 0, qt = 0;
+            q[qt++] = src; prev[src] = -1;
+            while (qh < qt && prev[dst] == -2) {
+                int32_t v = q[qh++];
+                for (int32_t e = first_e[v]; e >= 0; e = next_e[e]) {
+                    int32_t w = e_to[e];
+                    if (comp[w] == live_comp && prev[w] == -2) { prev[w] = e; q[qt++] = w; }
+                }
+            }
+            if (src == dst) prev[dst] = -1;
+            print_path("stem", 0, (size_t)src);
+            /* cycle edges from src to dst, then dst -> src */
+            int32_t chain[1 << 16]; int cl = 0;
+            for (int32_t v = dst; v != src && cl < (1 << 16) - 1; v = e_from[prev[v]]) chain[cl++] = prev[v];
+            printf("cycle %d", cl + 1);
+            for (int i = cl - 1; i >= 0; i--) printf(" %d:%d", e_cmd[chain[i]], e_to[chain[i]]);
+            printf(" %d:%d\n", e_cmd[live_edge], e_to[live_edge]);
+            for (int i = cl - 1; i >= 0; i--) { printf("perm %d ", e_to[chain[i]]); for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[(size_t)e_to[chain[i]] * NLEGS + l]); printf("\n"); }
+            printf("perm %d ", e_to[live_edge]); for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[(size_t)e_to[live_edge] * NLEGS + l]); printf("\n");
+            printf("live 0\n");
+        } else printf("live 1\n");
+    }
+    printf("end\n");
+    return 0;
+}

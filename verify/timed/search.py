@@ -1,0 +1,157 @@
+"""Exhaustive search of the zone graph with zone inclusion (as UPPAAL's and TChecker's covreach).
+
+Breadth-first over symbolic states ``(s, tag, zone)``. A new state whose zone is
+included in one already stored for the same discrete part and tag is dropped;
+stored zones that the new one includes stop serving as covers (their successors
+are covered too). Because the zone graph is finite (docs/verification.md,
+"Timed verification"), the search always ends with every reachable discrete
+state visited: *holds* and *fails* are exhaustive verdicts, unless a limit cut
+the search short, which the report then says.
+
+Each node keeps its parent and command, so a violation comes with the symbolic
+path to it; ``concrete.py`` turns that path into a run with times.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+from . import dbm
+from .zone_graph import Observer, TimedView
+
+
+@dataclass
+class Node:
+    state: tuple
+    tag: int
+    active: tuple[int, ...]
+    zone: dbm.Zone
+    parent: int
+    command: int | None
+    depth: int
+    alive: bool = True
+
+
+@dataclass
+class SearchResult:
+    nodes: list[Node]
+    discrete: int                 # distinct discrete states reached
+    complete: bool
+    reason: str
+    seconds: float
+    transitions: int
+    found: dict[int, int] = field(default_factory=dict)       # watch index -> first node violating it
+    deadlock: int | None = None
+    sup: int | None = None        # observer clock's largest value (ticks), when an observer ran
+    sup_node: int | None = None
+
+    def path(self, index: int) -> list[Node]:
+        out = []
+        while index >= 0:
+            out.append(self.nodes[index])
+            index = self.nodes[index].parent
+        out.reverse()
+        return out
+
+
+def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), deadlock: bool = False,
+           symmetry=None, max_states: int | None = None, timeout: float | None = None,
+           max_memory_mb: int | None = None, progress=None, stop_when_found: bool = False,
+           sup_threshold: int | None = None) -> SearchResult:
+    """Explore the zone graph; test ``invariants`` on every discrete state reached.
+
+    With an observer in ``view``, the largest value its clock reaches is recorded; with
+    ``sup_threshold`` the first state where it can exceed the threshold is a violation
+    (reported under index ``len(invariants)``).
+    """
+    from verify.checker import _rss_mb
+    start = time.perf_counter()
+    s0, tag0, active0, zone0 = view.initial()
+    if symmetry is not None:
+        s0, tag0, active0, zone0 = symmetry.canonical(s0, tag0, active0, zone0)
+    nodes = [Node(s0, tag0, active0, zone0, -1, None, 0)]
+    passed: dict[tuple, list[int]] = {(s0, tag0): [0]}
+    found: dict[int, int] = {}
+    result = SearchResult(nodes, 0, True, "zone graph exhausted", 0.0, 0, found)
+    watches = len(invariants) + (1 if sup_threshold is not None else 0)
+
+    def look(index: int) -> None:
+        node = nodes[index]
+        for k, inv in enumerate(invariants):
+            if k not in found and not inv(node.state):
+                found[k] = index
+        if view.observer is not None and node.tag:
+            top = dbm.clock_max(node.zone, len(node.active) + 1, len(node.active) + 1)
+            if result.sup is None or top > result.sup:
+                result.sup, result.sup_node = top, index
+            if sup_threshold is not None and top > sup_threshold and len(invariants) not in found:
+                found[len(invariants)] = index
+
+    look(0)
+    frontier = [0]
+    head = 0
+    successors = view.successors
+    canon = symmetry.canonical if symmetry is not None else None
+    try:
+        while head < len(frontier):
+            if stop_when_found and watches and len(found) == watches and (not deadlock or result.deadlock is not None):
+                result.complete, result.reason = False, "every watched property failed; search stopped"
+                break
+            index = frontier[head]
+            head += 1
+            node = nodes[index]
+            if not node.alive:
+                continue
+            succ = successors(node.state, node.tag, node.active, node.zone)
+            result.transitions += len(succ)
+            if not succ and deadlock and result.deadlock is None and not view.enabled(node.state):
+                result.deadlock = index
+            for command, t, tag, active, zone, _ in succ:
+                if canon is not None:
+                    t, tag, active, zone = canon(t, tag, active, zone)
+                key = (t, tag)
+                bucket = passed.get(key)
+                if bucket is not None:
+                    covered = False
+                    for other in bucket:
+                        if dbm.includes(nodes[other].zone, zone):
+                            covered = True
+                            break
+                    if covered:
+                        continue
+                    keep = []
+                    for other in bucket:
+                        if dbm.includes(zone, nodes[other].zone):
+                            nodes[other].alive = False
+                        else:
+                            keep.append(other)
+                    bucket[:] = keep
+                else:
+                    bucket = passed[key] = []
+                nodes.append(Node(t, tag, active, zone, index, command, node.depth + 1))
+                new = len(nodes) - 1
+                bucket.append(new)
+                frontier.append(new)
+                look(new)
+            count = len(nodes)
+            if count & 1023 == 0:
+                if progress is not None:
+                    progress.update(count, node.depth)
+                if max_states is not None and count >= max_states:
+                    result.complete, result.reason = False, f"state limit ({max_states:,}) reached"
+                    break
+                if timeout is not None and time.perf_counter() - start > timeout:
+                    result.complete, result.reason = False, f"time limit ({timeout:g} s) reached"
+                    break
+                if max_memory_mb is not None and _rss_mb() > max_memory_mb:
+                    result.complete, result.reason = False, f"memory limit ({max_memory_mb} MB) reached"
+                    break
+    except KeyboardInterrupt:
+        result.complete, result.reason = False, "interrupted (Ctrl-C)"
+    if progress is not None:
+        progress.update(len(nodes), nodes[-1].depth, force=True)
+    result.discrete = len({key[0] for key in passed})
+    result.seconds = time.perf_counter() - start
+    return result
