@@ -3,6 +3,7 @@
 #   make test   set up, then run the whole test suite (slow, exhaustive and pybullet tests included)
 # Set-up creates .venv, installs gaitnet with its test tools, and installs Graphviz and SPIN
 # through the system package manager when it can (as root, or with password-less sudo).
+# make test also builds TChecker (the reference timed checker) from ../shared when tck-reach is missing.
 
 VENV   ?= .venv
 PYTHON ?= python3
@@ -37,7 +38,8 @@ demo: setup
 
 # pytest exits 5 when it collects no test; that is not a failure of the suite.
 test: setup
-	@$(BIN)/python -m pytest -m "slow or exhaustive or pybullet or not slow" -p no:cacheprovider; \
+	@bash .ci/tchecker
+	@PATH="$$PATH:$$HOME/.local/bin" $(BIN)/python -m pytest -m "slow or exhaustive or pybullet or not slow" -p no:cacheprovider; \
 	  rc=$$?; if [ $$rc -eq 5 ]; then echo "pytest collected no tests"; rc=0; fi; exit $$rc
 
 fast: setup
@@ -47,6 +49,7 @@ bench: setup
 	$(BIN)/python bench/engine.py
 	$(BIN)/python bench/checker.py
 	$(BIN)/python bench/fuzz.py
+	$(BIN)/python bench/timed.py
 
 clean:
 	rm -rf $(VENV) $(OUT) build *.egg-info

@@ -17,7 +17,8 @@ from verify.properties import DEFAULT, LIBRARY, invariant, library_property, nam
 
 from . import __version__
 from .exitcodes import FAILS, HOLDS
-from .loading import fault_kinds_from, network_from_arguments
+from .loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
+                      network_from_arguments, timing_fields)
 
 INCONCLUSIVE = 3  # the search was cut short (limit or Ctrl-C) and no property failed
 
@@ -31,7 +32,13 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
                         "'not (exhibits.move_frame and not loaded[5])'")
     p.add_argument("--list-names", action="store_true", help="list the names an invariant may use and exit")
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="link mode (default atomic)")
-    p.add_argument("--latency", type=float, default=1 / 120, metavar="S", help="latency of delayed links")
+    p.add_argument("--timed", action="store_true",
+                   help="check the timed model: every delay a window (--latency, --jitter), decided on the "
+                        "zone graph, with sup bounds and timed counterexamples")
+    p.add_argument("--sup", action="append", default=[], metavar="NAME",
+                   help="with --timed: compute only these bounds (bump-clear, unsafe-motion, slip-stop); "
+                        "default all")
+    add_timing_arguments(p, "0.008333", 0.0, shown="0.008333; with --timed 1t:0.008333 and jitter 0.1")
     p.add_argument("--faults", type=int, default=1, metavar="N", help="fault budget of the environment (default 1)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K",
                    help=f"which faults the environment may inject (of {', '.join(FAULT_KINDS)})")
@@ -50,10 +57,14 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
 
 def _options(args: argparse.Namespace) -> CompileOptions:
     kinds = fault_kinds_from(args.fault_kinds)
+    if args.timed:
+        args.latency_default, args.jitter_default = TIMED_LATENCY, TIMED_JITTER
+    else:
+        args.latency_default = "0.008333"
     if not 0 <= args.faults <= 16:
         raise SemanticsError("--faults must be between 0 and 16 for exhaustive checking", entry="--faults",
                              fix="the state space grows quickly with the budget; try 1 or 2")
-    return CompileOptions(links=args.links, latency=args.latency, faults=args.faults, fault_kinds=kinds)
+    return CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args))
 
 
 def describe_step(ts, command, before, after) -> str:
@@ -81,8 +92,13 @@ def run_check(args: argparse.Namespace) -> int:
     if args.promela:
         from verify.promela import to_promela
         write_atomic(args.promela, to_promela(ts, properties))
-    limits = Limits(args.max_states, args.max_memory, args.timeout)
     symmetry = None if args.no_reduce else leg_symmetry(network, ts, properties)
+    if args.timed:
+        from .timed_check import run_timed
+        return run_timed(args, network, plant, ts, options, properties, symmetry)
+    if args.sup:
+        raise SemanticsError("--sup needs --timed", entry="--sup", fix="add --timed")
+    limits = Limits(args.max_states, args.max_memory, args.timeout)
     report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
                    set(step_commands(ts, network)))
     if symmetry is not None and any(p.kind == "liveness" for p in properties):

@@ -54,7 +54,10 @@ examples:
   gaitnet export my.yaml --format json -o my.json
   gaitnet export --format node-link             # networkx node-link data
   gaitnet export --format promela -o dante2.pml # the compiled model for SPIN:
-      spin -a dante2.pml && cc -O2 -DNOREDUCE -o pan pan.c && ./pan -m1000000""",
+      spin -a dante2.pml && cc -O2 -DNOREDUCE -o pan pan.c && ./pan -m1000000
+  gaitnet export --format tchecker --links delayed -o dante2.tck   # the timed model for TChecker:
+      tck-reach -a covreach -l bad_0 dante2.tck      # bad_K: property K of the list in the file fails
+  gaitnet export --format uppaal --links delayed -o dante2.xml     # and for UPPAAL (dante2.xml.q: queries)""",
     "simulate": """\
 examples:
   gaitnet simulate --seconds 600                      # ten minutes of walking, about 8 steps
@@ -137,9 +140,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--focus", metavar="NODE", help="draw only NODE and its neighbours, links labelled")
     p.add_argument("--io", action="store_true", help="also draw sensors and actuators")
 
-    p = command("export", "write the network as YAML, JSON, networkx node-link data or Promela", run_export)
-    p.add_argument("--format", choices=["yaml", "json", "node-link", "promela"], default="yaml",
-                   help="output format (default yaml); promela: the compiled model for SPIN")
+    p = command("export", "write the network as YAML, JSON, networkx node-link data, Promela, or a timed "
+                "model for TChecker or UPPAAL", run_export)
+    p.add_argument("--format", choices=["yaml", "json", "node-link", "promela", "tchecker", "uppaal"],
+                   default="yaml", help="output format (default yaml); promela: the compiled model for SPIN; "
+                   "tchecker, uppaal: the timed model (labels bad_K per property, dead for deadlock)")
+    from .loading import TIMED_JITTER, TIMED_LATENCY, add_timing_arguments
+    add_timing_arguments(p, TIMED_LATENCY, TIMED_JITTER)
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="promela: link mode")
     p.add_argument("--faults", type=int, default=1, help="promela: fault budget (default 1)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", help="promela: fault kinds")

@@ -54,10 +54,11 @@ TIMED_LATENCY = "1t:0.008333"   # the timed model's default: one tick to one 120
 TIMED_JITTER = 0.1              # and motions within +-10 % of their nominal time
 
 
-def add_timing_arguments(parser: argparse.ArgumentParser, latency_default: str, jitter_default: float) -> None:
+def add_timing_arguments(parser: argparse.ArgumentParser, latency_default: str, jitter_default: float,
+                         shown: str | None = None) -> None:
     parser.add_argument("--latency", metavar="LO:HI", default=None,
                         help=("latency window of delayed links: seconds, or ticks with t (600 a second); "
-                              f"one value for an exact latency (default {latency_default}; "
+                              f"one value for an exact latency (default {shown or latency_default}; "
                               "a file's timing: section gives its own)"))
     parser.add_argument("--jitter", type=float, default=None, metavar="F",
                         help=f"tolerance of plant motion times, a fraction (default {jitter_default:g})")

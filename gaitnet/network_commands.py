@@ -59,6 +59,12 @@ def run_export(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
     if args.format == "promela":
         text = promela_text(network, args)
+    elif args.format in ("tchecker", "uppaal"):
+        text, queries = timed_text(network, args)
+        if queries is not None:
+            target = (args.output or "gaitnet-uppaal.xml") + ".q"
+            write_atomic(target, queries)
+            print(f"wrote {target} (the queries)", file=sys.stderr)
     else:
         text = dumps(network, args.format)
     if args.output:
@@ -67,6 +73,26 @@ def run_export(args: argparse.Namespace) -> int:
     else:
         sys.stdout.write(text)
     return HOLDS
+
+
+def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
+    """The timed model (every delay a window) for TChecker, or UPPAAL with its queries."""
+    from plant import AbstractFramewalker, FramewalkerParameters
+    from semantics.compile import CompileOptions, compile_network
+    from verify.properties import DEFAULT, library_property
+    from verify.timed.tchecker import to_tchecker
+    from verify.timed.uppaal import to_uppaal
+
+    from .loading import fault_kinds_from, timing_fields
+    kinds = fault_kinds_from(args.fault_kinds)
+    options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args))
+    ts = compile_network(network, AbstractFramewalker(network, FramewalkerParameters()), options)
+    names = args.property or [n for n in DEFAULT if n not in ("walk-liveness", "no-deadlock")]
+    exprs = [p.expr for p in (library_property(n, network, ts) for n in names) if p.expr is not None]
+    if args.format == "tchecker":
+        head = "".join(f"# bad_{k}: {n} fails\n" for k, n in enumerate(names))
+        return head + to_tchecker(ts, exprs, name=network.name), None
+    return to_uppaal(ts, exprs)
 
 
 def promela_text(network, args: argparse.Namespace) -> str:

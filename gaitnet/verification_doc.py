@@ -62,9 +62,10 @@ FAILURE_MEANING = {
 }
 
 
-def system(network, links: str, faults: int):
+def system(network, links: str, faults: int, timed: bool = False):
+    timing = {"latency_min": 1 / 600, "jitter": 0.1} if timed else {}
     return compile_network(network, AbstractFramewalker(network),
-                           CompileOptions(links=links, faults=faults, fault_kinds=KINDS))
+                           CompileOptions(links=links, faults=faults, fault_kinds=KINDS, **timing))
 
 
 def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, budgets=(0, 1, 2),
@@ -101,9 +102,62 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
                                         "meaning": FAILURE_MEANING.get(key, ""),
                                         "steps": [ts.commands[c].name for c, _ in r.path[1:]]})
                 else:
-                    text = f"not violated in {report.states:,} states"
+                    text = f"undecided (search cut at {report.states:,} states)"
                 cells[r.name].append(text)
     return columns, cells, figures
+
+
+TIMED_NAMES = DEFAULT + ("timed-frame-safety",)
+BOUNDS = ("bump-clear", "unsafe-motion", "slip-stop")
+
+
+def timed_grid(network, log, budgets=(0, 1, 2), links="delayed"):
+    """The timed model (latency 1 tick to one sensing period, motions +-10 %) per fault budget:
+    column titles, one text per property cell, one per bound cell."""
+    from verify.timed.checker import check_timed
+    columns = [f"timed, {links}, {f} fault{'s' if f != 1 else ''}" for f in budgets]
+    cells: dict[str, list[str]] = {n: [] for n in TIMED_NAMES}
+    bounds: dict[str, list[str]] = {n: [] for n in BOUNDS}
+    for faults in budgets:
+        start = time.perf_counter()
+        ts = system(network, links, faults, timed=True)
+        props = [library_property(n, network, ts) for n in DEFAULT]
+        symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
+        report = check_timed(network, ts, props, Limits(), symmetry, step_commands(ts, network))
+        log(f"  timed, {links} links, {faults} faults: {report.zones:,} symbolic states, "
+            f"{time.perf_counter() - start:.1f} s")
+        tps = ts.ticks_per_second
+        for r in report.results:
+            if r.kind == "property" and r.name in cells:
+                text = {True: "holds", False: "fails", None: "undecided"}[r.holds]
+                if r.run is not None:
+                    text += f" ({len(r.run.commands)} steps, {r.run.end / tps:.3f} s)"
+                cells[r.name].append(text)
+            elif r.kind == "bound" and r.name in bounds:
+                if r.value_ticks is None:
+                    bounds[r.name].append(r.note or "-")
+                elif r.lower_ticks is not None:
+                    bounds[r.name].append(f"{r.lower_ticks / tps * 1000:g}-{r.value_ticks / tps * 1000:g} ms")
+                else:
+                    bounds[r.name].append(f"{r.value_ticks / tps * 1000:g} ms")
+        for name in cells:
+            if len(cells[name]) < len(columns):
+                cells[name].append("-")
+        for name in bounds:
+            if len(bounds[name]) < len(columns):
+                bounds[name].append("not defined")
+    return columns, cells, bounds
+
+
+def timed_table(log, budgets=(0, 1, 2)) -> list[str]:
+    columns, cells, bounds = timed_grid(dante2(), log, budgets)
+    rows = ["| property | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
+    for name in TIMED_NAMES:
+        rows.append(f"| `{name}` | " + " | ".join(t.replace("fails", "**fails**") for t in cells[name]) + " |")
+    rows += ["", "| bound (sup) | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
+    for name in BOUNDS:
+        rows.append(f"| `{name}` | " + " | ".join(bounds[name]) + " |")
+    return rows
 
 
 def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[str]]:
@@ -147,6 +201,8 @@ def main(argv=None) -> int:
     log = lambda text: print(text, file=sys.stderr)
     log("verdicts:")
     table, figures = verdict_table(out, args.delayed_states, log)
+    log("timed verdicts:")
+    timed = timed_table(log)
     log("mutations:")
     mutations = mutation_table(log)
     meaning = [f"| `{n}` | {LIBRARY[n][0]} | {MEANING[n]} |" for n in DEFAULT]
@@ -157,10 +213,11 @@ def main(argv=None) -> int:
         "by hand. It checks the built-in Dante II network (docs/dante2.md) composed with the abstract",
         "framewalker (docs/semantics.md §3), under both link modes and fault budgets 0, 1 and 2 (faults: slip,",
         "bump, crumble), with every property of docs/properties.md. Atomic-link searches are exhaustive (with",
-        "the verified leg symmetry); delayed-link searches are cut at "
-        f"{args.delayed_states:,} stored states, because their state spaces",
-        "run to millions without partial-order reduction, so a delayed-link \"not violated\" is a bounded",
-        "result, not a proof.",
+        "the verified leg symmetry); untimed delayed-link searches are cut at "
+        f"{args.delayed_states:,} stored states and a cell they do not",
+        "decide says *undecided*. The timed columns decide the delayed-link model under its real timing",
+        "(latency 1 tick to one 120 Hz sensing period per link, leg and drive motions within +-10 % of their",
+        "nominal time): every cell there is exhaustive (docs/timed.md says how).",
         "",
         "| property | definition | what it means for the robot |",
         "|---|---|---|",
@@ -179,8 +236,23 @@ def main(argv=None) -> int:
         "counterexample the untimed search finds needs a signal slower than a leg motion (see below). Under",
         "real timing the drive runs for one latency after a slip before contact_foot's inhibition arrives",
         "(`tests/semantics/test_walk.py`). What the design does guarantee under delayed links is the",
-        "atomic-link property up to the latency; stating and checking that needs clocks in the checker, which",
-        "it does not have yet.",
+        "atomic-link property up to the latency; the timed check below states and decides exactly that.",
+        "",
+        "## Timed verdicts",
+        "",
+        *timed,
+        "",
+        "**Reading it.** Under the real timing, with delayed links, the wiring *does* guarantee static",
+        "stability, the walk-cycle order, deadlock freedom and the walk's liveness at every fault budget",
+        "checked: the deadlocks SPIN finds in the untimed delayed-link model need a signal to wait",
+        "longer than a leg motion, which the timing rules out. frame-safety as a state invariant fails (the",
+        "drive runs on until contact_foot's inhibition arrives), and `timed-frame-safety` says by how much:",
+        "the body is never commanded to move for longer than the bound in the table while a foot is",
+        "unloaded or freeing; `unsafe-motion` is that worst case, and `slip-stop` the worst time from a slip",
+        "under a moving body to the drive stopping. leg-exclusion fails for one latency whenever a foot is",
+        "released. bump-response as a state invariant cannot hold with latency (the pause arrives one",
+        "latency after the bump); `bump-clear` bounds the whole reaction. A bound written as a range was",
+        "not attained exactly: the convex-hull search gives its upper end, a confirmed timed run its lower.",
         "",
         "## Counterexamples",
         "",

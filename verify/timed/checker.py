@@ -101,6 +101,10 @@ def _real_path(ts: TransitionSystem, zsym: ZoneSymmetry | None, path: ccore.Core
     return out
 
 
+FALLBACK_MB = 8_000     # an exact refinement never takes more than this much memory unless asked
+FALLBACK_S = 300.0      # nor longer than this
+
+
 class _Runner:
     def __init__(self, ts, properties, symmetry, limits, progress, step_commands) -> None:
         self.ts, self.limits, self.progress = ts, limits, progress
@@ -115,12 +119,18 @@ class _Runner:
         return max(1.0, self.limits.timeout - (time.perf_counter() - start))
 
     def core(self, mode: int, invariants: Sequence[Expr], episode: Episode | None, start: float,
-             threshold: int | None = None, stop: bool = False, use_sym: bool = True):
+             threshold: int | None = None, stop: bool = False, use_sym: bool = True, fallback: bool = False):
+        """``fallback``: an exact search that refines a hull result; it runs within the
+        user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds."""
         cap = 3_600 * self.ts.ticks_per_second
         sym = self.zsym if use_sym else None
         source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps)
         binary = ccore.build(source)
-        result = ccore.run(binary, mode, self.limits.max_states, self.remaining(start), self.limits.max_memory_mb,
+        timeout, memory = self.remaining(start), self.limits.max_memory_mb
+        if fallback:
+            timeout = min(timeout, FALLBACK_S) if timeout is not None else FALLBACK_S
+            memory = memory or FALLBACK_MB
+        result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
                            sym is not None, threshold, stop, self.progress)
         self.searches.append({"search": {0: "exact zone graph (inclusion)", 1: "exact zone graph (equality)",
                                          2: "convex-hull zone graph", 3: "convex-hull zone graph with edges"}[mode],
@@ -175,7 +185,7 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
                 else:
                     undecided.append(-1)
         if undecided:
-            exact = run.core(0, [p.expr for p in invariants], None, start, stop=True)
+            exact = run.core(0, [p.expr for p in invariants], None, start, stop=True, fallback=True)
             for k in undecided:
                 p = invariants[k] if k >= 0 else [q for q in properties if q.kind == "deadlock"][0]
                 path = exact.found.get(k) if k >= 0 else exact.deadlock
@@ -236,7 +246,7 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
             results[p.name] = TimedResult(p.name, p.doc, True, "exhaustive: no cycle of the convex-hull zone "
                                           f"graph completes no step while time diverges{how_sym}")
             continue
-        exact = run.core(1, [], None, start, use_sym=False)
+        exact = run.core(1, [], None, start, use_sym=False, fallback=True)
         if exact.complete and exact.live is False and exact.stem is not None:
             stem = list(exact.stem.commands)
             cycle = list(exact.cycle or [])
@@ -366,12 +376,16 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     if timed is not None and lower is not None and lower >= upper and hull.complete:
         return TimedResult(episode.name, episode.doc, None, "exact: the convex-hull zone graph's bound is "
                            "attained by a timed run", timed, value_ticks=upper, kind="bound", speed=episode.speed)
-    exact = run.core(0, [], episode, start)
+    exact = run.core(0, [], episode, start, fallback=True)
     if exact.complete and exact.sup is not None:
         commands = _real_path(ts, run.zsym, exact.sup_path)
         timed = _witness(ts, episode, commands, None, exact.sup)
         return TimedResult(episode.name, episode.doc, None, "exact zone graph", timed, value_ticks=exact.sup,
                            kind="bound", speed=episode.speed)
+    if lower is None:
+        return TimedResult(episode.name, episode.doc, None, f"at most {upper} ticks (the convex-hull zone graph's "
+                           f"bound; the exact search that would attain it was cut short: {exact.reason})", None,
+                           value_ticks=upper, lower_ticks=0, kind="bound", speed=episode.speed)
     return TimedResult(episode.name, episode.doc, None, f"between {lower} and {upper} ticks: the exact search "
                        f"was cut short ({exact.reason})", timed, value_ticks=upper, lower_ticks=lower,
                        kind="bound", speed=episode.speed)

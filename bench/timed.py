@@ -1,0 +1,76 @@
+"""The timed checker against TChecker on the same exported model, side by side.
+
+For each case, gaitnet's compiled zone-graph core (exact zone inclusion, as
+``tck-reach -a covreach``) decides frame-safety on the timed model, and
+tck-reach decides it on the TChecker export of the same compiled system. Both
+verdicts must agree. Printed: symbolic states and seconds for each, symbolic
+states per second, and the ratio of times to verdict (gaitnet's includes
+generating and compiling its core; TChecker's includes reading the model).
+The cases are the built-in network at a small timing configuration (motions
+of a few ticks) with atomic links: at the default timing, TChecker does not
+finish on this machine (docs/timed.md, "Cross-checks").
+Usage: python bench/timed.py [--json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "verify"))
+
+from semantics.engine import step_commands  # noqa: E402
+from verify.properties import library_property  # noqa: E402
+from verify.timed import ccore  # noqa: E402
+from verify.timed.tchecker import reach, to_tchecker  # noqa: E402
+from timed_models import compiled, dante, quick  # noqa: E402
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    if shutil.which("tck-reach") is None or not ccore.available():
+        print("bench/timed.py needs tck-reach (make test builds it) and a C compiler", file=sys.stderr)
+        return 2
+    rows = []
+    net = quick(dante())
+    for links, faults in (("atomic", 0), ("atomic", 1)):
+        _, _, ts = compiled(net, links=links, faults=faults)
+        prop = library_property("frame-safety", net, ts)
+        start = time.perf_counter()
+        binary = ccore.build(ccore.model_source(ts, [prop.expr], None, 0, None, step_commands(ts, net)))
+        ours = ccore.run(binary, 0, None, None, None, False)
+        ours_s = time.perf_counter() - start
+        model = to_tchecker(ts, [prop.expr])
+        start = time.perf_counter()
+        theirs, stats = reach(model, ["bad_0"])
+        theirs_s = time.perf_counter() - start
+        if theirs != (0 in ours.found):
+            print(f"verdicts differ: gaitnet {0 in ours.found}, tck-reach {theirs}", file=sys.stderr)
+            return 1
+        tck_states = int(stats.get("VISITED_STATES", 0))
+        rows.append({"links": links, "faults": faults, "gaitnet_zones": ours.nodes, "gaitnet_seconds": round(ours_s, 3),
+                     "gaitnet_zones_per_second": round(ours.nodes / max(ours.seconds, 1e-6)),
+                     "tchecker_states": tck_states, "tchecker_seconds": round(theirs_s, 3),
+                     "tchecker_states_per_second": round(tck_states / max(theirs_s, 1e-6)),
+                     "time_to_verdict_ratio": round(theirs_s / max(ours_s, 1e-6), 2)})
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    print("case            gaitnet zones   s       zones/s   tck states   s       states/s   tck s / gaitnet s")
+    for r in rows:
+        print(f"{r['links']:>7} {r['faults']} faults {r['gaitnet_zones']:>10} {r['gaitnet_seconds']:>7} "
+              f"{r['gaitnet_zones_per_second']:>10} {r['tchecker_states']:>10} {r['tchecker_seconds']:>8} "
+              f"{r['tchecker_states_per_second']:>10} {r['time_to_verdict_ratio']:>12}")
+    print("ratio > 1: gaitnet reaches the verdict faster (goal: gaitnet within 2x of TChecker, i.e. ratio >= 0.5)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

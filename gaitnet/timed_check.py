@@ -1,0 +1,140 @@
+"""``gaitnet check --timed``: the verdicts of the timed model, printed, as JSON, and as traces."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from network import Network, write_atomic
+from semantics.compile import CompileOptions
+from semantics.engine import step_commands
+from semantics.system import TransitionSystem
+from semantics.trace import timed_trace
+from verify.checker import Limits, Progress
+from verify.properties import Property
+from verify.timed.checker import TimedReport, TimedResult, check_timed
+
+from . import __version__
+from .exitcodes import FAILS, HOLDS
+
+INCONCLUSIVE = 3
+
+
+def _seconds(ticks: int | None, tps: int) -> float | None:
+    return None if ticks is None else round(ticks / tps, 6)
+
+
+def _commands(ts: TransitionSystem, r: TimedResult) -> list[dict] | None:
+    if r.run is None:
+        return None
+    return [{"t": t, "seconds": round(t / ts.ticks_per_second, 6), "transition": ts.commands[c].name}
+            for c, t in zip(r.run.commands, r.run.times)]
+
+
+def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionSystem, options: CompileOptions,
+              properties: list[Property], symmetry) -> int:
+    limits = Limits(args.max_states, args.max_memory, args.timeout)
+    bounds = args.sup or None
+    report = check_timed(network, ts, properties, limits, symmetry, step_commands(ts, network),
+                         Progress(None if not args.json else False), bounds)
+    failing = [r for r in report.results if r.kind == "property" and r.holds is False and r.run is not None]
+    first = min(failing, key=lambda r: len(r.run.commands)) if failing else None
+    trace_path = None
+    if first is not None and (args.counterexample or args.plot):
+        firings = list(zip(first.run.commands, first.run.times))
+        samples = [(0, ts.initial)]
+        run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__,
+                          note=f"timed counterexample to {first.name}",
+                          on_event=lambda e, s: samples.append((e.time, s)) and None)
+        if run.result.state != first.run.states[-1]:
+            raise RuntimeError("the engine's re-execution of the timed counterexample ends elsewhere")
+        if args.counterexample:
+            write_atomic(args.counterexample, run.text)
+            trace_path = args.counterexample
+        if args.plot:
+            from .plots import plot_run
+            plot_run(network, ts, samples, max(first.run.end, 1), args.plot,
+                     plant.timings()["lift_height"], f"{network.name}: timed counterexample to {first.name}")
+    if args.json:
+        print(json.dumps(_json(report, ts, options, trace_path, args.plot if first else None), indent=2))
+    else:
+        _print(report, ts, network, options, trace_path, args.plot if first else None)
+    if report.any_fails:
+        return FAILS
+    return HOLDS if report.complete else INCONCLUSIVE
+
+
+def _json(report: TimedReport, ts, options: CompileOptions, trace: str | None, plot: str | None) -> dict:
+    tps = report.ticks_per_second
+    props, sups = [], []
+    for r in report.results:
+        entry = {"name": r.name, "doc": r.doc, "how": r.how}
+        if r.kind == "property":
+            entry["holds"] = r.holds
+            entry["verdict"] = {True: "holds", False: "fails", None: "undecided"}[r.holds]
+            if r.run is not None:
+                entry["counterexample"] = _commands(ts, r)
+                entry["counterexample_seconds"] = round(r.run.end / tps, 6)
+                if r.loop_start is not None:
+                    entry["loop_starts_after_step"] = r.loop_start
+            props.append(entry)
+        else:
+            entry["ticks"] = r.value_ticks
+            entry["seconds"] = _seconds(r.value_ticks, tps)
+            if r.lower_ticks is not None:
+                entry["at_least_ticks"] = r.lower_ticks
+            if r.speed is not None and r.value_ticks is not None:
+                entry["metres_at_drive_speed"] = round(r.value_ticks / tps * r.speed, 6)
+            if r.note:
+                entry["note"] = r.note
+            if r.run is not None:
+                entry["attained_by"] = _commands(ts, r)
+            sups.append(entry)
+    windows = sorted({c.window for c in ts.commands if c.klass == "link"})
+    return {"timed": True, "properties": props, "sup": sups, "complete": report.complete,
+            "stopped": report.reason, "zones": report.zones, "discrete_states": report.discrete,
+            "transitions": report.transitions, "seconds": round(report.seconds, 3), "backend": report.backend,
+            "searches": report.searches, "reductions": report.reductions,
+            "frame_bound_ticks": report.bound_ticks, "link_windows_ticks": [list(w) for w in windows],
+            "options": options.as_dict(), "counterexample_trace": trace, "plot": plot}
+
+
+def _print(report: TimedReport, ts, network: Network, options: CompileOptions, trace: str | None,
+           plot: str | None) -> None:
+    tps = report.ticks_per_second
+    name = network.name + (f" ({network.variant})" if network.variant else "")
+    lo, hi = options.latency_window
+    print(f"{name}: timed model, {options.links} links (latency {lo * 1000:g}-{hi * 1000:g} ms), motions "
+          f"+-{options.jitter * 100:g} %, fault budget {options.faults}")
+    print(f"  {report.zones:,} symbolic states ({report.discrete:,} discrete), {report.seconds:.1f} s, "
+          f"{report.backend} core; reductions: {', '.join(report.reductions) or 'none'}")
+    if not report.complete:
+        print(f"  not every verdict was decided: {report.reason}")
+    for r in report.results:
+        if r.kind != "property":
+            continue
+        verdict = {True: "holds", False: "FAILS", None: "undecided"}[r.holds]
+        print(f"  {r.name:<19} {verdict:<9} {r.how}")
+        if r.run is not None:
+            what = "a timed run" + (" whose last steps repeat forever" if r.loop_start is not None else "")
+            print(f"    {what}, {len(r.run.commands)} steps, {r.run.end / tps:g} s:")
+            for k, (c, t) in enumerate(zip(r.run.commands, r.run.times), 1):
+                if k > 12 and k < len(r.run.commands) - 6:
+                    if k == 13:
+                        print("    ...")
+                    continue
+                print(f"    {k:>4}. t={t / tps:>9.4f} s  {ts.commands[c].name}")
+    print("  bounds (sup, computed with clocks):")
+    for r in report.results:
+        if r.kind != "bound":
+            continue
+        if r.value_ticks is None:
+            print(f"    {r.name:<15} {r.note or r.how}")
+            continue
+        far = f", {r.value_ticks / tps * r.speed * 1000:.1f} mm at the drive's speed" if r.speed else ""
+        low = f" (at least {r.lower_ticks / tps:g} s)" if r.lower_ticks is not None else ""
+        print(f"    {r.name:<15} {r.value_ticks / tps:g} s ({r.value_ticks} ticks){far}{low}: {r.doc}; {r.how}")
+    if trace:
+        print(f"  timed counterexample trace {trace}; re-execute it in the engine with: gaitnet replay {trace}")
+    if plot:
+        print(f"  timeline {plot}")

@@ -1,0 +1,316 @@
+"""The timed model: windows in the compiled system, the zone checker, its independent cross-checks."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from network import dante2, loads
+from network.document import network_from_document, network_to_document
+from network.errors import NetworkError
+from plant import AbstractFramewalker, FramewalkerParameters
+from semantics.compile import CompileOptions, compile_network
+from semantics.engine import step_commands
+from semantics.expr import guard_function
+from semantics.policy import FIFO
+from semantics.timing import Drawn
+from semantics.trace import read_trace, replay, run_traced, timed_trace
+from verify.checker import Limits
+from verify.properties import library_property
+from verify.symmetry import leg_symmetry
+from verify.timed import ccore
+from verify.timed.checker import check_timed
+from verify.timed.concrete import concretize
+from verify.timed.digital import explore
+from verify.timed.search import search
+from verify.timed.zone_graph import TimedView
+
+sys.path.insert(0, str(Path(__file__).parent))
+from timed_models import compiled, dante, hexapod, quick  # noqa: E402
+
+SAFETY = ("frame-safety", "leg-exclusion", "static-stability", "gait-order")
+needs_cc = pytest.mark.skipif(not ccore.available(), reason="no C compiler for the compiled timed core")
+
+
+def _props(net, ts, names=SAFETY):
+    return [library_property(n, net, ts) for n in names]
+
+
+def test_point_windows_run_exactly_as_the_untimed_engine():
+    net = dante2()
+    plant = AbstractFramewalker(net, FramewalkerParameters())
+    plain = CompileOptions(links="delayed", faults=0)
+    point = CompileOptions(links="delayed", faults=0, latency_min=plain.latency, jitter=0.0)
+    a = run_traced(net, plant, plain, FIFO(), until=200 * 600)
+    b = run_traced(net, plant, point, FIFO(), until=200 * 600)
+    forms = lambda ts: [(c.name, c.window, repr(c.guard), repr(c.assign)) for c in ts.commands]  # noqa: E731
+    assert forms(a.system) == forms(b.system) and not b.system.timed
+    assert a.lines[1:] == b.lines[1:] and len(a.lines) > 100
+    assert "timing" not in json.loads(a.lines[0])       # an untimed trace's header is as it always was
+
+
+def test_drawn_delays_lie_in_their_windows_and_replay_byte_for_byte(tmp_path):
+    net = dante2()
+    plant = AbstractFramewalker(net, FramewalkerParameters())
+    options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1)
+    ts = compile_network(net, plant, options)
+    assert ts.timed
+    run = run_traced(net, plant, options, FIFO(), until=300 * 600, delays=Drawn(11))
+    other = run_traced(net, plant, options, FIFO(), until=300 * 600, delays=Drawn(12))
+    assert run.lines != other.lines           # the seed chooses the delays
+    # every firing is a run of the timed model: its times satisfy the windows
+    events = [json.loads(l) for l in run.lines[1:-1]]
+    commands = [ts.command_index[e["transition"]] for e in events]
+    assert concretize(ts, commands) is not None
+    path = tmp_path / "t.jsonl"
+    path.write_text(run.text)
+    again = replay(read_trace(path), lambda name, n, cfg: AbstractFramewalker(n, FramewalkerParameters(**cfg)))
+    assert again.text == run.text
+
+
+@needs_cc
+def test_compiled_core_equals_the_python_search():
+    net = quick(dante())
+    for net, links, faults in ((net, "atomic", 1), (quick(hexapod()), "atomic", 1)):
+        _, _, ts = compiled(net, links=links, faults=faults)
+        props = _props(net, ts)
+        ref = search(TimedView(ts), [guard_function(p.expr) for p in props], deadlock=True)
+        source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+        got = ccore.run(ccore.build(source), 0, None, None, None, False)
+        assert (got.nodes, got.discrete) == (len(ref.nodes), ref.discrete)
+        assert sorted(got.found) == sorted(ref.found)
+        assert (got.deadlock is None) == (ref.deadlock is None)
+
+
+@pytest.mark.slow
+def test_digital_clocks_reach_exactly_the_discrete_states_of_the_zone_graph():
+    """Two independent algorithms over the same system: integer clocks and zones."""
+    cases = [(quick(dante()), "atomic", 0), (quick(dante()), "atomic", 1)]
+    for net, links, faults in cases:
+        _, _, ts = compiled(net, links=links, faults=faults)
+        props = _props(net, ts)
+        guards = [guard_function(p.expr) for p in props]
+        digital = explore(ts, guards)
+        zones = search(TimedView(ts), guards, deadlock=True)
+        assert digital.complete and zones.complete
+        assert digital.discrete == {n.state for n in zones.nodes}, (net.name, links, faults)
+        assert sorted(digital.found) == sorted(zones.found)
+        assert (digital.deadlock is None) == (zones.deadlock is None)
+
+
+@needs_cc
+@pytest.mark.slow
+def test_digital_clocks_and_the_compiled_core_agree_with_delayed_links():
+    net = quick(dante())
+    _, _, ts = compiled(net, links="delayed", faults=0)
+    props = _props(net, ts)
+    digital = explore(ts, [guard_function(p.expr) for p in props])
+    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+    for mode in (0, 2):                       # exact zones, and the convex hull
+        got = ccore.run(ccore.build(source), mode, None, None, None, False)
+        assert got.discrete == len(digital.discrete)
+        assert sorted(got.found) == sorted(digital.found)
+        assert (got.deadlock is None) == (digital.deadlock is None)
+
+
+def test_timing_rules_out_interleavings_the_untimed_view_allows():
+    """Motion times order events the untimed view lets happen in any order: the timed model
+    reaches a strict subset of the untimed view's states (every timed run is an untimed run)."""
+    net = quick(dante())
+    _, _, ts = compiled(net, links="atomic", faults=1)
+    digital = explore(ts)
+    untimed, frontier = {ts.initial}, [ts.initial]
+    while frontier:
+        s = frontier.pop()
+        for _, t in ts.successors(s):
+            if t not in untimed:
+                untimed.add(t)
+                frontier.append(t)
+    assert digital.discrete < untimed
+
+
+@needs_cc
+def test_timed_counterexample_replays_in_the_engine_and_shows_the_violation(tmp_path):
+    net = dante2()
+    plant = AbstractFramewalker(net, FramewalkerParameters())
+    options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=0)
+    ts = compile_network(net, plant, options)
+    props = _props(net, ts, ("leg-exclusion",))
+    report = check_timed(net, ts, props, Limits(), None, step_commands(ts, net), bounds=[])
+    result = report.results[0]
+    assert result.holds is False and result.run is not None
+    run = timed_trace(net, plant, ts, options, list(zip(result.run.commands, result.run.times)), result.run.end)
+    assert not guard_function(props[0].expr)(run.result.state)       # the engine sees the violation
+    path = tmp_path / "cx.jsonl"
+    path.write_text(run.text)
+    again = replay(read_trace(path), lambda name, n, cfg: AbstractFramewalker(n, FramewalkerParameters(**cfg)))
+    assert again.text == run.text
+    edited = run.text.replace('"t":3001', '"t":3000', 1)
+    assert edited != run.text
+    path.write_text(edited)
+    from semantics.errors import ReplayMismatch
+    with pytest.raises(ReplayMismatch):
+        replay(read_trace(path), lambda name, n, cfg: AbstractFramewalker(n, FramewalkerParameters(**cfg)))
+
+
+@needs_cc
+def test_built_in_network_timed_verdicts_and_bounds_at_fault_budget_one():
+    net = dante2()
+    options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=1)
+    ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), options)
+    names = SAFETY + ("no-deadlock", "walk-liveness")
+    props = [library_property(n, net, ts) for n in names]
+    report = check_timed(net, ts, props, Limits(), leg_symmetry(net, ts, props), step_commands(ts, net),
+                         bounds=["unsafe-motion", "slip-stop"])
+    verdicts = {r.name: r.holds for r in report.results}
+    # with latency the frame moves for up to one latency after a slip: the invariant fails,
+    # the timed frame-safety (never longer than one latency bound) holds
+    assert verdicts["frame-safety"] is False and verdicts["timed-frame-safety"] is True
+    assert verdicts["no-deadlock"] is True and verdicts["walk-liveness"] is True
+    assert verdicts["static-stability"] is True and verdicts["gait-order"] is True
+    bounds = {r.name: r.value_ticks for r in report.results if r.kind == "bound"}
+    assert bounds["unsafe-motion"] == 5 and bounds["slip-stop"] == 5
+    assert report.complete
+
+
+@needs_cc
+@pytest.mark.slow
+def test_planted_violations_fail_the_timed_check():
+    base = network_to_document(dante2())
+    # a removed inhibit into move_frame: the body moves while a foot is lowering
+    doc = dict(base)
+    doc["links"] = [l for l in base["links"] if not (l["from"] == "contact_foot[5]" and l["to"] == "move_frame")]
+    net = network_from_document(doc)
+    options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=1, fault_kinds=("slip",))
+    ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), options)
+    props = [library_property("frame-safety", net, ts)]
+    report = check_timed(net, ts, props, Limits(), None, step_commands(ts, net), bounds=["unsafe-motion"])
+    timed_fs = next(r for r in report.results if r.name == "timed-frame-safety")
+    assert timed_fs.holds is False
+    assert next(r for r in report.results if r.name == "unsafe-motion").value_ticks > 5
+
+
+def test_timing_entries_in_a_network_file():
+    doc = network_to_document(dante2())
+    doc["timing"] = {"latency": "1t:3t",
+                     "links": [{"from": "raise_legs", "to": "move_frame", "signal": "go", "latency": [0.01, 0.02]}]}
+    net = network_from_document(doc)
+    ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), CompileOptions(links="delayed"))
+    windows = {c.name: c.window for c in ts.commands if c.klass == "link"}
+    assert windows["deliver raise_legs.go -> move_frame"] == (6, 12)
+    assert windows["deliver raise_legs.go -> turn_frame"] == (1, 3)
+    assert network_from_document(network_to_document(net)) == net
+
+
+@pytest.mark.parametrize("timing, words", [
+    ({"latency": "5t:1t"}, "lo > hi"),
+    ({"latency": -0.1}, "negative"),
+    ({"links": [{"from": "raise_legs", "to": "nowhere", "latency": "1t"}]}, "no signal link"),
+    ({"links": [{"from": "raise_legs", "to": "move_frame"}]}, "needs its latency"),
+])
+def test_bad_timing_entries_are_rejected_with_the_entry_and_the_fix(timing, words):
+    doc = network_to_document(dante2())
+    doc["timing"] = timing
+    with pytest.raises(NetworkError) as err:
+        network_from_document(doc)
+    assert words in str(err.value) and "timing" in str(err.value) and "fix:" in str(err.value)
+
+
+def _gaitnet(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True, cwd=cwd,
+                          timeout=900)
+
+
+@pytest.mark.parametrize("args", [["--latency", "5t:1t"], ["--latency", "-1"], ["--jitter", "2"],
+                                  ["--latency", "x"]])
+def test_bad_timing_arguments_exit_2_with_one_line(args):
+    done = _gaitnet("check", "--timed", *args)
+    assert done.returncode == 2
+    assert len(done.stderr.strip().splitlines()) == 1 and "fix:" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_bad_timing_file_exits_2(tmp_path):
+    doc = network_to_document(dante2())
+    doc["timing"] = {"links": [{"from": "raise_legs", "to": "sit_still", "latency": "1t"}]}
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(doc))
+    done = _gaitnet("check", "--timed", str(path))
+    assert done.returncode == 2 and str(path) in done.stderr and "timing.links[0]" in done.stderr
+
+
+@needs_cc
+def test_cli_timed_json_is_complete_with_bounds(tmp_path):
+    out = tmp_path / "cx.jsonl"
+    done = _gaitnet("check", "--timed", "--links", "delayed", "--faults", "0", "--json",
+                    "--counterexample", str(out))
+    assert done.returncode == 1, done.stderr     # leg-exclusion fails for one latency
+    info = json.loads(done.stdout)
+    assert info["complete"] is True and info["timed"] is True
+    assert all(p["verdict"] in ("holds", "fails") for p in info["properties"])
+    assert {s["name"] for s in info["sup"]} >= {"unsafe-motion"}
+    assert _gaitnet("replay", str(out)).returncode == 0
+
+
+def test_exports_for_timed_tools(tmp_path):
+    from xml.dom import minidom
+    tck, model = tmp_path / "m.tck", tmp_path / "m.xml"
+    assert _gaitnet("export", "--format", "tchecker", "--links", "delayed", "-o", str(tck)).returncode == 0
+    assert _gaitnet("export", "--format", "uppaal", "--links", "delayed", "-o", str(model)).returncode == 0
+    doc = minidom.parse(str(model))
+    assert len(doc.getElementsByTagName("transition")) > 50
+    assert (tmp_path / "m.xml.q").read_text().startswith("A[]")
+    if shutil.which("tck-syntax"):
+        done = subprocess.run(["tck-syntax", "-c", str(tck)], capture_output=True, text=True)
+        assert "Syntax OK" in done.stdout + done.stderr
+
+
+def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fault_kinds=("slip", "bump", "crumble")):
+    from verify.timed.tchecker import reach, to_tchecker
+    _, _, ts = compiled(net, links=links, faults=faults, latency=latency, jitter=jitter, fault_kinds=fault_kinds)
+    props = _props(net, ts, names)
+    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+    ours = ccore.run(ccore.build(source), 0, None, None, None, False)
+    model = to_tchecker(ts, [p.expr for p in props])
+    for k, p in enumerate(props):
+        theirs, _ = reach(model, [f"bad_{k}"], timeout=300)
+        assert theirs == (k in ours.found), (net.name, links, faults, p.name)
+    dead, _ = reach(model, ["dead"], timeout=300)
+    assert dead == (ours.deadlock is not None)
+    return ours
+
+
+tck = pytest.mark.skipif(shutil.which("tck-reach") is None and not os.environ.get("CI"),
+                         reason="tck-reach is not installed (make test builds it from shared/vendor/tchecker)")
+
+
+@tck
+@needs_cc
+@pytest.mark.slow
+def test_tchecker_agrees_on_the_built_in_network_at_a_small_timing():
+    ours = _tck_case(quick(dante()), "atomic", 0)
+    assert 3 in ours.found                      # gait-order fails: a violation both find
+
+
+@tck
+@needs_cc
+@pytest.mark.slow
+def test_tchecker_agrees_on_the_hexapod():
+    _tck_case(quick(hexapod()), "atomic", 0)
+
+
+@tck
+@needs_cc
+@pytest.mark.slow
+def test_tchecker_agrees_on_a_planted_violation():
+    base = network_to_document(dante2())
+    doc = dict(base)
+    doc["links"] = [l for l in base["links"] if not (l["from"] == "contact_foot[5]" and l["to"] == "move_frame")]
+    ours = _tck_case(quick(network_from_document(doc)), "atomic", 1, names=("frame-safety",),
+                     fault_kinds=("slip",))
+    assert 0 in ours.found

@@ -1,0 +1,40 @@
+"""Models for the timed tests: the built-in network and the hexapod at small timing configurations."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from network import dante2, load_network
+from network.document import network_from_document, network_to_document
+from plant import AbstractFramewalker, FramewalkerParameters
+from semantics.compile import CompileOptions, compile_network
+
+ROOT = Path(__file__).resolve().parents[2]
+FAST = {"free_foot": {"lift_height": 0.01, "raise_speed": 0.5}, "contact_foot": {"lower_speed": 0.5},
+        "move_frame": {"stroke": 0.05, "speed": 0.2}, "sit_still": {"duration": 0.01}}
+
+
+def quick(network, params=FAST):
+    """The same wiring with motions of a few ticks: small enough for digital clocks."""
+    doc = network_to_document(network)
+    for entry in doc["behaviors"]:
+        extra = params.get(entry["type"])
+        if extra:
+            entry["params"] = {**entry.get("params", {}), **extra}
+    return network_from_document(doc)
+
+
+def hexapod():
+    return load_network(ROOT / "examples" / "hexapod.yaml")
+
+
+def compiled(network, links="delayed", faults=0, latency=(1, 2), jitter=0.25, stroke_steps=1,
+             fault_kinds=("slip", "bump", "crumble")):
+    plant = AbstractFramewalker(network, FramewalkerParameters(stroke_steps=stroke_steps))
+    options = CompileOptions(links=links, latency=latency[1] / 600, latency_min=latency[0] / 600, jitter=jitter,
+                             faults=faults, fault_kinds=fault_kinds, latency_given=True)
+    return plant, options, compile_network(network, plant, options)
+
+
+def dante():
+    return dante2()
