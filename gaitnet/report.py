@@ -30,7 +30,7 @@ from .exitcodes import HOLDS
 from .loading import has_pybullet, network_from_arguments
 from .plots import plot_run
 from .progress import ProgressBar
-from .verification_doc import MEANING, verdict_grid
+from .verification_doc import MEANING, timed_grid, verdict_grid
 
 STYLE = """
 body { font-family: Helvetica, Arial, sans-serif; margin: 2em auto; max-width: 1150px; color: #222; }
@@ -81,9 +81,24 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                        + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
                        + "</tr>" for name, texts in cells.items())
         head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
-        sections.append("<h2>Verdicts</h2><p class='note'>Atomic-link searches are exhaustive; delayed-link "
-                        "searches are bounded, so 'not violated' there is not a proof. See docs/verification.md.</p>"
+        sections.append("<h2>Verdicts</h2><p class='note'>Atomic-link searches are exhaustive; untimed "
+                        "delayed-link searches are bounded and say 'undecided' where they stop; the timed columns "
+                        "decide the delayed-link model under its real timing. See docs/verification.md.</p>"
                         f"<table id='verdicts'><tr><th>property</th>{head}</tr>{rows}</table>")
+        timed_budgets = (0,) if quick else (0, 1)
+        t_columns, t_cells, t_bounds = timed_grid(network, log, timed_budgets, bounds=("unsafe-motion", "slip-stop"))
+        summary["timed_verdicts"] = {"columns": t_columns, "cells": t_cells, "bounds": t_bounds}
+        t_head = "".join(f"<th>{html.escape(c)}</th>" for c in t_columns)
+        t_rows = "".join(f"<tr><td><code>{html.escape(name)}</code></td>"
+                         + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
+                         + "</tr>" for name, texts in t_cells.items())
+        b_rows = "".join(f"<tr><td><code>{html.escape(name)}</code> (sup)</td>"
+                         + "".join(f"<td>{html.escape(t)}</td>" for t in texts) + "</tr>"
+                         for name, texts in t_bounds.items())
+        sections.append("<h2>Timed verdicts</h2><p class='note'>Every delay a window: latency 1 tick to one "
+                        "sensing period, motions +-10 %. Exhaustive on the zone graph; bounds computed with "
+                        "clocks (docs/timed.md).</p>"
+                        f"<table id='timed-verdicts'><tr><th>property</th>{t_head}</tr>{t_rows}{b_rows}</table>")
         if figures:
             parts = ["<h2>Counterexamples</h2>"]
             for f in figures:

@@ -111,19 +111,20 @@ TIMED_NAMES = DEFAULT + ("timed-frame-safety",)
 BOUNDS = ("bump-clear", "unsafe-motion", "slip-stop")
 
 
-def timed_grid(network, log, budgets=(0, 1, 2), links="delayed"):
+def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
     """The timed model (latency 1 tick to one sensing period, motions +-10 %) per fault budget:
     column titles, one text per property cell, one per bound cell."""
     from verify.timed.checker import check_timed
     columns = [f"timed, {links}, {f} fault{'s' if f != 1 else ''}" for f in budgets]
     cells: dict[str, list[str]] = {n: [] for n in TIMED_NAMES}
-    bounds: dict[str, list[str]] = {n: [] for n in BOUNDS}
+    wanted = list(bounds)
+    bounds: dict[str, list[str]] = {n: [] for n in wanted}
     for faults in budgets:
         start = time.perf_counter()
         ts = system(network, links, faults, timed=True)
         props = [library_property(n, network, ts) for n in DEFAULT]
         symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
-        report = check_timed(network, ts, props, Limits(), symmetry, step_commands(ts, network))
+        report = check_timed(network, ts, props, Limits(), symmetry, step_commands(ts, network), bounds=wanted)
         log(f"  timed, {links} links, {faults} faults: {report.zones:,} symbolic states, "
             f"{time.perf_counter() - start:.1f} s")
         tps = ts.ticks_per_second
