@@ -56,7 +56,7 @@ def main(argv=None) -> int:
             return 1
         tck_states = int(stats.get("VISITED_STATES", 0))
         rows.append({"links": links, "faults": faults, "gaitnet_zones": ours.nodes, "gaitnet_seconds": round(ours_s, 3),
-                     "gaitnet_zones_per_second": round(ours.nodes / max(ours.seconds, 1e-6)),
+                     "gaitnet_zones_per_second": round(ours.nodes / max(ours.seconds, 1e-3)),
                      "tchecker_states": tck_states, "tchecker_seconds": round(theirs_s, 3),
                      "tchecker_states_per_second": round(tck_states / max(theirs_s, 1e-6)),
                      "time_to_verdict_ratio": round(theirs_s / max(ours_s, 1e-6), 2)})
