@@ -137,15 +137,18 @@ def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
             elif r.kind == "bound" and r.name in bounds:
                 if r.value_ticks is None:
                     bounds[r.name].append(r.note or "-")
+                elif r.lower_ticks == 0:
+                    bounds[r.name].append(f"at most {r.value_ticks / tps * 1000:g} ms")
                 elif r.lower_ticks is not None:
                     bounds[r.name].append(f"{r.lower_ticks / tps * 1000:g}-{r.value_ticks / tps * 1000:g} ms")
                 else:
                     bounds[r.name].append(f"{r.value_ticks / tps * 1000:g} ms")
+        done = budgets.index(faults) + 1
         for name in cells:
-            if len(cells[name]) < len(columns):
+            if len(cells[name]) < done:
                 cells[name].append("-")
         for name in bounds:
-            if len(bounds[name]) < len(columns):
+            if len(bounds[name]) < done:
                 bounds[name].append("not defined")
     return columns, cells, bounds
 
