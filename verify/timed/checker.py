@@ -36,7 +36,7 @@ from verify.properties import Property
 
 from . import ccore
 from .concrete import Timed, concretize, longest
-from .observers import Episode, episodes, hazard
+from .observers import Episode, episodes
 from .search import search
 from .symmetry import ZoneSymmetry
 from .zone_graph import TimedView
@@ -75,11 +75,6 @@ class TimedReport:
     @property
     def any_fails(self) -> bool:
         return any(r.holds is False for r in self.results if r.kind == "property")
-
-    @property
-    def all_decided(self) -> bool:
-        return all(r.holds is not None for r in self.results if r.kind == "property") and all(
-            r.value_ticks is not None or r.note for r in self.results if r.kind == "bound")
 
 
 def latency_bound(ts: TransitionSystem) -> int:
@@ -278,7 +273,7 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
     if unsafe is not None and "frame-safety" in [p.name for p in properties]:
         ordered.append(_timed_frame_safety(ts, unsafe, frame))
     report = TimedReport(ordered + bound_results, zones, discrete, transitions, time.perf_counter() - start,
-                         complete and all(b.holds is not False or True for b in bound_results), reason, run.backend,
+                         complete, reason, run.backend,
                          run.searches, [run.zsym.describe()] if run.zsym else [], frame, ts.ticks_per_second)
     if any(r.kind == "property" and r.holds is None for r in report.results):
         report.complete = False

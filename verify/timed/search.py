@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 from . import dbm
-from .zone_graph import Observer, TimedView
+from .zone_graph import TimedView
 
 
 @dataclass

@@ -39,24 +39,15 @@ def _ident(name: str) -> str:
     return text if text[:1].isalpha() else "v_" + text
 
 
-def _substitute(e: Expr, assign: dict[int, Expr]) -> Expr:
-    if isinstance(e, Var):
-        return assign.get(e.index, e)
-    if isinstance(e, Const):
-        return e
-    if isinstance(e, Not):
-        return Not(_substitute(e.arg, assign))
-    if isinstance(e, And):
-        return And(tuple(_substitute(a, assign) for a in e.args))
-    if isinstance(e, Or):
-        return Or(tuple(_substitute(a, assign) for a in e.args))
-    if isinstance(e, Cmp):
-        return Cmp(e.op, _substitute(e.left, assign), _substitute(e.right, assign))
-    if isinstance(e, Arith):
-        return Arith(e.op, _substitute(e.left, assign), _substitute(e.right, assign))
-    if isinstance(e, Ite):
-        return Ite(_substitute(e.cond, assign), _substitute(e.then, assign), _substitute(e.other, assign))
-    raise TypeError(repr(e))
+def identifiers(ts: TransitionSystem) -> list[str]:
+    """One identifier per variable, unique, for the timed tools' formats (TChecker and UPPAAL)."""
+    names: list[str] = []
+    for v in ts.variables:
+        ident = _ident(v.name)
+        while ident in names:
+            ident += "_"
+        names.append(ident)
+    return names
 
 
 class _Printer:
@@ -105,12 +96,7 @@ DISABLED_SLACK = 100_000_000     # ticks a disabled command's clock may run befo
 def to_tchecker(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bool = True,
                 name: str = "gaitnet") -> str:
     """The TChecker model of ``ts``; labels ``bad_K`` for invariant K and ``dead`` for deadlock."""
-    names = []
-    for v in ts.variables:
-        ident = _ident(v.name)
-        while ident in names:
-            ident += "_"
-        names.append(ident)
+    names = identifiers(ts)
     p = _Printer(names)
     n = len(ts.commands)
     clocked = [i for i, c in enumerate(ts.commands) if not ts.urgent[i] and c.klass != FAULT]

@@ -22,7 +22,7 @@ from xml.sax.saxutils import escape
 from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
 from semantics.system import FAULT, TransitionSystem
 
-from .tchecker import _ident, _vars
+from .tchecker import _vars, identifiers
 
 
 def _u(e: Expr, names: Sequence[str]) -> str:
@@ -47,12 +47,7 @@ def _u(e: Expr, names: Sequence[str]) -> str:
 
 def to_uppaal(ts: TransitionSystem, invariants: Sequence[Expr] = ()) -> tuple[str, str]:
     """(model XML, queries text)."""
-    names = []
-    for v in ts.variables:
-        ident = _ident(v.name)
-        while ident in names:
-            ident += "_"
-        names.append(ident)
+    names = identifiers(ts)
     n = len(ts.commands)
     clocked = [i for i, c in enumerate(ts.commands) if not ts.urgent[i] and c.klass != FAULT]
     big = max((ts.commands[c].window[1] for c in clocked), default=0) + 1

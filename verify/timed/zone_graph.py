@@ -66,7 +66,6 @@ class TimedView:
         self.clocked = [not self.urgent[i] and not self.fault[i] for i in range(n)]
         self.guards = ts.guards
         self.effects = ts.effects
-        self._order = list(range(n))
 
     def enabled(self, s: tuple) -> list[int]:
         return [i for i, g in enumerate(self.guards) if g(s)]
