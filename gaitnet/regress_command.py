@@ -13,7 +13,7 @@ from .progress import ProgressBar
 
 
 def add_regress_arguments(p: argparse.ArgumentParser) -> None:
-    from verify.cosim_scenarios import SCENARIOS
+    from verify.cosim.scenarios import SCENARIOS
     p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
                    help="a scenario to run (repeatable; default all)")
     p.add_argument("--jobs", type=int, default=0, help="parallel processes (default: one per core)")
@@ -23,8 +23,8 @@ def add_regress_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_regress(args: argparse.Namespace) -> int:
     require_pybullet("regress")
-    from verify.regression import GOLDEN_PATH, VOLATILE, compare, load_goldens, runs
-    from verify.sweep import SweepInterrupted, SweepRun, sweep
+    from verify.cosim.regression import GOLDEN_PATH, VOLATILE, compare, load_goldens, runs
+    from verify.cosim.sweep import SweepInterrupted, SweepRun, sweep
     network = network_from_arguments(args)
     goldens = load_goldens()
     minutes = runs()

@@ -13,7 +13,7 @@ from .progress import ProgressBar
 
 
 def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
-    from verify.cosim_scenarios import SCENARIOS
+    from verify.cosim.scenarios import SCENARIOS
     p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
                    help="a scenario to sweep (repeatable; default slag-heap)")
     p.add_argument("--seeds", type=int, default=4, help="seeds 0..N-1 per scenario (default 4)")
@@ -24,7 +24,7 @@ def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_sweep(args: argparse.Namespace) -> int:
     require_pybullet("sweep")
-    from verify.sweep import SweepInterrupted, plan, sweep
+    from verify.cosim.sweep import SweepInterrupted, plan, sweep
     if not 1 <= args.seeds <= 1000 or not 0 < args.minutes <= 600:
         raise SemanticsError("--seeds must be 1..1000 and --minutes 0..600", entry="--seeds/--minutes",
                              fix="e.g. --seeds 8 --minutes 3")

@@ -37,7 +37,7 @@ def test_the_robot_stands_on_eight_determinate_loads():
 
 def test_a_heightfield_terrain_is_where_its_height_function_says():
     from plant.physical import PhysicalFramewalker
-    from verify.cosim_scenarios import SCENARIOS
+    from verify.cosim.scenarios import SCENARIOS
     terrain = SCENARIOS["gravel-pit"].terrain
     world = PhysicalFramewalker(terrain)
     try:
@@ -54,7 +54,7 @@ def test_cross_slope_the_roll_behavior_levels_the_body():
     from network import dante2
     from plant.terrain import Terrain
     from verify.cosim import CoSimulation
-    from verify.cosim_scenarios import Scenario
+    from verify.cosim.scenarios import Scenario
     scenario = Scenario("cross", Terrain("cross", slope_deg=20.0, cross_slope_deg=5.0), "cross-slope")
     result = CoSimulation(dante2(), scenario).run(150)
     assert result.tipped is None and result.violations == []
@@ -140,7 +140,7 @@ def test_same_scenario_and_seed_give_the_same_trace_hash_in_two_processes(tmp_pa
 
 def test_a_sweep_runs_seeds_in_parallel_processes_in_order():
     from network import dante2
-    from verify.sweep import plan, sweep
+    from verify.cosim.sweep import plan, sweep
     runs = plan(["flat", "leg-bump"], [0, 1], 0.2)
     results = sweep(dante2(), runs, workers=2)
     assert [(r["scenario"], r["seed"]) for r in results] == [("flat", 0), ("flat", 1), ("leg-bump", 0), ("leg-bump", 1)]
@@ -193,7 +193,7 @@ def test_a_sweep_takes_any_executor_with_submit_as_a_cluster_client_would():
     from concurrent.futures import Future
 
     from network import dante2
-    from verify.sweep import plan, sweep
+    from verify.cosim.sweep import plan, sweep
 
     class Inline:
         submitted = 0

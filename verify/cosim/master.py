@@ -37,10 +37,10 @@ from semantics.engine import Engine, step_commands
 from semantics.errors import SemanticsError
 from semantics.expr import FALSE, bits_function, guard_function
 
-from .cosim_record import POSTURE, RunRecord
-from .cosim_scenarios import NOISY, SCENARIOS, Scenario
-from .posture import PostureSensing, PostureSettings
-from .properties import library_property
+from .record import POSTURE, RunRecord
+from .scenarios import NOISY, SCENARIOS, Scenario
+from plant.posture import PostureSensing, PostureSettings
+from ..properties import library_property
 
 __all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
 

@@ -17,7 +17,7 @@ VOLATILE = ("real_time_factor", "controller_share", "trace_sha256", "events", "i
 
 def runs() -> dict[str, float]:
     """Simulated minutes per scenario, from the scenarios themselves."""
-    from .cosim_scenarios import SCENARIOS
+    from .scenarios import SCENARIOS
     return {name: s.regress_minutes for name, s in SCENARIOS.items()}
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .posture import PostureSensing
+from plant.posture import PostureSensing
 
 POSTURE = ("roll", "pitch", "clearance")
 TIP_DEG = 25.0      # beyond this roll, or pitch relative to the terrain, the robot has tipped over

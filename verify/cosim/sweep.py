@@ -38,7 +38,7 @@ class SweepRun:
 
 def run_one(document: dict, run: SweepRun) -> dict:
     """One co-simulation in this process; the metrics as ``CosimResult.as_dict`` gives them."""
-    from .cosim import SCENARIOS, CoSimulation
+    from .master import SCENARIOS, CoSimulation
     network = network_from_document(document)
     return CoSimulation(network, SCENARIOS[run.scenario], seed=run.seed).run(run.minutes * 60).as_dict()
 
