@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml
 	@bash .ci/system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev,bench,cosim]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,bench,cosim,cluster]'
 	@touch $(STAMP)
 
 demo: setup

@@ -63,12 +63,24 @@ def run_cosim(args: argparse.Namespace) -> int:
               f"({info['speed_m_per_min']} m/min), {info['steps']} steps{period}; |roll| ≤ "
               f"{info['max_abs_roll_deg']}°, |pitch to terrain| ≤ {info['max_abs_pitch_deg']}°; "
               f"{info['real_time_factor']}× real time")
+        truth = info["truth"]
         if result.tipped:
             print(f"  {result.tipped}")
-        for t, leg, reaction in result.bumps:
-            print(f"  leg {leg} bumped at {t:.2f} s: lifted and body paused within {reaction * 1000:.0f} ms")
+        elif truth.get("tip_warning_s") is not None:
+            print(f"  tip-over warning at {truth['tip_warning_s']} s (margin down to {truth['tip_margin_min_deg']}°)")
+        if result.stalled:
+            print(f"  {result.stalled}")
+        for b in info["bumps"]:
+            answer = (f"body stopped {b['reaction_s'] * 1000:.0f} ms after the first contact" if b["answered"]
+                      else "the body never stopped during the contact")
+            print(f"  leg {b['leg']} met terrain at {b['t']:.2f} s while its frame moved: {answer} "
+                  f"({b['taps']} contact{'s' if b['taps'] > 1 else ''}, {b['contact_s']} s)")
         for v in result.violations:
-            print(f"  violation: {v}")
+            print(f"  violation (controller's monitor): {v}")
+        for v in result.truth_violations:
+            print(f"  violation (physics): {v}")
+        for d in result.disagreements:
+            print(f"  finding: {d}")
         for key in ("plot", "trace"):
             if key in info:
                 print(f"  {key} written to {info[key]}")
@@ -76,4 +88,4 @@ def run_cosim(args: argparse.Namespace) -> int:
         print(f"interrupted after {info['simulated_minutes']} simulated minutes; the metrics cover that part"
               + (" and the plot/trace were written" if args.plot or args.trace else ""))
         return CUT_SHORT
-    return FAILS if result.tipped or result.violations else HOLDS
+    return FAILS if result.tipped or result.stalled or result.violations or result.truth_violations else HOLDS

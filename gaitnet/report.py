@@ -144,7 +144,8 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
     def cosimulation() -> None:
         from verify.cosim import SCENARIOS, CoSimulation
         runs = ([("flat", 1.5), ("leg-bump", 0.9), ("slag-heap", 1.5)] if quick else
-                [("flat", 3.0), ("leg-bump", 0.9), ("pitch-raise", 3.0), ("slag-heap", 5.0)])
+                [("flat", 3.0), ("leg-bump", 0.9), ("pitch-raise", 3.0), ("slag-heap", 5.0),
+                 ("spurr-tipover", 1.5)])
         rows, plots, results = [], [], {}
         for name, minutes in runs:
             log(f"co-simulating '{name}' for {minutes:g} minutes")
@@ -157,7 +158,11 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                         f"<td>{info['steps']}</td><td>{info['step_period_s'] or '—'}</td>"
                         f"<td>{info['max_abs_roll_deg']}</td><td>{info['max_abs_pitch_deg']}</td>"
                         f"<td>{bump if bump is not None else '—'}</td>"
-                        f"<td>{html.escape(result.tipped or 'no')}</td><td>{len(result.violations)}</td></tr>")
+                        f"<td>{html.escape(result.tipped or result.stalled or 'no')}</td>"
+                        f"<td>{info['truth'].get('tip_warning_s') or '—'}</td>"
+                        f"<td>{html.escape('; '.join(result.violations) or 'none')}</td>"
+                        f"<td>{html.escape('; '.join(result.truth_violations) or 'none')}</td>"
+                        f"<td>{html.escape('; '.join(result.disagreements) or 'none')}</td></tr>")
             plots.append(_cosim_plot(network, result, out / f"cosim-{name}.png", name))
         slag = results.get("slag-heap", {})
         bump = results.get("leg-bump", {})
@@ -165,10 +170,13 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                         f"<td>{html.escape(text)}</td></tr>" for key, text in PAPER.items())
         sections.append("<h2>Co-simulation</h2><p class='note'>The checked network drives the pybullet "
                         "framewalker (docs/cosim.md). Roll is the inclinometer's; pitch is relative to the terrain "
-                        "under the feet.</p>"
+                        "under the feet. Each property is monitored twice: on the controller's state (what it "
+                        "believed) and on the physics alone (what happened); a disagreement is a finding. Bump "
+                        "reactions are timed from the first physical contact.</p>"
                         "<table id='cosim'><tr><th>scenario</th><th>min</th><th>m/min</th><th>steps</th>"
                         "<th>s/step</th><th>|roll| max °</th><th>|pitch| max °</th><th>bump reaction s</th>"
-                        "<th>tipped</th><th>violations</th></tr>" + "".join(rows) + "</table>"
+                        "<th>tipped / stalled</th><th>tip warning s</th><th>controller monitors</th>"
+                        "<th>physics monitors</th><th>disagreements</th></tr>" + "".join(rows) + "</table>"
                         "<h3>Against the paper</h3><table id='paper'><tr><th>figure</th><th>simulated "
                         "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
                         + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))

@@ -19,6 +19,9 @@ def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seeds", type=int, default=4, help="seeds 0..N-1 per scenario (default 4)")
     p.add_argument("--minutes", type=float, default=3.0, help="simulated minutes per run (default 3)")
     p.add_argument("--jobs", type=int, default=0, help="parallel processes (default: one per core)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="submit the runs to a running Dask scheduler (e.g. tcp://10.0.0.5:8786) instead of "
+                        "local processes; the workers need gaitnet and pybullet installed")
     p.add_argument("--json", action="store_true", help="print every run's metrics as JSON")
 
 
@@ -30,20 +33,26 @@ def run_sweep(args: argparse.Namespace) -> int:
                              fix="e.g. --seeds 8 --minutes 3")
     network = network_from_arguments(args)
     runs = plan(args.scenario or ["slag-heap"], range(args.seeds), args.minutes)
+    client = _dask_client(args.scheduler) if args.scheduler else None
     bar = ProgressBar("sweep", len(runs), "runs", enabled=None if not args.json else False)
     interrupted = False
     try:
-        results = sweep(network, runs, workers=args.jobs or None, progress=lambda done, total: bar.update(done))
+        results = sweep(network, runs, workers=args.jobs or None, progress=lambda done, total: bar.update(done),
+                        executor=client.get_executor() if client is not None else None)
     except SweepInterrupted as stop:
         results, interrupted = stop.results, True
+    finally:
+        if client is not None:
+            client.close()
     bar.close()
-    failed = [r for r in results if r["tipped"] or r["violations"]]
+    failed = [r for r in results if r["tipped"] or r.get("stalled") or r["violations"] or r.get("truth_violations")]
     if args.json:
         print(json.dumps({"runs": results, "failed": len(failed), "interrupted": interrupted}, indent=2))
     else:
         print(f"{'scenario':<12} {'seed':>4} {'m/min':>6} {'steps':>5} {'roll°':>6} {'pitch°':>6}  result")
         for r in results:
-            verdict = r["tipped"] or ("; ".join(r["violations"]) if r["violations"] else "ok")
+            problems = r["violations"] + r.get("truth_violations", [])
+            verdict = r["tipped"] or r.get("stalled") or ("; ".join(problems) if problems else "ok")
             print(f"{r['scenario']:<12} {r['seed']:>4} {r['speed_m_per_min']:>6} {r['steps']:>5} "
                   f"{r['max_abs_roll_deg']:>6} {r['max_abs_pitch_deg']:>6}  {verdict}")
         speeds = [r["speed_m_per_min"] for r in results]
@@ -53,3 +62,18 @@ def run_sweep(args: argparse.Namespace) -> int:
         print(f"interrupted: the {len(results)} of {len(runs)} runs above finished")
         return 3
     return FAILS if failed else HOLDS
+
+
+def _dask_client(address: str):
+    """A client of the Dask scheduler at ``address``; bad input (exit 2) when it is not there."""
+    try:
+        from distributed import Client
+    except ImportError:
+        raise SemanticsError("--scheduler needs Dask's distributed package, which is not installed",
+                             entry="--scheduler", fix="pip install 'gaitnet[cluster]' (or: pip install distributed)")
+    try:
+        return Client(address, timeout=10)
+    except (OSError, TimeoutError, ValueError) as error:
+        raise SemanticsError(f"no Dask scheduler answered at {address}: {error}", entry="--scheduler",
+                             fix="start one (dask scheduler; dask worker ADDRESS) or drop --scheduler to use "
+                                 "local processes")

@@ -26,12 +26,13 @@ from dataclasses import dataclass, field
 from .robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf
 from .servo import TrapezoidalProfile
 from .terrain import Rock, Terrain
+from .tether import Tether, TetherParameters
 
-__all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain"]
+__all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth"]
 
 PHYSICS_HZ = 120      # one physics step per sensing tick; 240 Hz gives the same metrics (docs/cosim.md)
 ROCK_DENSITY = 2000.0    # kg/m³, for loose rocks
-TETHER_SHARE = 0.9       # of the downslope component of the robot's weight the tether carries
+TETHER_HEIGHT = 1.0      # m above the terrain at which the tether's anchor holds the line
 
 
 @dataclass
@@ -50,11 +51,39 @@ class Readings:
     body_x: float = 0.0
     body_y: float = 0.0
     body_z: float = 0.0
+    stroke_velocity: float = 0.0     # m/s, the drive joint's speed (+: the inner frame goes forward)
+    turn_velocity: float = 0.0       # rad/s, the turn joint's
+
+
+@dataclass
+class Truth:
+    """What the physics says, independent of any sensor model or the controller: exact forces,
+    feet against the terrain, where the weight is and where it is held."""
+
+    load: dict[int, float]                      # N, normal force at each foot (no sensor noise)
+    lateral: dict[int, float]                   # N, tangential force at each foot
+    foot_height: dict[int, float]               # m, the foot's bottom above the terrain
+    contacts: dict[int, tuple[float, float, float]]   # force-weighted contact point of each touching foot
+    feet: dict[int, tuple[float, float, float]]       # each foot sphere's centre (world)
+    com: tuple[float, float, float]             # the whole robot's centre of mass (world)
+    pull: tuple[float, float, float]            # the tether's force on the robot (world, N)
+    tension: float                              # N
+    stroke_velocity: float
+    turn_velocity: float
+    roll_deg: float                             # exact, gravity-relative
+    pitch_deg: float
+    terrain_roll_deg: float
+    terrain_pitch_deg: float
+    body: tuple[float, float, float]            # midway between the frames' centres
 
 
 class PhysicalFramewalker:
     def __init__(self, terrain: Terrain = Terrain(), robot: RobotParameters = RobotParameters(),
-                 tether: bool = True, gui: bool = False, physics_hz: int = PHYSICS_HZ) -> None:
+                 tether: bool = True, gui: bool = False, physics_hz: int = PHYSICS_HZ,
+                 start_roll_deg: float | None = None) -> None:
+        """``start_roll_deg``: None puts the body down parallel to the terrain; a number puts it
+        down at that gravity-relative roll (levelled, as the roll behavior holds it), its pitch
+        along the path and each leg extended to reach the ground, as far as the legs' travel allows."""
         import pybullet as pb
         self.hz = physics_hz
         self.pb, self.terrain, self.robot, self.tether = pb, terrain, robot, tether
@@ -76,7 +105,7 @@ class PhysicalFramewalker:
             handle.write(urdf(robot))
             path = handle.name
         # the body starts parallel to the terrain at the origin, its feet just touching
-        tilt = self._tilt(0.0, 0.0)
+        tilt = self._tilt(0.0, 0.0) if start_roll_deg is None else self._levelled(start_roll_deg)
         normal = self._normal(tilt)
         lift = robot.leg_travel + robot.foot_radius - 0.25
         origin = [0.0, 0.0, terrain.height(0.0, 0.0)]
@@ -103,18 +132,60 @@ class PhysicalFramewalker:
         for leg in OUTER_LEGS:
             pb.resetJointState(self.body, self.leg_joint[leg], 0.25, physicsClientId=c)
         pb.resetJointState(self.body, self.joints["stroke"], -robot.stroke_limit + 0.09, physicsClientId=c)
+        if start_roll_deg is not None:
+            self._reach_ground()
         self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
         self.holds: dict[str, float | None] = {}   # per drive joint: where it was stopped and is held
         self.mass = sum(pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0]
                         for i in [-1] + list(self.joints.values()))
         self.steps = 0
-        self._pull = [0.0, 0.0, 0.0]
+        self._pull = (0.0, 0.0, 0.0)
+        self.tether_line = self._tether(TetherParameters()) if tether else None
 
     # --- building the world ----------------------------------------------------------
     def _tilt(self, x: float, y: float):
-        """The orientation of a body lying on the terrain at (x, y), unturned."""
-        t = self.terrain
-        return self.pb.getQuaternionFromEuler([-math.radians(t.slope_at(y)), -math.radians(t.cross_at(y)), 0])
+        """The orientation of a body lying on the terrain at (x, y), unturned.
+
+        Built from the height function's own normal (its Z axis) and the path's
+        tangent (its Y axis), so a plane simulated as a plane is exactly the surface
+        ``Terrain.height`` describes, whatever the slope and cross-slope.
+        """
+        n = self.terrain.normal(x, y)
+        # Y: the path direction (+Y) projected into the tangent plane
+        yx, yy, yz = -n[0] * n[1], 1.0 - n[1] * n[1], -n[2] * n[1]
+        norm = math.sqrt(yx * yx + yy * yy + yz * yz)
+        yx, yy, yz = yx / norm, yy / norm, yz / norm
+        xx, xy, xz = yy * n[2] - yz * n[1], yz * n[0] - yx * n[2], yx * n[1] - yy * n[0]   # Y × Z
+        return _quaternion(((xx, yx, n[0]), (xy, yy, n[1]), (xz, yz, n[2])))
+
+    def _levelled(self, roll_deg: float):
+        """The orientation at the start with the given roll to gravity, the Y axis along the path's slope."""
+        dz = self.terrain.height(0.0, 0.05) - self.terrain.height(0.0, -0.05)
+        ty = (0.0, 0.1 / math.hypot(0.1, dz), dz / math.hypot(0.1, dz))
+        x0 = (1.0, 0.0, 0.0)
+        z0 = (0.0, -ty[2], ty[1])                   # X0 × Y
+        r = math.radians(roll_deg)
+        x = tuple(math.cos(r) * a + math.sin(r) * b for a, b in zip(x0, z0))
+        z = tuple(math.cos(r) * b - math.sin(r) * a for a, b in zip(x0, z0))
+        return _quaternion(((x[0], ty[0], z[0]), (x[1], ty[1], z[1]), (x[2], ty[2], z[2])))
+
+    def _reach_ground(self) -> None:
+        """Extend or retract each leg until its foot touches the terrain below it, within its travel;
+        then lift the whole body if a foot would still be in the ground."""
+        pb, c = self.pb, self.client
+        low, high = self.robot.leg_limits
+        for _ in range(3):
+            r = self.sense(truth=False)
+            for leg, j in self.leg_joint.items():
+                q = pb.getJointState(self.body, j, physicsClientId=c)[0]
+                pb.resetJointState(self.body, j, min(high, max(low, q - r.foot_height[leg] + 0.002)),
+                                   physicsClientId=c)
+        r = self.sense(truth=False)
+        sunk = -min(r.foot_height.values())
+        if sunk > 0:
+            position, orientation = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)
+            pb.resetBasePositionAndOrientation(self.body, (position[0], position[1], position[2] + sunk + 0.002),
+                                               orientation, physicsClientId=c)
 
     def _ground(self) -> int:
         pb, c, t = self.pb, self.client, self.terrain
@@ -221,24 +292,38 @@ class PhysicalFramewalker:
         return math.degrees(math.atan2(-m[1], m[4]))
 
     # --- the world ----------------------------------------------------------------------
-    def update_tether(self, pitch_deg: float) -> None:
-        """Set the tether's pull for the robot's inclination: most of its downslope weight.
+    def _tether(self, parameters: TetherParameters) -> Tether:
+        """A line to an anchor at the higher end of the path: behind on a descent, ahead on an ascent."""
+        t, d = self.terrain, parameters.anchor_distance
+        ahead = t.height(0.0, d) > t.height(0.0, -d) + 1e-9
+        y = d if ahead else -d
+        anchor = (0.0, y, t.height(0.0, y) + TETHER_HEIGHT)
+        return Tether(anchor, self._attach(), self.mass * 9.81, ahead, parameters)
 
-        The winch pays out under a tension that follows the robot's own pitch (the
-        tether runs up the slope behind it), so over a change of slope the pull
-        changes as the body does, not before.
-        """
-        downhill = max(0.0, -pitch_deg) if self.tether else 0.0
-        pull = TETHER_SHARE * self.mass * 9.81 * math.sin(math.radians(downhill))
-        self._pull = [0.0, -pull, 0.0]
+    def _attach(self) -> tuple[float, float, float]:
+        return tuple(self.pb.getLinkState(self.body, self.inner_link, physicsClientId=self.client)[0])
+
+    def update_tether(self, pitch_deg: float, pretension: bool = False) -> None:
+        """The winch's tension set-point for the robot's sensed pitch (plant.tether); with
+        ``pretension`` the line is also paid out to hold it exactly (before a run starts)."""
+        if self.tether_line is not None:
+            self.tether_line.set_inclination(pitch_deg)
+            if pretension:
+                self.tether_line.pretension(self._attach())
+
+    @property
+    def tension(self) -> float:
+        return self.tether_line.tension if self.tether_line is not None else 0.0
 
     def step(self) -> None:
         pb = self.pb
-        if self._pull[1]:
-            # re-applied every step because pybullet clears external forces after each one; in
-            # the body's frame -Y is uphill along the surface
-            pb.applyExternalForce(self.body, self.inner_link, self._pull, [0, 0, 0], pb.LINK_FRAME,
-                                  physicsClientId=self.client)
+        if self.tether_line is not None:
+            # re-applied every step because pybullet clears external forces after each one
+            attach = self._attach()
+            self._pull = self.tether_line.force(attach, 1.0 / self.hz)
+            if self._pull != (0.0, 0.0, 0.0):
+                pb.applyExternalForce(self.body, self.inner_link, self._pull, attach, pb.WORLD_FRAME,
+                                      physicsClientId=self.client)
         dt, accel = 1.0 / self.hz, self.robot.leg_acceleration
         for leg, profile in self.profiles.items():
             goal, speed = self.goals[leg]
@@ -265,10 +350,17 @@ class PhysicalFramewalker:
         position, orientation = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)
         m = pb.getMatrixFromQuaternion(orientation)
         forces = {leg: [0.0, 0.0, 0.0] for leg in self.leg_order}
+        where: dict[int, list[float]] = {}    # per touching foot: normal-force-weighted contact point
         for point in pb.getContactPoints(bodyA=self.body, physicsClientId=c):
             leg = self.leg_of_link.get(point[3])
             if leg is None or point[2] == self.body:
                 continue
+            at = where.setdefault(leg, [0.0, 0.0, 0.0, 0.0])
+            weight = max(point[9], 1e-6)
+            at[0] += weight * point[6][0]
+            at[1] += weight * point[6][1]
+            at[2] += weight * point[6][2]
+            at[3] += weight
             # the force on the foot: normal force along the contact normal plus both frictions
             f = forces[leg]
             for magnitude, direction in ((point[9], point[7]), (point[10], point[11]), (point[12], point[13])):
@@ -300,6 +392,9 @@ class PhysicalFramewalker:
             r.foot_in_body[leg] = (m[0] * d[0] + m[3] * d[1] + m[6] * d[2], m[1] * d[0] + m[4] * d[1] + m[7] * d[2],
                                    m[2] * d[0] + m[5] * d[1] + m[8] * d[2])
         r.stroke, r.turn = states[-2][0], states[-1][0]
+        r.stroke_velocity, r.turn_velocity = states[-2][1], states[-1][1]
+        self._feet_world = dict(zip(joints, feet_world))
+        self._contacts = {leg: (a[0] / a[3], a[1] / a[3], a[2] / a[3]) for leg, a in sorted(where.items())}
         # the inclinometer: gravity-relative; the body's X axis is (m0, m3, m6), its Y axis (m1, m4, m7)
         r.roll_deg = math.degrees(math.asin(max(-1.0, min(1.0, m[6]))))
         r.pitch_deg = math.degrees(math.asin(max(-1.0, min(1.0, m[7]))))
@@ -313,6 +408,46 @@ class PhysicalFramewalker:
             r.terrain_pitch_deg = r.pitch_deg - math.degrees(math.atan(ground[1]))
         r.body_x, r.body_y, r.body_z = position
         return r
+
+    def ground_truth(self, r: Readings) -> Truth:
+        """The physics of the moment ``r`` was sensed (call before any noise is added to ``r``)."""
+        pb, c = self.pb, self.client
+        links = list(self.joints.values())
+        states = pb.getLinkStates(self.body, links, physicsClientId=c)
+        base = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)[0]
+        masses = self._masses()
+        total = masses[0]
+        com = [masses[0] * v for v in base]
+        for m, state in zip(masses[1:], states):
+            total += m
+            for i in range(3):
+                com[i] += m * state[0][i]
+        return Truth(dict(r.load), dict(r.lateral), dict(r.foot_height), dict(self._contacts), dict(self._feet_world),
+                     (com[0] / total, com[1] / total, com[2] / total), tuple(self._pull), self.tension,
+                     r.stroke_velocity, r.turn_velocity, r.roll_deg, r.pitch_deg, r.terrain_roll_deg,
+                     r.terrain_pitch_deg, self.body_midpoint())
+
+    def _masses(self) -> list[float]:
+        if not hasattr(self, "_mass_list"):
+            self._mass_list = [self.pb.getDynamicsInfo(self.body, i, physicsClientId=self.client)[0]
+                               for i in [-1] + list(self.joints.values())]
+        return self._mass_list
+
+
+def _quaternion(m: tuple[tuple[float, float, float], ...]) -> tuple[float, float, float, float]:
+    """(x, y, z, w) of the rotation matrix ``m`` (rows), by Shepperd's method."""
+    trace = m[0][0] + m[1][1] + m[2][2]
+    if trace > 0:
+        s = 2 * math.sqrt(trace + 1)
+        return ((m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s, s / 4)
+    if m[0][0] > m[1][1] and m[0][0] > m[2][2]:
+        s = 2 * math.sqrt(1 + m[0][0] - m[1][1] - m[2][2])
+        return (s / 4, (m[0][1] + m[1][0]) / s, (m[0][2] + m[2][0]) / s, (m[2][1] - m[1][2]) / s)
+    if m[1][1] > m[2][2]:
+        s = 2 * math.sqrt(1 + m[1][1] - m[0][0] - m[2][2])
+        return ((m[0][1] + m[1][0]) / s, s / 4, (m[1][2] + m[2][1]) / s, (m[0][2] - m[2][0]) / s)
+    s = 2 * math.sqrt(1 + m[2][2] - m[0][0] - m[1][1])
+    return ((m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, s / 4, (m[1][0] - m[0][1]) / s)
 
 
 def _plane_slopes(points: list[tuple[float, float, float]]) -> tuple[float, float] | None:

@@ -42,6 +42,7 @@ class Terrain:
     sections: tuple[tuple[float, float], ...] = ()   # (from y, slope in degrees) further down the path
     blend_m: float = 1.5               # length over which one section's slope turns into the next's
     cross_wave: tuple[float, float] = (0.0, 20.0)    # amplitude (deg) and wavelength (m) of a swinging cross-slope
+    cross_sections: tuple[tuple[float, float], ...] = ()   # (from y, cross-slope in degrees) further on
     ruts: tuple[float, float, float] = (0.0, 0.0, 0.0)  # depth, width, spacing (m); ruts run downhill
     roughness_m: float = 0.0           # amplitude of seeded bumps about 1 m across
     rocks: tuple[Rock, ...] = ()
@@ -55,12 +56,15 @@ class Terrain:
     # --- geometry --------------------------------------------------------------------
     @property
     def planar(self) -> bool:
-        return not self.sections and not self.cross_wave[0] and not self.ruts[0] and not self.roughness_m
+        return (not self.sections and not self.cross_sections and not self.cross_wave[0] and not self.ruts[0]
+                and not self.roughness_m)
 
     def slope_at(self, y: float) -> float:
         """The inclination (deg) of the path at ``y``: sections joined by linear blends."""
-        slope = self.slope_deg
-        for start, value in self.sections:
+        return self._blend(self.slope_deg, self.sections, y)
+
+    def _blend(self, slope: float, sections: tuple[tuple[float, float], ...], y: float) -> float:
+        for start, value in sections:
             if y <= start - self.blend_m / 2:
                 break
             if y >= start + self.blend_m / 2:
@@ -73,7 +77,8 @@ class Terrain:
 
     def cross_at(self, y: float) -> float:
         amplitude, wavelength = self.cross_wave
-        return self.cross_slope_deg + (amplitude * math.sin(2 * math.pi * y / wavelength) if amplitude else 0.0)
+        base = self._blend(self.cross_slope_deg, self.cross_sections, y)
+        return base + (amplitude * math.sin(2 * math.pi * y / wavelength) if amplitude else 0.0)
 
     @cached_property
     def _profile(self) -> tuple[float, list[float]]:

@@ -55,22 +55,30 @@ def test_cross_slope_the_roll_behavior_levels_the_body():
     from plant.terrain import Terrain
     from verify.cosim import CoSimulation
     from verify.cosim.scenarios import Scenario
-    scenario = Scenario("cross", Terrain("cross", slope_deg=20.0, cross_slope_deg=5.0), "cross-slope")
+    scenario = Scenario("cross", Terrain("cross", slope_deg=20.0, cross_slope_deg=5.0), "cross-slope",
+                        start="parallel")
     result = CoSimulation(dante2(), scenario).run(150)
-    assert result.tipped is None and result.violations == []
+    assert result.tipped is None and result.violations == [] and result.truth_violations == []
     assert result.steps >= 2
     assert any(kind == "roll" for _, kind, _ in result.events)
     assert result.max_abs_roll_deg < 2 and result.max_abs_pitch_deg < 2
 
 
-def test_pitch_raise_pitches_then_raises_as_in_figure_6():
+def test_pitch_raise_known_limit_the_feet_bump_over_the_transition_and_posture_leaves_the_band():
+    """A known limit, stated: where the 35° slope levels out, the recovering outer frame's front feet
+    meet the rising ground every 0.2 m of the stroke, and each bump is answered at once (the reflex
+    the paper relies on). The proprioceptive pitch estimate sees only the supporting feet, which are
+    still on the slope, so no pitch correction starts in 160 s, and the physics shows the body more
+    than 2° off the terrain. (Figure 6's pitch-then-raise came, before the sensing map was made
+    faithful, from feet dragged through the ground unnoticed.)"""
     from network import dante2
     from verify.cosim import SCENARIOS, CoSimulation
     result = CoSimulation(dante2(), SCENARIOS["pitch-raise"]).run(160)
-    assert result.tipped is None and result.violations == []
-    kinds = [kind for _, kind, _ in result.events]
-    assert "pitch" in kinds and "clearance" in kinds
-    assert kinds.index("pitch") < kinds.index("clearance")
+    info = result.as_dict()
+    assert result.tipped is None and result.violations == [] and result.truth_violations == []
+    front = [b for b in info["bumps"] if b["leg"] in (4, 5)]
+    assert len(front) >= 4 and all(b["reaction_s"] is not None and b["reaction_s"] < 0.05 for b in front[:-1])
+    assert info["truth"]["posture_out_of_band"]["total_s"] > 30 and info["truth"]["max_abs_pitch_deg"] > 5
 
 
 def test_a_loose_rock_on_the_snow_chute_is_cleared_when_bumped():
@@ -85,7 +93,7 @@ def test_a_loose_rock_on_the_snow_chute_is_cleared_when_bumped():
     original = world.close
     world.close = lambda: (positions.setdefault("after", world.loose_rock_positions()[0]), original())
     result = cosim.run(80)
-    assert [b[1] for b in result.bumps][:1] == [1]
+    assert [b["leg"] for b in result.as_dict()["bumps"]][:1] == [1]
     assert result.steps >= 1
     moved = sum((a - b) ** 2 for a, b in zip(positions["after"], before)) ** 0.5
     assert 0.0 < moved < 0.1
@@ -206,3 +214,73 @@ def test_a_sweep_takes_any_executor_with_submit_as_a_cluster_client_would():
 
     results = sweep(dante2(), plan(["leg-bump"], [0, 3], 0.1), executor=Inline())
     assert Inline.submitted == 2 and [r["seed"] for r in results] == [0, 3]
+
+
+def test_the_spurr_tipover_is_predicted_before_the_robot_goes_over():
+    result = run_gaitnet("cosim", "--scenario", "spurr-tipover", "--minutes", "1.5", "--json")
+    assert result.returncode == 1, result.stderr            # a tip is a failure
+    info = json.loads(result.stdout)
+    assert info["tipped"] and "centre of mass" in info["tipped"]
+    warned, tipped_at = info["tip_warning_s"], float(info["tipped"].split(" at ")[1].split(" s")[0])
+    assert warned is not None and warned < tipped_at - 10   # the margin monitor warned well before
+    assert info["truth"]["tip_margin_one_frame_min_deg"] < 5
+
+
+def test_a_bump_sensor_that_reads_nothing_is_caught_by_the_physics_monitors():
+    """With the strain gauges' threshold out of reach and vertical touches ignored, the controller
+    never senses the rock; the physics sees the frame driven while the recovering foot pushes on it."""
+    from dataclasses import replace
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    cosim = CoSimulation(dante2(), SCENARIOS["leg-bump"])
+    cosim.sensing.t = replace(cosim.sensing.t, bump_force=1e9, touch_force=1e9)
+    info = cosim.run(40).as_dict()
+    assert info["truth_violations"] and info["truth_violations"][0].startswith("frame-safety (physical)")
+    assert any("frame-safety" in d for d in info["disagreements"])
+    healthy = CoSimulation(dante2(), SCENARIOS["leg-bump"]).run(40).as_dict()
+    assert healthy["truth_violations"] == [] and healthy["disagreements"] == []
+    assert healthy["bumps"][0]["leg"] == 0 and healthy["bumps"][0]["reaction_s"] < 0.5
+
+
+def test_the_gravel_pit_is_climbed_with_the_tether_anchored_above():
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    info = CoSimulation(dante2(), SCENARIOS["gravel-pit-ascent"]).run(150).as_dict()
+    assert info["tipped"] is None and info["stalled"] is None
+    assert 0.4 < info["speed_m_per_min"] < 0.8 and abs(info["slide_m"]) < 0.1   # walked uphill, not slid
+    assert info["truth"]["max_tether_tension_n"] > 2000
+
+
+def test_steeper_descents_load_the_tether_more():
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    tension = [CoSimulation(dante2(), SCENARIOS[f"descent-{s}"]).run(20).as_dict()["truth"]["max_tether_tension_n"]
+               for s in (30, 40)]
+    assert tension[0] < tension[1]
+
+
+def test_a_stall_is_reported_with_the_legs_at_their_limits():
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    info = CoSimulation(dante2(), SCENARIOS["cross-30"]).run(240).as_dict()
+    assert info["stalled"] and ("retracted" in info["stalled"] or "extension" in info["stalled"])
+
+
+def test_a_dask_cluster_gives_the_same_runs_as_the_process_pool():
+    pytest.importorskip("distributed", reason="Dask's distributed is not installed (pip install 'gaitnet[cluster]')")
+    from distributed import Client, LocalCluster
+    from network import dante2
+    from verify.cosim.sweep import plan, sweep
+    runs = plan(["flat", "leg-bump"], [0, 1], 0.15)
+    local = sweep(dante2(), runs, workers=2)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with Client(cluster) as client:
+            remote = sweep(dante2(), runs, executor=client.get_executor())
+            cli = run_gaitnet("sweep", "--scenario", "flat", "--seeds", "1", "--minutes", "0.15", "--json",
+                              "--scheduler", cluster.scheduler_address)
+    volatile = ("real_time_factor", "controller_share")
+    strip = lambda r: {k: v for k, v in r.items() if k not in volatile}   # noqa: E731
+    assert [strip(r) for r in remote] == [strip(r) for r in local]
+    assert [r["trace_sha256"] for r in remote] == [r["trace_sha256"] for r in local]
+    assert cli.returncode == 0, cli.stderr
+    assert json.loads(cli.stdout)["runs"][0]["trace_sha256"] == local[0]["trace_sha256"]

@@ -15,8 +15,11 @@ commands into servo set-points:
 * otherwise the leg holds its position;
 * ``advance_F`` on the drive translates frame F forward at the drive speed.
 
-The safety properties are monitored on the same state at every tick, with the
-physical monitors (tip-over, pitch correction per step).
+What the sensors amount to in the abstract variables is the sensing map
+(``plant.sensing``, a table in docs/cosim.md). The safety properties are
+monitored twice at every tick: on the controller's state (what it believed)
+and on the physics alone (``truth``: what happened), and a disagreement is
+reported as a finding.
 """
 
 from __future__ import annotations
@@ -31,16 +34,19 @@ from dataclasses import dataclass, field, replace
 from network import Network
 from plant.framewalker import AbstractFramewalker
 from plant.physical import PHYSICS_HZ, PhysicalFramewalker
+from plant.posture import PostureSensing, PostureSettings
 from plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension
+from plant.sensing import SensingMap, SensingThresholds, stroke_position
 from semantics.compile import CompileOptions, compile_network
 from semantics.engine import Engine, step_commands
 from semantics.errors import SemanticsError
 from semantics.expr import FALSE, bits_function, guard_function
 
+from ..mutation import with_params
+from ..properties import library_property
 from .record import POSTURE, RunRecord
 from .scenarios import NOISY, SCENARIOS, Scenario
-from plant.posture import PostureSensing, PostureSettings
-from ..properties import library_property
+from .truth import TruthMonitors
 
 __all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
 
@@ -55,7 +61,7 @@ class CosimResult:
     scenario: str
     seed: int
     simulated_seconds: float
-    distance_m: float
+    distance_m: float       # walked along the path, on the surface, slides excluded
     steps: int
     max_abs_roll_deg: float
     max_abs_pitch_deg: float
@@ -73,6 +79,12 @@ class CosimResult:
     physics_seconds: float = 0.0
     physics_hz: int = PHYSICS_HZ
     heading_change_deg: float = 0.0
+    truth: dict = field(default_factory=dict)               # the ground-truth monitors' account
+    truth_violations: list[str] = field(default_factory=list)
+    disagreements: list[str] = field(default_factory=list)  # controller and physics monitors differ
+    stalled: str | None = None
+    displacement_m: float = 0.0                             # straight-line, start to end, slides included
+    controller_bumps: list[tuple[float, int, float]] = field(default_factory=list)   # sensed bump -> answer
 
     @property
     def speed_m_per_min(self) -> float:
@@ -115,8 +127,18 @@ class CosimResult:
                 "real_time_factor": round(self.real_time_factor, 1),
                 "controller_share": round(self.controller_seconds / max(1e-9, self.controller_seconds +
                                                                        self.physics_seconds), 3),
-                "bumps": [{"t": round(t, 3), "leg": leg, "reaction_s": round(dt, 4)} for t, leg, dt in self.bumps],
-                "bump_reaction_s_max": round(max(dt for _, _, dt in self.bumps), 4) if self.bumps else None,
+                "displacement_m": round(self.displacement_m, 3),
+                "slide_m": self.truth.get("slide_m"),
+                "stalled": self.stalled, "truth_violations": self.truth_violations,
+                "disagreements": self.disagreements,
+                "tip_warning_s": self.truth.get("tip_warning_s"),
+                "tip_margin_min_deg": self.truth.get("tip_margin_min_deg"),
+                # bumps are timed from the first physical contact to the frame stopping
+                "bumps": self.truth.get("contacts", []),
+                "bump_reaction_s_max": self.truth.get("bump_reaction_s_max"),
+                "controller_bumps": [{"t": round(t, 3), "leg": leg, "reaction_s": round(dt, 4)}
+                                     for t, leg, dt in self.controller_bumps],
+                "truth": {k: v for k, v in self.truth.items() if k != "contacts"},
                 "events": len(self.events), "interrupted": self.interrupted, "trace_sha256": self.trace_hash}
 
 
@@ -124,6 +146,9 @@ class CoSimulation:
     def __init__(self, network: Network, scenario: Scenario, seed: int = 0,
                  robot: RobotParameters = RobotParameters(), gui: bool = False,
                  physics_hz: int = PHYSICS_HZ, noise: bool | None = None) -> None:
+        for behavior, key, value in scenario.params:
+            if behavior in network:
+                network = with_params(network, behavior, **{key: value})
         self.network, self.scenario, self.seed = network, scenario, seed
         frames = [list(legs) for legs in network.robot.frames.values()]
         if frames != [list(INNER_LEGS), list(OUTER_LEGS)]:
@@ -138,7 +163,9 @@ class CoSimulation:
         self.engine = Engine(self.ts, None, (), None, step_commands(self.ts, network), controller_only=True)
         terrain = replace(scenario.terrain, seed=scenario.terrain.seed + seed)
         self.robot = robot
-        self.world = PhysicalFramewalker(terrain, robot, gui=gui, physics_hz=physics_hz)
+        roll_target = self.model._param("roll", "target", default=0.0)
+        self.world = PhysicalFramewalker(terrain, robot, gui=gui, physics_hz=physics_hz,
+                                         start_roll_deg=roll_target if scenario.start == "level" else None)
         # sensor noise as the scenario says, unless asked for (the default noise model) or not
         self.noise_model = (scenario.noise or NOISY) if noise else None if noise is False else scenario.noise
         self.noise = random.Random(seed) if self.noise_model else None
@@ -162,7 +189,7 @@ class CoSimulation:
         self.S = self.ts.variables[ix["frame.stroke"]].domain - 1
         self.raising: dict[int, float] = {}
         self.planted: set[int] = set()     # legs commanded down that found their load and now hold
-        self.lifted: set[int] = set()      # legs raised since their foot last carried load
+        self.sensing = SensingMap(self.legs, SensingThresholds(self.contact_force, self.bump_force, self.lift))
         obs = self.ts.observables
 
         # every actuator command the master reads, evaluated in one call per tick
@@ -184,36 +211,21 @@ class CoSimulation:
         self.pitch_at_step_start = 0.0
         self.pitch_capped = False
 
-    # sensed readings -> the abstract plant's variables
+    # sensed readings -> the abstract plant's variables (plant.sensing)
     def quantize(self, r) -> dict[int, int]:
         values = {}
         loaded = []
+        self.bumped, self.in_contact = {}, {}
         for leg in self.legs:
+            reading = self.sensing.read(leg, r.load[leg], r.lateral[leg], r.foot_height[leg])
             if r.load[leg] > self.contact_force:
-                h, gap = 0, 0
                 loaded.append(leg)
-                self.lifted.discard(leg)
-            elif leg not in self.lifted:
-                # a supporting foot that lost its load without being raised: the ground went from
-                # under it (the abstract plant's slip, or crumble when it fell further than a lift)
-                h, gap = 0, 1 if r.foot_height[leg] < 1.5 * self.lift else 2
-            elif r.foot_height[leg] < 0.04:
-                h, gap = 0, 1
-            elif r.foot_height[leg] < 1.5 * self.lift:
-                h, gap = 1, 0
-            else:
-                h, gap = 2, 0
-            bump = int(h >= 1 and r.lateral[leg] > self.bump_force)
-            values[self.var[f"leg.h[{leg}]"]] = h
-            values[self.var[f"leg.gap[{leg}]"]] = gap
-            values[self.var[f"leg.bump[{leg}]"]] = bump
-        if r.stroke >= HALF_STEP - 0.002:
-            p = self.S
-        elif r.stroke <= -HALF_STEP + 0.002:
-            p = 0
-        else:
-            p = min(self.S - 1, max(1, 1 + int((r.stroke + HALF_STEP) / (2 * HALF_STEP) * (self.S - 1))))
-        values[self.var["frame.stroke"]] = p
+            values[self.var[f"leg.h[{leg}]"]] = reading.h
+            values[self.var[f"leg.gap[{leg}]"]] = reading.gap
+            values[self.var[f"leg.bump[{leg}]"]] = reading.bump
+            self.bumped[leg] = bool(reading.bump)
+            self.in_contact[leg] = reading.contact and self.sensing.recovering(leg)
+        values[self.var["frame.stroke"]] = stroke_position(r.stroke, HALF_STEP, self.S)
         if self.K:
             # the turn position moves in the abstract plant only when a turn completes
             if abs(r.turn - self.turn_inner) < 0.002:
@@ -257,8 +269,8 @@ class CoSimulation:
             up, down = bits[self.up_slot[leg]], bits[self.down_slot[leg]]
             if up and down:      # the abstract plant moves a leg only on one of the two (its guards)
                 up = down = False
+            self.sensing.commanded(leg, up, down)
             if up and target is None:
-                self.lifted.add(leg)
                 self.raising[leg] = r.extension[leg] + self.lift
                 w.set_leg_target(leg, self.raising[leg], self.raise_speed)
             elif target is not None:
@@ -305,7 +317,7 @@ class CoSimulation:
         w.drive(0.0, w.sense().stroke)
         if self.K:
             w.set_turn(-self.turn_inner)     # the abstract plant starts at the outer end of the turn
-        w.update_tether(w.sense().pitch_deg)
+        w.update_tether(w.sense().pitch_deg, pretension=True)
         self.stand(w)
         heading = w.heading_deg()
         start = w.body_midpoint()
@@ -313,6 +325,10 @@ class CoSimulation:
         wall = time.perf_counter()
         controller = physics = 0.0
         log = RunRecord(roll_target_deg=self.posture.s.roll_target_deg)
+        s = self.posture.s
+        truth = TruthMonitors(dict(self.network.robot.frames), w.mass * 9.81, tick, s.roll_target_deg,
+                              s.roll_tolerance_deg, s.pitch_tolerance_deg, self.robot.leg_limits,
+                              w.terrain.slope_at)
         interrupted = False
         senses = int(seconds * SENSING_HZ)
         k = -1
@@ -320,13 +336,16 @@ class CoSimulation:
             for k in range(senses):
                 t0 = time.perf_counter()
                 now = k / SENSING_HZ
-                r = w.sense(truth=k % SAMPLE_EVERY == 0)
+                r = w.sense()
+                truth.update(now, w.ground_truth(r), r.extension)
+                if truth.tipped or truth.stalled:
+                    break
                 if self.noise is not None:
                     self._add_noise(r)
-                if log.posture_bounds(now, r):
-                    break
-                log.contacts(now, r, self.legs, self.lifted, self.bump_force)
+                log.posture_bounds(now, r)
                 engine.write(self.quantize(r))
+                log.sensed_bumps(now, self.bumped)
+                log.sensed_contacts(now, self.in_contact)
                 engine.run(until=(k + 1) * ticks_per_sense)
                 state = engine.state
                 if engine.steps != log.steps_seen:
@@ -359,13 +378,39 @@ class CoSimulation:
         if log.max_correction > limit + 0.5:
             log.violations.append(f"pitch corrected by {log.max_correction:.1f}° in one step "
                                   f"(more than {limit:.0f}° is harmful)")
-        result = CosimResult(self.scenario.name, self.seed, simulated, math.dist(w.body_midpoint(), start),
-                             engine.steps, log.max_roll, log.max_pitch, log.tipped, log.violations,
-                             simulated / max(elapsed, 1e-9), log.samples, log.bumps, log.events, log.step_times,
+        truth.finish(simulated)
+        events = sorted(log.events + truth.events, key=lambda e: e[0])
+        account = truth.as_dict()
+        result = CosimResult(self.scenario.name, self.seed, simulated, truth.walked_m,
+                             engine.steps, log.max_roll, log.max_pitch, truth.tipped, log.violations,
+                             simulated / max(elapsed, 1e-9), log.samples, [], events, log.step_times,
                              log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
-                             w.heading_deg() - heading)
+                             w.heading_deg() - heading, account, truth.violations(),
+                             self._disagreements(log, truth), truth.stalled,
+                             math.dist(w.body_midpoint(), start), log.bumps)
         w.close()
         return result
+
+    @staticmethod
+    def _disagreements(log: RunRecord, truth: TruthMonitors) -> list[str]:
+        """Where the controller's monitors and the physics' say different things: findings, either way."""
+        out = []
+        for name, physical in (("frame-safety", truth.frame_safety), ("static-stability", truth.static)):
+            believed = any(v.startswith(name) for v in log.violations)
+            if physical.violated and not believed:
+                out.append(f"{name}: violated in the physics at {physical.first_violation:.2f} s "
+                           f"({physical.longest_s:.2f} s at worst) while the controller's monitor held")
+            elif believed and not physical.violated:
+                out.append(f"{name}: the controller's monitor failed but the physics shows no episode over "
+                           f"{physical.grace_s:g} s")
+        for contact in truth.contacts:
+            # sensed within two sensing periods of the physical contact (or already being sensed)
+            near = [1 for leg, on, off in log.sensed if leg == contact.leg and on <= contact.t + 0.017
+                    and (off is None or off > contact.t)]
+            if not near:
+                out.append(f"leg {contact.leg} touched terrain at {contact.t:.2f} s while its frame moved; "
+                           f"the controller sensed no contact within two sensing periods")
+        return out
 
     def _cap_pitch(self, now: float, r, log: RunRecord) -> None:
         """Hold pitch corrections for the rest of a step once its pitch has changed by max_correction."""

@@ -1,9 +1,11 @@
 """What a co-simulation run records as it goes: samples, events, bumps, steps, violations, maxima.
 
-The master (``verify.cosim``) decides and actuates; this keeps the account, so
-that the rules for *what counts* (a bump is one contact of a raised leg, a
-posture correction "starts" after a quiet second, each monitor's first
-violation) sit in one place and the run loop reads as the exchange it is.
+The master (``verify.cosim.master``) decides and actuates; this keeps the
+controller's side of the account, so that the rules for *what counts* (a
+sensed bump and the controller's answer to it, a posture correction "starts"
+after a quiet second, each monitor's first violation) sit in one place and the
+run loop reads as the exchange it is. What the physics says is kept apart, in
+``truth``.
 """
 
 from __future__ import annotations
@@ -13,11 +15,9 @@ from dataclasses import dataclass, field
 from plant.posture import PostureSensing
 
 POSTURE = ("roll", "pitch", "clearance")
-TIP_DEG = 25.0      # beyond this roll, or pitch relative to the terrain, the robot has tipped over
 WARMUP_S = 10.0     # the robot starts parallel to the terrain; roll and pitch are judged after it levels
 QUIET_S = 1.0       # a correction after this long without one is a new event
-BUMP_GAP_S = 2.0    # contacts of one leg closer than this are one bump
-CLEAR_M = 0.04      # a foot this far above the terrain is off it
+BUMP_GAP_S = 2.0    # sensed bumps of one leg closer than this are one bump
 
 
 @dataclass
@@ -26,40 +26,43 @@ class RunRecord:
     max_roll: float = 0.0
     max_pitch: float = 0.0
     max_correction: float = 0.0
-    tipped: str | None = None
     violations: list[str] = field(default_factory=list)
     samples: list[dict] = field(default_factory=list)
     events: list[tuple[float, str, str]] = field(default_factory=list)
     step_times: list[float] = field(default_factory=list)
     step_places: list[tuple[float, float, float]] = field(default_factory=list)
     bumps: list[tuple[float, int, float]] = field(default_factory=list)   # (time, leg, reaction s)
-    touching: dict[int, float] = field(default_factory=dict)   # leg -> when its lateral load passed the threshold
+    touching: dict[int, float] = field(default_factory=dict)   # leg -> when the sensing map first read it bumped
+    sensed: list[list] = field(default_factory=list)   # [leg, from, until or None] of each sensed contact
     corrected_at: dict[str, float] = field(default_factory=lambda: {kind: -10.0 for kind in POSTURE})
     steps_seen: int = 0
 
     def event(self, now: float, kind: str, words: str) -> None:
         self.events.append((round(now, 3), kind, words))
 
-    def posture_bounds(self, now: float, r) -> bool:
-        """Track the roll and pitch maxima; True (and the cause recorded) when the robot has tipped."""
+    def posture_bounds(self, now: float, r) -> None:
+        """The sensed roll (inclinometer, against the roll target) and pitch to the terrain, after the warm-up."""
         if now >= WARMUP_S:
             self.max_roll = max(self.max_roll, abs(r.roll_deg - self.roll_target_deg))
             self.max_pitch = max(self.max_pitch, abs(r.terrain_pitch_deg))
-        if abs(r.roll_deg) > TIP_DEG or abs(r.terrain_pitch_deg) > TIP_DEG:
-            self.tipped = (f"tipped over at {now:.1f} s: roll {r.roll_deg:.1f}°, pitch {r.terrain_pitch_deg:.1f}° "
-                           f"to the terrain (limit {TIP_DEG:.0f}°)")
-            self.event(now, "tip-over", self.tipped)
-            return True
-        return False
 
-    def contacts(self, now: float, r, legs, lifted: set[int], bump_force: float) -> None:
-        """A bump is a recovering leg meeting terrain sideways; a foot standing on a rock also
-        feels lateral load, and that is no bump."""
-        for leg in legs:
-            if leg in lifted and r.lateral[leg] > bump_force and r.foot_height[leg] > CLEAR_M:
+    def sensed_bumps(self, now: float, bumped: dict[int, bool]) -> None:
+        """When the sensing map first reads each leg bumped, until the reading clears."""
+        for leg, on in bumped.items():
+            if on:
                 self.touching.setdefault(leg, now)
-            elif leg in self.touching and r.lateral[leg] <= bump_force:
+            elif leg in self.touching:
                 del self.touching[leg]
+
+    def sensed_contacts(self, now: float, contact: dict[int, bool]) -> None:
+        """The intervals in which the sensing map read a recovering leg in contact (bumped, or
+        not yet clear of the ground): what the physics' contacts are compared with."""
+        for leg, on in contact.items():
+            last = next((i for i in reversed(self.sensed) if i[0] == leg), None)
+            if on and (last is None or last[2] is not None):
+                self.sensed.append([leg, now, None])
+            elif not on and last is not None and last[2] is None:
+                last[2] = now
 
     def step(self, now: float, steps: int, place: tuple[float, float, float]) -> None:
         self.steps_seen = steps
@@ -74,7 +77,8 @@ class RunRecord:
             if lifted_up(leg) and not body_moving and not recent:
                 reaction = now + tick - since
                 self.bumps.append((since, leg, reaction))
-                self.event(since, "bump", f"leg {leg} bumped; lifted and body paused in {reaction * 1000:.0f} ms")
+                self.event(since, "bump", f"leg {leg} sensed bumped; lifted and body paused in "
+                                          f"{reaction * 1000:.0f} ms")
 
     def corrections(self, now: float, commanded: dict[str, list[int]], posture: PostureSensing) -> None:
         """A correction "starts" after a quiet second: the error bit flickers at the edge of its band

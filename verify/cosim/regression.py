@@ -37,7 +37,23 @@ TOLERANCES = (
     Tolerance("max_abs_roll_deg", absolute=1.0),
     Tolerance("max_abs_pitch_deg", absolute=1.0),
     Tolerance("bump_reaction_s_max", absolute=0.05),
+    Tolerance("slide_m", absolute=0.05),
+    Tolerance("truth.frame_safety.total_s", absolute=0.5),
+    Tolerance("truth.static_stability.total_s", absolute=0.5),
+    Tolerance("truth.max_abs_roll_deg", absolute=1.0),
+    Tolerance("truth.max_abs_pitch_deg", absolute=1.0),
+    Tolerance("truth.tip_margin_min_deg", absolute=2.0),
+    Tolerance("truth.tip_warning_s", absolute=5.0),
 )
+
+
+def _metric(info: dict, path: str):
+    """A metric by its dotted path (``truth.frame_safety.total_s``)."""
+    for key in path.split("."):
+        if not isinstance(info, dict):
+            return None
+        info = info.get(key)
+    return info
 
 
 def load_goldens(path: Path = GOLDEN_PATH) -> dict:
@@ -47,13 +63,14 @@ def load_goldens(path: Path = GOLDEN_PATH) -> dict:
 def compare(scenario: str, got: dict, golden: dict) -> list[str]:
     """Every drift beyond tolerance, in words (empty when the run matches its golden)."""
     drifts = []
-    for key in ("tipped",):
+    for key in ("tipped", "stalled"):
         if bool(got.get(key)) != bool(golden.get(key)):
-            drifts.append(f"{scenario}: tipped is {got.get(key)!r}, golden {golden.get(key)!r}")
-    if len(got.get("violations", [])) != len(golden.get("violations", [])):
-        drifts.append(f"{scenario}: violations {got.get('violations')}, golden {golden.get('violations')}")
+            drifts.append(f"{scenario}: {key} is {got.get(key)!r}, golden {golden.get(key)!r}")
+    for key in ("violations", "truth_violations", "disagreements"):
+        if len(got.get(key, [])) != len(golden.get(key, [])):
+            drifts.append(f"{scenario}: {key} {got.get(key)}, golden {golden.get(key)}")
     for tol in TOLERANCES:
-        a, b = got.get(tol.metric), golden.get(tol.metric)
+        a, b = _metric(got, tol.metric), _metric(golden, tol.metric)
         if a is None and b is None:
             continue
         if a is None or b is None:

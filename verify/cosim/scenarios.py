@@ -29,9 +29,29 @@ class Scenario:
     doc: str
     regress_minutes: float = 3.0
     noise: SensorNoise | None = None
+    # behavior parameters this scenario sets, (behavior, parameter, value): how the operator directs
+    # the robot on it (paper §3.1: the supervisor guides the robot by the behaviors' parameters)
+    params: tuple[tuple[str, str, float], ...] = ()
+    # how the robot is put down: "level" at the roll behavior's target (as if it had walked onto
+    # this ground levelling), or "parallel" to the terrain beneath it
+    start: str = "level"
 
 
 NOISY = SensorNoise()
+
+
+def _descent(slope: float) -> Scenario:
+    return Scenario(f"descent-{slope:.0f}", Terrain(f"descent-{slope:.0f}", slope_deg=slope, length_m=20.0),
+                    f"a plain {slope:.0f}° descent on the compliant tether: tension and foot shear grow with "
+                    f"the slope (§4.1)", 3.0)
+
+
+def _cross(cross: float) -> Scenario:
+    return Scenario(f"cross-{cross:.0f}", Terrain(f"cross-{cross:.0f}", slope_deg=15.0, cross_slope_deg=cross,
+                                                  length_m=20.0),
+                    f"a 15° descent across {cross:.0f}° of cross-slope, levelled by the roll behavior (§4.3: "
+                    f"cross-slopes up to 30°)", 4.0)
+
 
 SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
     Scenario("flat", Terrain("flat"), "level ground", 3.0),
@@ -39,21 +59,45 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
     # Figure 4: inner leg 0 skims 0.15 m above the ground and meets a 0.2 m rock in its path
     Scenario("leg-bump", Terrain("flat", rocks=(Rock(-0.6, 1.05, 0.2),)),
              "a raised leg hits a rock while the body advances (Figure 4)", 0.9),
-    # Figure 6: the slope steepens under the robot; it pitches to follow and raises its body
+    # Figure 6: the slope changes under the robot; it pitches to follow and raises its body
     Scenario("pitch-raise", Terrain("pitch-raise", slope_deg=35.0, sections=((1.5, 0.0),), blend_m=0.6, length_m=20.0),
-             "the slope steepens from 15° to 35° under the walking robot; it pitches and raises (Figure 6)", 3.0),
-    # §4.1: 30–40° of slag with ±5° of cross-slope and boulders, on the tether
-    Scenario("slag-heap", Terrain("slag-heap", slope_deg=30.0, sections=((8.0, 35.0), (16.0, 40.0), (24.0, 33.0)),
-                                  blend_m=3.0, cross_wave=(5.0, 14.0), roughness_m=0.04,
+             "a 35° descent that levels out 1.5 m ahead, under the walking robot: it pitches to follow "
+             "and raises its body (Figure 6)", 3.0, start="parallel"),
+    # §4.1: 30–40° of slag with ±5° of cross-slope and boulders, on the tether; the sections are
+    # spaced so a ten-minute run (5 m) crosses 30°, 35° and 40°
+    Scenario("slag-heap", Terrain("slag-heap", slope_deg=30.0, sections=((1.8, 35.0), (3.4, 40.0), (5.5, 33.0)),
+                                  blend_m=1.0, cross_wave=(5.0, 6.0), roughness_m=0.04,
                                   scatter=(40, 0.08, 0.2), length_m=40.0, seed=1),
-             "30–40° of slag, ±5° cross-slope, boulders, tether paid out (§4.1)", 5.0, NOISY),
-    # §4.2: a 30° sandy slope with 10–50 cm ruts that levels onto a bench and drops again
+             "30° steepening to 35° and 40° within 5 m, ±5° cross-slope, boulders, tether paid out (§4.1)",
+             10.0, NOISY),
+    # §4.2: a 30° sandy slope with 10–50 cm ruts that levels onto a bench and drops again; seeded
+    # stones, so another seed is another pit
     Scenario("gravel-pit", Terrain("gravel-pit", slope_deg=30.0, sections=((2.0, 0.0), (5.0, 30.0)),
-                                   blend_m=1.0, ruts=(0.25, 0.8, 2.3), friction=0.75, length_m=20.0, seed=2),
+                                   blend_m=1.0, ruts=(0.25, 0.8, 2.3), roughness_m=0.02, scatter=(25, 0.06, 0.15),
+                                   friction=0.75, length_m=20.0, seed=2),
              "a rutted 30° slope onto a level bench and down again (§4.2)", 5.0, NOISY),
+    # §4.2: the same pit climbed, as in Figure 7: 30° up onto the bench and up 30° again; the tether's
+    # anchor is at the top, ahead of the robot
+    Scenario("gravel-pit-ascent", Terrain("gravel-pit-ascent", slope_deg=-30.0, sections=((1.5, 0.0), (3.5, -30.0)),
+                                          blend_m=1.0, ruts=(0.25, 0.8, 2.3), roughness_m=0.02,
+                                          scatter=(25, 0.06, 0.15), friction=0.75, length_m=20.0, seed=2),
+             "the gravel pit climbed: 30° up onto the level bench and up 30° again, the tether anchored "
+             "above (§4.2, Figure 7)", 9.0, NOISY),
     # §4.3: hard-packed snow with loose rocks lying on it, cleared when bumped
     Scenario("snow-chute", Terrain("snow-chute", slope_deg=25.0, friction=0.55, scatter=(30, 0.1, 0.2),
                                    rocks=(Rock(0.6, 1.3, 0.18, loose=True), Rock(-1.0, 2.5, 0.18, loose=True)),
                                    loose_scatter=True, width_m=6.0, length_m=20.0, seed=3),
              "a 25° chute of hard snow with loose rocks on it (§4.3)", 5.0, NOISY),
+    _descent(30.0), _descent(35.0), _descent(40.0),
+    _cross(10.0), _cross(20.0), _cross(30.0),
+    # §4.3: the teleoperated ascent out of the crater "tipped on a 30° cross-slope"; here the
+    # operator keeps the body parallel to the ground (the roll behavior holds a 22° lean and lets
+    # 15° pass): on eight feet it stands, and the first time the narrow inner frame carries it
+    # alone it goes over (with this model's assumed geometry that happens from 20° on)
+    Scenario("spurr-tipover", Terrain("spurr-tipover", slope_deg=-15.0, cross_slope_deg=24.0, length_m=20.0,
+                                      seed=4),
+             "a teleoperated-style ascent across a 24° cross-slope, the body held parallel to the ground: "
+             "the robot tips when the inner frame alone supports it, and the margin monitor warns first "
+             "(§4.3)", 1.5,
+             params=(("roll", "target", 22.0), ("roll", "tolerance", 15.0)), start="parallel"),
 )}

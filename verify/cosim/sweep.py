@@ -67,6 +67,8 @@ def sweep(network: Network, runs: list[SweepRun], workers: int | None = None, ex
                 if progress is not None:
                     progress(len(results), len(runs))
         except KeyboardInterrupt:
+            for future in futures:          # a cluster's queued runs are withdrawn, as the pool's are
+                future.cancel()
             raise SweepInterrupted(results) from None
         return results
     finally:

@@ -1,0 +1,123 @@
+"""The sensing map: what the physical sensors amount to in the abstract plant's variables.
+
+The checker proves the wiring against the abstract framewalker
+(``plant.framewalker``), whose legs have a level ``h`` (0 at the terrain, 1
+clear, 2 high), a ``gap`` (the ground gone from under a foot at level 0) and a
+``bump`` bit. In co-simulation the same variables are written from the physics,
+so the map must say *the same thing the abstract plant would*: if it reads a
+foot as raised while it still rests on the ground, the controller drives the
+frame with a foot dragging and the proof says nothing about that run.
+
+Three rules make the map faithful (docs/cosim.md has the whole table):
+
+* **A leg's phase comes from its commands, not from its load.** A leg is
+  *supporting* until it is commanded up; then *rising* until its foot is
+  ``raised_clearance`` above the terrain, *raised* from then on, *lowering*
+  once it is commanded down, and supporting again only when it carries load
+  while lowering. A compliant foot that still carries load just after a raise
+  starts is a rising foot, never a slipped supporting one.
+* **Raised means clear of the terrain.** A rising foot reads as the abstract
+  plant's leg whose raise has not finished (level 0, no gap: still in
+  contact) until it is ``raised_clearance`` above the ground, so raise_legs
+  cannot start the frame while a foot hangs a centimetre over the ground.
+* **Contact is a bump once the foot is off the ground.** A raised or
+  lowering foot (or a rising one already ``raised_clearance`` up) whose
+  lateral force exceeds the bump threshold while it carries less than the
+  contact load, or a raised foot whose vertical load exceeds ``touch_force``
+  (the paper's free foot reacts to "either vertical or horizontal terrain
+  contact"), reads as a skimming leg that met terrain (level 1, bumped) at
+  the tick it is sensed. A lowering foot's vertical load is its landing. A rising foot still leaving the ground drags on it
+  sideways; that is the raise under way, not a bump.
+
+A supporting foot that loses its load slipped (``gap`` 1) or, hanging more
+than 1.5 lift heights, had the ground crumble under it (``gap`` 2), as the
+abstract plant's slip and crumble faults say.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["LegPhase", "LegReading", "SensingMap", "SensingThresholds", "stroke_position"]
+
+SUPPORTING, RISING, RAISED, LOWERING = "supporting", "rising", "raised", "lowering"
+LegPhase = str
+
+
+@dataclass(frozen=True)
+class SensingThresholds:
+    """The numbers the map compares readings with (N and m); the behaviors' parameters give most."""
+
+    contact_force: float = 200.0    # contact_foot's contact_force: a foot above this load is loaded
+    bump_force: float = 4.4         # free_foot's bump_force: lateral load that is a bump
+    lift: float = 0.15              # free_foot's lift_height
+    raised_clearance: float = 0.05  # a rising foot is raised once this far above the terrain
+    touch_force: float = 50.0       # vertical load on a raised foot that is terrain contact (5 σ of the load cell)
+    high_factor: float = 1.5        # above this many lift heights a raised foot is high (level 2)
+
+
+@dataclass(frozen=True)
+class LegReading:
+    """One leg's abstract variables: level, gap and bump, as the compiled system names them."""
+
+    h: int
+    gap: int
+    bump: int
+
+    @property
+    def loaded(self) -> bool:
+        return self.h == 0 and self.gap == 0
+
+    @property
+    def contact(self) -> bool:
+        return self.loaded or self.bump == 1
+
+
+class SensingMap:
+    """Per leg, the phase its commands put it in, and the abstract reading of its sensors."""
+
+    def __init__(self, legs: list[int], thresholds: SensingThresholds) -> None:
+        self.t = thresholds
+        self.phase: dict[int, LegPhase] = {leg: SUPPORTING for leg in legs}
+
+    def commanded(self, leg: int, up: bool, down: bool) -> None:
+        """The servo command the leg got this tick (after the abstract plant's rule that up and
+        down at once move nothing)."""
+        phase = self.phase[leg]
+        if up and not down and phase in (SUPPORTING, LOWERING):
+            self.phase[leg] = RISING
+        elif down and not up and phase in (RISING, RAISED):
+            self.phase[leg] = LOWERING
+
+    def recovering(self, leg: int) -> bool:
+        return self.phase[leg] != SUPPORTING
+
+    def read(self, leg: int, load: float, lateral: float, foot_height: float) -> LegReading:
+        t, phase = self.t, self.phase[leg]
+        loaded = load > t.contact_force
+        if phase == SUPPORTING:
+            if loaded:
+                return LegReading(0, 0, 0)
+            # the ground went from under a foot that was not raised: slip, or crumble when deep
+            return LegReading(0, 1 if foot_height < t.high_factor * t.lift else 2, 0)
+        if loaded:
+            if phase == LOWERING:
+                self.phase[leg] = SUPPORTING
+            return LegReading(0, 0, 0)
+        if phase == RISING:
+            if foot_height < t.raised_clearance:
+                return LegReading(0, 0, 0)       # the raise has not cleared the terrain yet
+            self.phase[leg] = RAISED
+        if lateral > t.bump_force or (phase == RAISED and load > t.touch_force):
+            return LegReading(1, 0, 1)
+        return LegReading(2 if foot_height >= t.high_factor * t.lift else 1, 0, 0)
+
+
+def stroke_position(stroke: float, half_step: float, steps: int, tolerance: float = 0.002) -> int:
+    """The drive's position in the abstract ``0..S``: the ends exactly at ±half a stroke, the
+    interior spread over ``1..S-1`` so that an end is only read when it is reached."""
+    if stroke >= half_step - tolerance:
+        return steps
+    if stroke <= -half_step + tolerance:
+        return 0
+    return min(steps - 1, max(1, 1 + int((stroke + half_step) / (2 * half_step) * (steps - 1))))
