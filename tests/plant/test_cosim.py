@@ -284,3 +284,17 @@ def test_a_dask_cluster_gives_the_same_runs_as_the_process_pool():
     assert [r["trace_sha256"] for r in remote] == [r["trace_sha256"] for r in local]
     assert cli.returncode == 0, cli.stderr
     assert json.loads(cli.stdout)["runs"][0]["trace_sha256"] == local[0]["trace_sha256"]
+
+
+def test_a_compound_plane_is_exactly_the_surface_its_height_function_describes():
+    """Slope and cross-slope together: the simulated plane and the ground truth are one surface."""
+    from plant.physical import PhysicalFramewalker
+    from plant.terrain import Terrain
+    terrain = Terrain("compound", slope_deg=20.0, cross_slope_deg=7.5)
+    world = PhysicalFramewalker(terrain)
+    try:
+        for x, y in ((0.0, 0.0), (2.0, 1.0), (-3.0, 5.0), (1.5, -4.0)):
+            hit = world.pb.rayTest([x, y, 50], [x, y, -80], physicsClientId=world.client)[0]
+            assert hit[0] == world.ground and abs(hit[3][2] - terrain.height(x, y)) < 1e-3
+    finally:
+        world.close()
