@@ -136,8 +136,9 @@ class PhysicalFramewalker:
             self._reach_ground()
         self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
         self.holds: dict[str, float | None] = {}   # per drive joint: where it was stopped and is held
-        self.mass = sum(pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0]
-                        for i in [-1] + list(self.joints.values()))
+        # the base's and every link's mass, in the order of ``[-1] + joints`` (the centre of mass needs them)
+        self.masses = [pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0] for i in [-1] + list(self.joints.values())]
+        self.mass = sum(self.masses)
         self.steps = 0
         self._pull = (0.0, 0.0, 0.0)
         self.tether_line = self._tether(TetherParameters()) if tether else None
@@ -415,7 +416,7 @@ class PhysicalFramewalker:
         links = list(self.joints.values())
         states = pb.getLinkStates(self.body, links, physicsClientId=c)
         base = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)[0]
-        masses = self._masses()
+        masses = self.masses
         total = masses[0]
         com = [masses[0] * v for v in base]
         for m, state in zip(masses[1:], states):
@@ -426,12 +427,6 @@ class PhysicalFramewalker:
                      (com[0] / total, com[1] / total, com[2] / total), tuple(self._pull), self.tension,
                      r.stroke_velocity, r.turn_velocity, r.roll_deg, r.pitch_deg, r.terrain_roll_deg,
                      r.terrain_pitch_deg, self.body_midpoint())
-
-    def _masses(self) -> list[float]:
-        if not hasattr(self, "_mass_list"):
-            self._mass_list = [self.pb.getDynamicsInfo(self.body, i, physicsClientId=self.client)[0]
-                               for i in [-1] + list(self.joints.values())]
-        return self._mass_list
 
 
 def _quaternion(m: tuple[tuple[float, float, float], ...]) -> tuple[float, float, float, float]:

@@ -69,7 +69,6 @@ class CosimResult:
     violations: list[str]
     real_time_factor: float
     samples: list[dict] = field(default_factory=list)
-    bumps: list[tuple[float, int, float]] = field(default_factory=list)  # (time, leg, reaction s)
     events: list[tuple[float, str, str]] = field(default_factory=list)   # (time, kind, words)
     step_times: list[float] = field(default_factory=list)
     step_places: list[tuple[float, float, float]] = field(default_factory=list)   # body at each step's end
@@ -383,7 +382,7 @@ class CoSimulation:
         account = truth.as_dict()
         result = CosimResult(self.scenario.name, self.seed, simulated, truth.walked_m,
                              engine.steps, log.max_roll, log.max_pitch, truth.tipped, log.violations,
-                             simulated / max(elapsed, 1e-9), log.samples, [], events, log.step_times,
+                             simulated / max(elapsed, 1e-9), log.samples, events, log.step_times,
                              log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
                              w.heading_deg() - heading, account, truth.violations(),
                              self._disagreements(log, truth), truth.stalled,

@@ -116,12 +116,6 @@ class Contact:
     stopped_after: float | None = None
     lasted: float | None = None
 
-    def as_dict(self) -> dict:
-        return {"t": round(self.t, 3), "leg": self.leg,
-                "reaction_s": round(self.stopped_after, 4) if self.stopped_after is not None else None,
-                "contact_s": round(self.lasted, 4) if self.lasted is not None else None,
-                "answered": self.stopped_after is not None}
-
 
 def tip_margin(com, points, force) -> tuple[float, float]:
     """(metres, degrees) of the centre of mass inside the support polygon of ``points``, seen
