@@ -1,60 +1,68 @@
-"""Co-simulation speed: real-time factor, and the controller's cost over bare pybullet.
+"""Co-simulation speed: the absolute real-time factor, and what the controller costs over the
+physics of the very same walk.
 
-Runs the same scene in one process, at each physics rate: bare pybullet stepping
-of the robot standing on the scenario's terrain (the anchor), then the
-co-simulation where the compiled network senses, decides and actuates at
-120 Hz. Prints both real-time factors, their ratio and the overhead, and where
-the co-simulation's wall time goes. Targets (DESIGN.md §8): at least 100× real
-time; overhead at most 10 %.
-Usage: python bench/cosim.py [--scenario NAME] [--minutes M] [--hz 120 240]
+For each scenario and physics rate, in one process:
+
+1. the co-simulation walks (sensing, the compiled network, actuation and the
+   ground-truth monitors at 120 Hz), recording everything it sends to the world;
+2. the anchor: a fresh world, built the same way, is stepped open-loop through
+   that recording (the same motor commands and tether forces at the same
+   steps, nothing sensed, nothing decided). pybullet is deterministic, so it
+   walks the same walk, which is checked: both end with the body in the same place.
+
+Prints both real-time factors, their ratio, and the wall-time shares of the
+physics, the controller (sensing, deciding, actuating) and the monitors.
+Targets (DESIGN.md §8 and the co-simulation issue): at least 100× real time;
+controller and sensing at most 10 % of the wall time.
+Usage: python bench/cosim.py [--scenario NAME ...] [--minutes M] [--hz 120 240]
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
-import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from network import dante2  # noqa: E402
+from plant.physical import PhysicalFramewalker, replay_open_loop  # noqa: E402
 from verify.cosim import SCENARIOS, CoSimulation  # noqa: E402
 
 
-def bare(scenario: str, seconds: float, hz: int) -> float:
-    """Real-time factor of stepping the same world with nothing but its tether: the robot put down
-    on eight loaded feet exactly as the co-simulation does it, then left standing."""
+def measure(scenario: str, seconds: float, hz: int) -> str:
     cosim = CoSimulation(dante2(), SCENARIOS[scenario], physics_hz=hz)
-    world = cosim.world
-    world.drive(0.0, world.sense().stroke)
-    world.update_tether(world.sense().pitch_deg)
-    cosim.stand(world)
-    start = time.perf_counter()
-    for _ in range(int(seconds * hz)):
-        world.step()
-    factor = seconds / (time.perf_counter() - start)
-    world.close()
-    return factor
+    cosim.world.tape = []
+    world_args = dict(terrain=cosim.world.terrain, robot=cosim.robot, physics_hz=hz,
+                      start_roll_deg=cosim.world_start_roll)
+    result = cosim.run(seconds)
+    tape, first, end = cosim.world.tape, cosim.first_run_step, cosim.end_body
+    walk_steps = len(tape) - first
+    anchor_world = PhysicalFramewalker(**world_args)
+    anchor_wall = replay_open_loop(anchor_world, tape, timed_from=first)
+    same = math.dist(anchor_world.body_midpoint(), end)
+    anchor_world.close()
+    anchor = walk_steps / hz / max(anchor_wall, 1e-9)
+    shares = result.wall_shares
+    return (f"  {scenario}, physics {hz} Hz: open-loop replay of the same walk {anchor:6.1f}x real time (anchor); "
+            f"co-simulation {result.real_time_factor:6.1f}x (target >= 100x); ratio "
+            f"{result.real_time_factor / anchor:.2f}\n"
+            f"    wall time: physics {100 * shares['physics']:.0f}%, controller and sensing "
+            f"{100 * shares['controller']:.0f}% (target <= 10%), ground-truth monitors {100 * shares['monitors']:.0f}%; "
+            f"{result.speed_m_per_min:.3f} m/min; the replay ends {1000 * same:.2f} mm from the walk's end")
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--scenario", choices=list(SCENARIOS), default="flat")
+    parser.add_argument("--scenario", choices=list(SCENARIOS), nargs="+", default=["flat", "slag-heap"])
     parser.add_argument("--minutes", type=float, default=2.0)
-    parser.add_argument("--hz", type=int, nargs="+", default=[120, 240], help="physics rates to measure")
+    parser.add_argument("--hz", type=int, nargs="+", default=[120], help="physics rates to measure")
     args = parser.parse_args()
-    seconds = args.minutes * 60
-    print(f"{args.scenario}, {args.minutes:g} simulated minutes, sensing and control at 120 Hz")
-    for hz in args.hz:
-        anchor = bare(args.scenario, seconds, hz)
-        result = CoSimulation(dante2(), SCENARIOS[args.scenario], physics_hz=hz).run(seconds)
-        overhead = anchor / result.real_time_factor - 1
-        share = result.controller_seconds / max(1e-9, result.controller_seconds + result.physics_seconds)
-        print(f"  physics {hz} Hz: bare pybullet {anchor:6.1f}x real time (anchor); co-simulation "
-              f"{result.real_time_factor:6.1f}x (target >= 100x); ratio {result.real_time_factor / anchor:.2f}; "
-              f"overhead {100 * overhead:.0f}% (target <= 10%); controller and sensing {100 * share:.0f}% of the "
-              f"wall time; {result.speed_m_per_min:.3f} m/min")
+    print(f"{args.minutes:g} simulated minutes a run, sensing and control at 120 Hz")
+    for scenario in args.scenario:
+        for hz in args.hz:
+            print(measure(scenario, args.minutes * 60, hz), flush=True)
     return 0
 
 

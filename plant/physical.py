@@ -21,17 +21,21 @@ from __future__ import annotations
 import math
 import os
 import tempfile
+import time
 from dataclasses import dataclass, field
 
+from .posture import plane_slopes
 from .robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf
 from .servo import TrapezoidalProfile
 from .terrain import Rock, Terrain
 from .tether import Tether, TetherParameters
 
-__all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth"]
+__all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth", "replay_open_loop"]
 
+MOTOR, FORCE, RESET = "motor", "force", "reset"   # what a tape holds: motor commands, the tether, joint resets
 PHYSICS_HZ = 120      # one physics step per sensing tick; 240 Hz gives the same metrics (docs/cosim.md)
 ROCK_DENSITY = 2000.0    # kg/m³, for loose rocks
+SUPPORT_N = 200.0        # N, a foot carrying more supports the body (contact_foot's default threshold)
 TETHER_HEIGHT = 1.0      # m above the terrain at which the tether's anchor holds the line
 
 
@@ -48,6 +52,7 @@ class Readings:
     pitch_deg: float = 0.0       # inclinometer: about the body's X axis, + when the front (+Y) is up
     terrain_roll_deg: float = 0.0    # ground truth: the body's roll relative to the terrain beneath it
     terrain_pitch_deg: float = 0.0   # ground truth: the body's pitch relative to the terrain beneath it
+    support_pitch_deg: float = 0.0   # ground truth: the body's pitch relative to its supporting feet's plane
     body_x: float = 0.0
     body_y: float = 0.0
     body_z: float = 0.0
@@ -75,6 +80,7 @@ class Truth:
     terrain_roll_deg: float
     terrain_pitch_deg: float
     body: tuple[float, float, float]            # midway between the frames' centres
+    support_pitch_deg: float = 0.0              # against the plane of the feet carrying load
 
 
 class PhysicalFramewalker:
@@ -87,6 +93,7 @@ class PhysicalFramewalker:
         import pybullet as pb
         self.hz = physics_hz
         self.pb, self.terrain, self.robot, self.tether = pb, terrain, robot, tether
+        self.surface = terrain.surface
         # GUI only to watch: the run is the same, stepped by the same fixed time step
         self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
         if self.client < 0:
@@ -117,6 +124,8 @@ class PhysicalFramewalker:
         self.leg_joint = {leg: self.joints[f"leg_joint_{leg}"] for leg in INNER_LEGS + OUTER_LEGS}
         self.leg_order = list(self.leg_joint)
         self.leg_of_link = {j: leg for leg, j in self.leg_joint.items()}
+        self._leg_links = [self.leg_joint[leg] for leg in self.leg_order]
+        self._sensed_joints = self._leg_links + [self.joints["stroke"], self.joints["turn"]]
         self.inner_link = self.joints["turn"]
         for leg, j in self.leg_joint.items():
             pb.changeDynamics(self.body, j, lateralFriction=robot.friction, contactStiffness=robot.contact_stiffness,
@@ -142,6 +151,9 @@ class PhysicalFramewalker:
         self.steps = 0
         self._pull = (0.0, 0.0, 0.0)
         self.tether_line = self._tether(TetherParameters()) if tether else None
+        # with a list here, everything sent to the world is kept per step (``replay_open_loop``)
+        self.tape: list[list[tuple]] | None = None
+        self._pending: list[tuple] = []
 
     # --- building the world ----------------------------------------------------------
     def _tilt(self, x: float, y: float):
@@ -197,7 +209,7 @@ class PhysicalFramewalker:
             ground = pb.createMultiBody(0, plane, basePosition=[-0.5 * n for n in normal], baseOrientation=tilt,
                                         physicsClientId=c)
         else:
-            field_ = t.heightfield()
+            field_ = self.surface.samples
             shape = pb.createCollisionShape(pb.GEOM_HEIGHTFIELD, meshScale=[field_.resolution, field_.resolution, 1],
                                             heightfieldData=field_.data, numHeightfieldRows=field_.columns,
                                             numHeightfieldColumns=field_.rows, physicsClientId=c)
@@ -232,11 +244,13 @@ class PhysicalFramewalker:
     # --- actuators ----------------------------------------------------------------------
     def _command(self, joint: int, mode: int, **kw: float) -> None:
         """Send a motor command unless the joint already has exactly this one (they persist)."""
-        key = (mode, tuple(sorted(kw.items())))
+        key = (mode, tuple(kw.items()))      # callers pass their keywords in one order
         if self._sent.get(joint) == key:
             return
         self._sent[joint] = key
         self.pb.setJointMotorControl2(self.body, joint, mode, physicsClientId=self.client, **kw)
+        if self.tape is not None:
+            self._pending.append((MOTOR, joint, mode, kw))
 
     def hold_leg(self, leg: int) -> None:
         """Hold the leg on its target (a profile under way finishes first)."""
@@ -285,6 +299,8 @@ class PhysicalFramewalker:
         """Place the turn joint before the run starts (the frames' relative heading, radians)."""
         self.pb.resetJointState(self.body, self.joints["turn"], angle, physicsClientId=self.client)
         self.holds["turn"] = None
+        if self.tape is not None:
+            self._pending.append((RESET, self.joints["turn"], angle, None))
 
     def heading_deg(self) -> float:
         """The outer frame's heading about the vertical (0: downhill along +Y)."""
@@ -325,6 +341,8 @@ class PhysicalFramewalker:
             if self._pull != (0.0, 0.0, 0.0):
                 pb.applyExternalForce(self.body, self.inner_link, self._pull, attach, pb.WORLD_FRAME,
                                       physicsClientId=self.client)
+                if self.tape is not None:
+                    self._pending.append((FORCE, self._pull, attach, None))
         dt, accel = 1.0 / self.hz, self.robot.leg_acceleration
         for leg, profile in self.profiles.items():
             goal, speed = self.goals[leg]
@@ -333,6 +351,9 @@ class PhysicalFramewalker:
                 self._command(self.leg_joint[leg], pb.POSITION_CONTROL, targetPosition=setpoint, force=20000)
         pb.stepSimulation(physicsClientId=self.client)
         self.steps += 1
+        if self.tape is not None:
+            self.tape.append(self._pending)
+            self._pending = []
 
     def body_midpoint(self) -> tuple[float, float, float]:
         """Where the body is: midway between the two frames' centres (world frame)."""
@@ -345,68 +366,86 @@ class PhysicalFramewalker:
         return [self.pb.getBasePositionAndOrientation(b, physicsClientId=self.client)[0] for b in self.loose]
 
     def sense(self, truth: bool = True) -> Readings:
-        """The sensors' readings; with ``truth`` also the ground-truth posture relative to the terrain."""
-        pb, c, t = self.pb, self.client, self.terrain
+        """The sensors' readings; with ``truth`` also the ground-truth posture relative to the terrain.
+
+        This runs every sensing tick, so it is written for speed: one pass over the
+        contact points accumulating each foot's force and contact point, the feet
+        placed from the link states' quaternions without a call per leg, and the
+        terrain looked up in its ``Surface`` (the triangles the simulator collides with).
+        """
+        pb, c, surface = self.pb, self.client, self.surface
+        body = self.body
         r = Readings()
-        position, orientation = pb.getBasePositionAndOrientation(self.body, physicsClientId=c)
+        position, orientation = pb.getBasePositionAndOrientation(body, physicsClientId=c)
         m = pb.getMatrixFromQuaternion(orientation)
-        forces = {leg: [0.0, 0.0, 0.0] for leg in self.leg_order}
-        where: dict[int, list[float]] = {}    # per touching foot: normal-force-weighted contact point
-        for point in pb.getContactPoints(bodyA=self.body, physicsClientId=c):
-            leg = self.leg_of_link.get(point[3])
-            if leg is None or point[2] == self.body:
+        # per touching foot: the force on it (normal force along the contact normal plus both
+        # frictions) and the normal-force-weighted contact point
+        acc: dict[int, list[float]] = {}
+        leg_of_link = self.leg_of_link
+        for point in pb.getContactPoints(bodyA=body, physicsClientId=c):
+            leg = leg_of_link.get(point[3])
+            if leg is None or point[2] == body:
                 continue
-            at = where.setdefault(leg, [0.0, 0.0, 0.0, 0.0])
-            weight = max(point[9], 1e-6)
-            at[0] += weight * point[6][0]
-            at[1] += weight * point[6][1]
-            at[2] += weight * point[6][2]
-            at[3] += weight
-            # the force on the foot: normal force along the contact normal plus both frictions
-            f = forces[leg]
-            for magnitude, direction in ((point[9], point[7]), (point[10], point[11]), (point[12], point[13])):
-                f[0] += magnitude * direction[0]
-                f[1] += magnitude * direction[1]
-                f[2] += magnitude * direction[2]
+            a = acc.get(leg)
+            if a is None:
+                a = acc[leg] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+            fn, n, f1, d1, f2, d2, at = point[9], point[7], point[10], point[11], point[12], point[13], point[6]
+            a[0] += fn * n[0] + f1 * d1[0] + f2 * d2[0]
+            a[1] += fn * n[1] + f1 * d1[1] + f2 * d2[1]
+            a[2] += fn * n[2] + f1 * d1[2] + f2 * d2[2]
+            w = fn if fn > 1e-6 else 1e-6
+            a[3] += w * at[0]
+            a[4] += w * at[1]
+            a[5] += w * at[2]
+            a[6] += w
         joints = self.leg_order
-        states = pb.getJointStates(self.body, [self.leg_joint[l] for l in joints] +
-                                   [self.joints["stroke"], self.joints["turn"]], physicsClientId=c)
-        links = pb.getLinkStates(self.body, [self.leg_joint[l] for l in joints], computeForwardKinematics=True,
-                                 physicsClientId=c)
-        reach = self.robot.leg_travel
-        feet_world = []
+        states = pb.getJointStates(body, self._sensed_joints, physicsClientId=c)
+        links = pb.getLinkStates(body, self._leg_links, computeForwardKinematics=True, physicsClientId=c)
+        reach, radius = self.robot.leg_travel, self.robot.foot_radius
+        load, lateral, foot_height, ext, in_body = r.load, r.lateral, r.foot_height, r.extension, r.foot_in_body
+        px, py, pz = position
+        feet_world = {}
+        none = (0.0, 0.0, 0.0)
         for i, leg in enumerate(joints):
-            link_pos, link_orn = links[i][4], links[i][5]
-            lm = pb.getMatrixFromQuaternion(link_orn)
-            centre = (link_pos[0] - lm[2] * reach, link_pos[1] - lm[5] * reach, link_pos[2] - lm[8] * reach)
-            feet_world.append(centre)
-            n = t.normal(centre[0], centre[1])
-            f = forces[leg]
-            vertical = f[0] * n[0] + f[1] * n[1] + f[2] * n[2]
-            r.load[leg] = vertical
-            r.lateral[leg] = math.sqrt(max(0.0, f[0] * f[0] + f[1] * f[1] + f[2] * f[2] - vertical * vertical))
-            # the foot is the sphere at the bottom of the leg; its height is measured along the
-            # terrain's normal, from the surface to the bottom of the sphere
-            r.foot_height[leg] = (centre[2] - t.height(centre[0], centre[1])) * n[2] - self.robot.foot_radius
-            r.extension[leg] = states[i][0]
-            d = (centre[0] - position[0], centre[1] - position[1], centre[2] - position[2])
-            r.foot_in_body[leg] = (m[0] * d[0] + m[3] * d[1] + m[6] * d[2], m[1] * d[0] + m[4] * d[1] + m[7] * d[2],
-                                   m[2] * d[0] + m[5] * d[1] + m[8] * d[2])
-        r.stroke, r.turn = states[-2][0], states[-1][0]
-        r.stroke_velocity, r.turn_velocity = states[-2][1], states[-1][1]
-        self._feet_world = dict(zip(joints, feet_world))
-        self._contacts = {leg: (a[0] / a[3], a[1] / a[3], a[2] / a[3]) for leg, a in sorted(where.items())}
+            (lx, ly, lz), (qx, qy, qz, qw) = links[i][4], links[i][5]
+            # the foot sphere's centre: down the link's Z axis (its quaternion's third column) by the travel
+            cx = lx - 2.0 * (qx * qz + qw * qy) * reach
+            cy = ly - 2.0 * (qy * qz - qw * qx) * reach
+            cz = lz - (1.0 - 2.0 * (qx * qx + qy * qy)) * reach
+            feet_world[leg] = (cx, cy, cz)
+            nx, ny, nz = surface.normal(cy)
+            f = acc.get(leg, none)
+            vertical = f[0] * nx + f[1] * ny + f[2] * nz
+            load[leg] = vertical
+            total = f[0] * f[0] + f[1] * f[1] + f[2] * f[2] - vertical * vertical
+            lateral[leg] = math.sqrt(total) if total > 0.0 else 0.0
+            # the foot's height is measured along the terrain's normal, from the surface to the
+            # bottom of the sphere
+            foot_height[leg] = (cz - surface.height(cx, cy)) * nz - radius
+            ext[leg] = states[i][0]
+            dx, dy, dz = cx - px, cy - py, cz - pz
+            in_body[leg] = (m[0] * dx + m[3] * dy + m[6] * dz, m[1] * dx + m[4] * dy + m[7] * dz,
+                            m[2] * dx + m[5] * dy + m[8] * dz)
+        r.stroke, r.stroke_velocity = states[-2][0], states[-2][1]
+        r.turn, r.turn_velocity = states[-1][0], states[-1][1]
+        self._feet_world = feet_world
+        self._contacts = {leg: (a[3] / a[6], a[4] / a[6], a[5] / a[6]) for leg, a in sorted(acc.items())}
         # the inclinometer: gravity-relative; the body's X axis is (m0, m3, m6), its Y axis (m1, m4, m7)
         r.roll_deg = math.degrees(math.asin(max(-1.0, min(1.0, m[6]))))
         r.pitch_deg = math.degrees(math.asin(max(-1.0, min(1.0, m[7]))))
         # ground truth: the plane of what the eight feet stand on (a loaded foot's own contact, so a
         # boulder under it counts; the terrain beneath a raised one), against the body's axes
-        radius = self.robot.foot_radius
-        ground = _plane_slopes([(p[0], p[1], p[2] - radius if r.load[leg] > 50.0 else t.height(p[0], p[1]))
-                                for leg, p in zip(joints, feet_world)]) if truth else None
-        if ground is not None:
-            r.terrain_roll_deg = r.roll_deg - math.degrees(math.atan(ground[0]))
-            r.terrain_pitch_deg = r.pitch_deg - math.degrees(math.atan(ground[1]))
+        if truth:
+            ground = plane_slopes([(p[0], p[1], p[2] - radius if load[leg] > 50.0 else surface.height(p[0], p[1]))
+                                    for leg, p in feet_world.items()])
+            if ground is not None:
+                r.terrain_roll_deg = r.roll_deg - math.degrees(math.atan(ground[0]))
+                r.terrain_pitch_deg = r.pitch_deg - math.degrees(math.atan(ground[1]))
+            # and against the plane of the supporting feet alone (where they really touch): the
+            # paper's definition of pitch, which the controller estimates from its encoders
+            support = plane_slopes([self._contacts[leg] for leg in self._contacts if load[leg] > SUPPORT_N])
+            if support is not None:
+                r.support_pitch_deg = r.pitch_deg - math.degrees(math.atan(support[1]))
         r.body_x, r.body_y, r.body_z = position
         return r
 
@@ -426,7 +465,32 @@ class PhysicalFramewalker:
         return Truth(dict(r.load), dict(r.lateral), dict(r.foot_height), dict(self._contacts), dict(self._feet_world),
                      (com[0] / total, com[1] / total, com[2] / total), tuple(self._pull), self.tension,
                      r.stroke_velocity, r.turn_velocity, r.roll_deg, r.pitch_deg, r.terrain_roll_deg,
-                     r.terrain_pitch_deg, self.body_midpoint())
+                     r.terrain_pitch_deg, self.body_midpoint(), r.support_pitch_deg)
+
+
+def replay_open_loop(world: PhysicalFramewalker, tape: list[list[tuple]], timed_from: int = 0) -> float:
+    """Step a freshly built ``world`` through a recorded ``tape``: the same motor commands, tether
+    forces and joint resets at the same steps, with nothing sensed and nothing decided. The world
+    must be built exactly as the recorded one was (terrain, robot, rate, start); pybullet being
+    deterministic, it then walks the same walk. Returns the wall seconds spent from step
+    ``timed_from`` on: the cost of the physics of that walk alone (the co-simulation's anchor)."""
+    pb, c, body, link = world.pb, world.client, world.body, world.inner_link
+    set_motor, force, reset, step = pb.setJointMotorControl2, pb.applyExternalForce, pb.resetJointState, pb.stepSimulation
+    frame = pb.WORLD_FRAME
+    start = None
+    for k, actions in enumerate(tape):
+        if k == timed_from:
+            start = time.perf_counter()
+        for kind, a, b, kw in actions:
+            if kind == MOTOR:
+                set_motor(body, a, b, physicsClientId=c, **kw)
+            elif kind == FORCE:
+                force(body, link, a, b, frame, physicsClientId=c)
+            else:
+                reset(body, a, b, physicsClientId=c)
+        step(physicsClientId=c)
+    world.steps += len(tape)
+    return time.perf_counter() - start if start is not None else 0.0
 
 
 def _quaternion(m: tuple[tuple[float, float, float], ...]) -> tuple[float, float, float, float]:
@@ -443,18 +507,3 @@ def _quaternion(m: tuple[tuple[float, float, float], ...]) -> tuple[float, float
         return ((m[0][1] + m[1][0]) / s, s / 4, (m[1][2] + m[2][1]) / s, (m[0][2] - m[2][0]) / s)
     s = 2 * math.sqrt(1 + m[2][2] - m[0][0] - m[1][1])
     return ((m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, s / 4, (m[1][0] - m[0][1]) / s)
-
-
-def _plane_slopes(points: list[tuple[float, float, float]]) -> tuple[float, float] | None:
-    """dz/dx and dz/dy of the least-squares plane through ``points`` (world frame)."""
-    n = len(points)
-    mx, my, mz = (sum(p[i] for p in points) / n for i in range(3))
-    sxx = sum((p[0] - mx) ** 2 for p in points)
-    syy = sum((p[1] - my) ** 2 for p in points)
-    sxy = sum((p[0] - mx) * (p[1] - my) for p in points)
-    sxz = sum((p[0] - mx) * (p[2] - mz) for p in points)
-    syz = sum((p[1] - my) * (p[2] - mz) for p in points)
-    det = sxx * syy - sxy * sxy
-    if abs(det) < 1e-9:
-        return None
-    return (sxz * syy - syz * sxy) / det, (syz * sxx - sxz * sxy) / det

@@ -30,36 +30,29 @@ TIME_CONSTANT = 1.5   # s in which a correction would remove its whole error
 MAX_RATE = 0.05       # m/s, the fastest a posture correction moves a leg
 
 
-def plane_fit(points: list[tuple[float, float, float]]) -> tuple[float, float, float] | None:
-    """Least-squares z = a + b·x + c·y through ``points``; None when they do not span a plane."""
+def plane_slopes(points: list[tuple[float, float, float]]) -> tuple[float, float] | None:
+    """dz/dx and dz/dy of the least-squares plane z = a + b·x + c·y through ``points``; None when
+    they do not span a plane. One pass of sums (it runs twice every sensing tick)."""
     n = len(points)
     if n < 3:
         return None
-    sx = sum(p[0] for p in points)
-    sy = sum(p[1] for p in points)
-    sz = sum(p[2] for p in points)
-    sxx = sum(p[0] * p[0] for p in points)
-    syy = sum(p[1] * p[1] for p in points)
-    sxy = sum(p[0] * p[1] for p in points)
-    sxz = sum(p[0] * p[2] for p in points)
-    syz = sum(p[1] * p[2] for p in points)
-    m = ((n, sx, sy), (sx, sxx, sxy), (sy, sxy, syy))
-    rhs = (sz, sxz, syz)
-
-    def det(a):
-        return (a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-                + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]))
-
-    d = det(m)
-    if abs(d) < 1e-9 * max(1.0, n * sxx * syy):
+    sx = sy = sz = sxx = syy = sxy = sxz = syz = 0.0
+    for x, y, z in points:
+        sx += x
+        sy += y
+        sz += z
+        sxx += x * x
+        syy += y * y
+        sxy += x * y
+        sxz += x * z
+        syz += y * z
+    # centred sums
+    cxx, cyy, cxy = sxx - sx * sx / n, syy - sy * sy / n, sxy - sx * sy / n
+    cxz, cyz = sxz - sx * sz / n, syz - sy * sz / n
+    det = cxx * cyy - cxy * cxy
+    if det <= 1e-9 * max(1e-12, cxx * cyy):
         return None
-    solution = []
-    for col in range(3):
-        a = [list(row) for row in m]
-        for row in range(3):
-            a[row][col] = rhs[row]
-        solution.append(det(a) / d)
-    return solution[0], solution[1], solution[2]
+    return (cxz * cyy - cyz * cxy) / det, (cyz * cxx - cxz * cxy) / det
 
 
 @dataclass
@@ -90,9 +83,9 @@ class PostureSensing:
     def update(self, roll_deg: float, feet: dict[int, tuple[float, float, float]],
                extensions: dict[int, float], loaded: list[int]) -> dict[str, int]:
         s = self.s
-        fit = plane_fit([feet[leg] for leg in loaded])
+        fit = plane_slopes([feet[leg] for leg in loaded])
         # feet further forward sitting lower in the body frame mean the nose is up relative to the ground
-        pitch = -math.degrees(math.atan(fit[2])) if fit else None
+        pitch = -math.degrees(math.atan(fit[1])) if fit else None
         clearance = sum(extensions[leg] for leg in loaded) / len(loaded) if loaded else None
         self.estimate = PostureEstimate(roll_deg - s.roll_target_deg, pitch, clearance)
         self.bits["roll_error"] = _hysteresis(self.bits["roll_error"], abs(self.estimate.roll_error_deg),

@@ -16,6 +16,12 @@ Three rules make the map faithful (docs/cosim.md has the whole table):
   once it is commanded down, and supporting again only when it carries load
   while lowering. A compliant foot that still carries load just after a raise
   starts is a rising foot, never a slipped supporting one.
+* **A frame being raised sheds its load by itself.** While some legs of a
+  frame rise, its legs still down hand their load to the other frame; such a
+  foot still on the ground (under ``raised_clearance``) reads as the abstract
+  plant's leg down and waiting for its own raise, not as a slip (read as a
+  slip, the controller would believe it already off the ground, never raise
+  it, and drag it along with the frame).
 * **Raised means clear of the terrain.** A rising foot reads as the abstract
   plant's leg whose raise has not finished (level 0, no gap: still in
   contact) until it is ``raised_clearance`` above the ground, so raise_legs
@@ -74,11 +80,19 @@ class LegReading:
 
 
 class SensingMap:
-    """Per leg, the phase its commands put it in, and the abstract reading of its sensors."""
+    """Per leg, the phase its commands put it in, and the abstract reading of its sensors.
 
-    def __init__(self, legs: list[int], thresholds: SensingThresholds) -> None:
+    ``frames`` (lists of legs) tells which legs share a frame: while some of a
+    frame's legs rise, the ones still supporting shed their load to the other
+    frame (the raise itself moves the weight), which is not a slip.
+    """
+
+    def __init__(self, legs: list[int], thresholds: SensingThresholds,
+                 frames: list[list[int]] | None = None) -> None:
         self.t = thresholds
         self.phase: dict[int, LegPhase] = {leg: SUPPORTING for leg in legs}
+        groups = frames if frames is not None else [[leg] for leg in legs]
+        self.mates: dict[int, list[int]] = {leg: [m for m in group if m != leg] for group in groups for leg in group}
 
     def commanded(self, leg: int, up: bool, down: bool) -> None:
         """The servo command the leg got this tick (after the abstract plant's rule that up and
@@ -97,6 +111,11 @@ class SensingMap:
         loaded = load > t.contact_force
         if phase == SUPPORTING:
             if loaded:
+                return LegReading(0, 0, 0)
+            if foot_height < t.raised_clearance and any(self.phase[m] in (RISING, RAISED)
+                                                        for m in self.mates.get(leg, ())):
+                # its frame is being raised and the foot is still on the ground: a leg down
+                # waiting for its own raise, as the abstract plant has it, not a slip
                 return LegReading(0, 0, 0)
             # the ground went from under a foot that was not raised: slip, or crumble when deep
             return LegReading(0, 1 if foot_height < t.high_factor * t.lift else 2, 0)

@@ -174,6 +174,11 @@ class Terrain:
                                self.loose_scatter))
         return self.rocks + tuple(seeded)
 
+    @cached_property
+    def surface(self) -> "Surface":
+        """The surface the simulator collides with, for lookups in the sensing loop (``Surface``)."""
+        return Surface(self)
+
     def heightfield(self, resolution: float = 0.1) -> "HeightfieldSamples":
         """The surface sampled on a grid covering the path (with a margin uphill)."""
         x0, x1 = -self.width_m / 2, self.width_m / 2
@@ -205,3 +210,61 @@ class HeightfieldSamples:
         """Where to place the shape: pybullet centres a heightfield between its lowest and highest sample."""
         return (self.x0 + (self.columns - 1) * self.resolution / 2, self.y0 + (self.rows - 1) * self.resolution / 2,
                 (min(self.data) + max(self.data)) / 2)
+
+
+NORMAL_STEP = 0.05   # m along the path between the normals ``Surface`` tabulates
+
+
+class Surface:
+    """Height and normal lookups at the speed the sensing loop needs, from the surface the
+    simulator actually collides with.
+
+    A planar terrain is simulated as a plane, so its lookup is the plane's
+    equation. Any other terrain is simulated as the heightfield ``Terrain.heightfield``
+    samples, so its height here is interpolated in the same samples, on the same
+    two triangles per cell that Bullet collides with (a ray cast agrees to a
+    micrometre; off the grid, the analytic height). That is where a foot really
+    stands, closer than the smooth function it was sampled from (1 cm off on
+    the gravel pit), and costs a few multiplications instead of the roughness'
+    sum of sines. The normal
+    depends only on the distance along the path (inclination and cross-slope,
+    see ``Terrain.normal``) and is tabulated every ``NORMAL_STEP``.
+    """
+
+    def __init__(self, terrain: Terrain) -> None:
+        self.terrain = terrain
+        self.plane = terrain._plane
+        if self.plane is not None:
+            self.flat_normal = terrain.normal(0.0, 0.0)
+            return
+        field_ = terrain.heightfield()
+        self.x0, self.y0, self.resolution = field_.x0, field_.y0, field_.resolution
+        self.columns, self.rows, self.data = field_.columns, field_.rows, field_.data
+        self.samples = field_
+        count = int(round((terrain.length_m - field_.y0) / NORMAL_STEP)) + 1
+        self.normals = [terrain.normal(0.0, field_.y0 + k * NORMAL_STEP) for k in range(count)]
+
+    def height(self, x: float, y: float) -> float:
+        plane = self.plane
+        if plane is not None:
+            return plane[0] * x + plane[1] * y
+        fx, fy = (x - self.x0) / self.resolution, (y - self.y0) / self.resolution
+        i, j = int(fx), int(fy)
+        if fx < 0 or fy < 0 or i >= self.columns - 1 or j >= self.rows - 1:
+            return self.terrain.height(x, y)
+        u, v = fx - i, fy - j
+        data, k = self.data, j * self.columns + i
+        a, b = data[k], data[k + 1]
+        c, d = data[k + self.columns], data[k + self.columns + 1]
+        # the two triangles Bullet splits a cell into, across the diagonal from (1, 0) to (0, 1)
+        if u + v <= 1.0:
+            return a + (b - a) * u + (c - a) * v
+        return d + (c - d) * (1.0 - u) + (b - d) * (1.0 - v)
+
+    def normal(self, y: float) -> tuple[float, float, float]:
+        if self.plane is not None:
+            return self.flat_normal
+        k = int(round((y - self.y0) / NORMAL_STEP))
+        if 0 <= k < len(self.normals):
+            return self.normals[k]
+        return self.terrain.normal(0.0, y)

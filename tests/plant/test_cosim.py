@@ -136,7 +136,7 @@ def test_same_scenario_and_seed_give_the_same_trace_hash_in_two_processes(tmp_pa
                              "--trace", str(tmp_path / f"run{i}.jsonl"))
         assert result.returncode == 0, result.stderr
         info = json.loads(result.stdout)
-        for key in ("real_time_factor", "controller_share", "trace"):
+        for key in ("real_time_factor", "controller_share", "monitor_share", "trace"):
             info.pop(key)
         runs.append(info)
     assert runs[0] == runs[1] and len(runs[0]["trace_sha256"]) == 64
@@ -278,7 +278,7 @@ def test_a_dask_cluster_gives_the_same_runs_as_the_process_pool():
             remote = sweep(dante2(), runs, executor=client.get_executor())
             cli = run_gaitnet("sweep", "--scenario", "flat", "--seeds", "1", "--minutes", "0.15", "--json",
                               "--scheduler", cluster.scheduler_address)
-    volatile = ("real_time_factor", "controller_share")
+    volatile = ("real_time_factor", "controller_share", "monitor_share")
     strip = lambda r: {k: v for k, v in r.items() if k not in volatile}   # noqa: E731
     assert [strip(r) for r in remote] == [strip(r) for r in local]
     assert [r["trace_sha256"] for r in remote] == [r["trace_sha256"] for r in local]
@@ -298,3 +298,34 @@ def test_a_compound_plane_is_exactly_the_surface_its_height_function_describes()
             assert hit[0] == world.ground and abs(hit[3][2] - terrain.height(x, y)) < 1e-3
     finally:
         world.close()
+
+
+def test_posture_known_limit_pitch_holds_against_the_supporting_feet_but_not_the_ground_ahead():
+    """A known limit, stated: on the gravel pit the pitch against the plane of the supporting feet
+    (the paper's definition, what the controller estimates) leaves ±2° only in short transients
+    when a frame lands across a change of slope and the correction runs, while the pitch against
+    the plane under all eight feet leaves it for tens of seconds as the recovering frame passes
+    over the rut edges and the bench, which no supporting foot stands on yet."""
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    info = CoSimulation(dante2(), SCENARIOS["gravel-pit"]).run(300).as_dict()
+    truth = info["truth"]
+    assert info["tipped"] is None and info["truth_violations"] == [] and info["disagreements"] == []
+    support = truth["support_posture_out_of_band"]
+    assert support["longest_s"] < 6.0 and support["total_s"] < 0.1 * 300
+    assert truth["max_abs_pitch_deg"] > 4.0 and truth["posture_out_of_band"]["longest_s"] > 20.0
+
+
+def test_posture_at_rest_costs_posture_not_step_time_because_nothing_waits_for_a_correction():
+    """The paper moved posture into translation to shorten the step cycle; in this network no
+    behavior waits for a posture correction (raise_legs starts whatever posture is doing), so
+    holding posture at rest only cuts corrections short: the same steps in the same time, and no
+    better posture than correcting in translation."""
+    from network import dante2
+    from verify.cosim import SCENARIOS, CoSimulation
+    runs = {v: CoSimulation(dante2(v), SCENARIOS["slag-heap"]).run(300)
+            for v in ("posture-in-translation", "posture-at-rest")}
+    moving, resting = runs["posture-in-translation"], runs["posture-at-rest"]
+    assert moving.steps == resting.steps >= 3
+    assert abs(moving.step_period_s - resting.step_period_s) < 0.01 * moving.step_period_s
+    assert resting.truth["max_abs_support_pitch_deg"] >= moving.truth["max_abs_support_pitch_deg"] - 0.1

@@ -53,6 +53,20 @@ def test_a_recovering_leg_stays_recovering_until_commanded_down_and_loaded():
     assert m.read(0, 0.0, 0.0, 0.5).gap == 2                   # fallen deeper than 1.5 lifts: crumble
 
 
+def test_a_foot_whose_frame_is_being_raised_sheds_load_without_slipping():
+    """Measured on the gravel-pit ascent: as three legs of the inner frame rise, the fourth, still
+    down and not yet commanded up, drops from 500 N to 10–190 N. Read as a slip, the free foot never
+    raised it and the frame dragged it for 2.3 s; it is a leg down waiting for its own raise."""
+    m = SensingMap([0, 1, 2, 3], T, [[0, 1], [2, 3]])
+    m.commanded(1, up=True, down=False)
+    r = m.read(0, 10.0, 0.0, 0.0)
+    assert r.loaded and not m.recovering(0)
+    assert m.read(0, 0.0, 0.0, 0.1).gap == 1, "off the ground it is no longer waiting: the ground went"
+    assert m.read(2, 10.0, 0.0, 0.0).gap == 1, "a leg of the other frame losing its load slipped"
+    m.commanded(0, up=True, down=False)
+    assert m.read(0, 5.0, 0.0, 0.01).contact and m.recovering(0)
+
+
 def test_up_and_down_at_once_move_nothing_and_change_no_phase():
     m = SensingMap([0], T)
     m.commanded(0, True, True)

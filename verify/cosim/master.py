@@ -27,9 +27,10 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import random
 import time
 from dataclasses import dataclass, field, replace
+
+import numpy as np
 
 from network import Network
 from plant.framewalker import AbstractFramewalker
@@ -84,6 +85,15 @@ class CosimResult:
     stalled: str | None = None
     displacement_m: float = 0.0                             # straight-line, start to end, slides included
     controller_bumps: list[tuple[float, int, float]] = field(default_factory=list)   # sensed bump -> answer
+    monitor_seconds: float = 0.0    # wall time of the ground-truth monitors (controller_seconds excludes it)
+
+    @property
+    def wall_shares(self) -> dict[str, float]:
+        """Where the walk's wall time went: the physics, the controller with its sensing and
+        actuation, the ground-truth monitors."""
+        total = max(1e-9, self.physics_seconds + self.controller_seconds + self.monitor_seconds)
+        return {"physics": self.physics_seconds / total, "controller": self.controller_seconds / total,
+                "monitors": self.monitor_seconds / total}
 
     @property
     def speed_m_per_min(self) -> float:
@@ -124,8 +134,8 @@ class CosimResult:
                 "heading_change_deg": round(self.heading_change_deg, 2),
                 "tipped": self.tipped, "violations": self.violations,
                 "real_time_factor": round(self.real_time_factor, 1),
-                "controller_share": round(self.controller_seconds / max(1e-9, self.controller_seconds +
-                                                                       self.physics_seconds), 3),
+                "controller_share": round(self.wall_shares["controller"], 3),
+                "monitor_share": round(self.wall_shares["monitors"], 3),
                 "displacement_m": round(self.displacement_m, 3),
                 "slide_m": self.truth.get("slide_m"),
                 "stalled": self.stalled, "truth_violations": self.truth_violations,
@@ -163,11 +173,14 @@ class CoSimulation:
         terrain = replace(scenario.terrain, seed=scenario.terrain.seed + seed)
         self.robot = robot
         roll_target = self.model._param("roll", "target", default=0.0)
+        self.world_start_roll = roll_target if scenario.start == "level" else None
         self.world = PhysicalFramewalker(terrain, robot, gui=gui, physics_hz=physics_hz,
-                                         start_roll_deg=roll_target if scenario.start == "level" else None)
+                                         start_roll_deg=self.world_start_roll)
         # sensor noise as the scenario says, unless asked for (the default noise model) or not
         self.noise_model = (scenario.noise or NOISY) if noise else None if noise is False else scenario.noise
-        self.noise = random.Random(seed) if self.noise_model else None
+        # seeded standard normals drawn a second's worth at a time (one numpy call, not 18 a tick)
+        self.noise = np.random.default_rng(seed) if self.noise_model else None
+        self._normals: list[float] = []
         timings = self.model.timings()
         self.lift = timings["lift_height"]
         params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
@@ -186,9 +199,14 @@ class CoSimulation:
         ix = self.ts.index
         self.var = {name: ix[name] for name in ix}
         self.S = self.ts.variables[ix["frame.stroke"]].domain - 1
+        # the variables the sensing map writes, looked up once
+        self.leg_vars = [(leg, ix[f"leg.h[{leg}]"], ix[f"leg.gap[{leg}]"], ix[f"leg.bump[{leg}]"])
+                         for leg in network.robot.legs]
+        self.stroke_var = ix["frame.stroke"]
         self.raising: dict[int, float] = {}
         self.planted: set[int] = set()     # legs commanded down that found their load and now hold
-        self.sensing = SensingMap(self.legs, SensingThresholds(self.contact_force, self.bump_force, self.lift))
+        self.sensing = SensingMap(self.legs, SensingThresholds(self.contact_force, self.bump_force, self.lift),
+                                  [list(legs) for legs in network.robot.frames.values()])
         obs = self.ts.observables
 
         # every actuator command the master reads, evaluated in one call per tick
@@ -215,16 +233,18 @@ class CoSimulation:
         values = {}
         loaded = []
         self.bumped, self.in_contact = {}, {}
-        for leg in self.legs:
-            reading = self.sensing.read(leg, r.load[leg], r.lateral[leg], r.foot_height[leg])
-            if r.load[leg] > self.contact_force:
+        read, recovering, contact_force = self.sensing.read, self.sensing.recovering, self.contact_force
+        load, lateral, height = r.load, r.lateral, r.foot_height
+        for leg, h, gap, bump in self.leg_vars:
+            reading = read(leg, load[leg], lateral[leg], height[leg])
+            if load[leg] > contact_force:
                 loaded.append(leg)
-            values[self.var[f"leg.h[{leg}]"]] = reading.h
-            values[self.var[f"leg.gap[{leg}]"]] = reading.gap
-            values[self.var[f"leg.bump[{leg}]"]] = reading.bump
+            values[h] = reading.h
+            values[gap] = reading.gap
+            values[bump] = reading.bump
             self.bumped[leg] = bool(reading.bump)
-            self.in_contact[leg] = reading.contact and self.sensing.recovering(leg)
-        values[self.var["frame.stroke"]] = stroke_position(r.stroke, HALF_STEP, self.S)
+            self.in_contact[leg] = reading.contact and recovering(leg)
+        values[self.stroke_var] = stroke_position(r.stroke, HALF_STEP, self.S)
         if self.K:
             # the turn position moves in the abstract plant only when a turn completes
             if abs(r.turn - self.turn_inner) < 0.002:
@@ -321,8 +341,9 @@ class CoSimulation:
         heading = w.heading_deg()
         start = w.body_midpoint()
         self.pitch_at_step_start = w.sense().pitch_deg
+        self.first_run_step = w.steps     # the walk's first physics step (the stand comes before it)
         wall = time.perf_counter()
-        controller = physics = 0.0
+        controller = physics = monitoring = 0.0
         log = RunRecord(roll_target_deg=self.posture.s.roll_target_deg)
         s = self.posture.s
         truth = TruthMonitors(dict(self.network.robot.frames), w.mass * 9.81, tick, s.roll_target_deg,
@@ -336,7 +357,9 @@ class CoSimulation:
                 t0 = time.perf_counter()
                 now = k / SENSING_HZ
                 r = w.sense()
+                tm = time.perf_counter()
                 truth.update(now, w.ground_truth(r), r.extension)
+                monitoring += time.perf_counter() - tm
                 if truth.tipped or truth.stalled:
                     break
                 if self.noise is not None:
@@ -371,6 +394,7 @@ class CoSimulation:
                 physics += time.perf_counter() - t1
         except KeyboardInterrupt:
             interrupted = True
+        controller -= monitoring
         elapsed = time.perf_counter() - wall
         simulated = (k + 1) / SENSING_HZ if k >= 0 else 0.0
         limit = self.posture.s.max_pitch_correction_deg
@@ -386,7 +410,8 @@ class CoSimulation:
                              log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
                              w.heading_deg() - heading, account, truth.violations(),
                              self._disagreements(log, truth), truth.stalled,
-                             math.dist(w.body_midpoint(), start), log.bumps)
+                             math.dist(w.body_midpoint(), start), log.bumps, monitoring)
+        self.end_body = w.body_midpoint()
         w.close()
         return result
 
@@ -445,12 +470,15 @@ class CoSimulation:
             w.step()
 
     def _add_noise(self, r) -> None:
-        n, s = self.noise, self.noise_model
+        s = self.noise_model
+        if len(self._normals) < 2 * len(self.legs) + 2:
+            self._normals = self.noise.standard_normal((2 * len(self.legs) + 2) * SENSING_HZ).tolist()[::-1]
+        take = self._normals.pop
         for leg in self.legs:
-            r.load[leg] += n.gauss(0.0, s.load_n)
-            r.lateral[leg] = abs(r.lateral[leg] + n.gauss(0.0, s.lateral_n))
-        r.roll_deg += n.gauss(0.0, s.inclinometer_deg)
-        r.pitch_deg += n.gauss(0.0, s.inclinometer_deg)
+            r.load[leg] += take() * s.load_n
+            r.lateral[leg] = abs(r.lateral[leg] + take() * s.lateral_n)
+        r.roll_deg += take() * s.inclinometer_deg
+        r.pitch_deg += take() * s.inclinometer_deg
 
     def _sample(self, now: float, r) -> dict:
         return {"t": round(now, 3), "stroke": round(r.stroke, 4), "roll": round(r.roll_deg, 3),
@@ -469,7 +497,7 @@ def trace_text(network: Network, result: CosimResult) -> str:
     """A co-simulation run as JSON lines: a header, the 10 Hz samples, the events, the metrics.
 
     Two runs of the same scenario and seed give the same lines except the wall-clock
-    fields of the metrics (``real_time_factor``, ``controller_share``).
+    fields of the metrics (``real_time_factor``, ``controller_share``, ``monitor_share``).
     """
     lines = [json.dumps({"schema": TRACE_SCHEMA, "version": 1, "scenario": result.scenario, "seed": result.seed,
                          "network": network.name, "fingerprint": network.fingerprint(),

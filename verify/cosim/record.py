@@ -36,6 +36,7 @@ class RunRecord:
     sensed: list[list] = field(default_factory=list)   # [leg, from, until or None] of each sensed contact
     corrected_at: dict[str, float] = field(default_factory=lambda: {kind: -10.0 for kind in POSTURE})
     steps_seen: int = 0
+    _open_sensed: dict[int, list] = field(default_factory=dict)   # leg -> its interval still open
 
     def event(self, now: float, kind: str, words: str) -> None:
         self.events.append((round(now, 3), kind, words))
@@ -57,12 +58,15 @@ class RunRecord:
     def sensed_contacts(self, now: float, contact: dict[int, bool]) -> None:
         """The intervals in which the sensing map read a recovering leg in contact (bumped, or
         not yet clear of the ground): what the physics' contacts are compared with."""
+        open_ = self._open_sensed
         for leg, on in contact.items():
-            last = next((i for i in reversed(self.sensed) if i[0] == leg), None)
-            if on and (last is None or last[2] is not None):
-                self.sensed.append([leg, now, None])
-            elif not on and last is not None and last[2] is None:
-                last[2] = now
+            interval = open_.get(leg)
+            if on and interval is None:
+                open_[leg] = interval = [leg, now, None]
+                self.sensed.append(interval)
+            elif not on and interval is not None:
+                interval[2] = now
+                del open_[leg]
 
     def step(self, now: float, steps: int, place: tuple[float, float, float]) -> None:
         self.steps_seen = steps

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 GOLDEN_PATH = Path(__file__).with_name("data") / "cosim-goldens.json"
-VOLATILE = ("real_time_factor", "controller_share", "trace_sha256", "events", "interrupted")
+VOLATILE = ("real_time_factor", "controller_share", "monitor_share", "trace_sha256", "events", "interrupted")
 
 
 def runs() -> dict[str, float]:
@@ -42,6 +42,7 @@ TOLERANCES = (
     Tolerance("truth.static_stability.total_s", absolute=0.5),
     Tolerance("truth.max_abs_roll_deg", absolute=1.0),
     Tolerance("truth.max_abs_pitch_deg", absolute=1.0),
+    Tolerance("truth.max_abs_support_pitch_deg", absolute=1.0),
     Tolerance("truth.tip_margin_min_deg", absolute=2.0),
     Tolerance("truth.tip_warning_s", absolute=5.0),
 )

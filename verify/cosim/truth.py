@@ -18,6 +18,10 @@ threshold; a disagreement between the two sides is a finding either way.
   ``support_n``.
 * **posture band**: after the warm-up, roll (gravity-relative, minus the roll
   behavior's target) or pitch to the terrain beyond the behaviors' tolerances.
+  The pitch against the plane of the supporting feet alone (the paper's
+  definition, what the controller estimates) is reported beside it: the two
+  part while the moving frame passes a change of slope the supporting feet
+  do not stand on.
 * **tip-over margin**: the centre of mass projected along the net of gravity
   and the tether's pull onto the support polygon of the touching feet; the
   margin is the distance inside the polygon (m) and the smallest rotation
@@ -125,31 +129,37 @@ def tip_margin(com, points, force) -> tuple[float, float]:
     norm = math.sqrt(fx * fx + fy * fy + fz * fz)
     if norm < 1e-9 or not points:
         return (-math.inf, -90.0)
-    u = (fx / norm, fy / norm, fz / norm)
-    # a basis (e1, e2) of the plane perpendicular to u
-    a = (1.0, 0.0, 0.0) if abs(u[0]) < 0.9 else (0.0, 1.0, 0.0)
-    e1 = _unit(_cross(u, a))
-    e2 = _cross(u, e1)
-    flat = [(_dot(p, e1), _dot(p, e2)) for p in points]
-    c = (_dot(com, e1), _dot(com, e2))
-    depth = {p2: -_dot(tuple(cc - pp for cc, pp in zip(com, p3)), u) for p2, p3 in zip(flat, points)}
+    ux, uy, uz = fx / norm, fy / norm, fz / norm
+    # a basis (e1, e2) of the plane perpendicular to u: e1 = u × (X or Y), e2 = u × e1
+    ax, ay, az = (0.0, uz, -uy) if abs(ux) < 0.9 else (-uz, 0.0, ux)
+    an = math.sqrt(ax * ax + ay * ay + az * az)
+    ax, ay, az = ax / an, ay / an, az / an
+    bx, by, bz = uy * az - uz * ay, uz * ax - ux * az, ux * ay - uy * ax
+    mx, my, mz = com
+    cx, cy = mx * ax + my * ay + mz * az, mx * bx + my * by + mz * bz
+    # each point in the plane, with its depth below the centre of mass along u
+    flat = [(px * ax + py * ay + pz * az, px * bx + py * by + pz * bz,
+             (px - mx) * ux + (py - my) * uy + (pz - mz) * uz) for px, py, pz in points]
     hull = _hull(flat)
     if len(hull) < 3:
-        d = min(_segment_distance(c, hull[i], hull[(i + 1) % len(hull)]) for i in range(len(hull)))
-        h = max(1e-6, max(depth.values()))
+        d = min(_segment_distance((cx, cy), hull[i], hull[(i + 1) % len(hull)]) for i in range(len(hull)))
+        h = max(1e-6, max(p[2] for p in flat))
         return (-d, -math.degrees(math.atan2(d, h)))
-    margin_m, margin_deg = math.inf, 90.0
+    margin_m, angle_min = math.inf, math.inf
     for i in range(len(hull)):
-        p, q = hull[i], hull[(i + 1) % len(hull)]
+        p, q = hull[i - 1], hull[i]
         ex, ey = q[0] - p[0], q[1] - p[1]
         length = math.hypot(ex, ey)
         if length < 1e-9:
             continue
-        d = (ex * (c[1] - p[1]) - ey * (c[0] - p[0])) / length     # > 0 inside a counter-clockwise hull
-        h = max(1e-6, (depth[p] + depth[q]) / 2)
-        margin_m = min(margin_m, d)
-        margin_deg = min(margin_deg, math.degrees(math.atan2(d, h)))
-    return (margin_m, margin_deg)
+        d = (ex * (cy - p[1]) - ey * (cx - p[0])) / length     # > 0 inside a counter-clockwise hull
+        h = max(1e-6, (p[2] + q[2]) / 2)
+        if d < margin_m:
+            margin_m = d
+        angle = math.atan2(d, h)
+        if angle < angle_min:
+            angle_min = angle
+    return (margin_m, math.degrees(angle_min) if angle_min != math.inf else 90.0)
 
 
 class TruthMonitors:
@@ -167,6 +177,7 @@ class TruthMonitors:
         self.frame_safety = Episodes("frame-safety", g)
         self.static = Episodes("static-stability", g)
         self.posture = Episodes("posture outside the band", g)
+        self.support_posture = Episodes("posture outside the band, pitch against the supporting feet", g)
         self.low_clearance = Episodes("frame moved with a recovering foot skimming under the clearance", math.inf)
         self.below_warning = Episodes("tip-over margin under the warning", math.inf)
         self.contacts: list[Contact] = []
@@ -179,7 +190,7 @@ class TruthMonitors:
         self.tipped: str | None = None
         self.still_since = 0.0
         self.stalled: str | None = None
-        self.max_roll = self.max_pitch = 0.0
+        self.max_roll = self.max_pitch = self.max_support_pitch = 0.0
         self.max_tension = 0.0
         self.events: list[tuple[float, str, str]] = []
         self.slope_at = slope_at
@@ -249,7 +260,9 @@ class TruthMonitors:
             return
         roll, pitch = abs(s.roll_deg - self.roll_target), abs(s.terrain_pitch_deg)
         self.max_roll, self.max_pitch = max(self.max_roll, roll), max(self.max_pitch, pitch)
+        self.max_support_pitch = max(self.max_support_pitch, abs(s.support_pitch_deg))
         self.posture.update(now, roll > self.roll_tol or pitch > self.pitch_tol, self.dt)
+        self.support_posture.update(now, roll > self.roll_tol or abs(s.support_pitch_deg) > self.pitch_tol, self.dt)
 
     def _margin(self, now: float, s: Truth) -> None:
         t = self.t
@@ -258,7 +271,8 @@ class TruthMonitors:
         margin_m, margin_deg = tip_margin(s.com, [s.contacts[leg] for leg in standing], force)
         # the prediction: the margin each frame would leave if it alone carried the robot (the walk
         # raises the other frame next), for every frame standing on all its feet
-        alone = [tip_margin(s.com, [s.contacts[leg] for leg in legs], force)[1]
+        alone = [margin_deg if len(legs) == len(standing) else
+                 tip_margin(s.com, [s.contacts[leg] for leg in legs], force)[1]
                  for legs in self.frames.values() if all(leg in standing for leg in legs)]
         predicted = min(alone, default=margin_deg)
         if now < t.settle_s:
@@ -355,7 +369,9 @@ class TruthMonitors:
             "static_stability": self.static.as_dict(),
             "low_clearance": self.low_clearance.as_dict(),
             "posture_out_of_band": self.posture.as_dict(),
+            "support_posture_out_of_band": self.support_posture.as_dict(),
             "max_abs_roll_deg": round(self.max_roll, 2), "max_abs_pitch_deg": round(self.max_pitch, 2),
+            "max_abs_support_pitch_deg": round(self.max_support_pitch, 2),
             "tip_margin_min_deg": round(self.min_margin_deg, 2) if self.min_margin_at is not None else None,
             "tip_margin_min_m": round(self.min_margin_m, 3) if self.min_margin_at is not None else None,
             "tip_margin_min_at_s": round(self.min_margin_at, 3) if self.min_margin_at is not None else None,
@@ -371,22 +387,10 @@ class TruthMonitors:
         }
 
 
-def _dot(a, b) -> float:
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-def _cross(a, b) -> tuple[float, float, float]:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def _unit(a) -> tuple[float, float, float]:
-    n = math.sqrt(_dot(a, a))
-    return (a[0] / n, a[1] / n, a[2] / n)
-
-
-def _hull(points: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """The convex hull, counter-clockwise (Andrew's monotone chain); collinear points dropped."""
-    pts = sorted(set(points))
+def _hull(points: list[tuple[float, float, float]]) -> list[tuple[float, float, float]]:
+    """The convex hull of the points' first two coordinates, counter-clockwise (Andrew's monotone
+    chain); collinear and repeated points dropped, the third coordinate carried along."""
+    pts = sorted(points)
     if len(pts) <= 2:
         return pts
 
