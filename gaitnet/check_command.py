@@ -52,6 +52,9 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
                    help="write the first counterexample as a trace that gaitnet replay re-executes")
     p.add_argument("--promela", metavar="OUT.pml", help="also write the model as Promela for SPIN")
     p.add_argument("--plot", metavar="OUT.svg|png", help="draw the first counterexample as a timeline")
+    p.add_argument("--strict", action="store_true",
+                   help="exit 1 when a property is vacuous (its expression is a constant, or the situation it is "
+                        "about is never reached); without it a vacuous property is a warning")
     p.add_argument("--json", action="store_true", help="print the verdicts as JSON")
 
 
@@ -122,7 +125,7 @@ def run_check(args: argparse.Namespace) -> int:
         print(json.dumps(info, indent=2))
     else:
         _print(report, ts, network, options, counterexample_path)
-    if report.any_fails:
+    if report.any_fails or (args.strict and report.vacuous):
         return FAILS
     return HOLDS if report.complete else INCONCLUSIVE
 
@@ -130,7 +133,12 @@ def run_check(args: argparse.Namespace) -> int:
 def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str | None) -> dict:
     results = []
     for r in report.results:
-        entry = {"name": r.name, "holds": r.holds, "doc": r.doc}
+        entry = {"name": r.name, "verdict": r.verdict, "holds": None if r.vacuous else r.holds, "level": r.level,
+                 "doc": r.doc}
+        if r.vacuous:
+            entry["vacuous"] = r.vacuous
+        if r.antecedent_depth is not None:
+            entry["antecedent_reached_at_depth"] = r.antecedent_depth
         if r.note:
             entry["note"] = r.note
         if r.path is not None:
@@ -145,7 +153,8 @@ def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str 
     return {"properties": results, "states": report.states, "transitions": report.transitions,
             "seconds": round(report.seconds, 4), "states_per_second": round(report.states / max(report.seconds, 1e-9)),
             "depth": report.depth, "complete": report.complete, "stopped": report.reason,
-            "reductions": report.reductions, "options": options.as_dict(), "counterexample_trace": counterexample}
+            "reductions": report.reductions, "options": options.as_dict(), "counterexample_trace": counterexample,
+            "warnings": [f"{r.name} is vacuous: {r.vacuous}" for r in report.vacuous]}
 
 
 def _print(report: CheckReport, ts, network, options: CompileOptions, counterexample: str | None) -> None:
@@ -158,8 +167,11 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
     if not report.complete:
         print(f"  search incomplete: {report.reason}")
     for r in report.results:
-        verdict = {True: "holds", False: "FAILS", None: "not violated so far"}[r.holds]
+        verdict = {"holds": "holds", "fails": "FAILS", "undecided": "not violated so far",
+                   "vacuous": f"VACUOUS: {r.vacuous}"}[r.verdict]
         print(f"  {r.name:<18} {verdict}" + (f" ({r.note})" if r.note else ""))
+        if r.antecedent_depth is not None and r.verdict != "fails":
+            print(f"    its antecedent is reached at depth {r.antecedent_depth}")
         if r.worst_seconds is not None:
             print(f"    worst-case time from a bump to the leg clearing it: {r.worst_seconds:g} s "
                   f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")
@@ -171,5 +183,9 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
                 print(f"    {k:>4}. {describe_step(ts, command, before, state)}{mark}")
     if counterexample:
         print(f"  counterexample trace {counterexample}; re-execute it with: gaitnet replay {counterexample}")
+    if report.vacuous:
+        names = ", ".join(r.name for r in report.vacuous)
+        print(f"  warning: {names} {'is' if len(report.vacuous) == 1 else 'are'} vacuous on this network: "
+              f"{'it says' if len(report.vacuous) == 1 else 'they say'} nothing about it (--strict makes this exit 1)")
     if getattr(_print, "plot", None):
         print(f"  timeline {_print.plot}")

@@ -38,6 +38,7 @@ h1 { margin-bottom: 0.2em; } h2 { border-bottom: 1px solid #ccc; padding-bottom:
 table { border-collapse: collapse; margin: 0.8em 0; font-size: 0.9em; }
 td, th { border: 1px solid #ccc; padding: 0.3em 0.6em; text-align: left; vertical-align: top; }
 td.holds { background: #e8f5e9; } td.fails { background: #ffebee; font-weight: bold; } td.open { background: #fff8e1; }
+td.vacuous { background: #eceff1; font-style: italic; }
 img { max-width: 100%; border: 1px solid #eee; } .note { color: #555; font-size: 0.9em; }
 """
 
@@ -50,6 +51,8 @@ LOADED_SCRIPT = ("<script>window.addEventListener('load', function () {"
 
 
 def _cell_class(text: str) -> str:
+    if text.startswith("vacuous"):
+        return "vacuous"       # says nothing about this network: never shown as holding
     return "holds" if text.startswith("holds") else "fails" if text.startswith("fails") else "open"
 
 

@@ -70,8 +70,10 @@ def _json(report: TimedReport, ts, options: CompileOptions, trace: str | None, p
     for r in report.results:
         entry = {"name": r.name, "doc": r.doc, "how": r.how}
         if r.kind == "property":
-            entry["holds"] = r.holds
-            entry["verdict"] = {True: "holds", False: "fails", None: "undecided"}[r.holds]
+            entry["holds"] = None if r.vacuous else r.holds
+            entry["verdict"] = r.verdict
+            if r.vacuous:
+                entry["vacuous"] = r.vacuous
             if r.run is not None:
                 entry["counterexample"] = _commands(ts, r)
                 entry["counterexample_seconds"] = round(r.run.end / tps, 6)
@@ -113,8 +115,8 @@ def _print(report: TimedReport, ts, network: Network, options: CompileOptions, t
     for r in report.results:
         if r.kind != "property":
             continue
-        verdict = {True: "holds", False: "FAILS", None: "undecided"}[r.holds]
-        print(f"  {r.name:<19} {verdict:<9} {r.how}")
+        verdict = {"holds": "holds", "fails": "FAILS", "undecided": "undecided", "vacuous": "VACUOUS"}[r.verdict]
+        print(f"  {r.name:<19} {verdict:<9} {r.vacuous or r.how}")
         if r.run is not None:
             what = "a timed run" + (" whose last steps repeat forever" if r.loop_start is not None else "")
             print(f"    {what}, {len(r.run.commands)} steps, {r.run.end / tps:g} s:")

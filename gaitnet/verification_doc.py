@@ -21,7 +21,7 @@ from plant import AbstractFramewalker
 from semantics.compile import CompileOptions, compile_network
 from semantics.engine import step_commands
 from verify.checker import Limits, check
-from verify.mutation import mutants, with_params
+from verify.mutation import mutants
 from verify.properties import DEFAULT, LIBRARY, library_property
 from verify.symmetry import leg_symmetry
 
@@ -29,9 +29,13 @@ from .plots import plot_path
 
 KINDS = ("slip", "bump", "crumble")
 MEANING = {
-    "frame-safety": "the body never moves while a reflex has a reason to pause it",
+    "physical-frame-safety": "the body is never driven on a foot that does not carry it, nor with a moving foot on "
+                             "the ground (physical: the plant's variables and the actuator commands)",
+    "physical-leg-exclusion": "no leg is ever told to go up and down at once (physical)",
+    "frame-safety": "the controller never drives the body while a reflex has a reason to pause it "
+                    "(controller-level: what the controller believes)",
     "leg-exclusion": "a leg is never driven by its stand and its step behaviors at once",
-    "static-stability": "one frame always stands on all its legs",
+    "static-stability": "one frame always stands on all its legs (physical)",
     "gait-order": "the walk cycle passes one phase at a time, alternating frames",
     "no-deadlock": "the controller and plant can always move",
     "walk-liveness": "the robot keeps completing steps (weak fairness, finitely many faults)",
@@ -88,7 +92,9 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
                 raise KeyboardInterrupt   # the checker kept its partial search; the grid stops here
             log(f"  {links} links, {faults} faults: {report.states:,} states, {time.perf_counter() - start:.1f} s")
             for r in report.results:
-                if r.holds is True:
+                if r.verdict == "vacuous":
+                    text = f"vacuous: {r.vacuous}"
+                elif r.holds is True:
                     text = "holds" + (f" (worst {r.worst_seconds:g} s)" if r.worst_seconds is not None else "")
                 elif r.holds is False:
                     text = f"fails ({r.depth} steps)"
@@ -130,7 +136,7 @@ def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
         tps = ts.ticks_per_second
         for r in report.results:
             if r.kind == "property" and r.name in cells:
-                text = {True: "holds", False: "fails", None: "undecided"}[r.holds]
+                text = r.verdict
                 if r.run is not None:
                     text += f" ({len(r.run.commands)} steps, {r.run.end / tps:.3f} s)"
                 cells[r.name].append(text)
@@ -164,6 +170,14 @@ def timed_table(log, budgets=(0, 1, 2)) -> list[str]:
     return rows
 
 
+def turning_table(out: Path, log) -> list[str]:
+    columns, cells, _ = verdict_grid(dante2("turning"), out, "images/turning", 0, log, modes=("atomic",))
+    rows = ["| property | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
+    for name in DEFAULT:
+        rows.append(f"| `{name}` | " + " | ".join(t.replace("fails", "**fails**") for t in cells[name]) + " |")
+    return rows
+
+
 def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[str]]:
     columns, cells, drawn = verdict_grid(dante2(), out, "images", delayed_states, log)
     rows = ["| property | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
@@ -177,7 +191,7 @@ def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[
 
 
 def mutation_table(log) -> list[str]:
-    base = with_params(dante2(), "turn_frame", turn=5.0)
+    base = dante2("turning")
     names = [n for n in DEFAULT]
     start = time.perf_counter()
     results = mutants(base, lambda n: system(n, "atomic", 1), names, step_commands)
@@ -205,11 +219,13 @@ def main(argv=None) -> int:
     log = lambda text: print(text, file=sys.stderr)
     log("verdicts:")
     table, figures = verdict_table(out, args.delayed_states, log)
+    log("turning:")
+    turning = turning_table(out, log)
     log("timed verdicts:")
     timed = timed_table(log)
     log("mutations:")
     mutations = mutation_table(log)
-    meaning = [f"| `{n}` | {LIBRARY[n][0]} | {MEANING[n]} |" for n in DEFAULT]
+    meaning = [f"| `{n}` | {LIBRARY[n].doc} | {MEANING[n]} |" for n in DEFAULT]
     text = "\n".join([
         "# What the Dante II design guarantees",
         "",
@@ -231,16 +247,28 @@ def main(argv=None) -> int:
         "",
         *table,
         "",
-        "**Reading it.** With atomic links the paper's wiring guarantees frame-safety, leg-exclusion,",
-        "static-stability, deadlock freedom, the walk's liveness and an immediate bump response for every",
-        "budget checked: the reflexes pause the body in the very state that gives them a reason to. It does",
-        "not guarantee the clean order of the walk cycle (see gait-order below). With delayed links the",
+        "**Reading it.** With atomic links the paper's wiring guarantees, in the robot's own terms",
+        "(physical-frame-safety, physical-leg-exclusion, static-stability: plant variables and actuator",
+        "commands only), that the body is never driven on a foot that does not carry it nor with a moving",
+        "foot on the ground, straight and turning (the turning table below), for every budget checked; and",
+        "in the controller's terms frame-safety, leg-exclusion, deadlock freedom, the walk's liveness and an",
+        "immediate bump response: the reflexes pause the body in the very state that gives them a reason to.",
+        "A *vacuous* cell says nothing: bump-response with no fault budget, where no leg is ever bumped. The",
+        "wiring does not guarantee the clean order of the walk cycle (see gait-order below), and deadlock",
+        "freedom ends at four faults (docs/properties.md). With delayed links the",
         "guarantees that rest on an inhibition arriving in time are lost: leg-exclusion fails with no fault at",
         "all, for one latency, in a run that is also possible in real time; frame-safety fails too, but the",
         "counterexample the untimed search finds needs a signal slower than a leg motion (see below). Under",
         "real timing the drive runs for one latency after a slip before contact_foot's inhibition arrives",
         "(`tests/semantics/test_walk.py`). What the design does guarantee under delayed links is the",
         "atomic-link property up to the latency; the timed check below states and decides exactly that.",
+        "",
+        "## Turning",
+        "",
+        "The same checks of the `turning` variant (turn_frame turns 5° a step, so the turn drive runs and",
+        "every inhibit into turn_frame matters), atomic links:",
+        "",
+        *turning,
         "",
         "## Timed verdicts",
         "",

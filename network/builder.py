@@ -13,6 +13,7 @@ builder validates the whole network at ``build()``, so order does not matter.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Iterable, Mapping
 
 from .catalog import BUILTIN_TYPES
@@ -55,6 +56,14 @@ class NetworkBuilder:
 
     def behavior(self, name: str, type: str, leg: int | None = None, **params: float) -> "NetworkBuilder":
         return self._add(Node(name, NodeKind.BEHAVIOR, type, leg, params))
+
+    def set_params(self, name: str, **params: float) -> "NetworkBuilder":
+        """Change parameters of a behavior already added (a variant's different setting)."""
+        node = self._nodes.get(name)
+        if node is None:
+            raise ValidationError("no such behavior", entry=f"node {name}", fix="add the behavior first")
+        self._nodes[name] = replace(node, params={**dict(node.params), **params})
+        return self
 
     def sensor(self, name: str, type: str, leg: int | None = None) -> "NetworkBuilder":
         return self._add(Node(name, NodeKind.SENSOR, type, leg))

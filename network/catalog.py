@@ -46,7 +46,7 @@ ACTUATOR_TYPES = (
 
 BEHAVIOR_TYPES = (
     NodeType(
-        name="contact_foot", kind=NodeKind.BEHAVIOR, layer="stand", per_leg=True,
+        name="contact_foot", kind=NodeKind.BEHAVIOR, role="stance-reflex", layer="stand", per_leg=True,
         doc="Keeps the foot on the terrain: lowers it whenever no vertical force is sensed.",
         outputs=(OutputPort("lowering", (IN,), LEVEL,
                             "asserted while lowering the foot; pauses body motion"),),
@@ -58,7 +58,7 @@ BEHAVIOR_TYPES = (
         ),
     ),
     NodeType(
-        name="free_foot", kind=NodeKind.BEHAVIOR, layer="step", per_leg=True,
+        name="free_foot", kind=NodeKind.BEHAVIOR, role="step-reflex", layer="step", per_leg=True,
         doc="Keeps the foot out of contact: raises the leg on vertical or lateral contact.",
         outputs=(
             OutputPort("freeing", (IN,), LEVEL,
@@ -78,7 +78,7 @@ BEHAVIOR_TYPES = (
         ),
     ),
     NodeType(
-        name="raise_legs", kind=NodeKind.BEHAVIOR, layer="walk",
+        name="raise_legs", kind=NodeKind.BEHAVIOR, role="raise", layer="walk",
         doc="Lifts one frame's group of legs, then starts the body motion.",
         outputs=(
             OutputPort("free", (EX,), PULSE, "engages the four free_foot of the recovering frame"),
@@ -87,7 +87,7 @@ BEHAVIOR_TYPES = (
         accepts=BOTH, senses=("load_cell", "leg_encoder"),
     ),
     NodeType(
-        name="move_frame", kind=NodeKind.BEHAVIOR, layer="walk",
+        name="move_frame", kind=NodeKind.BEHAVIOR, role="frame-drive", layer="walk",
         doc="Translates the frames relative to each other along Y by one stroke.",
         outputs=(OutputPort("done", (EX,), PULSE, "the stroke is complete"),),
         accepts=BOTH, senses=("stroke_encoder", "tether_tension"), commands=("drive", "winch"),
@@ -98,7 +98,7 @@ BEHAVIOR_TYPES = (
         ),
     ),
     NodeType(
-        name="turn_frame", kind=NodeKind.BEHAVIOR, layer="walk",
+        name="turn_frame", kind=NodeKind.BEHAVIOR, role="turn-drive", layer="walk",
         doc="Turns the frames relative to each other about Z.",
         outputs=(OutputPort("done", (EX,), PULSE, "the turn is complete"),),
         accepts=BOTH, senses=("turn_encoder",), commands=("turn_drive",),
@@ -108,7 +108,7 @@ BEHAVIOR_TYPES = (
         ),
     ),
     NodeType(
-        name="lower_legs", kind=NodeKind.BEHAVIOR, layer="walk",
+        name="lower_legs", kind=NodeKind.BEHAVIOR, role="lower", layer="walk",
         doc="Releases the recovering frame's free feet so they are placed back on the ground.",
         outputs=(
             OutputPort("release", (IN,), PULSE, "disengages the free_foot of the recovered frame"),
@@ -117,7 +117,7 @@ BEHAVIOR_TYPES = (
         accepts=BOTH, senses=("load_cell", "leg_encoder", "stroke_encoder", "turn_encoder"),
     ),
     NodeType(
-        name="sit_still", kind=NodeKind.BEHAVIOR, layer="walk",
+        name="sit_still", kind=NodeKind.BEHAVIOR, role="sit", layer="walk",
         doc="Holds the body still on eight feet for image and data capture.",
         outputs=(OutputPort("done", (EX,), PULSE, "the pause is over: start the next step"),),
         accepts=BOTH,

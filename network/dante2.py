@@ -105,6 +105,8 @@ VARIANTS: dict[str, tuple[str, Callable[[NetworkBuilder], None]]] = {
                                "also while the body translates", lambda b: None),
     "posture-at-rest": ("the original design: roll, pitch and clearance act only while all "
                         "eight legs support", _posture_at_rest),
+    "turning": ("the final design turning 5° a step, so that the turn drive runs and every link into "
+                "turn_frame matters (the checker's turning case)", lambda b: b.set_params("turn_frame", turn=5.0)),
 }
 
 

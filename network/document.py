@@ -17,7 +17,7 @@ from .catalog import BUILTIN_TYPES
 from .errors import SchemaError
 from .graph import Link, Network, Node, Robot
 from .kinds import LinkKind, NodeKind, SignalMode, choices
-from .types import NodeType, OutputPort, Parameter
+from .types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
 from .validate import validate
 
 FORMAT_VERSION = 1
@@ -33,7 +33,7 @@ TIMING_KEYS = ("latency", "links")
 TIMING_LINK_KEYS = ("from", "to", "signal", "latency")
 NODE_KEYS = ("name", "type", "leg", "params")
 LINK_KEYS = ("from", "to", "kind", "signal")
-TYPE_KEYS = ("name", "kind", "doc", "layer", "per_leg", "accepts", "outputs", "senses",
+TYPE_KEYS = ("name", "kind", "doc", "layer", "role", "per_leg", "accepts", "outputs", "senses",
              "commands", "parameters", "machine")
 PORT_KEYS = ("name", "kinds", "mode", "doc")
 PARAM_KEYS = ("name", "default", "unit", "min", "max", "doc")
@@ -151,10 +151,31 @@ def _parse_type(raw: Any, entry: str) -> NodeType:
     per_leg = raw.get("per_leg", False)
     if not isinstance(per_leg, bool):
         raise SchemaError("'per_leg' must be true or false", entry=entry, fix="write per_leg: true")
+    role = _role(raw.get("role", ""), kind, per_leg, outputs, entry)
     return NodeType(name=name, kind=kind, doc=str(raw.get("doc", "")), layer=str(raw.get("layer", "")),
                     outputs=tuple(outputs), accepts=accepts if kind == NodeKind.BEHAVIOR else (),
                     senses=names("senses"), commands=names("commands"), parameters=tuple(params),
-                    per_leg=per_leg, machine=raw.get("machine"))
+                    per_leg=per_leg, machine=raw.get("machine"), role=role)
+
+
+def _role(raw: Any, kind: NodeKind, per_leg: bool, outputs: list[OutputPort], entry: str) -> str:
+    """A behavior type's role (``network.types.ROLES``), with what the role needs of the type."""
+    if raw in ("", None):
+        return ""
+    if not isinstance(raw, str) or raw not in ROLES:
+        hint = _suggest(str(raw), tuple(ROLES))
+        raise SchemaError(f"unknown role '{raw}'", entry=f"{entry}.role",
+                          fix=hint or f"use one of: {', '.join(ROLES)} (or leave the role out)")
+    if kind != NodeKind.BEHAVIOR:
+        raise SchemaError("only behavior types play a role", entry=f"{entry}.role", fix="delete the role")
+    if raw in PER_LEG_ROLES and not per_leg:
+        raise SchemaError(f"the role '{raw}' is one leg's", entry=f"{entry}.role",
+                          fix="add per_leg: true, or leave the role out")
+    if raw == "step-reflex" and not any(p.name == "freeing" and p.mode == SignalMode.LEVEL for p in outputs):
+        raise SchemaError("a step reflex asserts a level output 'freeing' while it raises its leg off a contact",
+                          entry=f"{entry}.role",
+                          fix="add an output {name: freeing, kinds: [inhibit], mode: level}, or leave the role out")
+    return raw
 
 
 def _type_to_document(t: NodeType) -> dict:
@@ -163,6 +184,8 @@ def _type_to_document(t: NodeType) -> dict:
         doc["doc"] = t.doc
     if t.layer:
         doc["layer"] = t.layer
+    if t.role:
+        doc["role"] = t.role
     if t.per_leg:
         doc["per_leg"] = True
     if t.kind == NodeKind.BEHAVIOR:

@@ -20,6 +20,22 @@ from typing import Any
 from .kinds import LinkKind, NodeKind, SignalMode
 
 
+# The parts a behavior can play that the controller-level properties ask for (verify/properties.py).
+# A property finds its behaviors by role, never by type name, so a network's own types are checked
+# as strictly as the built-in ones once they say what they are; the physical properties need none.
+ROLES: dict[str, str] = {
+    "stance-reflex": "keeps one leg's foot on the ground and loaded (Dante II: contact_foot)",
+    "step-reflex": "keeps one recovering leg's foot off the terrain; its output 'freeing' is asserted while it "
+                   "raises the leg off a contact (Dante II: free_foot)",
+    "raise": "lifts one frame's legs, then starts the body motion (Dante II: raise_legs)",
+    "frame-drive": "translates the frames relative to each other (Dante II: move_frame)",
+    "turn-drive": "turns the frames relative to each other (Dante II: turn_frame)",
+    "lower": "places the recovering frame back on the ground (Dante II: lower_legs)",
+    "sit": "holds the body still on every foot between steps (Dante II: sit_still)",
+}
+PER_LEG_ROLES = ("stance-reflex", "step-reflex")
+
+
 @dataclass(frozen=True)
 class Parameter:
     """A tunable sensitivity or action size, with the range a supervisor may set."""
@@ -63,6 +79,7 @@ class NodeType:
     parameters: tuple[Parameter, ...] = ()
     per_leg: bool = False
     machine: Any = None  # a behavior machine table, interpreted by the semantics layer
+    role: str = ""       # the part it plays in the walk, for the properties that need one (ROLES)
 
     def output(self, name: str) -> OutputPort | None:
         for port in self.outputs:

@@ -25,9 +25,19 @@ from typing import Callable
 from .errors import ConditionError
 from .expr import FALSE, TRUE, Const, Expr, and_, arith, cmp, not_, or_
 
-TOKEN = re.compile(r"\s*(?:(?P<int>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_.]*(?:\[\d+\])?)"
+# a name: dotted parts, each may carry one index (leg.h[3], asserts.free_foot[0].freeing)
+NAME = r"[A-Za-z_][A-Za-z0-9_]*(?:\[\d+\])?(?:\.[A-Za-z_][A-Za-z0-9_]*(?:\[\d+\])?)*"
+TOKEN = re.compile(r"\s*(?:(?P<int>\d+)|(?P<name>" + NAME + r")"
                    r"|(?P<op>==|!=|<=|>=|<|>|\+|-|\(|\)|,))")
 KEYWORDS = ("and", "or", "not", "true", "false")
+_WHOLE_NAME = re.compile(NAME + r"\Z")
+
+
+def is_name(text: str) -> bool:
+    """Whether ``text`` is one name of the condition language (what ``--invariant`` can refer to)."""
+    return bool(_WHOLE_NAME.match(text)) and text not in KEYWORDS
+
+
 MAX_LENGTH = 2000
 
 Resolver = Callable[[str, tuple[str, ...]], Expr]

@@ -34,6 +34,15 @@ class Limits:
     timeout: float | None = None
 
 
+def verdict(holds: bool | None, vacuous: str | None) -> str:
+    """fails, vacuous, holds or undecided: a vacuous property is never reported as holding."""
+    if holds is False:
+        return "fails"
+    if vacuous is not None:
+        return "vacuous"
+    return "holds" if holds else "undecided"
+
+
 @dataclass
 class PropertyResult:
     name: str
@@ -44,10 +53,17 @@ class PropertyResult:
     worst_seconds: float | None = None       # response: the worst-case time (as UPPAAL's sup)
     witness: list[tuple[int | None, tuple[int, ...]]] | None = None  # response: a run attaining it
     note: str = ""                           # why a verdict is missing, where it is
+    vacuous: str | None = None               # why the property says nothing about this network
+    antecedent_depth: int | None = None      # the first depth at which its antecedent held
+    level: str = ""                          # physical, controller or structural
 
     @property
     def depth(self) -> int | None:
         return None if self.path is None else len(self.path) - 1
+
+    @property
+    def verdict(self) -> str:
+        return verdict(self.holds, self.vacuous)
 
 
 @dataclass
@@ -68,6 +84,14 @@ class CheckReport:
     @property
     def any_fails(self) -> bool:
         return any(r.holds is False for r in self.results)
+
+    @property
+    def all_fail(self) -> bool:
+        return all(r.holds is False for r in self.results)
+
+    @property
+    def vacuous(self) -> list[PropertyResult]:
+        return [r for r in self.results if r.verdict == "vacuous"]
 
 
 def _rss_mb() -> float:
@@ -110,6 +134,10 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
     liveness = [i for i, p in enumerate(properties) if p.kind == "liveness"]
     response = [i for i, p in enumerate(properties) if p.kind == "response"]
+    # each property's antecedent, watched until some state satisfies it (then its depth is kept)
+    watching = {i: guard_function(p.antecedent, f"{p.name} antecedent") for i, p in enumerate(properties)
+                if p.antecedent is not None and p.constant_reason() is None}
+    reached: dict[int, int] = {}
     bump_vars = [i for i, v in enumerate(ts.variables) if v.name.startswith("leg.bump[")]
     first_bump: list[tuple[int, ...]] = []
     failed: dict[int, tuple[int, ...]] = {}
@@ -122,14 +150,19 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     successors = ts.successors
     wanted = len(properties) - len(liveness)
 
-    def look(state: tuple[int, ...]) -> None:
+    def look(state: tuple[int, ...], depth: int) -> None:
         for i, inv in invariants:
             if i not in failed and not inv(state):
                 failed[i] = state
         if response and not first_bump and any(state[v] for v in bump_vars):
             first_bump.append(state)
+        if watching:
+            for i, holds in list(watching.items()):
+                if holds(state):
+                    reached[i] = depth
+                    del watching[i]
 
-    look(initial)
+    look(initial, 0)
     try:
         while frontier:
             if wanted and len(failed) == wanted and not liveness:
@@ -150,8 +183,8 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
                 if nxt not in parents:
                     parents[nxt] = (state, command, d + 1)
                     frontier.append(nxt)
-                    if invariants:
-                        look(nxt)
+                    if invariants or watching:
+                        look(nxt, d + 1)
             n = len(parents)
             if n & 1023 == 0:
                 progress.update(n, depth)
@@ -191,16 +224,33 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     results = []
     for i, prop in enumerate(properties):
         if i in liveness:
-            results.append(_liveness(ts, prop, step_commands or set(), limits, exhausted))
+            result = _liveness(ts, prop, step_commands or set(), limits, exhausted)
         elif i in failed:
-            results.append(PropertyResult(prop.name, prop.doc, False, path_to(failed[i])))
+            result = PropertyResult(prop.name, prop.doc, False, path_to(failed[i]))
         else:
             result = PropertyResult(prop.name, prop.doc, True if exhausted else None)
             if i in response and result.holds:
                 _worst_bump_response(ts, result, path_to(first_bump[0]) if first_bump else None)
-            results.append(result)
+        result.level = prop.level
+        result.antecedent_depth = reached.get(i)
+        if result.holds is not False:
+            result.vacuous = vacuity(prop, i in reached, exhausted)
+            if result.vacuous is None and prop.antecedent is not None and i not in reached:
+                result.note = result.note or "its antecedent is not reached so far"
+        results.append(result)
     return CheckReport(results, len(parents), transitions, seconds, depth,
                        complete and not frontier, reason, [symmetry.describe()] if symmetry is not None else [])
+
+
+def vacuity(prop: Property, antecedent_reached: bool, exhausted: bool) -> str | None:
+    """Why ``prop`` says nothing about this network, or None: its expression is a constant, or
+    (after an exhaustive search) no reachable state meets the situation it is about."""
+    reason = prop.constant_reason()
+    if reason is not None:
+        return reason
+    if prop.antecedent is not None and exhausted and not antecedent_reached:
+        return "its antecedent holds in no reachable state" + (f" ({prop.needs}?)" if prop.needs else "")
+    return None
 
 
 def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], limits: Limits,

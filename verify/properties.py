@@ -20,21 +20,41 @@ from dataclasses import dataclass
 from typing import Callable
 
 from network import Network
-from semantics.condition import parse_condition
+from semantics.condition import is_name, parse_condition
 from semantics.errors import SemanticsError
-from semantics.expr import FALSE, Expr, Var, and_, any_of, eq, not_, or_
+from network.kinds import NodeKind
+from semantics.expr import FALSE, Const, Expr, Var, and_, any_of, cmp, eq, not_, or_
 from semantics.system import TransitionSystem
 
 
 @dataclass(frozen=True)
 class Property:
-    """An invariant (``expr`` must hold in every reachable state), or a structural check."""
+    """An invariant (``expr`` must hold in every reachable state), or a structural check.
+
+    ``antecedent`` is the situation the property is about (the frame commanded to move, a
+    leg bumped, a leg raised): a property whose antecedent is never reached, or whose
+    expression folds to a constant, is *vacuous*, a verdict of its own, never "holds".
+    ``level`` says what it speaks of: ``physical`` properties read only the plant's
+    variables and the actuator commands; ``controller`` ones also read the behaviors'
+    states and signals, so they state what the controller believes.
+    """
 
     name: str
     doc: str
     expr: Expr | None = None       # None for structural properties (no-deadlock, walk-liveness)
     symmetric: bool = True         # invariant under swapping legs within a frame and the frames
     kind: str = "invariant"        # invariant, deadlock, liveness or response
+    antecedent: Expr | None = None
+    level: str = "controller"      # physical, controller or structural
+    needs: str = ""                # what the network must have for the property to say anything
+
+    def constant_reason(self) -> str | None:
+        """Why the property is vacuous before any search, or None: its expression is a constant."""
+        if self.expr is None or not isinstance(self.expr, Const):
+            return None
+        if self.expr.value:
+            return "its expression is the constant true" + (f": {self.needs}" if self.needs else "")
+        return None
 
 
 class PropertyError(SemanticsError):
@@ -50,20 +70,75 @@ def _obs(ts: TransitionSystem, name: str) -> Expr:
     return FALSE
 
 
-def _behaviors(network: Network, type_name: str) -> list:
-    return [b for b in network.behaviors() if b.type == type_name]
+def _behaviors(network: Network, role: str) -> list:
+    """The behaviors whose type plays ``role`` (``network.types.ROLES``), in the network's order."""
+    return [b for b in network.behaviors() if network.type_of(b.name).role == role]
 
 
-def body_motion(ts: TransitionSystem) -> Expr:
-    """Some behavior commands the drive or the turn drive to move a frame."""
-    return any_of(e for n, e in ts.observables.items()
-                  if n.startswith(("commands.drive.advance_", "commands.turn_drive.advance_")))
+def _actuators(network: Network, *types: str, leg: int | None = None) -> list:
+    return [a for a in network.nodes(NodeKind.ACTUATOR) if network.type_of(a.name).name in types
+            and (leg is None or a.leg == leg)]
 
 
-def frame_safety(network: Network, ts: TransitionSystem) -> Expr:
-    motion = body_motion(ts)
+# --- the plant's vocabulary: actuator commands and the abstract framewalker's variables ----------
+def frame_motion(network: Network, ts: TransitionSystem, frame: str) -> Expr:
+    """The drive or the turn drive is commanded to move ``frame`` and can (actuators found by their
+    type): a drive held against the end of its travel moves nothing, as the plant's own guard says."""
+    frames = list(network.robot.frames)
+    moving = []
+    for kind, variable in (("drive", "frame.stroke"), ("turn_drive", "frame.turn")):
+        var = ts.index.get(variable)
+        if var is None:
+            continue
+        end = ts.variables[var].domain - 1 if frame == frames[0] else 0
+        if ts.variables[var].domain == 1:
+            continue                                 # no travel at all (the turn of a straight walk)
+        free = not_(eq(Var(var, variable), end))
+        moving += [and_(_obs(ts, f"commands.{a.name}.advance_{frame}"), free) for a in _actuators(network, kind)]
+    return any_of(moving)
+
+
+def body_motion(network: Network, ts: TransitionSystem) -> Expr:
+    """Some frame is commanded to move or turn."""
+    return any_of(frame_motion(network, ts, f) for f in network.robot.frames)
+
+
+def _servo(network: Network, ts: TransitionSystem, leg: int, word: str) -> Expr:
+    return any_of(_obs(ts, f"commands.{a.name}.{word}") for a in _actuators(network, "leg_servo", leg=leg))
+
+
+def physical_frame_safety(network: Network, ts: TransitionSystem) -> Expr:
+    """No frame is commanded to move while a leg of another (supporting) frame is not loaded, or
+    while a leg of the moving frame is in contact or bumped. Plant variables and commands only."""
+    frames = network.robot.frames
     hazards = []
-    for ff in _behaviors(network, "free_foot"):
+    for frame, legs in frames.items():
+        support = [leg for other, ls in frames.items() if other != frame for leg in ls]
+        bad = or_(*(not_(_obs(ts, f"loaded[{leg}]")) for leg in support),
+                  *(_obs(ts, f"contact[{leg}]") for leg in legs))
+        hazards.append(and_(frame_motion(network, ts, frame), bad))
+    return not_(any_of(hazards))
+
+
+def physical_leg_exclusion(network: Network, ts: TransitionSystem) -> Expr:
+    """No leg's servo is commanded up and down at once."""
+    return and_(*(not_(and_(_servo(network, ts, leg, "up"), _servo(network, ts, leg, "down")))
+                  for leg in network.robot.legs))
+
+
+def _any_servo(network: Network, ts: TransitionSystem, word: str) -> Expr:
+    return any_of(_servo(network, ts, leg, word) for leg in network.robot.legs)
+
+
+def _any_raised(network: Network, ts: TransitionSystem) -> Expr:
+    return any_of(cmp(">", _obs(ts, f"leg.h[{leg}]"), Const(0)) for leg in network.robot.legs)
+
+
+# --- the controller's vocabulary: behaviors found by their role ------------------------------------
+def frame_safety(network: Network, ts: TransitionSystem) -> Expr:
+    motion = body_motion(network, ts)
+    hazards = []
+    for ff in _behaviors(network, "step-reflex"):
         leg = ff.leg
         supporting_unloaded = and_(not_(_obs(ts, f"exhibits.{ff.name}")), not_(_obs(ts, f"loaded[{leg}]")))
         hazards.append(or_(supporting_unloaded, _obs(ts, f"asserts.{ff.name}.freeing")))
@@ -72,8 +147,8 @@ def frame_safety(network: Network, ts: TransitionSystem) -> Expr:
 
 def leg_exclusion(network: Network, ts: TransitionSystem) -> Expr:
     clauses = []
-    for ff in _behaviors(network, "free_foot"):
-        for cf in _behaviors(network, "contact_foot"):
+    for ff in _behaviors(network, "step-reflex"):
+        for cf in _behaviors(network, "stance-reflex"):
             if cf.leg == ff.leg:
                 clauses.append(not_(and_(_obs(ts, f"exhibits.{cf.name}"), _obs(ts, f"exhibits.{ff.name}"))))
     return and_(*clauses)
@@ -101,10 +176,10 @@ def _at(ts: TransitionSystem, behavior: str, location: str) -> Expr:
 def gait_order(network: Network, ts: TransitionSystem) -> Expr:
     """The walk cycle's phase token is unique and the recovering frame is the one raise_legs took."""
     phases = []
-    for kind in ("sit_still", "raise_legs"):
-        phases += [_engaged(ts, b.name) for b in _behaviors(network, kind)]
-    moving = any_of(_engaged(ts, b.name) for kind in ("move_frame", "turn_frame") for b in _behaviors(network, kind))
-    lowering = any_of(_at(ts, b.name, "lowering") for b in _behaviors(network, "lower_legs"))
+    for role in ("sit", "raise"):
+        phases += [_engaged(ts, b.name) for b in _behaviors(network, role)]
+    moving = any_of(_engaged(ts, b.name) for role in ("frame-drive", "turn-drive") for b in _behaviors(network, role))
+    lowering = any_of(_at(ts, b.name, "lowering") for b in _behaviors(network, "lower"))
     phases += [or_(moving, lowering)]
     at_most_one = and_(*(not_(and_(a, b)) for k, a in enumerate(phases) for b in phases[k + 1:]))
     # lower_legs acts on the sensed end of the stroke, so it may start in the instant move_frame
@@ -117,12 +192,12 @@ def gait_order(network: Network, ts: TransitionSystem) -> Expr:
         at_most_one = and_(at_most_one, or_(not_(and_(moving, lowering)), at_end))
     frames = list(network.robot.frames)
     alternation = []
-    for rl in _behaviors(network, "raise_legs"):
+    for rl in _behaviors(network, "raise"):
         for k, frame in enumerate(frames):
             following = frames[(k + 1) % len(frames)]
             took = or_(_at(ts, rl.name, f"raising_{frame}"), _at(ts, rl.name, f"idle_{following}"))
             legs = network.robot.frames[frame]
-            engaged = any_of(_engaged(ts, ff.name) for ff in _behaviors(network, "free_foot") if ff.leg in legs)
+            engaged = any_of(_engaged(ts, ff.name) for ff in _behaviors(network, "step-reflex") if ff.leg in legs)
             alternation.append(or_(not_(engaged), took))
     return and_(at_most_one, *alternation)
 
@@ -130,32 +205,72 @@ def gait_order(network: Network, ts: TransitionSystem) -> Expr:
 def bump_response(network: Network, ts: TransitionSystem) -> Expr:
     """In the state a recovering leg is bumped, its free foot is freeing, the leg is commanded up
     and the body is not commanded to move: the reaction starts at once."""
-    motion = body_motion(ts)
+    motion = body_motion(network, ts)
     clauses = []
-    for ff in _behaviors(network, "free_foot"):
+    for ff in _behaviors(network, "step-reflex"):
         leg = ff.leg
         bumped = and_(eq(_obs(ts, f"leg.bump[{leg}]"), 1), _obs(ts, f"exhibits.{ff.name}"))
-        up = any_of(e for n, e in ts.observables.items() if n.startswith("commands.") and n.endswith(".up")
-                    and f"[{leg}]." in n)
+        up = _servo(network, ts, leg, "up")
         clauses.append(or_(not_(bumped), and_(_obs(ts, f"asserts.{ff.name}.freeing"), up, not_(motion))))
     return and_(*clauses)
 
 
-LIBRARY: dict[str, tuple[str, Callable[[Network, TransitionSystem], Expr] | None]] = {
-    "frame-safety": ("the frame is never moved or turned while a supporting foot is unloaded "
-                     "or a free foot is freeing", frame_safety),
-    "leg-exclusion": ("contact_foot[i] and free_foot[i] never exhibit at once", leg_exclusion),
-    "static-stability": ("at every moment some frame has all its legs down (none raised)", static_stability),
-    "gait-order": ("one walk phase at a time (sit, raise, move/turn, lower), and the recovering frame is "
-                   "the one raise_legs took, alternating", gait_order),
-    "no-deadlock": ("every reachable state has a successor", None),
-    "walk-liveness": ("under weak fairness and finitely many faults, steps complete infinitely often", None),
-    "bump-response": ("a bumped recovering leg is commanded up and the body paused in the same state; "
-                      "the worst-case time to clear the bump is reported", bump_response),
+def _bumped_while_stepping(network: Network, ts: TransitionSystem) -> Expr:
+    return any_of(and_(eq(_obs(ts, f"leg.bump[{ff.leg}]"), 1), _obs(ts, f"exhibits.{ff.name}"))
+                  for ff in _behaviors(network, "step-reflex"))
+
+
+def _stepping(network: Network, ts: TransitionSystem) -> Expr:
+    return any_of(_obs(ts, f"exhibits.{ff.name}") for ff in _behaviors(network, "step-reflex"))
+
+
+def _raising(network: Network, ts: TransitionSystem) -> Expr:
+    return any_of(_engaged(ts, b.name) for b in _behaviors(network, "raise"))
+
+
+Builder = Callable[[Network, TransitionSystem], Expr]
+
+
+@dataclass(frozen=True)
+class Entry:
+    """A library property: its meaning, its expression, the situation it is about, its level."""
+
+    doc: str
+    build: Builder | None
+    antecedent: Builder | None = None
+    level: str = "controller"
+    needs: str = ""
+
+
+MOTION = "the network commands no frame motion (no actuator of type drive or turn_drive moves a frame)"
+LIBRARY: dict[str, Entry] = {
+    "physical-frame-safety": Entry(
+        "no frame is commanded to move or turn while a leg of the other frame is not loaded, or a leg of the "
+        "moving frame is in contact or bumped (plant variables and actuator commands only)",
+        physical_frame_safety, body_motion, "physical", MOTION),
+    "physical-leg-exclusion": Entry("no leg's servo is commanded up and down at once", physical_leg_exclusion,
+                                    lambda n, ts: _any_servo(n, ts, "up"), "physical",
+                                    "no leg servo is ever commanded up"),
+    "static-stability": Entry("at every moment some frame has all its legs down (none raised)", static_stability,
+                              _any_raised, "physical", "no leg is ever raised"),
+    "frame-safety": Entry("the controller never commands frame motion while it believes a supporting foot unloaded "
+                          "or a step reflex is freeing its leg", frame_safety, body_motion, "controller",
+                          "no behavior plays the role step-reflex, or " + MOTION),
+    "leg-exclusion": Entry("a leg's stance reflex and step reflex never exhibit at once", leg_exclusion,
+                           _stepping, "controller", "no leg has both a stance-reflex and a step-reflex behavior"),
+    "gait-order": Entry("one walk phase at a time (sit, raise, move/turn, lower), and the recovering frame is "
+                        "the one raise_legs took, alternating", gait_order, _raising, "controller",
+                        "no behaviors play the roles sit, raise, frame-drive, lower and step-reflex"),
+    "no-deadlock": Entry("every reachable state has a successor", None, level="structural"),
+    "walk-liveness": Entry("under weak fairness and finitely many faults, steps complete infinitely often", None,
+                           level="structural"),
+    "bump-response": Entry("a bumped recovering leg is commanded up and the body paused in the same state; "
+                           "the worst-case time to clear the bump is reported", bump_response,
+                           _bumped_while_stepping, "controller", "no behavior plays the role step-reflex"),
 }
 KINDS = {"no-deadlock": "deadlock", "walk-liveness": "liveness", "bump-response": "response"}
-DEFAULT = ("frame-safety", "leg-exclusion", "static-stability", "gait-order", "no-deadlock",
-           "walk-liveness", "bump-response")
+DEFAULT = ("physical-frame-safety", "physical-leg-exclusion", "static-stability", "frame-safety", "leg-exclusion",
+           "gait-order", "no-deadlock", "walk-liveness", "bump-response")
 
 
 def library_property(name: str, network: Network, ts: TransitionSystem) -> Property:
@@ -164,8 +279,11 @@ def library_property(name: str, network: Network, ts: TransitionSystem) -> Prope
         raise PropertyError(f"unknown property '{name}'", entry="--property",
                             fix=(f"did you mean '{close[0]}'? " if close else "") +
                             f"known: {', '.join(LIBRARY)}; or write --invariant 'EXPR'")
-    doc, build = LIBRARY[name]
-    return Property(name, doc, None if build is None else build(network, ts), kind=KINDS.get(name, "invariant"))
+    entry = LIBRARY[name]
+    return Property(name, entry.doc, None if entry.build is None else entry.build(network, ts),
+                    kind=KINDS.get(name, "invariant"),
+                    antecedent=None if entry.antecedent is None else entry.antecedent(network, ts),
+                    level=entry.level, needs=entry.needs)
 
 
 def invariant(text: str, network: Network, ts: TransitionSystem, name: str | None = None) -> Property:
@@ -192,4 +310,7 @@ def invariant(text: str, network: Network, ts: TransitionSystem, name: str | Non
 
 
 def names_for_invariants(ts: TransitionSystem) -> list[str]:
-    return list(ts.index) + [n for n in ts.observables if n not in ts.index]
+    """Every variable and observable an invariant can name (a name the condition language cannot
+    spell, from a behavior named outside it, is left out rather than listed and then refused)."""
+    names = list(ts.index) + [n for n in ts.observables if n not in ts.index]
+    return [n for n in names if is_name(n)]

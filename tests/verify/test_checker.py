@@ -14,7 +14,8 @@ from verify.checker import Limits, check
 from semantics.engine import step_commands
 from verify.properties import DEFAULT, PropertyError, invariant, library_property
 
-HOLD = ("frame-safety", "leg-exclusion", "static-stability", "no-deadlock", "walk-liveness", "bump-response")
+HOLD = ("physical-frame-safety", "physical-leg-exclusion", "frame-safety", "leg-exclusion", "static-stability",
+        "no-deadlock", "walk-liveness", "bump-response")
 
 
 def without(network, source, target, kind=LinkKind.INHIBIT):

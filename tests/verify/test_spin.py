@@ -67,3 +67,26 @@ def test_same_states_on_the_example_network():
     ours, spin = both(hexapod, 0, names=("static-stability",))
     assert ours.complete and ours.all_hold
     assert spin.stored == ours.states and spin.errors == 0
+
+
+@pytest.mark.parametrize("mutant", ["added-exhibit", "turn-inhibit-removed"])
+def test_spin_agrees_on_the_physical_frame_safety_of_mutants(mutant):
+    """The physical property's verdicts on the wiring mistakes it exists for: SPIN finds each too."""
+    import json as _json
+    from network import dumps, loads
+    if mutant == "added-exhibit":
+        doc = _json.loads(dumps(dante2(), "json"))
+        doc["links"].append({"from": "sit_still", "to": "free_foot[4]", "kind": "exhibit", "signal": "done"})
+        network, faults = loads(_json.dumps(doc)), 0
+    else:
+        network, faults = without(dante2("turning"), "free_foot[2]", "turn_frame"), 1
+    ours, spin = both(network, faults, names=("physical-frame-safety",))
+    assert ours.results[0].verdict == "fails"
+    assert spin.assertion_violated
+
+
+def test_spin_agrees_the_physical_properties_hold_when_turning():
+    ours, spin = both(dante2("turning"), 1, names=("physical-frame-safety", "physical-leg-exclusion",
+                                                     "static-stability"))
+    assert ours.complete and ours.all_hold
+    assert spin.stored == ours.states and spin.errors == 0

@@ -32,6 +32,7 @@ from typing import Sequence
 from network import Network
 from semantics.expr import Expr, guard_function
 from semantics.system import TransitionSystem
+from verify.checker import verdict
 from verify.properties import Property
 
 from . import ccore
@@ -55,6 +56,11 @@ class TimedResult:
     note: str = ""
     kind: str = "property"             # property or bound
     speed: float | None = None
+    vacuous: str | None = None         # the property's expression is a constant (verify.checker.vacuity)
+
+    @property
+    def verdict(self) -> str:
+        return verdict(self.holds, self.vacuous)
 
 
 @dataclass
@@ -269,6 +275,9 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
             continue
         bound_results.append(_bound(run, ts, episode, start))
     ordered = [results[p.name] for p in properties if p.name in results]
+    for p in properties:
+        if p.name in results and results[p.name].holds is not False:
+            results[p.name].vacuous = p.constant_reason()
     unsafe = next((b for b in bound_results if b.name == "unsafe-motion"), None)
     if unsafe is not None and "frame-safety" in [p.name for p in properties]:
         ordered.append(_timed_frame_safety(ts, unsafe, frame))

@@ -57,11 +57,11 @@ def hazard(network: Network, ts: TransitionSystem) -> Expr:
     """The frame-safety hazard: the body is commanded to move while a supporting foot is
     unloaded or a free foot is freeing (the negation of frame-safety's invariant)."""
     hazards = []
-    for ff in _behaviors(network, "free_foot"):
+    for ff in _behaviors(network, "step-reflex"):
         leg = ff.leg
         unloaded = and_(not_(_obs(ts, f"exhibits.{ff.name}")), not_(_obs(ts, f"loaded[{leg}]")))
         hazards.append(or_(unloaded, _obs(ts, f"asserts.{ff.name}.freeing")))
-    return and_(body_motion(ts), any_of(hazards))
+    return and_(body_motion(network, ts), any_of(hazards))
 
 
 def episodes(network: Network, ts: TransitionSystem) -> dict[str, Episode]:
@@ -73,7 +73,7 @@ def episodes(network: Network, ts: TransitionSystem) -> dict[str, Episode]:
         out["bump-clear"] = Episode("bump-clear", "worst time from a bump to the leg clearing it", bumps,
                                     branch=True)
     speed = None
-    for mf in _behaviors(network, "move_frame"):
+    for mf in _behaviors(network, "frame-drive"):
         speed = float(network.params_of(mf.name).get("speed", 0.019))
     out["unsafe-motion"] = Episode(
         "unsafe-motion", "longest time the body is commanded to move while a supporting foot is unloaded "
@@ -81,5 +81,5 @@ def episodes(network: Network, ts: TransitionSystem) -> dict[str, Episode]:
     slips = tuple(i for i, c in enumerate(ts.commands) if c.fault and c.fault[0] in ("slip", "crumble"))
     if slips:
         out["slip-stop"] = Episode("slip-stop", "worst time from a slip (or crumble) under a moving body to "
-                                   "the drive stopping", {-1: body_motion(ts)}, after=slips, speed=speed)
+                                   "the drive stopping", {-1: body_motion(network, ts)}, after=slips, speed=speed)
     return out
