@@ -146,7 +146,7 @@ def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str 
             entry["counterexample"] = [ts.commands[c].name for c, _ in r.path[1:]]
             if r.loop_start is not None:
                 entry["loop_starts_after_step"] = r.loop_start
-        if r.worst_seconds is not None:
+        if r.worst_seconds is not None and r.verdict == "holds":
             entry["worst_case_seconds"] = r.worst_seconds
             entry["attained_by"] = [ts.commands[c].name for c, _ in (r.witness or [])[1:]]
         results.append(entry)
@@ -172,7 +172,7 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
         print(f"  {r.name:<18} {verdict}" + (f" ({r.note})" if r.note else ""))
         if r.antecedent_depth is not None and r.verdict != "fails":
             print(f"    its antecedent is reached at depth {r.antecedent_depth}")
-        if r.worst_seconds is not None:
+        if r.worst_seconds is not None and r.verdict == "holds":
             print(f"    worst-case time from a bump to the leg clearing it: {r.worst_seconds:g} s "
                   f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")
         if r.path is not None:

@@ -249,7 +249,7 @@ def vacuity(prop: Property, antecedent_reached: bool, exhausted: bool) -> str | 
     if reason is not None:
         return reason
     if prop.antecedent is not None and exhausted and not antecedent_reached:
-        return "its antecedent holds in no reachable state" + (f" ({prop.needs}?)" if prop.needs else "")
+        return f"its antecedent{f' ({prop.about})' if prop.about else ''} holds in no reachable state"
     return None
 
 

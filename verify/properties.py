@@ -47,6 +47,7 @@ class Property:
     antecedent: Expr | None = None
     level: str = "controller"      # physical, controller or structural
     needs: str = ""                # what the network must have for the property to say anything
+    about: str = ""                # the antecedent in words ("a frame commanded to move")
 
     def constant_reason(self) -> str | None:
         """Why the property is vacuous before any search, or None: its expression is a constant."""
@@ -240,6 +241,7 @@ class Entry:
     antecedent: Builder | None = None
     level: str = "controller"
     needs: str = ""
+    about: str = ""
 
 
 MOTION = "the network commands no frame motion (no actuator of type drive or turn_drive moves a frame)"
@@ -247,26 +249,29 @@ LIBRARY: dict[str, Entry] = {
     "physical-frame-safety": Entry(
         "no frame is commanded to move or turn while a leg of the other frame is not loaded, or a leg of the "
         "moving frame is in contact or bumped (plant variables and actuator commands only)",
-        physical_frame_safety, body_motion, "physical", MOTION),
+        physical_frame_safety, body_motion, "physical", MOTION, "a frame commanded to move"),
     "physical-leg-exclusion": Entry("no leg's servo is commanded up and down at once", physical_leg_exclusion,
                                     lambda n, ts: _any_servo(n, ts, "up"), "physical",
-                                    "no leg servo is ever commanded up"),
+                                    "no leg servo is ever commanded up", "a leg servo commanded up"),
     "static-stability": Entry("at every moment some frame has all its legs down (none raised)", static_stability,
-                              _any_raised, "physical", "no leg is ever raised"),
+                              _any_raised, "physical", "no leg is ever raised", "a leg raised"),
     "frame-safety": Entry("the controller never commands frame motion while it believes a supporting foot unloaded "
                           "or a step reflex is freeing its leg", frame_safety, body_motion, "controller",
-                          "no behavior plays the role step-reflex, or " + MOTION),
+                          "no behavior plays the role step-reflex, or " + MOTION, "a frame commanded to move"),
     "leg-exclusion": Entry("a leg's stance reflex and step reflex never exhibit at once", leg_exclusion,
-                           _stepping, "controller", "no leg has both a stance-reflex and a step-reflex behavior"),
+                           _stepping, "controller", "no leg has both a stance-reflex and a step-reflex behavior",
+                           "a step reflex exhibiting"),
     "gait-order": Entry("one walk phase at a time (sit, raise, move/turn, lower), and the recovering frame is "
                         "the one raise_legs took, alternating", gait_order, _raising, "controller",
-                        "no behaviors play the roles sit, raise, frame-drive, lower and step-reflex"),
+                        "no behaviors play the roles sit, raise, frame-drive, lower and step-reflex",
+                        "raise engaged"),
     "no-deadlock": Entry("every reachable state has a successor", None, level="structural"),
     "walk-liveness": Entry("under weak fairness and finitely many faults, steps complete infinitely often", None,
                            level="structural"),
     "bump-response": Entry("a bumped recovering leg is commanded up and the body paused in the same state; "
                            "the worst-case time to clear the bump is reported", bump_response,
-                           _bumped_while_stepping, "controller", "no behavior plays the role step-reflex"),
+                           _bumped_while_stepping, "controller", "no behavior plays the role step-reflex",
+                           "a leg bumped while its step reflex exhibits"),
 }
 KINDS = {"no-deadlock": "deadlock", "walk-liveness": "liveness", "bump-response": "response"}
 DEFAULT = ("physical-frame-safety", "physical-leg-exclusion", "static-stability", "frame-safety", "leg-exclusion",
@@ -283,7 +288,7 @@ def library_property(name: str, network: Network, ts: TransitionSystem) -> Prope
     return Property(name, entry.doc, None if entry.build is None else entry.build(network, ts),
                     kind=KINDS.get(name, "invariant"),
                     antecedent=None if entry.antecedent is None else entry.antecedent(network, ts),
-                    level=entry.level, needs=entry.needs)
+                    level=entry.level, needs=entry.needs, about=entry.about)
 
 
 def invariant(text: str, network: Network, ts: TransitionSystem, name: str | None = None) -> Property:

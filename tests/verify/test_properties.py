@@ -153,3 +153,25 @@ def test_a_bad_role_is_bad_input(tmp_path, role, fix):
     path.write_text(json.dumps(doc))
     result = run_gaitnet("validate", str(path))
     assert result.returncode == 2 and fix in (result.stdout + result.stderr)
+
+
+def test_value_sets_see_that_without_faults_no_leg_is_ever_bumped():
+    from verify.value_sets import can_hold, possible_values
+    for faults, bumped in ((0, False), (1, True)):
+        network = dante2()
+        ts = compile_network(network, AbstractFramewalker(network), CompileOptions(faults=faults))
+        sets = possible_values(ts)
+        assert all(value in range(v.domain) for v, values in zip(ts.variables, sets) for value in values)
+        assert sets[ts.index["leg.bump[0]"]] == (frozenset({0, 1}) if bumped else frozenset({0}))
+        prop = library_property("bump-response", network, ts)
+        assert can_hold(prop.antecedent, sets) is bumped
+        assert can_hold(library_property("physical-frame-safety", network, ts).antecedent, sets)
+
+
+def test_the_timed_check_calls_an_unreachable_antecedent_vacuous():
+    result = run_gaitnet("check", "--timed", "--faults", "0", "--property", "bump-response",
+                         "--property", "static-stability", "--json")
+    info = json.loads(result.stdout)
+    by_name = {p["name"]: p for p in info["properties"]}
+    assert by_name["bump-response"]["verdict"] == "vacuous" and by_name["bump-response"]["holds"] is None
+    assert by_name["static-stability"]["verdict"] == "holds"

@@ -34,6 +34,7 @@ from semantics.expr import Expr, guard_function
 from semantics.system import TransitionSystem
 from verify.checker import verdict
 from verify.properties import Property
+from verify.value_sets import can_hold, possible_values
 
 from . import ccore
 from .concrete import Timed, concretize, longest
@@ -275,9 +276,14 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
             continue
         bound_results.append(_bound(run, ts, episode, start))
     ordered = [results[p.name] for p in properties if p.name in results]
+    sets = possible_values(ts)
     for p in properties:
         if p.name in results and results[p.name].holds is not False:
-            results[p.name].vacuous = p.constant_reason()
+            reason = p.constant_reason()
+            if reason is None and p.antecedent is not None and not can_hold(p.antecedent, sets):
+                reason = (f"its antecedent{f' ({p.about})' if p.about else ''} can hold in no state: no command "
+                          "ever makes it true")
+            results[p.name].vacuous = reason
     unsafe = next((b for b in bound_results if b.name == "unsafe-motion"), None)
     if unsafe is not None and "frame-safety" in [p.name for p in properties]:
         ordered.append(_timed_frame_safety(ts, unsafe, frame))
