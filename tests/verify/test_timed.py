@@ -252,7 +252,9 @@ def test_cli_timed_json_is_complete_with_bounds(tmp_path):
     assert done.returncode == 1, done.stderr     # leg-exclusion fails for one latency
     info = json.loads(done.stdout)
     assert info["complete"] is True and info["timed"] is True
-    assert all(p["verdict"] in ("holds", "fails") for p in info["properties"])
+    verdicts = {p["name"]: p["verdict"] for p in info["properties"]}
+    assert verdicts.pop("bump-response") == "vacuous"          # with no fault budget no leg is bumped
+    assert all(v in ("holds", "fails") for v in verdicts.values())
     assert {s["name"] for s in info["sup"]} >= {"unsafe-motion"}
     assert _gaitnet("replay", str(out)).returncode == 0
 
