@@ -42,7 +42,7 @@ the first contact to the moment the frame stops.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from plant.physical import Truth
 
