@@ -161,28 +161,29 @@ def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
 
 def timed_table(log, budgets=(0, 1, 2)) -> list[str]:
     columns, cells, bounds = timed_grid(dante2(), log, budgets)
-    rows = ["| property | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
-    for name in TIMED_NAMES:
-        rows.append(f"| `{name}` | " + " | ".join(t.replace("fails", "**fails**") for t in cells[name]) + " |")
+    rows = _rows(columns, cells, TIMED_NAMES)
     rows += ["", "| bound (sup) | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
     for name in BOUNDS:
         rows.append(f"| `{name}` | " + " | ".join(bounds[name]) + " |")
     return rows
 
 
-def turning_table(out: Path, log) -> list[str]:
-    columns, cells, _ = verdict_grid(dante2("turning"), out, "images/turning", 0, log, modes=("atomic",))
+def _rows(columns: list[str], cells: dict[str, list[str]], names) -> list[str]:
+    """A markdown table of verdict cells, failures in bold."""
     rows = ["| property | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
-    for name in DEFAULT:
+    for name in names:
         rows.append(f"| `{name}` | " + " | ".join(t.replace("fails", "**fails**") for t in cells[name]) + " |")
     return rows
 
 
+def turning_table(out: Path, log) -> list[str]:
+    columns, cells, _ = verdict_grid(dante2("turning"), out, "images/turning", 0, log, modes=("atomic",))
+    return _rows(columns, cells, DEFAULT)
+
+
 def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[str]]:
     columns, cells, drawn = verdict_grid(dante2(), out, "images", delayed_states, log)
-    rows = ["| property | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
-    for name in DEFAULT:
-        rows.append(f"| `{name}` | " + " | ".join(t.replace("fails", "**fails**") for t in cells[name]) + " |")
+    rows = _rows(columns, cells, DEFAULT)
     figures = []
     for f in drawn:
         figures += [f"### {f['property']}, {f['links']} links (fault budget {f['faults']})", "", f["meaning"], "",

@@ -166,6 +166,24 @@ class AbstractFramewalker:
         raise KeyError(known)
 
     # --- the plant's processes -----------------------------------------------------------
+    def _advances(self, ctx: CompileContext) -> list[tuple[str, str, Expr, dict[int, Expr], str]]:
+        """Each drive motion: (actuator type, frame, guard, assignment, timing key). The guard is
+        when the frame really moves: commanded, and not yet at the end of the travel."""
+        out = []
+        for actuator, var, steps, unit in (("drive", "p", self.p.stroke_steps, "stroke_unit"),
+                                           ("turn_drive", "q", self.turn_steps, "turn_unit")):
+            if steps == 0:
+                continue
+            pos = self.vars[var]
+            for i, frame in enumerate(self.frames):
+                go = ctx.commanded_any(actuator, f"advance_{frame}")
+                if i == 0:
+                    guard, value = and_(go, cmp("<", pos, Const(steps))), arith("+", pos, Const(1))
+                else:
+                    guard, value = and_(go, cmp(">", pos, Const(0))), arith("-", pos, Const(1))
+                out.append((actuator, frame, guard, {pos.index: value}, unit))
+        return out
+
     def commands(self, ctx: CompileContext) -> None:
         t = self.timings()
         for leg in self.legs:
@@ -182,19 +200,8 @@ class AbstractFramewalker:
                             {h.index: ite(cmp(">", h, Const(0)), arith("-", h, Const(1)), h),
                              gap.index: ite(eq(h, 0), arith("-", gap, Const(1)), gap),
                              bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(t["lower"]))
-        for actuator, var, steps, unit in (("drive", "p", self.p.stroke_steps, t["stroke_unit"]),
-                                           ("turn_drive", "q", self.turn_steps, t["turn_unit"])):
-            if steps == 0:
-                continue
-            pos = self.vars[var]
-            for i, frame in enumerate(self.frames):
-                go = ctx.commanded_any(actuator, f"advance_{frame}")
-                if i == 0:
-                    guard, value = and_(go, cmp("<", pos, Const(steps))), arith("+", pos, Const(1))
-                else:
-                    guard, value = and_(go, cmp(">", pos, Const(0))), arith("-", pos, Const(1))
-                ctx.add_command(f"{actuator}: advance {frame}", actuator, PLANT, guard, {pos.index: value},
-                                ctx.motion(unit))
+        for actuator, frame, guard, value, unit in self._advances(ctx):
+            ctx.add_command(f"{actuator}: advance {frame}", actuator, PLANT, guard, value, ctx.motion(t[unit]))
         for command, error, _ in POSTURE:
             var = self.vars[error]
             ctx.add_command(f"posture: correct {command}", "posture", PLANT,
@@ -229,6 +236,9 @@ class AbstractFramewalker:
             obs[f"contact[{leg}]"] = self.contact(leg)
         obs["stroke"] = self.vars["p"]
         obs["turn"] = self.vars["q"]
+        # a frame moves when a drive motion of it can fire (a drive held at its end moves nothing)
+        for frame in self.frames:
+            obs[f"moves[{frame}]"] = any_of(g for _, f, g, _, _ in self._advances(ctx) if f == frame)
         return obs
 
 

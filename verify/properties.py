@@ -83,20 +83,9 @@ def _actuators(network: Network, *types: str, leg: int | None = None) -> list:
 
 # --- the plant's vocabulary: actuator commands and the abstract framewalker's variables ----------
 def frame_motion(network: Network, ts: TransitionSystem, frame: str) -> Expr:
-    """The drive or the turn drive is commanded to move ``frame`` and can (actuators found by their
-    type): a drive held against the end of its travel moves nothing, as the plant's own guard says."""
-    frames = list(network.robot.frames)
-    moving = []
-    for kind, variable in (("drive", "frame.stroke"), ("turn_drive", "frame.turn")):
-        var = ts.index.get(variable)
-        if var is None:
-            continue
-        end = ts.variables[var].domain - 1 if frame == frames[0] else 0
-        if ts.variables[var].domain == 1:
-            continue                                 # no travel at all (the turn of a straight walk)
-        free = not_(eq(Var(var, variable), end))
-        moving += [and_(_obs(ts, f"commands.{a.name}.advance_{frame}"), free) for a in _actuators(network, kind)]
-    return any_of(moving)
+    """``frame`` really moves: a drive or turn drive is commanded to advance it and is not held at
+    the end of its travel (the plant's own ``moves[F]``, the guard of its drive motions)."""
+    return _obs(ts, f"moves[{frame}]")
 
 
 def body_motion(network: Network, ts: TransitionSystem) -> Expr:
@@ -209,16 +198,18 @@ def bump_response(network: Network, ts: TransitionSystem) -> Expr:
     motion = body_motion(network, ts)
     clauses = []
     for ff in _behaviors(network, "step-reflex"):
-        leg = ff.leg
-        bumped = and_(eq(_obs(ts, f"leg.bump[{leg}]"), 1), _obs(ts, f"exhibits.{ff.name}"))
-        up = _servo(network, ts, leg, "up")
-        clauses.append(or_(not_(bumped), and_(_obs(ts, f"asserts.{ff.name}.freeing"), up, not_(motion))))
+        up = _servo(network, ts, ff.leg, "up")
+        clauses.append(or_(not_(_bumped(ts, ff)), and_(_obs(ts, f"asserts.{ff.name}.freeing"), up, not_(motion))))
     return and_(*clauses)
 
 
+def _bumped(ts: TransitionSystem, ff) -> Expr:
+    """Step reflex ``ff``'s leg is bumped while it exhibits."""
+    return and_(eq(_obs(ts, f"leg.bump[{ff.leg}]"), 1), _obs(ts, f"exhibits.{ff.name}"))
+
+
 def _bumped_while_stepping(network: Network, ts: TransitionSystem) -> Expr:
-    return any_of(and_(eq(_obs(ts, f"leg.bump[{ff.leg}]"), 1), _obs(ts, f"exhibits.{ff.name}"))
-                  for ff in _behaviors(network, "step-reflex"))
+    return any_of(_bumped(ts, ff) for ff in _behaviors(network, "step-reflex"))
 
 
 def _stepping(network: Network, ts: TransitionSystem) -> Expr:

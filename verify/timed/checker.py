@@ -32,7 +32,7 @@ from typing import Sequence
 from network import Network
 from semantics.expr import Expr, guard_function
 from semantics.system import TransitionSystem
-from verify.checker import verdict
+from verify.checker import vacuity, verdict
 from verify.properties import Property
 from verify.value_sets import can_hold, possible_values
 
@@ -276,14 +276,11 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
             continue
         bound_results.append(_bound(run, ts, episode, start))
     ordered = [results[p.name] for p in properties if p.name in results]
-    sets = possible_values(ts)
+    sets = possible_values(ts)      # the zone search has no per-state hook: a sound over-approximation
     for p in properties:
         if p.name in results and results[p.name].holds is not False:
-            reason = p.constant_reason()
-            if reason is None and p.antecedent is not None and not can_hold(p.antecedent, sets):
-                reason = (f"its antecedent{f' ({p.about})' if p.about else ''} can hold in no state: no command "
-                          "ever makes it true")
-            results[p.name].vacuous = reason
+            reachable = p.antecedent is None or can_hold(p.antecedent, sets)
+            results[p.name].vacuous = vacuity(p, reachable, exhausted=True)
     unsafe = next((b for b in bound_results if b.name == "unsafe-motion"), None)
     if unsafe is not None and "frame-safety" in [p.name for p in properties]:
         ordered.append(_timed_frame_safety(ts, unsafe, frame))

@@ -16,9 +16,9 @@ from dataclasses import dataclass
 from typing import Mapping
 
 from network import Network
-from semantics.expr import Expr, and_, any_of, eq, not_, or_
+from semantics.expr import Expr, eq, not_
 from semantics.system import TransitionSystem
-from verify.properties import _behaviors, _obs, body_motion
+from verify.properties import _behaviors, _obs, body_motion, frame_safety
 
 from .zone_graph import Observer
 
@@ -56,12 +56,7 @@ class Episode:
 def hazard(network: Network, ts: TransitionSystem) -> Expr:
     """The frame-safety hazard: the body is commanded to move while a supporting foot is
     unloaded or a free foot is freeing (the negation of frame-safety's invariant)."""
-    hazards = []
-    for ff in _behaviors(network, "step-reflex"):
-        leg = ff.leg
-        unloaded = and_(not_(_obs(ts, f"exhibits.{ff.name}")), not_(_obs(ts, f"loaded[{leg}]")))
-        hazards.append(or_(unloaded, _obs(ts, f"asserts.{ff.name}.freeing")))
-    return and_(body_motion(network, ts), any_of(hazards))
+    return not_(frame_safety(network, ts))
 
 
 def episodes(network: Network, ts: TransitionSystem) -> dict[str, Episode]:
