@@ -6,9 +6,10 @@ tck-reach decides it on the TChecker export of the same compiled system. Both
 verdicts must agree. Printed: symbolic states and seconds for each, symbolic
 states per second, and the ratio of times to verdict (gaitnet's includes
 generating and compiling its core; TChecker's includes reading the model).
-The cases are the built-in network at a small timing configuration (motions
-of a few ticks) with atomic links: at the default timing, TChecker does not
-finish on this machine (docs/timed.md, "Cross-checks").
+The cases are the built-in network with atomic links at a small timing
+configuration (motions of a few ticks) and at the default timing (the robot's
+motion times, +-10 %). With delayed links at the default timing tck-reach does
+not finish within 40 minutes on this machine (docs/timed.md, "Cross-checks").
 Usage: python bench/timed.py [--json]
 """
 
@@ -39,9 +40,11 @@ def main(argv=None) -> int:
         print("bench/timed.py needs tck-reach (make test builds it) and a C compiler", file=sys.stderr)
         return 2
     rows = []
-    net = quick(dante())
-    for links, faults in (("atomic", 0), ("atomic", 1)):
-        _, _, ts = compiled(net, links=links, faults=faults)
+    cases = [(timing, net, jitter, links, faults)
+             for timing, net, jitter in (("small", quick(dante()), 0.25), ("default", dante(), 0.1))
+             for links, faults in (("atomic", 0), ("atomic", 1))]
+    for timing, net, jitter, links, faults in cases:
+        _, _, ts = compiled(net, links=links, faults=faults, jitter=jitter)
         prop = library_property("frame-safety", net, ts)
         start = time.perf_counter()
         binary = ccore.build(ccore.model_source(ts, [prop.expr], None, 0, None, step_commands(ts, net)))
@@ -55,7 +58,8 @@ def main(argv=None) -> int:
             print(f"verdicts differ: gaitnet {0 in ours.found}, tck-reach {theirs}", file=sys.stderr)
             return 1
         tck_states = int(stats.get("VISITED_STATES", 0))
-        rows.append({"links": links, "faults": faults, "gaitnet_zones": ours.nodes, "gaitnet_seconds": round(ours_s, 3),
+        rows.append({"timing": timing, "links": links, "faults": faults, "gaitnet_zones": ours.nodes,
+                     "gaitnet_seconds": round(ours_s, 3),
                      "gaitnet_zones_per_second": round(ours.nodes / max(ours.seconds, 1e-3)),
                      "tchecker_states": tck_states, "tchecker_seconds": round(theirs_s, 3),
                      "tchecker_states_per_second": round(tck_states / max(theirs_s, 1e-6)),
@@ -63,9 +67,9 @@ def main(argv=None) -> int:
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
-    print("case            gaitnet zones   s       zones/s   tck states   s       states/s   tck s / gaitnet s")
+    print("timing  case            gaitnet zones   s       zones/s   tck states   s       states/s   tck s / gaitnet s")
     for r in rows:
-        print(f"{r['links']:>7} {r['faults']} faults {r['gaitnet_zones']:>10} {r['gaitnet_seconds']:>7} "
+        print(f"{r['timing']:<7} {r['links']:>7} {r['faults']} faults {r['gaitnet_zones']:>10} {r['gaitnet_seconds']:>7} "
               f"{r['gaitnet_zones_per_second']:>10} {r['tchecker_states']:>10} {r['tchecker_seconds']:>8} "
               f"{r['tchecker_states_per_second']:>10} {r['time_to_verdict_ratio']:>12}")
     print("ratio > 1: gaitnet reaches the verdict faster (goal: gaitnet within 2x of TChecker, i.e. ratio >= 0.5)")

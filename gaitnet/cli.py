@@ -199,3 +199,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"gaitnet {args.command}: interrupted", file=sys.stderr)
         return 130
+
+
+if __name__ == "__main__":      # python -m gaitnet.cli, like python -m gaitnet
+    sys.exit(main())

@@ -272,7 +272,8 @@ def test_exports_for_timed_tools(tmp_path):
         assert "Syntax OK" in done.stdout + done.stderr
 
 
-def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fault_kinds=("slip", "bump", "crumble")):
+def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fault_kinds=("slip", "bump", "crumble"),
+              deadlock=True):
     from verify.timed.tchecker import reach, to_tchecker
     _, _, ts = compiled(net, links=links, faults=faults, latency=latency, jitter=jitter, fault_kinds=fault_kinds)
     props = _props(net, ts, names)
@@ -282,8 +283,9 @@ def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fau
     for k, p in enumerate(props):
         theirs, _ = reach(model, [f"bad_{k}"], timeout=300)
         assert theirs == (k in ours.found), (net.name, links, faults, p.name)
-    dead, _ = reach(model, ["dead"], timeout=300)
-    assert dead == (ours.deadlock is not None)
+    if deadlock:
+        dead, _ = reach(model, ["dead"], timeout=300)
+        assert dead == (ours.deadlock is not None)
     return ours
 
 
@@ -304,6 +306,58 @@ def test_tchecker_agrees_on_the_built_in_network_at_a_small_timing():
 @pytest.mark.slow
 def test_tchecker_agrees_on_the_hexapod():
     _tck_case(quick(hexapod()), "atomic", 0)
+
+
+@tck
+@needs_cc
+@pytest.mark.slow
+@pytest.mark.parametrize("label, faults", [("dante", 0), ("dante", 1), ("hexapod", 0)])
+def test_tchecker_agrees_at_the_default_timing(label, faults):
+    """The robot's own motion times (raise and lower 1.5 s, a stroke 16 s, each +-10 %)."""
+    net = dante() if label == "dante" else hexapod()
+    _tck_case(net, "atomic", faults, jitter=0.1)
+
+
+@tck
+@needs_cc
+@pytest.mark.slow
+def test_tchecker_agrees_on_a_latency_longer_than_a_leg_motion():
+    """Every free_foot -> move_frame inhibit takes 20 ticks, longer than the 9-15 tick leg motion.
+
+    The other links deliver at once (latency 0), which keeps the zone graph small enough for
+    tck-reach; a bump while the frame moves then lets the frame move on while the foot frees.
+    """
+    doc = network_to_document(quick(dante()))
+    doc["timing"] = {"latency": "0", "links": [{"from": f"free_foot[{k}]", "to": "move_frame", "latency": "20t"}
+                                               for k in range(8)]}
+    ours = _tck_case(network_from_document(doc), "delayed", 1, latency=(0, 0), names=("frame-safety", "leg-exclusion"),
+                     fault_kinds=("bump",), deadlock=False)
+    assert 0 in ours.found
+
+
+def _tck_liveness_case(net, links, faults):
+    from verify.timed.tchecker import accepting_cycle, to_tchecker
+    _, _, ts = compiled(net, links=links, faults=faults)
+    steps = step_commands(ts, net)
+    props = [library_property("walk-liveness", net, ts)]
+    ours = check_timed(net, ts, props, Limits(), None, steps).results[0]
+    assert ours.holds is not None, ours.how
+    cycle, _ = accepting_cycle(to_tchecker(ts, steps=steps), timeout=600)
+    assert cycle == (not ours.holds), (net.name, links, faults)
+    return ours.holds
+
+
+tck_liveness = pytest.mark.skipif(shutil.which("tck-liveness") is None and not os.environ.get("CI"),
+                                  reason="tck-liveness is not installed (make test builds it)")
+
+
+@tck_liveness
+@needs_cc
+@pytest.mark.slow
+def test_tck_liveness_agrees_on_walk_liveness():
+    """The zone-graph liveness criterion against TChecker's accepting-cycle search (non-Zeno by a tick gadget)."""
+    assert _tck_liveness_case(quick(dante()), "atomic", 0) is True
+    assert _tck_liveness_case(quick(hexapod()), "atomic", 0) is False     # the hexapod's stall is a real cycle
 
 
 @tck

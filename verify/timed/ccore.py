@@ -251,7 +251,7 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
         elif parts[0] == "cycle":
             result.cycle = [int(x.split(":")[0]) for x in parts[2:]]
         elif parts[0] == "live":
-            result.live = parts[1] == "1"
+            result.live = {"0": False, "1": True}.get(parts[1])     # 2: undecided (lo = 0 commands)
     if result is None:
         raise RuntimeError(f"the timed core gave no result (exit {proc.returncode}): {err[-500:]}")
     return result

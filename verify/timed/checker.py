@@ -249,7 +249,12 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
                                           f"graph completes no step while time diverges{how_sym}")
             continue
         exact = run.core(1, [], None, start, use_sym=False, fallback=True)
-        if exact.complete and exact.live is False and exact.stem is not None:
+        if exact.complete and exact.live is None:
+            results[p.name] = TimedResult(p.name, p.doc, None, "undecided: a cycle without a step fires only "
+                                          "commands whose window starts at 0, and whether time can diverge "
+                                          "around it is beyond this criterion (give those commands lo >= 1)")
+            complete, reason = False, "walk-liveness undecided"
+        elif exact.complete and exact.live is False and exact.stem is not None:
             stem = list(exact.stem.commands)
             cycle = list(exact.cycle or [])
             timed = concretize(ts, stem + cycle)

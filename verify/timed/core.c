@@ -488,7 +488,15 @@ int main(int argc, char **argv) {
             for (int i = cl - 1; i >= 0; i--) { printf("perm %d ", e_to[chain[i]]); for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[(size_t)e_to[chain[i]] * NLEGS + l]); printf("\n"); }
             printf("perm %d ", e_to[live_edge]); for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[(size_t)e_to[live_edge] * NLEGS + l]); printf("\n");
             printf("live 0\n");
-        } else printf("live 1\n");
+        } else {
+            /* no lap is sure to take time; a lap of commands with lo = 0 < hi may still take
+               time (each fires at its deadline): the criterion cannot decide that case */
+            int maybe = 0;
+            for (size_t e = 0; e < e_len && !maybe; e++)
+                if (!STEP[e_cmd[e]] && comp[e_from[e]] >= 0 && comp[e_from[e]] == comp[e_to[e]]
+                    && CLK[e_cmd[e]] && LO[e_cmd[e]] == 0 && HI[e_cmd[e]] > 0) maybe = 1;
+            printf(maybe ? "live 2\n" : "live 1\n");
+        }
     }
     printf("end\n");
     return 0;
