@@ -79,6 +79,7 @@ def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
     """The timed model (every delay a window) for TChecker, or UPPAAL with its queries."""
     from plant import AbstractFramewalker, FramewalkerParameters
     from semantics.compile import CompileOptions, compile_network
+    from semantics.errors import SemanticsError
     from verify.properties import DEFAULT, library_property
     from verify.timed.tchecker import to_tchecker
     from verify.timed.uppaal import to_uppaal
@@ -88,6 +89,16 @@ def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
     options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args))
     ts = compile_network(network, AbstractFramewalker(network, FramewalkerParameters()), options)
     names = args.property or [n for n in DEFAULT if n not in ("walk-liveness", "no-deadlock")]
+    if "walk-liveness" in names:
+        if args.format != "tchecker" or len(names) > 1:
+            raise SemanticsError("walk-liveness is exported on its own, for tck-liveness",
+                                 entry="--property walk-liveness",
+                                 fix="export it alone with --format tchecker (the other properties "
+                                     "in a second export)")
+        from semantics.engine import step_commands
+        head = ("# walk-liveness fails if an accepting cycle exists: "
+                "tck-liveness -a couvscc -l nostep,tick FILE\n")
+        return head + to_tchecker(ts, name=network.name, steps=step_commands(ts, network)), None
     exprs = [p.expr for p in (library_property(n, network, ts) for n in names) if p.expr is not None]
     if args.format == "tchecker":
         head = "".join(f"# bad_{k}: {n} fails\n" for k, n in enumerate(names))

@@ -267,9 +267,15 @@ def test_exports_for_timed_tools(tmp_path):
     doc = minidom.parse(str(model))
     assert len(doc.getElementsByTagName("transition")) > 50
     assert (tmp_path / "m.xml.q").read_text().startswith("A[]")
+    live = tmp_path / "live.tck"
+    assert _gaitnet("export", "--format", "tchecker", "--property", "walk-liveness", "-o", str(live)).returncode == 0
+    assert "labels:nostep" in live.read_text() and "labels:tick" in live.read_text()
+    mixed = _gaitnet("export", "--format", "uppaal", "--property", "walk-liveness", "-o", str(tmp_path / "x.xml"))
+    assert mixed.returncode == 2 and "walk-liveness" in mixed.stderr and "Traceback" not in mixed.stderr
     if shutil.which("tck-syntax"):
-        done = subprocess.run(["tck-syntax", "-c", str(tck)], capture_output=True, text=True)
-        assert "Syntax OK" in done.stdout + done.stderr
+        for path in (tck, live):
+            done = subprocess.run(["tck-syntax", "-c", str(path)], capture_output=True, text=True)
+            assert "Syntax OK" in done.stdout + done.stderr
 
 
 def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fault_kinds=("slip", "bump", "crumble"),
