@@ -295,8 +295,13 @@ def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fau
     return ours
 
 
-tck = pytest.mark.skipif(shutil.which("tck-reach") is None and not os.environ.get("CI"),
-                         reason="tck-reach is not installed (make test builds it from shared/vendor/tchecker)")
+def _needs(tool: str):
+    """Skip without TChecker's ``tool`` outside CI; in CI it must be there (make test builds it)."""
+    return pytest.mark.skipif(shutil.which(tool) is None and not os.environ.get("CI"),
+                              reason=f"{tool} is not installed (make test builds it from shared/vendor/tchecker)")
+
+
+tck = _needs("tck-reach")
 
 
 @tck
@@ -353,8 +358,7 @@ def _tck_liveness_case(net, links, faults):
     return ours.holds
 
 
-tck_liveness = pytest.mark.skipif(shutil.which("tck-liveness") is None and not os.environ.get("CI"),
-                                  reason="tck-liveness is not installed (make test builds it)")
+tck_liveness = _needs("tck-liveness")
 
 
 @tck_liveness

@@ -6,8 +6,10 @@ after every edge's assignments, and a clock ``x[c]`` reset when the command
 becomes enabled or fires and stays enabled. The location invariant
 ``x[c] <= hi`` applies while ``en[c]``; an UPPAAL invariant may not depend on
 an integer in a disjunction, so it is written ``x[c] <= HI[c] + BIG * !en[c]``
-with disabled clocks reset on every edge, exactly as in the TChecker export
-(verify/timed/tchecker.py explains why this never binds while disabled).
+with disabled clocks reset on every edge (BIG exceeds every hi, so the bound
+never binds while disabled). The TChecker export uses a different encoding,
+one process per command (verify/timed/tchecker.py), because TChecker cannot
+take conditional clock resets; this one is checked as well-formed XML only.
 Urgent commands are guarded first: a clock ``z`` reset on every edge with
 ``z <= BIG * !urg`` stops time while one is enabled. The queries file asks
 ``A[] not deadlock``-style questions for every invariant given:
