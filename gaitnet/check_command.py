@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from network import write_atomic
+from network import printable, write_atomic
 from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
 from semantics.compile import CompileOptions, compile_network
 from semantics.engine import step_commands
@@ -16,6 +16,7 @@ from verify.symmetry import leg_symmetry
 from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
 
 from . import __version__
+from .arguments import FAULT_BUDGET, MAX_MEMORY, MAX_STATES, STROKE_STEPS, TIMEOUT
 from .exitcodes import FAILS, HOLDS
 from .loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
                       network_from_arguments, timing_fields)
@@ -39,13 +40,13 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
                    help="with --timed: compute only these bounds (bump-clear, unsafe-motion, slip-stop); "
                         "default all")
     add_timing_arguments(p, "0.008333", 0.0, shown="0.008333; with --timed 1t:0.008333 and jitter 0.1")
-    p.add_argument("--faults", type=int, default=1, metavar="N", help="fault budget of the environment (default 1)")
+    p.add_argument("--faults", type=FAULT_BUDGET, default=1, metavar="N", help="fault budget of the environment (default 1)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K",
                    help=f"which faults the environment may inject (of {', '.join(FAULT_KINDS)})")
-    p.add_argument("--stroke-steps", type=int, default=4, metavar="N", help="resolution of the abstract stroke")
-    p.add_argument("--max-states", type=int, metavar="N", help="stop after N states (partial result)")
-    p.add_argument("--max-memory", type=int, metavar="MB", help="stop when the process uses MB of memory")
-    p.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
+    p.add_argument("--stroke-steps", type=STROKE_STEPS, default=4, metavar="N", help="resolution of the abstract stroke")
+    p.add_argument("--max-states", type=MAX_STATES, metavar="N", help="stop after N states (partial result)")
+    p.add_argument("--max-memory", type=MAX_MEMORY, metavar="MB", help="stop when the process uses MB of memory")
+    p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="stop after S seconds")
     p.add_argument("--no-reduce", action="store_true",
                    help="explore without symmetry reduction (as SPIN does with -DNOREDUCE)")
     p.add_argument("--counterexample", metavar="OUT.jsonl",
@@ -68,6 +69,16 @@ def _options(args: argparse.Namespace) -> CompileOptions:
         raise SemanticsError("--faults must be between 0 and 16 for exhaustive checking", entry="--faults",
                              fix="the state space grows quickly with the budget; try 1 or 2")
     return CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args))
+
+
+def claim_for(name: str, invariants: list[str], found_by: str, loop_start: int | None = None) -> dict:
+    """What a counterexample trace claims, so that replay can confirm it (verify.evidence)."""
+    claim: dict = {"violates": name, "found_by": found_by}
+    if name in invariants:
+        claim["invariant"] = name
+    if loop_start is not None:
+        claim["loop_starts_after_step"] = loop_start
+    return claim
 
 
 def describe_step(ts, command, before, after) -> str:
@@ -115,7 +126,7 @@ def run_check(args: argparse.Namespace) -> int:
                   first.loop_start)
     if args.counterexample and failing:
         run = path_trace(network, plant, ts, options, first.path, __version__,
-                         note=f"counterexample to {first.name}")
+                         claim=claim_for(first.name, args.invariant, "check", first.loop_start))
         write_atomic(args.counterexample, run.text)
         counterexample_path = args.counterexample
     _print.plot = args.plot if (args.plot and first is not None) else None
@@ -158,7 +169,7 @@ def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str 
 
 
 def _print(report: CheckReport, ts, network, options: CompileOptions, counterexample: str | None) -> None:
-    name = network.name + (f" ({network.variant})" if network.variant else "")
+    name = printable(network.name + (f" ({network.variant})" if network.variant else ""))
     print(f"{name}: {options.links} links, fault budget {options.faults} "
           f"({', '.join(options.fault_kinds) if options.faults else 'no faults'})")
     rate = report.states / max(report.seconds, 1e-9)

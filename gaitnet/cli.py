@@ -13,10 +13,11 @@ import argparse
 import sys
 from typing import Callable, Sequence
 
-from network import NetworkError
+from network import NetworkError, printable
 
 from . import __version__
-from .exitcodes import BAD_INPUT
+from .arguments import OneLineParser
+from .exitcodes import BAD_INPUT, CUT_SHORT, INTERNAL, INTERRUPTED
 from .loading import add_network_arguments
 from .network_commands import run_export, run_render, run_validate
 from .check_command import add_check_arguments, run_check
@@ -32,7 +33,8 @@ gaitnet models behavior-based robot controllers (networks of processes wired by
 exhibit and inhibit links) and checks that their wiring is safe. With no FILE,
 every command uses the built-in Dante II gait controller (24 behaviors).
 
-exit status: 0 valid / holds, 1 a property fails, 2 bad input or usage
+exit status: 0 valid / holds, 1 a property fails, 2 bad input or usage, 3 cut short (a limit,
+Ctrl-C, memory), 4 internal error (a defect in gaitnet: please report it)
 """
 
 EXAMPLES = {
@@ -43,7 +45,8 @@ examples:
   gaitnet validate my.yaml --json        # machine-readable summary""",
     "render": """\
 examples:
-  gaitnet render -o dante2.svg                  # whole network, paper notation
+  gaitnet render -o dante2.svg                  # whole network, paper notation (default NAME.svg,
+                                                # NAME made safe: letters, digits, . _ - only)
   gaitnet render --focus free_foot[0] -o ff.png # one behavior and its neighbours (Figure 3)
   gaitnet render --io -o full.svg               # with sensors and actuators
   gaitnet render my.yaml --format dot           # DOT text, no Graphviz needed
@@ -118,7 +121,7 @@ exit status: 0 every line re-executed identically, 1 a line differs, 2 not a rea
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="gaitnet", description=DESCRIPTION,
+    parser = OneLineParser(prog="gaitnet", description=DESCRIPTION,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"gaitnet {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -132,6 +135,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = command("validate", "check a network file against its types and print a summary", run_validate)
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--strict", action="store_true",
+                   help="treat warnings (unreachable machine locations, overlapping transitions) as errors: exit 2")
 
     p = command("render", "draw the wiring diagram (SVG, PNG or DOT)", run_render)
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default NAME.svg)")
@@ -186,19 +191,62 @@ def main(argv: Sequence[str] | None = None) -> int:
         return BAD_INPUT
     try:
         return args.run(args)
-    except NetworkError as err:
+    except BaseException as err:        # every way out is one line and a documented status
+        return _failure(args, err)
+
+
+def _failure(args: argparse.Namespace, err: BaseException) -> int:
+    """One line on stderr and the exit status for an exception that ended a command.
+
+    Bad input (a ``NetworkError``) is 2, running out of memory 3 (the work was cut short),
+    Ctrl-C 130 where the command could keep nothing, and anything else is a defect of
+    gaitnet's own: 4, never 1, which would read as "a property fails".
+    """
+    command = f"gaitnet {args.command}"
+    if isinstance(err, SystemExit):
+        raise err
+    if isinstance(err, BrokenPipeError):
+        _silence_stdout()            # the reader (head, less) has gone: nothing more to say to it
+        return CUT_SHORT
+    if isinstance(err, NetworkError):
         if getattr(args, "file", None):
             err.with_source(args.file)
-        print(f"gaitnet {args.command}: {err}", file=sys.stderr)
+        _say(f"{command}: {err}")
         return BAD_INPUT
-    except OSError as err:
+    if isinstance(err, OSError):
         target = getattr(err, "filename", None) or ""
-        print(f"gaitnet {args.command}: cannot write or read {target}: {err.strerror or err} "
-              "(fix: check the path and its permissions)", file=sys.stderr)
+        _say(f"{command}: cannot write or read {target}: {err.strerror or err} "
+             "(fix: check the path and its permissions)")
         return BAD_INPUT
-    except KeyboardInterrupt:
-        print(f"gaitnet {args.command}: interrupted", file=sys.stderr)
-        return 130
+    if isinstance(err, MemoryError):
+        _say(f"{command}: ran out of memory before the work was done (fix: a smaller fault budget or "
+             "horizon, or --max-memory MB to stop in time with a partial result)")
+        return CUT_SHORT
+    if isinstance(err, RecursionError):
+        _say(f"{command}: the input nests too deeply to process (fix: simplify the file or expression)")
+        return BAD_INPUT
+    if isinstance(err, KeyboardInterrupt):
+        _say(f"{command}: interrupted")
+        return INTERRUPTED
+    _say(f"{command}: internal error: {type(err).__name__}: {err} (fix: this is a defect in gaitnet "
+         f"{__version__}; please report it with the command line and the input file)")
+    return INTERNAL
+
+
+def _say(line: str) -> None:
+    try:
+        print(printable(line), file=sys.stderr)
+    except OSError:
+        pass
+
+
+def _silence_stdout() -> None:
+    import os
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 if __name__ == "__main__":      # python -m gaitnet.cli, like python -m gaitnet

@@ -6,9 +6,10 @@ import argparse
 import json
 import os
 
-from network import write_atomic
+from network import printable, write_atomic
 from semantics.errors import SemanticsError
 
+from .arguments import MINUTES, SEED
 from .exitcodes import FAILS, HOLDS
 from .loading import network_from_arguments, require_pybullet
 from .progress import ProgressBar
@@ -20,8 +21,8 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
     from verify.cosim import SCENARIOS
     p.add_argument("--scenario", choices=list(SCENARIOS), default="flat",
                    help="; ".join(f"{k}: {v.doc}" for k, v in SCENARIOS.items()))
-    p.add_argument("--minutes", type=float, default=5.0, help="simulated minutes (default 5)")
-    p.add_argument("--seed", type=int, default=0,
+    p.add_argument("--minutes", type=MINUTES, default=5.0, help="simulated minutes (default 5)")
+    p.add_argument("--seed", type=SEED, default=0,
                    help="moves the terrain's seeded boulders and roughness and the sensor noise (default 0)")
     noise = p.add_mutually_exclusive_group()
     noise.add_argument("--noise", dest="noise", action="store_true", default=None,
@@ -59,7 +60,7 @@ def run_cosim(args: argparse.Namespace) -> int:
         print(json.dumps(info, indent=2))
     else:
         period = f", {info['step_period_s']} s a step" if info["step_period_s"] else ""
-        print(f"{network.name} on {args.scenario}: {info['distance_m']} m in {info['simulated_minutes']} min "
+        print(f"{printable(network.name)} on {args.scenario}: {info['distance_m']} m in {info['simulated_minutes']} min "
               f"({info['speed_m_per_min']} m/min), {info['steps']} steps{period}; |roll| ≤ "
               f"{info['max_abs_roll_deg']}°, |pitch to terrain| ≤ {info['max_abs_pitch_deg']}°; "
               f"{info['real_time_factor']}× real time")

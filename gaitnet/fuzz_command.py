@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from network import write_atomic
+from network import printable, slug, write_atomic
 from plant import AbstractFramewalker
 from semantics.compile import CompileOptions
 from semantics.errors import SemanticsError
@@ -17,7 +17,8 @@ from verify.properties import DEFAULT
 
 from . import __version__
 from .progress import ProgressBar
-from .exitcodes import FAILS, HOLDS
+from .arguments import COUNT, FAULT_BUDGET, HORIZON, SEED, TIMEOUT
+from .exitcodes import CUT_SHORT, FAILS, HOLDS
 from .loading import fault_kinds_from, network_from_arguments
 
 FUZZABLE = tuple(n for n in DEFAULT if n != "walk-liveness")
@@ -27,15 +28,15 @@ def add_fuzz_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--property", action="append", default=[], metavar="NAME",
                    help=f"a property to monitor (repeatable): {', '.join(FUZZABLE)}")
     p.add_argument("--all", action="store_true", help="monitor every property above (the default)")
-    p.add_argument("--examples", type=int, metavar="N", help="stop after N schedules")
-    p.add_argument("--seconds", type=float, default=60.0, metavar="T", help="stop after T seconds (default 60)")
+    p.add_argument("--examples", type=COUNT, metavar="N", help="stop after N schedules")
+    p.add_argument("--seconds", type=TIMEOUT, default=60.0, metavar="T", help="stop after T seconds (default 60)")
     p.add_argument("--profile", choices=list(PROFILES), default="dev",
                    help="dev: random batches; ci: derandomized, reproducible; nightly: larger batches")
-    p.add_argument("--seed", type=int, default=0, help="seed of the campaign (default 0)")
+    p.add_argument("--seed", type=SEED, default=0, help="seed of the campaign (default 0)")
     p.add_argument("--save", metavar="DIR", default="fuzz-findings", help="where a failing run's trace goes")
-    p.add_argument("--faults", type=int, default=2, metavar="N", help="at most N faults per schedule (default 2)")
+    p.add_argument("--faults", type=FAULT_BUDGET, default=2, metavar="N", help="at most N faults per schedule (default 2)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K", help="fault kinds to draw from")
-    p.add_argument("--horizon", type=float, default=150.0, metavar="S",
+    p.add_argument("--horizon", type=HORIZON, default=150.0, metavar="S",
                    help="simulated seconds per schedule (default 150: two steps)")
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="link mode")
     p.add_argument("--slow-reactions", action="store_true",
@@ -90,7 +91,7 @@ def run_fuzz(args: argparse.Namespace) -> int:
             "coverage": round(len(report.visited) / reachable, 4) if reachable else None,
             "properties": names, "violated": report.violated, "interrupted": report.interrupted}
     if report.violated:
-        path = Path(args.save) / f"{network.name}-{report.violated}-seed{args.seed}.jsonl"
+        path = Path(args.save) / f"{slug(network.name)}-{slug(report.violated, 'property')}-seed{args.seed}.jsonl"
         run = target.trace(report.schedule, report.outcome, __version__)
         write_atomic(path, run.text)
         info.update(deviations=report.outcome.deviations, trace=str(path),
@@ -98,7 +99,7 @@ def run_fuzz(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(info, indent=2))
     else:
-        name = network.name + (f" ({network.variant})" if network.variant else "")
+        name = printable(network.name + (f" ({network.variant})" if network.variant else ""))
         print(f"{name}: {report.runs:,} schedules in {report.seconds:.1f} s ({report.rate:,.0f}/s), "
               f"{len(report.visited):,} distinct states"
               + (f" of {reachable:,} reachable ({100 * len(report.visited) / reachable:.1f}%)" if reachable else ""))
@@ -112,4 +113,4 @@ def run_fuzz(args: argparse.Namespace) -> int:
             print(f"  trace saved: {info['trace']}; reproduce it with: {info['replay']}")
         else:
             print(f"  no violation of {', '.join(names)} found")
-    return FAILS if report.violated else HOLDS
+    return FAILS if report.violated else (CUT_SHORT if report.interrupted else HOLDS)

@@ -60,7 +60,8 @@ def add_timing_arguments(parser: argparse.ArgumentParser, latency_default: str, 
                         help=("latency window of delayed links: seconds, or ticks with t (600 a second); "
                               f"one value for an exact latency (default {shown or latency_default}; "
                               "a file's timing: section gives its own)"))
-    parser.add_argument("--jitter", type=float, default=None, metavar="F",
+    from .arguments import JITTER
+    parser.add_argument("--jitter", type=JITTER, default=None, metavar="F",
                         help=f"tolerance of plant motion times, a fraction (default {jitter_default:g})")
     parser.set_defaults(latency_default=latency_default, jitter_default=jitter_default)
 

@@ -8,9 +8,9 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-from network import LinkKind, NodeKind, dumps, render, write_atomic
+from network import LinkKind, NodeKind, dumps, printable, render, slug, write_atomic
 
-from .exitcodes import HOLDS
+from .exitcodes import BAD_INPUT, HOLDS
 from .loading import network_from_arguments
 
 
@@ -28,15 +28,33 @@ def summary(network) -> dict:
     }
 
 
+def compile_warnings(network) -> list[str]:
+    """Compile the network as ``check`` does, so whatever ``check`` would refuse, ``validate``
+    refuses first; what compiles but looks unintended comes back as warnings."""
+    from plant import AbstractFramewalker, FramewalkerParameters
+    from semantics.compile import machine_warnings
+    return machine_warnings(network, AbstractFramewalker(network, FramewalkerParameters()))
+
+
 def run_validate(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
     info = summary(network)
+    warnings = compile_warnings(network)
+    info["warnings"] = warnings
+    if args.strict and warnings:
+        info["valid"] = False
     if args.json:
         print(json.dumps(info, indent=2))
-        return HOLDS
-    name = info["name"] + (f" ({info['variant']})" if info["variant"] else "")
+        return BAD_INPUT if (args.strict and warnings) else HOLDS
+    for line in warnings:
+        print(printable(f"gaitnet validate: warning: {line}"), file=sys.stderr)
+    if args.strict and warnings:
+        print(printable(f"gaitnet validate: {args.file or network.name}: {len(warnings)} warning(s) "
+                        "(fix: correct the machine tables, or validate without --strict)"), file=sys.stderr)
+        return BAD_INPUT
+    name = printable(info["name"] + (f" ({info['variant']})" if info["variant"] else ""))
     n, l = info["nodes"], info["links"]
-    print(f"{name}: valid")
+    print(f"{name}: valid" + (f" ({len(warnings)} warning(s) above)" if warnings else ""))
     print(f"  {n['behavior']} behaviors of {len(info['behavior_types'])} types, "
           f"{n['supervisor']} supervisor(s), {n['sensor']} sensors, {n['actuator']} actuators")
     print(f"  {l['exhibit']} exhibit and {l['inhibit']} inhibit links, "
@@ -47,11 +65,11 @@ def run_validate(args: argparse.Namespace) -> int:
 
 def run_render(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
-    out = Path(args.output or f"{network.name}.{args.format or 'svg'}")
+    out = Path(args.output or f"{slug(network.name)}.{args.format or 'svg'}")
     written, warning = render(network, out, args.format, focus=args.focus, io=args.io)
     if warning:
         print(warning, file=sys.stderr)
-    print(f"wrote {written}")
+    print(printable(f"wrote {written}"))
     return HOLDS
 
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Sequence
 
-from network import Network
+from network import Network, printable
 from semantics.system import TransitionSystem
 
 
@@ -74,7 +74,7 @@ def plot_run(network: Network, system: TransitionSystem, samples: Sequence[tuple
             ax.step(times, values, where="post", linestyle=":" if fi == 0 else "-",
                     color=colours(leg % 10), linewidth=1.4, label=f"leg {leg} ({frame})")
     ax.set_ylabel("foot height above terrain (m)")
-    ax.set_title(title)
+    ax.set_title(_plain(title))
     ax.legend(ncol=4, fontsize=8, loc="upper right")
     ax.grid(alpha=0.3)
     for row, (label, obs) in enumerate(lanes):
@@ -115,7 +115,7 @@ def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[i
                 top.broken_barh([(k - 0.5, 1.0)], (row - 0.4, 0.8), color="#2e7d32")
     top.set_yticks(range(len(behaviors)), behaviors, fontsize=7)
     top.set_ylim(len(behaviors) - 0.4, -0.6)
-    top.set_title(title, fontsize=10)
+    top.set_title(_plain(title), fontsize=10)
     top.grid(axis="x", alpha=0.25)
     cmap = plt.get_cmap("RdYlBu")
     for row, leg in enumerate(legs):
@@ -177,7 +177,7 @@ def plot_cosim(network: Network, result, title: str):
         if words_fit:
             ax.annotate(words, (t / 60, top), fontsize=7, color=colour, rotation=90, va="top", ha="right")
     ax.set_ylabel("foot below frame (m; up = raised)")
-    ax.set_title(title)
+    ax.set_title(_plain(title))
     ax.legend(ncol=8, fontsize=7, loc="lower left")
     # the drive's stroke on its own scale: where it is flat, the body has paused
     stroke = ax.twinx()
@@ -192,3 +192,9 @@ def plot_cosim(network: Network, result, title: str):
     low.set_xlabel("time (min); grey lines: steps complete")
     low.legend(fontsize=7, loc="lower left", ncol=2)
     return fig
+
+
+def _plain(title: str) -> str:
+    """A title as literal text: control characters escaped, and ``$`` not read as mathtext
+    (a network named ``$\\frac{`` would otherwise stop matplotlib)."""
+    return printable(title).replace("$", r"\$")

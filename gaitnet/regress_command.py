@@ -7,6 +7,7 @@ import json
 
 from network import write_atomic
 
+from .arguments import JOBS
 from .exitcodes import FAILS, HOLDS
 from .loading import network_from_arguments, require_pybullet
 from .progress import ProgressBar
@@ -16,7 +17,7 @@ def add_regress_arguments(p: argparse.ArgumentParser) -> None:
     from verify.cosim.scenarios import SCENARIOS
     p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
                    help="a scenario to run (repeatable; default all)")
-    p.add_argument("--jobs", type=int, default=0, help="parallel processes (default: one per core)")
+    p.add_argument("--jobs", type=JOBS, default=0, help="parallel processes (default: one per core)")
     p.add_argument("--update-golden", action="store_true", help="store this run's metrics as the goldens")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON")
 

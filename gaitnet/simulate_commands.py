@@ -7,37 +7,39 @@ import argparse
 import json
 import sys
 
-from network import write_atomic
+from network import printable, write_atomic
 from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
+from semantics.engine import INTERRUPTED
 from semantics.timing import Drawn
 from semantics.compile import CompileOptions
-from semantics.errors import ReplayMismatch, ScheduleError
+from semantics.errors import ReplayMismatch, ScheduleError, SemanticsError
 from semantics.policy import POLICIES, make_policy
 from semantics.schedule import load_schedule, parse_fault
-from semantics.trace import read_trace, replay, run_traced
+from semantics.trace import read_trace_file, replay, run_traced
 
 from . import __version__
-from .exitcodes import FAILS, HOLDS
+from .arguments import EVENTS, SEED, SIM_SECONDS, STEPS, STROKE_STEPS
+from .exitcodes import CUT_SHORT, FAILS, HOLDS
 from .loading import add_timing_arguments, network_from_arguments, timing_fields
 
 PER_LEG_FAULTS = ("slip", "bump", "crumble")
 
 
 def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--seconds", type=float, default=600.0, help="simulated time to run (default 600)")
-    p.add_argument("--events", type=int, metavar="N", help="stop after N events")
-    p.add_argument("--steps", type=int, metavar="N", help="stop after N completed steps")
-    p.add_argument("--seed", type=int, help="seed of the shuffle tie-break (implies --policy shuffle)")
+    p.add_argument("--seconds", type=SIM_SECONDS, default=600.0, help="simulated time to run (default 600)")
+    p.add_argument("--events", type=EVENTS, metavar="N", help="stop after N events")
+    p.add_argument("--steps", type=STEPS, metavar="N", help="stop after N completed steps")
+    p.add_argument("--seed", type=SEED, help="seed of the shuffle tie-break (implies --policy shuffle)")
     p.add_argument("--policy", choices=POLICIES, help="tie-break among simultaneous events (default fifo)")
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic",
                    help="atomic: receivers see signals at once; delayed: each link has a latency")
     add_timing_arguments(p, "0.008333", 0.0)
-    p.add_argument("--timing-seed", type=int, default=0, metavar="N",
+    p.add_argument("--timing-seed", type=SEED, default=0, metavar="N",
                    help="seed of the delays drawn inside interval windows (--latency LO:HI, --jitter)")
     p.add_argument("--fault", action="append", default=[], metavar="KIND@LEG:TIME",
                    help=f"inject a fault (kinds: {', '.join(FAULT_KINDS)}); e.g. slip@5:30, tilt:12")
     p.add_argument("--faults-file", metavar="FILE", help="a YAML list of {kind, leg, time} faults")
-    p.add_argument("--stroke-steps", type=int, default=4, metavar="N",
+    p.add_argument("--stroke-steps", type=STROKE_STEPS, default=4, metavar="N",
                    help="resolution of the abstract stroke: drive motions per step (default 4)")
     p.add_argument("-o", "--output", default="simulate.jsonl", metavar="TRACE",
                    help="trace file to write (default simulate.jsonl)")
@@ -71,14 +73,15 @@ def run_simulate(args: argparse.Namespace) -> int:
     run = run_traced(network, plant, options, policy, schedule,
                      until=round(args.seconds * options.ticks_per_second), max_events=args.events,
                      max_steps=args.steps, tool_version=__version__, delays=Drawn(args.timing_seed),
-                     on_event=(lambda e, s: samples.append((e.time, s))) if args.plot else None)
+                     on_event=(lambda e, s: samples.append((e.time, s))) if args.plot else None,
+                     interruptible=True)
     write_atomic(args.output, run.text)
     result, tps = run.result, options.ticks_per_second
     seconds = result.time / tps
     summary = {
         "network": network.name, "variant": network.variant, "links": args.links,
         "policy": policy.describe(), "steps_completed": result.steps, "events": result.events,
-        "simulated_seconds": seconds, "stopped": result.reason,
+        "simulated_seconds": seconds, "stopped": INTERRUPTED if run.interrupted else result.reason,
         "seconds_per_step": (round(result.step_period() / tps, 3) if result.step_period() else None),
         "faults_struck": [f.describe() for f in result.faults_struck],
         "faults_pending": [f.describe() for f in result.faults_pending],
@@ -91,13 +94,14 @@ def run_simulate(args: argparse.Namespace) -> int:
         title = f"{network.name}: feet ({first} dotted, {second} solid) and behaviors, {args.links} links"
         plot_run(network, run.system, samples, result.time, args.plot, plant.timings()["lift_height"], title)
         summary["plot"] = args.plot
+    status = CUT_SHORT if run.interrupted else HOLDS
     if args.json:
         print(json.dumps(summary, indent=2))
-        return HOLDS
-    name = network.name + (f" ({network.variant})" if network.variant else "")
+        return status
+    name = printable(network.name + (f" ({network.variant})" if network.variant else ""))
     per_step = f" ({summary['seconds_per_step']} s a step)" if summary["seconds_per_step"] else ""
     print(f"{name}, {args.links} links: {seconds:g} s simulated, {result.steps} steps completed{per_step}, "
-          f"{result.events} events; stopped: {result.reason}")
+          f"{result.events} events; stopped: {summary['stopped']}")
     for fault in result.faults_struck:
         print(f"  fault {fault.describe()} struck")
     for fault in result.faults_pending:
@@ -105,23 +109,42 @@ def run_simulate(args: argparse.Namespace) -> int:
     print(f"  trace {args.output} (sha256 {run.sha256[:16]}); replay with: gaitnet replay {args.output}")
     if args.plot:
         print(f"  plot {args.plot}")
-    return HOLDS
+    return status
 
 
 def run_replay(args: argparse.Namespace) -> int:
-    lines = read_trace(args.trace)
+    """Re-execute the trace, compare the whole file byte for byte, and confirm its claim."""
+    from semantics.engine import step_commands
+    from verify.evidence import confirm
+    text, lines = None, None
     try:
-        run = replay(lines, make_plant, __version__)
+        text, lines = read_trace_file(args.trace)
+        run = replay(lines, make_plant, __version__, text)
+        claim = lines[0].get("claim")
+        confirmed = (confirm(run_network(lines), run, claim, set(step_commands(run.system, run_network(lines))))
+                     if claim else None)
     except ReplayMismatch as err:
         err.with_source(args.trace)
         if args.json:
-            print(json.dumps({"trace": args.trace, "matches": False, "error": str(err)}, indent=2))
-        print(f"gaitnet replay: {err}", file=sys.stderr)
+            print(json.dumps({"trace": args.trace, "matches": False, "error": printable(str(err))}, indent=2))
+        print(printable(f"gaitnet replay: {err}"), file=sys.stderr)
         return FAILS
+    except SemanticsError as err:
+        err.with_source(args.trace)
+        raise
     info = {"trace": args.trace, "matches": True, "lines": len(lines), "events": run.result.events,
-            "trace_sha256": run.sha256}
+            "trace_sha256": run.sha256, "claim": claim, "claim_confirmed": confirmed}
     if args.json:
         print(json.dumps(info, indent=2))
     else:
-        print(f"{args.trace}: all {len(lines)} lines re-executed identically ({run.result.events} events)")
+        print(printable(f"{args.trace}: all {len(lines)} lines re-executed identically, byte for byte "
+                        f"({run.result.events} events)"))
+        if confirmed:
+            print(printable(f"  claim confirmed: {confirmed}"))
     return HOLDS
+
+
+def run_network(lines: list[dict]):
+    """The network a (replayed, hence well-formed) trace header holds."""
+    from network.document import network_from_document
+    return network_from_document(lines[0]["network"]["document"])

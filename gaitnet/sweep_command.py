@@ -7,6 +7,7 @@ import json
 
 from semantics.errors import SemanticsError
 
+from .arguments import JOBS, MINUTES, SEEDS
 from .exitcodes import FAILS, HOLDS
 from .loading import network_from_arguments, require_pybullet
 from .progress import ProgressBar
@@ -16,9 +17,9 @@ def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
     from verify.cosim.scenarios import SCENARIOS
     p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
                    help="a scenario to sweep (repeatable; default slag-heap)")
-    p.add_argument("--seeds", type=int, default=4, help="seeds 0..N-1 per scenario (default 4)")
-    p.add_argument("--minutes", type=float, default=3.0, help="simulated minutes per run (default 3)")
-    p.add_argument("--jobs", type=int, default=0, help="parallel processes (default: one per core)")
+    p.add_argument("--seeds", type=SEEDS, default=4, help="seeds 0..N-1 per scenario (default 4)")
+    p.add_argument("--minutes", type=MINUTES, default=3.0, help="simulated minutes per run (default 3)")
+    p.add_argument("--jobs", type=JOBS, default=0, help="parallel processes (default: one per core)")
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="submit the runs to a running Dask scheduler (e.g. tcp://10.0.0.5:8786) instead of "
                         "local processes; the workers need gaitnet and pybullet installed")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from network import Network, write_atomic
+from network import Network, printable, write_atomic
 from semantics.compile import CompileOptions
 from semantics.engine import step_commands
 from semantics.system import TransitionSystem
@@ -15,6 +15,7 @@ from verify.properties import Property
 from verify.timed.checker import TimedReport, TimedResult, check_timed
 
 from . import __version__
+from .check_command import claim_for
 from .exitcodes import FAILS, HOLDS
 
 INCONCLUSIVE = 3
@@ -44,7 +45,7 @@ def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionS
         firings = list(zip(first.run.commands, first.run.times))
         samples = [(0, ts.initial)]
         run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__,
-                          note=f"timed counterexample to {first.name}",
+                          claim=claim_for(first.name, args.invariant, "check --timed"),
                           on_event=lambda e, s: samples.append((e.time, s)) and None)
         if run.result.state != first.run.states[-1]:
             raise RuntimeError("the engine's re-execution of the timed counterexample ends elsewhere")
@@ -104,7 +105,7 @@ def _json(report: TimedReport, ts, options: CompileOptions, trace: str | None, p
 def _print(report: TimedReport, ts, network: Network, options: CompileOptions, trace: str | None,
            plot: str | None) -> None:
     tps = report.ticks_per_second
-    name = network.name + (f" ({network.variant})" if network.variant else "")
+    name = printable(network.name + (f" ({network.variant})" if network.variant else ""))
     lo, hi = options.latency_window
     print(f"{name}: timed model, {options.links} links (latency {lo * 1000:g}-{hi * 1000:g} ms), motions "
           f"+-{options.jitter * 100:g} %, fault budget {options.faults}")

@@ -14,6 +14,7 @@ from .fileformat import dumps, load_network, loads, node_link, save_network, wri
 from .graph import Link, Network, Node, Robot
 from .kinds import LinkKind, NodeKind, SignalMode
 from .render import diagram, render
+from .safe_text import printable, slug
 from .types import NodeType, OutputPort, Parameter
 from .validate import problems, validate
 
@@ -21,6 +22,6 @@ __all__ = [
     "BUILTIN_TYPES", "DEFAULT_VARIANT", "FileFormatError", "Link", "LinkKind", "Network",
     "NetworkBuilder", "NetworkError", "Node", "NodeKind", "NodeType", "OutputPort", "Parameter",
     "Robot", "SchemaError", "SignalMode", "VARIANTS", "ValidationError", "dante2", "diagram",
-    "dumps", "load_network", "loads", "node_link", "problems", "render", "save_network",
-    "validate", "write_atomic",
+    "dumps", "load_network", "loads", "node_link", "printable", "problems", "render", "save_network",
+    "slug", "validate", "write_atomic",
 ]

@@ -38,6 +38,10 @@ TYPE_KEYS = ("name", "kind", "doc", "layer", "role", "per_leg", "accepts", "outp
 PORT_KEYS = ("name", "kinds", "mode", "doc")
 PARAM_KEYS = ("name", "default", "unit", "min", "max", "doc")
 MAX_NAME = 200
+MAX_LEGS = 64        # a walking robot with more legs than this is out of scope (and out of memory)
+MAX_NODES = 4096     # nodes of every section together
+MAX_LINKS = 32768
+MAX_TYPES = 256
 
 
 # --- small shape checks ----------------------------------------------------------------
@@ -83,9 +87,12 @@ def _text(value: Any, entry: str, field: str, required: bool = True) -> str | No
     if not isinstance(value, str) or not value.strip():
         raise SchemaError(f"field '{field}' must be non-empty text, found {_shape(value)}",
                           entry=entry, fix=f"write {field} as a plain word")
-    if len(value) > MAX_NAME and field in ("name", "type", "from", "to"):
+    if len(value) > MAX_NAME and field in ("name", "type", "from", "to", "layer", "signal"):
         raise SchemaError(f"field '{field}' is longer than {MAX_NAME} characters",
                           entry=entry, fix="use a shorter name")
+    if not value.isprintable():
+        raise SchemaError(f"field '{field}' holds a control character (newline, tab, escape code)",
+                          entry=entry, fix=f"write {field} on one line of visible characters")
     return value
 
 
@@ -106,6 +113,15 @@ def _enum(value: Any, enum: type, entry: str, field: str):
 
 
 # --- types -----------------------------------------------------------------------------
+def _layer(value: Any, entry: str) -> str:
+    if value is None:
+        return ""
+    if not isinstance(value, str):
+        raise SchemaError(f"'layer' must be text, found {_shape(value)}", entry=entry,
+                          fix="write layer: stand (or step, walk, posture, a word of your own)")
+    return _text(value, entry, "layer") if value else ""
+
+
 def _parse_type(raw: Any, entry: str) -> NodeType:
     raw = _mapping(raw, entry, "a type declaration")
     _keys(raw, TYPE_KEYS, entry)
@@ -152,7 +168,7 @@ def _parse_type(raw: Any, entry: str) -> NodeType:
     if not isinstance(per_leg, bool):
         raise SchemaError("'per_leg' must be true or false", entry=entry, fix="write per_leg: true")
     role = _role(raw.get("role", ""), kind, per_leg, outputs, entry)
-    return NodeType(name=name, kind=kind, doc=str(raw.get("doc", "")), layer=str(raw.get("layer", "")),
+    return NodeType(name=name, kind=kind, doc=str(raw.get("doc", "")), layer=_layer(raw.get("layer"), entry),
                     outputs=tuple(outputs), accepts=accepts if kind == NodeKind.BEHAVIOR else (),
                     senses=names("senses"), commands=names("commands"), parameters=tuple(params),
                     per_leg=per_leg, machine=raw.get("machine"), role=role)
@@ -251,6 +267,17 @@ def network_from_document(doc: Any) -> Network:
             seen_legs[leg] = frame
             leg_list.append(leg)
         frames[frame] = tuple(leg_list)
+    if len(seen_legs) > MAX_LEGS:
+        raise SchemaError(f"the robot has {len(seen_legs)} legs; gaitnet models at most {MAX_LEGS}",
+                          entry="robot.frames", fix=f"model at most {MAX_LEGS} legs (Dante II has 8)")
+    for key, most in (("types", MAX_TYPES), ("links", MAX_LINKS)):
+        if isinstance(doc.get(key), list) and len(doc[key]) > most:
+            raise SchemaError(f"{len(doc[key])} entries, more than the {most} a network file may have",
+                              entry=key, fix="split the network, or check that the file is the right one")
+    count = sum(len(doc[k]) for k in NODE_SECTIONS if isinstance(doc.get(k), list))
+    if count > MAX_NODES:
+        raise SchemaError(f"{count} nodes, more than the {MAX_NODES} a network file may have", entry="top level",
+                          fix="split the network, or check that the file is the right one")
 
     types = dict(BUILTIN_TYPES)
     declared = []

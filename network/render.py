@@ -7,6 +7,12 @@ layers) and, inside a layer, by frame. The whole-network view shows behaviors
 and the supervisor; ``io=True`` adds sensors and actuators. A focused view
 shows one node with its neighbours and labels every link with its signal.
 
+Nothing a network file says reaches DOT unquoted: nodes and clusters get
+generated identifiers (``n0``, ``cluster_1``), and every name, layer, label and
+tooltip goes through ``graphviz.escape``, the package's own quoting, so a name
+like ``<...>`` is text, not an HTML label, and a trailing backslash cannot end
+a string early.
+
 Without a Graphviz binary the DOT text is still produced, so nobody is left
 without a diagram: ``render`` writes the ``.dot`` file and returns a hint on how
 to install Graphviz.
@@ -65,12 +71,14 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
         shown = [n.name for n in network.nodes()
                  if io or n.kind in (NodeKind.BEHAVIOR, NodeKind.SUPERVISOR)]
     shown_set = frozenset(shown)
+    ids = {name: f"n{k}" for k, name in enumerate(n.name for n in network.nodes())}
+    text = graphviz.escape
     title = network.name + (f" ({network.variant})" if network.variant else "")
     if focus:
         title += f": {focus} and its neighbours"
     dot = graphviz.Digraph(
-        name=network.name,
-        graph_attr={"label": title, "labelloc": "t", "fontname": "Helvetica", "fontsize": "16",
+        name="network",
+        graph_attr={"label": text(title), "labelloc": "t", "fontname": "Helvetica", "fontsize": "16",
                     "rankdir": "LR", "nodesep": "0.25", "ranksep": "0.7",
                     "compound": "true"},
         node_attr={"fontname": "Helvetica", "fontsize": "11", "shape": "box", "style": "rounded,filled",
@@ -80,7 +88,8 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
 
     def node_attrs(name: str) -> dict[str, str]:
         node = network.node(name)
-        attrs = {"tooltip": f"{node.type}" + (f" (leg {node.leg})" if node.leg is not None else "")}
+        attrs = {"label": text(name),
+                 "tooltip": text(f"{node.type}" + (f" (leg {node.leg})" if node.leg is not None else ""))}
         if name == focus:
             attrs.update(penwidth="2.5")
         if node.kind == NodeKind.SENSOR:
@@ -95,30 +104,30 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
     for index, layer in enumerate(layers):
         members = [n for n in shown if network.node(n).kind == NodeKind.BEHAVIOR
                    and (network.layer_of(n) or "behaviors") == layer]
-        with dot.subgraph(name=f"cluster_{layer}") as cluster:
-            cluster.attr(label=layer, style="rounded,filled", fillcolor=_colour(layer, index),
+        with dot.subgraph(name=f"cluster_{index}") as cluster:
+            cluster.attr(label=text(layer), style="rounded,filled", fillcolor=_colour(layer, index),
                          color="#9e9e9e", fontsize="13")
             by_frame: dict[str | None, list[str]] = {}
             for name in members:
                 by_frame.setdefault(network.frame_of(name), []).append(name)
-            for frame, names in by_frame.items():
+            for f, (frame, names) in enumerate(by_frame.items()):
                 if frame is None:
                     for name in names:
-                        cluster.node(name, **node_attrs(name))
+                        cluster.node(ids[name], **node_attrs(name))
                     continue
-                with cluster.subgraph(name=f"cluster_{layer}_{frame}") as sub:
-                    sub.attr(label=f"{frame} frame", style="rounded,dashed", color="#757575",
+                with cluster.subgraph(name=f"cluster_{index}_{f}") as sub:
+                    sub.attr(label=text(f"{frame} frame"), style="rounded,dashed", color="#757575",
                              fontsize="10")
                     for name in names:
-                        sub.node(name, **node_attrs(name))
+                        sub.node(ids[name], **node_attrs(name))
     for name in shown:
         if network.node(name).kind != NodeKind.BEHAVIOR:
-            dot.node(name, **node_attrs(name))
+            dot.node(ids[name], **node_attrs(name))
 
     for link in network.links():
         if link.source not in shown_set or link.target not in shown_set:
             continue
-        attrs = {"arrowhead": ARROWHEADS[link.kind], "tooltip": link.describe()}
+        attrs = {"arrowhead": ARROWHEADS[link.kind], "tooltip": text(link.describe())}
         if link.kind == LinkKind.INHIBIT:
             attrs["color"] = "#b71c1c"
         elif link.kind == LinkKind.EXHIBIT:
@@ -127,8 +136,8 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
             attrs.update(color="#9e9e9e", style="dashed" if link.kind == LinkKind.SENSES else "solid",
                          arrowsize="0.5")
         if focus is not None and link.port:
-            attrs["label"] = link.port
-        dot.edge(link.source, link.target, **attrs)
+            attrs["label"] = text(link.port)
+        dot.edge(ids[link.source], ids[link.target], **attrs)
     return dot
 
 

@@ -55,6 +55,17 @@ class CompileOptions:
     latency_given: bool = False         # the latency was asked for (command line): it replaces the file's
 
     def __post_init__(self) -> None:
+        for name, value, kind in (("--faults", self.faults, int), ("ticks_per_second", self.ticks_per_second, int),
+                                  ("--latency", self.latency, (int, float)), ("--jitter", self.jitter, (int, float)),
+                                  ("--latency", 0 if self.latency_min is None else self.latency_min, (int, float))):
+            if isinstance(value, bool) or not isinstance(value, kind) or value != value:
+                raise SemanticsError(f"{name} is {value!r}, not a number of the right kind", entry=name,
+                                     fix="give a plain number (a trace header must be as gaitnet wrote it)")
+        if not 1 <= self.ticks_per_second <= 1_000_000:
+            raise SemanticsError(f"{self.ticks_per_second} ticks a second is outside 1..1000000",
+                                 entry="ticks_per_second", fix=f"gaitnet runs at {TICKS_PER_SECOND} ticks a second")
+        if not isinstance(self.fault_kinds, tuple) or not all(isinstance(k, str) for k in self.fault_kinds):
+            raise SemanticsError("fault kinds must be names", entry="--fault-kinds", fix="e.g. slip,bump")
         if self.links not in LINK_MODES:
             raise SemanticsError(f"unknown link mode '{self.links}'", entry="--links",
                                  fix=f"use one of: {', '.join(LINK_MODES)}")
@@ -449,3 +460,67 @@ def compile_network(network: Network, plant: PlantModel, options: CompileOptions
     a network file's ``timing.latency`` replaces it unless ``options.latency_given`` (the user
     asked for a latency on the command line)."""
     return _Compiler(network, plant, options or CompileOptions()).run()
+
+
+MAX_LINT_ASSIGNMENTS = 1 << 16   # conditions over more combinations than this are not compared
+
+
+def machine_warnings(network: Network, plant: PlantModel, options: CompileOptions | None = None) -> list[str]:
+    """What is legal but probably unintended in the network's machine tables, one line each.
+
+    * a location no transition leads to from the initial one (conditions ignored, so a
+      location named here is unreachable on every run);
+    * two transitions out of one location whose conditions can hold together: which one is
+      taken then depends on the delays and the tie-break, not on the table.
+
+    Each type is reported once, by its first behavior.
+    """
+    from .expr import evaluate, reads
+    compiler = _Compiler(network, plant, options or CompileOptions())
+    compiler.run()
+    variables = compiler.ctx.variables
+    out: list[str] = []
+    seen_types: set[str] = set()
+    for node in compiler.behaviors:
+        if node.type in seen_types:
+            continue
+        seen_types.add(node.type)
+        machine = compiler.machines[node.name]
+        where = f"type {node.type}"
+        reached, frontier = {machine.locations[0]}, [machine.locations[0]]
+        while frontier:
+            here = frontier.pop()
+            for tr in machine.transitions:
+                if tr.source == here and tr.target not in reached:
+                    reached.add(tr.target)
+                    frontier.append(tr.target)
+        for location in machine.locations:
+            if location not in reached:
+                out.append(f"{where}: location '{location}' is unreachable from '{machine.locations[0]}' "
+                           "(no transition leads to it)")
+        for i, first in enumerate(machine.transitions):
+            for j in range(i + 1, len(machine.transitions)):
+                second = machine.transitions[j]
+                if first.source != second.source:
+                    continue
+                both = and_(compiler.condition(node, first.when), compiler.condition(node, second.when))
+                names = sorted(reads(both))
+                combos = 1
+                for k in names:
+                    combos *= variables[k].domain
+                if combos > MAX_LINT_ASSIGNMENTS:
+                    continue
+                state = [v.initial for v in variables]
+                overlap = False
+                for combo in range(combos):
+                    rest = combo
+                    for k in names:
+                        state[k], rest = rest % variables[k].domain, rest // variables[k].domain
+                    if evaluate(both, tuple(state)):
+                        overlap = True
+                        break
+                if overlap:
+                    out.append(f"{where}: transitions {i} and {j} both leave '{first.source}' and their "
+                               f"conditions ('{first.when}', '{second.when}') can hold at once: which is taken "
+                               "depends on delays and tie-breaks (nondeterministic)")
+    return out

@@ -39,6 +39,7 @@ def is_name(text: str) -> bool:
 
 
 MAX_LENGTH = 2000
+MAX_NESTING = 32     # parentheses (or a run of 'not') deeper than this are refused before parsing
 
 Resolver = Callable[[str, tuple[str, ...]], Expr]
 
@@ -60,6 +61,22 @@ class _Parser:
             pos = m.end()
         self.tokens.append(("end", "", len(text) + 1))
         self.i = 0
+        self._bound_nesting()
+
+    def _bound_nesting(self) -> None:
+        """Refuse deep nesting in one pass over the tokens, so the recursive descent below
+        never recurses more than a few hundred frames, whatever the text."""
+        depth = nots = 0
+        for kind, text, col in self.tokens:
+            if kind == "op" and text == "(":
+                depth += 1
+            elif kind == "op" and text == ")":
+                depth -= 1
+            nots = nots + 1 if (kind == "name" and text == "not") else 0
+            if depth > MAX_NESTING or nots > MAX_NESTING:
+                self.fail(f"the condition nests deeper than {MAX_NESTING} levels", col,
+                          fix="simplify it: name a part with an invariant of its own, or drop "
+                              "redundant parentheses")
 
     def fail(self, message: str, column: int, fix: str | None = None):
         raise ConditionError(message, text=self.text, column=column, entry=self.entry,

@@ -40,6 +40,9 @@ class Event:
     among: int = 1
 
 
+INTERRUPTED = "interrupted (Ctrl-C)"
+
+
 @dataclass
 class RunResult:
     state: tuple[int, ...]
@@ -79,6 +82,7 @@ class Engine:
         self._key = self.policy.key
         self._extra = extra_delay
         self.stopped = False
+        self.interrupted = False    # set by a Ctrl-C handler: the run ends cleanly between two events
         self.on_event = on_event
         self.step_commands = frozenset(step_commands)
         self.state = system.initial
@@ -233,6 +237,9 @@ class Engine:
                 break
             if self.stopped:
                 reason = "stopped by a monitor"
+                break
+            if self.interrupted:
+                reason = INTERRUPTED
                 break
             while heap and version[heap[0][4]] != heap[0][5]:
                 heapq.heappop(heap)

@@ -20,7 +20,8 @@ class ConditionError(SemanticsError):
     def __init__(self, message: str, *, text: str, column: int, entry: str | None = None,
                  fix: str | None = None) -> None:
         pointer = f"{text}\n{' ' * (column - 1)}^"
-        super().__init__(f"{message} at column {column} of '{text}'", entry=entry, fix=fix)
+        shown = text if len(text) <= 80 else text[:77] + "..."
+        super().__init__(f"{message} at column {column} of '{shown}'", entry=entry, fix=fix)
         self.text, self.column, self.pointer = text, column, pointer
 
 

@@ -26,6 +26,15 @@ TABLE_KEYS = ("locations", "outputs", "actions", "transitions", "initially_engag
 OUTPUT_KEYS = ("signal", "in", "when")
 ACTION_KEYS = ("actuator", "command", "in", "when")
 TRANSITION_KEYS = ("from", "to", "when", "emit", "consume", "delay", "label")
+MAX_DELAY = 86_400.0   # seconds: a behavior that waits longer than a day is a typo
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 @dataclass(frozen=True)
@@ -169,9 +178,12 @@ def parse_machine(raw: Any, entry: str = "machine") -> Machine:
             signal, _, frame = name.partition("@")
             emits.append(Emit(signal, frame or None))
         delay = item.get("delay", 0.0)
+        if isinstance(delay, str) and _is_number(delay):
+            raise MachineError(f"'delay' is the text '{delay[:20]}', not a number", entry=where,
+                               fix="write the seconds as a plain decimal, e.g. delay: 0.5 (YAML reads 1e3 as text)")
         if isinstance(delay, bool) or not isinstance(delay, (int, float, str)) or (
-                isinstance(delay, (int, float)) and (not math.isfinite(delay) or delay < 0)):
-            raise MachineError("'delay' must be seconds (a number >= 0) or a parameter name",
+                isinstance(delay, (int, float)) and (not math.isfinite(delay) or not 0 <= delay <= MAX_DELAY)):
+            raise MachineError(f"'delay' must be seconds (0 to {MAX_DELAY:g}) or a parameter name",
                                entry=where, fix="write delay: 0.5 or delay: duration")
         consume = item.get("consume", False)
         if not isinstance(consume, bool):

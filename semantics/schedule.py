@@ -72,10 +72,10 @@ def check_fault(kind: Any, leg: Any, time: Any, kinds: tuple, legs: tuple, per_l
 def load_schedule(path: str | Path, kinds: Iterable[str], legs: Iterable[int],
                   per_leg: Iterable[str]) -> list[ScheduledFault]:
     """A schedule file: a YAML list of {kind, leg, time} (time in seconds)."""
-    from network.fileformat import parse_text
+    from network.fileformat import parse_text, read_user_file
     from network.errors import NetworkError
     try:
-        doc = parse_text(Path(path).read_bytes(), str(path))
+        doc = parse_text(read_user_file(path, "fault schedule (YAML)", 1 << 20), str(path))
     except OSError as err:
         raise ScheduleError(f"cannot read the schedule ({err.strerror})", source=str(path),
                             fix="check the path") from None

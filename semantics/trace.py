@@ -12,25 +12,38 @@ Schema ``gaitnet.trace`` version 1 (docs/semantics.md, "Traces"):
   ``transition`` (the command's name), ``changes`` (variable: new value, in
   variable order), and ``pick``/``among`` where an external chooser picked;
 * the last line: ``end`` with ``events``, ``t``, ``reason``, ``steps``,
-  ``faults_struck``, ``faults_pending`` and ``state_sha256``.
+  ``faults_struck``, ``faults_pending``, ``state_sha256`` and ``trace_sha256``
+  (the SHA-256 of every line before it, newlines included).
 
-Lines are written with sorted keys and no spaces, so the same run gives the
-same bytes on every machine.
+A counterexample's header also carries its ``claim`` (which property it
+violates, what found it, where a lasso's cycle starts) and a ``note`` derived
+from the claim. Lines are written with sorted keys and no spaces, so the same
+run gives the same bytes on every machine.
+
+Replay treats a trace as evidence: it rebuilds the whole file from the header's
+network, plant, options, policy and schedule and compares it byte for byte, so
+an edited field, an added one, a re-encoded number or a duplicate key is a
+mismatch naming the line and the field; the content hash tells a file changed
+after it was written from one that was made by a different run.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import signal
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, TextIO
 
-from network import Network
+from network import Network, NetworkError
+from network.fileformat import read_user_file
 from network.document import network_from_document, network_to_document
 
 from .compile import CompileOptions, compile_network
-from .engine import Engine, Event, RunResult, step_commands
+from .engine import INTERRUPTED, Engine, Event, RunResult, step_commands
 from .errors import ReplayMismatch, SemanticsError
 from .plant_interface import PlantModel
 from .policy import Recorded, TieBreak, make_policy
@@ -38,7 +51,11 @@ from .schedule import ScheduledFault
 from .system import TransitionSystem
 from .timing import DelaySource, Drawn
 
-SCHEMA, VERSION = "gaitnet.trace", 1
+SCHEMA, VERSION = "gaitnet.trace", 2
+FOUND_BY = {"check": "counterexample", "check --timed": "timed counterexample", "fuzz": "fuzzing counterexample"}
+MAX_UNTIL_SECONDS = 10**6        # replay's horizon bound, as simulate's --seconds
+MAX_EVENTS = 10**9
+MAX_TRACE_BYTES = 1 << 30      # a trace of a day of walking is a few hundred MB
 
 
 def dumps_line(obj: dict) -> str:
@@ -49,6 +66,20 @@ def state_sha256(state: tuple[int, ...]) -> str:
     return hashlib.sha256(",".join(map(str, state)).encode()).hexdigest()
 
 
+def content_sha256(lines: list[str]) -> str:
+    """The hash the end line carries: every line before it, each with its newline."""
+    return hashlib.sha256("".join(line + "\n" for line in lines).encode()).hexdigest()
+
+
+def claim_note(claim: dict) -> str:
+    """The human-readable note a claim gets in the header (derived, so it cannot say more)."""
+    return f"{FOUND_BY.get(claim.get('found_by'), 'counterexample')} to {claim.get('violates')}"
+
+
+def _end_line(lines: list[str], end: dict) -> str:
+    return dumps_line({"end": {**end, "trace_sha256": content_sha256(lines)}})
+
+
 @dataclass
 class Run:
     """What one traced run gives back: the result, the trace text and its hash."""
@@ -56,6 +87,8 @@ class Run:
     result: RunResult
     lines: list[str]
     system: TransitionSystem
+    states: list[tuple[int, ...]] | None = None     # a path trace's states, initial first
+    interrupted: bool = False                        # Ctrl-C ended the run; the trace holds what ran
 
     @property
     def text(self) -> str:
@@ -97,12 +130,14 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
                max_events: int | None = None, max_steps: int | None = None,
                tool_version: str = "0", system: TransitionSystem | None = None,
                on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None,
-               extra_delays: dict[str, int] | None = None, note: str | None = None,
-               delays: DelaySource | None = None) -> Run:
+               extra_delays: dict[str, int] | None = None, claim: dict | None = None,
+               delays: DelaySource | None = None, interruptible: bool = False) -> Run:
     """Compile (unless given ``system``), run the engine and record the run as trace lines.
 
     ``extra_delays`` maps command names to ticks added to their delay (the fuzzer's signal
-    delays); ``on_event`` returning True stops the run there (a monitor's violation).
+    delays); ``on_event`` returning True stops the run there (a monitor's violation). With
+    ``interruptible``, Ctrl-C ends the run between two events and the trace records what ran
+    (``Run.interrupted``), as a run with that many events.
     """
     schedule = sorted(schedule)
     system = system or compile_network(network, plant, options)
@@ -111,8 +146,8 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
     extra = {name: int(t) for name, t in sorted((extra_delays or {}).items()) if t}
     if extra:
         head["extra_delays"] = extra
-    if note:
-        head["note"] = note
+    if claim:
+        head["claim"], head["note"] = claim, claim_note(claim)
     delays = delays if delays is not None else Drawn(0)
     if system.timed or not isinstance(delays, Drawn):
         head["timing"] = delays.describe()
@@ -125,59 +160,169 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
     by_index = {system.command_index[n]: t for n, t in extra.items() if n in system.command_index}
     engine = Engine(system, policy, schedule, record, step_commands(system, network),
                     (lambda ci: by_index.get(ci, 0)) if by_index else None, delays=delays)
-    result = engine.run(until, max_events, max_steps)
-    lines.append(dumps_line({"end": {
+    with _clean_interrupt(engine, interruptible):
+        result = engine.run(until, max_events, max_steps)
+    interrupted = result.reason == INTERRUPTED
+    if interrupted:
+        # what ran is a run with an event limit: say so in the header, so replay stops there too
+        head["limits"] = {**limits, "events": result.events}
+        lines[0] = dumps_line(head)
+        result.reason = "event limit"
+    lines.append(_end_line(lines, {
         "events": result.events, "t": result.time, "reason": result.reason, "steps": result.steps,
         "faults_struck": [f.as_dict() for f in result.faults_struck],
         "faults_pending": [f.as_dict() for f in result.faults_pending],
-        "state_sha256": state_sha256(result.state)}}))
-    return Run(result, lines, system)
+        "state_sha256": state_sha256(result.state)}))
+    return Run(result, lines, system, interrupted=interrupted)
+
+
+@contextmanager
+def _clean_interrupt(engine: Engine, enabled: bool):
+    """Ctrl-C during a traced run stops the engine between two events (never inside one), so the
+    trace of what ran is whole and replays."""
+    if not enabled or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.getsignal(signal.SIGINT)
+
+    def stop(signum, frame) -> None:
+        if engine.interrupted:            # a second Ctrl-C: the user means it
+            raise KeyboardInterrupt
+        engine.interrupted = True
+
+    signal.signal(signal.SIGINT, stop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def read_trace(source: str | Path | TextIO) -> list[dict]:
     """Parse a trace file into its lines; malformed traces are a ``SemanticsError`` naming the line."""
+    return read_trace_file(source)[1]
+
+
+def read_trace_file(source: str | Path | TextIO) -> tuple[str, list[dict]]:
+    """The trace's text and its parsed lines. A line with a duplicate key is a ``ReplayMismatch``:
+    a JSON reader would silently keep the last value, so it can only be an edit."""
     name = str(source) if not hasattr(source, "read") else getattr(source, "name", "<trace>")
     try:
-        text = Path(source).read_text(encoding="utf-8") if not hasattr(source, "read") else source.read()
+        text = (read_user_file(source, "trace (.jsonl)", MAX_TRACE_BYTES).decode("utf-8")
+                if not hasattr(source, "read") else source.read())
+    except NetworkError as err:
+        raise SemanticsError(err.message, source=name, fix=err.fix) from None
     except (OSError, UnicodeDecodeError) as err:
         raise SemanticsError(f"cannot read the trace ({err})", source=name,
                              fix="give a .jsonl trace written by gaitnet simulate") from None
     lines = []
-    for number, raw in enumerate(text.splitlines(), 1):
+    for number, raw in enumerate(text.split("\n")[:-1] if text.endswith("\n") else text.split("\n"), 1):
         try:
-            lines.append(json.loads(raw))
-        except ValueError:
+            item = json.loads(raw, object_pairs_hook=_unique_keys)
+        except _DuplicateKey as err:
+            raise ReplayMismatch(f"the key '{err.key}' appears twice", source=name, entry=f"line {number}",
+                                 fix="the trace was edited; re-record it") from None
+        except (ValueError, RecursionError):
             raise SemanticsError("not a JSON line", source=name, entry=f"line {number}",
                                  fix="give a trace written by gaitnet simulate, unedited") from None
-    if not lines or not isinstance(lines[0], dict) or lines[0].get("schema") != SCHEMA:
+        if not isinstance(item, dict):
+            raise SemanticsError("not a JSON object", source=name, entry=f"line {number}",
+                                 fix="give a trace written by gaitnet simulate, unedited")
+        lines.append(item)
+    if not lines or lines[0].get("schema") != SCHEMA:
         raise SemanticsError("not a gaitnet trace (no gaitnet.trace header)", source=name, entry="line 1",
                              fix="give a trace written by gaitnet simulate")
     if lines[0].get("version") != VERSION:
-        raise SemanticsError(f"trace schema version {lines[0].get('version')} is not supported", source=name,
-                             entry="line 1", fix=f"this gaitnet reads version {VERSION}")
-    return lines
+        raise SemanticsError(f"trace schema version {lines[0].get('version')!r} is not supported", source=name,
+                             entry="line 1", fix=f"this gaitnet reads version {VERSION}; re-record the trace")
+    return text, lines
+
+
+class _DuplicateKey(ValueError):
+    def __init__(self, key: str) -> None:
+        super().__init__(key)
+        self.key = key
+
+
+def _unique_keys(pairs: list) -> dict:
+    out: dict = {}
+    for key, value in pairs:
+        if key in out:
+            raise _DuplicateKey(key)
+        out[key] = value
+    return out
+
+
+def _whole(value, entry: str, most: int, allow_none: bool = True) -> int | None:
+    """A header number as gaitnet writes it: a whole number in range (or null where allowed)."""
+    if value is None and allow_none:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= most:
+        raise SemanticsError(f"{entry} is {value!r}, not a whole number 0..{most}", entry=f"line 1: {entry}",
+                             fix="give a trace written by gaitnet, unedited")
+    return value
+
+
+def verify_content_hash(text: str) -> None:
+    """The end line's ``trace_sha256`` must be the hash of the lines before it."""
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    try:
+        end = json.loads(lines[-1]).get("end", {})
+    except (ValueError, AttributeError, IndexError):
+        return      # no end line: the byte comparison reports the missing line
+    claimed = end.get("trace_sha256") if isinstance(end, dict) else None
+    if claimed is None:
+        raise ReplayMismatch("the last line carries no content hash (trace_sha256)", entry=f"line {len(lines)}",
+                             fix="the trace was cut or edited; re-record it")
+    if claimed != content_sha256(lines[:-1]):
+        raise ReplayMismatch("tampered: the content hash in the last line does not match the lines before it, "
+                             "so the file was changed after gaitnet wrote it", entry=f"line {len(lines)}",
+                             fix="re-record the trace; do not edit traces by hand")
 
 
 def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantModel],
-           tool_version: str = "0") -> Run:
-    """Re-execute a trace from its header and check every line matches; raise ``ReplayMismatch``."""
+           tool_version: str | None = None, text: str | None = None) -> Run:
+    """Re-execute a trace from its header and check the file is exactly what that run writes.
+
+    With ``text`` (the file as read) the comparison is byte for byte and the content hash is
+    checked first; without it, line by line on the parsed values. ``tool_version``: the
+    gaitnet that replays; a trace made by another one is a mismatch (None: any). Raises
+    ``ReplayMismatch`` naming the line and the field, ``SemanticsError`` for a header that
+    cannot be read at all.
+    """
+    if text is not None:
+        verify_content_hash(text)
     head = lines[0]
+    if tool_version is not None and head.get("gaitnet") != tool_version:
+        raise ReplayMismatch(f"the trace was made by gaitnet {head.get('gaitnet')!r}, this is gaitnet "
+                             f"{tool_version}", entry="line 1: gaitnet",
+                             fix="replay with the gaitnet version named in the header, or re-record the trace")
     try:
         network = network_from_document(head["network"]["document"])
         if network.fingerprint() != head["network"]["sha256"]:
-            raise ReplayMismatch("the network in the header does not match its fingerprint", entry="line 1",
-                                 fix="the trace was edited; re-record it")
+            raise ReplayMismatch("the network in the header does not match its fingerprint",
+                                 entry="line 1: network", fix="the trace was edited; re-record it")
         plant = make_plant(head["plant"]["name"], network, head["plant"]["config"])
-        opt = head["options"]
-        options = CompileOptions.from_dict(opt)
+        options = CompileOptions.from_dict(head["options"])
         policy_doc = head["policy"]
+        claim = head.get("claim")
+        if claim is not None and (not isinstance(claim, dict) or not isinstance(claim.get("violates"), str)):
+            raise SemanticsError("the claim is not a gaitnet claim", entry="line 1: claim",
+                                 fix="give a trace written by gaitnet, unedited")
+        version = head.get("gaitnet", tool_version or "0")
         if policy_doc["name"] == "path":
             system = compile_network(network, plant, options)
             if system.fingerprint() != head["system_sha256"]:
                 raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",
                                      entry="line 1", fix="replay with the gaitnet version named in the header")
-            result = replay_path(lines, network, system)
-            return Run(result, [dumps_line(l) for l in lines], system)
+            states = replay_path(lines, network, system)
+            path = [(None, states[0])] + [(system.command_index[l["transition"]], st)
+                                          for l, st in zip(lines[1:-1], states[1:])]
+            run = path_trace(network, plant, system, options, path, version, claim=claim)
+            run.states = states
+            _compare(lines, run.lines, text)
+            return run
         if policy_doc["name"] == "scripted":
             from .scripted import Scripted
             system = compile_network(network, plant, options)
@@ -191,28 +336,92 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
             policy = make_policy(policy_doc["name"], policy_doc.get("seed"))
         if policy_doc["name"] != "scripted":
             delays_given = None
-        schedule = [ScheduledFault(float(f["time"]), f["kind"], f["leg"]) for f in head["faults"]]
+        if not isinstance(head["faults"], list):
+            raise TypeError("faults")
+        schedule = [_fault(f, k) for k, f in enumerate(head["faults"])]
         limits = head["limits"]
+        tps = options.ticks_per_second
+        until = _whole(limits["until"], "limits.until", MAX_UNTIL_SECONDS * tps)
+        events = _whole(limits["events"], "limits.events", MAX_EVENTS)
+        steps = _whole(limits["steps"], "limits.steps", MAX_EVENTS)
+        if until is None and events is None and steps is None and policy_doc["name"] != "scripted":
+            raise SemanticsError("the trace sets no limit (until, events or steps)", entry="line 1: limits",
+                                 fix="give a trace written by gaitnet simulate, unedited")
+        extra = head.get("extra_delays")
+        if extra is not None and (not isinstance(extra, dict) or not all(
+                isinstance(k, str) and _whole(v, f"extra_delays.{k}", MAX_UNTIL_SECONDS * tps) is not None
+                for k, v in extra.items())):
+            raise TypeError("extra_delays")
         delays = delays_given or delays_from_header(head.get("timing"), lines)
-    except (KeyError, TypeError, ValueError) as err:
-        raise SemanticsError(f"the trace header is incomplete ({err})", entry="line 1",
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        raise SemanticsError(f"the trace header is incomplete or malformed ({err})", entry="line 1",
                              fix="give a trace written by gaitnet simulate") from None
-    run = run_traced(network, plant, options, policy, schedule, limits["until"], limits["events"],
-                     limits["steps"], tool_version=head.get("gaitnet", tool_version),
-                     extra_delays=head.get("extra_delays"), note=head.get("note"), delays=delays)
+    run = run_traced(network, plant, options, policy, schedule, until, events, steps,
+                     tool_version=version, extra_delays=extra, claim=claim, delays=delays)
     again = [json.loads(line) for line in run.lines]
-    if again[0]["system_sha256"] != head["system_sha256"]:
+    if again[0]["system_sha256"] != head.get("system_sha256"):
         raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",
                              entry="line 1", fix="replay with the gaitnet version named in the header")
-    for number, (expected, got) in enumerate(zip(lines, again), 1):
-        if expected != got:
-            raise ReplayMismatch(f"the re-execution differs: expected {dumps_line(expected)[:160]}, "
-                                 f"got {dumps_line(got)[:160]}", entry=f"line {number}",
-                                 fix="the trace was edited or made by another gaitnet version")
-    if len(lines) != len(again):
-        raise ReplayMismatch(f"the trace has {len(lines)} lines, the re-execution {len(again)}",
-                             entry=f"line {min(len(lines), len(again)) + 1}", fix="re-record the trace")
+    _compare(lines, run.lines, text)
     return run
+
+
+def _fault(doc, k: int) -> ScheduledFault:
+    if not isinstance(doc, dict) or set(doc) != {"kind", "leg", "time"}:
+        raise TypeError(f"faults[{k}]")
+    time = doc["time"]
+    if isinstance(time, bool) or not isinstance(time, (int, float)) or not 0 <= time <= MAX_UNTIL_SECONDS:
+        raise SemanticsError(f"fault time {time!r} is not a time in seconds", entry=f"line 1: faults[{k}].time",
+                             fix="give a trace written by gaitnet, unedited")
+    leg = doc["leg"]
+    if leg is not None and (isinstance(leg, bool) or not isinstance(leg, int)):
+        raise TypeError(f"faults[{k}].leg")
+    if not isinstance(doc["kind"], str):
+        raise TypeError(f"faults[{k}].kind")
+    return ScheduledFault(float(time), doc["kind"], leg)
+
+
+def _compare(lines: list[dict], regenerated: list[str], text: str | None) -> None:
+    """The file must be exactly the regenerated lines: the first difference names line and field."""
+    given = (text.split("\n")[:-1] if text.endswith("\n") else text.split("\n")) if text is not None \
+        else [dumps_line(l) for l in lines]
+    for number, (raw, fresh) in enumerate(zip(given, regenerated), 1):
+        if raw != fresh:
+            field = _first_difference(lines[number - 1], json.loads(fresh))
+            raise ReplayMismatch(f"the re-execution differs in {field}: the trace has {_short(raw)}, the "
+                                 f"re-execution writes {_short(fresh)}", entry=f"line {number}",
+                                 fix="the trace was edited or made by another gaitnet version; re-record it")
+    if len(given) != len(regenerated):
+        extra = len(given) > len(regenerated)
+        raise ReplayMismatch(f"the trace has {len(given)} lines, the re-execution {len(regenerated)}"
+                             + (" (lines were added)" if extra else " (lines are missing)"),
+                             entry=f"line {min(len(given), len(regenerated)) + 1}", fix="re-record the trace")
+    if text is not None and not text.endswith("\n"):
+        raise ReplayMismatch("the last line has no newline", entry=f"line {len(given)}",
+                             fix="the trace was edited; re-record it")
+
+
+def _first_difference(given, fresh, where: str = "") -> str:
+    """The dotted path of the first field that differs (or the encoding, if the values agree)."""
+    if isinstance(given, dict) and isinstance(fresh, dict):
+        for key in sorted(set(given) | set(fresh)):
+            if key not in fresh:
+                return f"field '{where}{key}' (not written by gaitnet)"
+            if key not in given:
+                return f"field '{where}{key}' (missing)"
+            if given[key] != fresh[key] or type(given[key]) is not type(fresh[key]):
+                return _first_difference(given[key], fresh[key], f"{where}{key}.")
+        return "the encoding (same values, other bytes: spacing, key order or number format)"
+    if isinstance(given, list) and isinstance(fresh, list) and len(given) == len(fresh):
+        for k, (a, b) in enumerate(zip(given, fresh)):
+            if a != b or type(a) is not type(b):
+                return _first_difference(a, b, f"{where.rstrip('.')}[{k}].")
+    name = where.rstrip(".")
+    return f"field '{name}'" if name else "the line"
+
+
+def _short(text: str, most: int = 160) -> str:
+    return text if len(text) <= most else text[:most] + "..."
 
 
 def delays_from_header(timing: dict | None, lines: list[dict]) -> DelaySource:
@@ -230,13 +439,13 @@ def delays_from_header(timing: dict | None, lines: list[dict]) -> DelaySource:
 
 
 def timed_trace(network: Network, plant: PlantModel, system: TransitionSystem, options: CompileOptions,
-                firings: list[tuple[int, int]], end: int, tool_version: str = "0", note: str = "",
+                firings: list[tuple[int, int]], end: int, tool_version: str = "0", claim: dict | None = None,
                 on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None) -> Run:
     """A run of the timed model with the given (command, tick) firings, executed by the engine."""
     from .scripted import Scripted
     script = Scripted(firings)
     run = run_traced(network, plant, options, script, (), until=end, tool_version=tool_version,
-                     system=system, note=note, delays=script, on_event=on_event)
+                     system=system, claim=claim, delays=script, on_event=on_event)
     if script.position != len(firings):
         raise ReplayMismatch(f"the engine stopped after {script.position} of {len(firings)} scripted firings",
                              entry=f"event {script.position + 1}", fix="the run is not one of the timed model's")
@@ -245,7 +454,7 @@ def timed_trace(network: Network, plant: PlantModel, system: TransitionSystem, o
 
 def path_trace(network: Network, plant: PlantModel, system: TransitionSystem, options: CompileOptions,
                path: list[tuple[int | None, tuple[int, ...]]], tool_version: str = "0",
-               note: str = "") -> Run:
+               claim: dict | None = None) -> Run:
     """A run of the untimed view (a checker's counterexample) written as a trace.
 
     Its policy is ``path``: events have no time (``t`` is the step number) and
@@ -254,8 +463,8 @@ def path_trace(network: Network, plant: PlantModel, system: TransitionSystem, op
     """
     head = _header(network, plant, system, options, TieBreakPath(), [], {"until": None, "events": None,
                                                                          "steps": None}, tool_version)
-    if note:
-        head["note"] = note
+    if claim:
+        head["claim"], head["note"] = claim, claim_note(claim)
     lines = [dumps_line(head)]
     previous = system.initial
     for n, (command, state) in enumerate(path[1:], 1):
@@ -263,11 +472,11 @@ def path_trace(network: Network, plant: PlantModel, system: TransitionSystem, op
         lines.append(dumps_line(event_line(system, Event(n, n, command, changes))))
         previous = state
     final = path[-1][1]
-    lines.append(dumps_line({"end": {"events": len(path) - 1, "t": len(path) - 1, "reason": "counterexample",
-                                     "steps": 0, "faults_struck": [], "faults_pending": [],
-                                     "state_sha256": state_sha256(final)}}))
+    lines.append(_end_line(lines, {"events": len(path) - 1, "t": len(path) - 1, "reason": "counterexample",
+                                   "steps": 0, "faults_struck": [], "faults_pending": [],
+                                   "state_sha256": state_sha256(final)}))
     result = RunResult(final, len(path) - 1, len(path) - 1, 0, "counterexample")
-    return Run(result, lines, system)
+    return Run(result, lines, system, [state for _, state in path])
 
 
 class TieBreakPath(TieBreak):
@@ -276,24 +485,21 @@ class TieBreakPath(TieBreak):
     name = "path"
 
 
-def replay_path(lines: list[dict], network: Network, system: TransitionSystem) -> RunResult:
+def replay_path(lines: list[dict], network: Network, system: TransitionSystem) -> list[tuple[int, ...]]:
+    """Re-fire a path trace's commands in turn; the states visited, initial first."""
     state = system.initial
+    states = [state]
     for number, line in enumerate(lines[1:-1], 2):
         name = line.get("transition")
-        index = system.command_index.get(name)
+        index = system.command_index.get(name) if isinstance(name, str) else None
         successors = dict(system.successors(state)) if index is not None else {}
         if index not in successors:
             raise ReplayMismatch(f"'{name}' is not a possible step here", entry=f"line {number}",
                                  fix="the trace was edited or made from another network")
-        nxt = successors[index]
-        changes = {system.variables[i].name: system.variables[i].show(nxt[i])
-                   for i in system.writes[index] if nxt[i] != state[i]}
-        if changes != line.get("changes"):
-            raise ReplayMismatch(f"re-firing '{name}' changes {changes}, the trace says {line.get('changes')}",
-                                 entry=f"line {number}", fix="the trace was edited; re-record it")
-        state = nxt
-    end = lines[-1].get("end", {})
-    if end.get("state_sha256") != state_sha256(state):
+        state = successors[index]
+        states.append(state)
+    end = lines[-1].get("end", {}) if len(lines) > 1 else {}
+    if not isinstance(end, dict) or end.get("state_sha256") != state_sha256(state):
         raise ReplayMismatch("the final state differs from the trace's", entry=f"line {len(lines)}",
                              fix="the trace was edited; re-record it")
-    return RunResult(state, len(lines) - 2, len(lines) - 2, 0, "counterexample")
+    return states

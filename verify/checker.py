@@ -24,6 +24,7 @@ from typing import Sequence
 from semantics.expr import guard_function
 from semantics.system import TransitionSystem
 
+from .budget import Watchdog, interrupt_reason
 from .properties import Property
 
 
@@ -125,8 +126,16 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     """Explore every reachable state of ``ts`` and decide each property.
 
     With ``symmetry`` (a ``verify.symmetry.LegSymmetry``) only one state per orbit is stored;
-    counterexamples are then rebuilt as real runs by following the orbit path.
+    counterexamples are then rebuilt as real runs by following the orbit path. The time and
+    memory limits bound the whole call, the liveness phase after the search included.
     """
+    limits = limits or Limits()
+    with Watchdog(limits.timeout, limits.max_memory_mb):
+        return _check(ts, properties, limits, progress, symmetry, step_commands)
+
+
+def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
+           progress: Progress | None, symmetry, step_commands: set[int] | None) -> CheckReport:
     canon = symmetry.canonical if symmetry is not None else (lambda s: s)
     limits = limits or Limits()
     progress = progress or Progress(False)
@@ -197,8 +206,8 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
                 if limits.max_memory_mb is not None and _rss_mb() > limits.max_memory_mb:
                     complete, reason = False, f"memory limit ({limits.max_memory_mb} MB) reached"
                     break
-    except KeyboardInterrupt:
-        complete, reason = False, "interrupted (Ctrl-C)"
+    except KeyboardInterrupt as stop:
+        complete, reason = False, interrupt_reason(stop)
     progress.update(len(parents), depth, force=True)
     progress.close()
     seconds = time.perf_counter() - start
@@ -224,7 +233,11 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     results = []
     for i, prop in enumerate(properties):
         if i in liveness:
-            result = _liveness(ts, prop, step_commands or set(), limits, exhausted)
+            try:
+                result = _liveness(ts, prop, step_commands or set(), limits, exhausted)
+            except KeyboardInterrupt as stop:
+                complete, reason = False, f"{interrupt_reason(stop)} in the liveness phase"
+                result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")
         elif i in failed:
             result = PropertyResult(prop.name, prop.doc, False, path_to(failed[i]))
         else:

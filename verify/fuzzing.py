@@ -132,7 +132,7 @@ class FuzzTarget:
         return run_traced(self.network, self.plant, self.options, External(chooser), schedule.faults,
                           until=self.until, max_events=outcome.events, tool_version=tool_version,
                           system=self.ts, extra_delays=dict(schedule.delays),
-                          note=f"fuzzing counterexample to {outcome.violated}")
+                          claim={"violates": outcome.violated, "found_by": "fuzz"})
 
 
 class _Found(Exception):

@@ -59,3 +59,33 @@ def test_regress_interrupted_reports_the_scenarios_that_finished():
     result = _interrupt("regress", "--scenario", "flat", "--scenario", "slag-heap", "--jobs", "1", after=12)
     assert result.returncode == 3, result.stdout + result.stderr
     assert "interrupted: the" in result.stdout and "Traceback" not in result.stderr
+
+
+def test_simulate_interrupted_writes_the_trace_and_json_of_what_ran(tmp_path):
+    trace = tmp_path / "long.jsonl"
+    result = _interrupt("simulate", "--seconds", "1e6", "--json", "-o", str(trace), after=6)
+    assert result.returncode == 3, result.stderr
+    info = json.loads(result.stdout)
+    assert info["stopped"] == "interrupted (Ctrl-C)" and 0 < info["simulated_seconds"] < 1e6
+    again = subprocess.run([sys.executable, "-m", "gaitnet", "replay", str(trace)], cwd=ROOT,
+                           capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0, again.stderr          # what ran is a whole, replayable run
+
+
+def test_fuzz_interrupted_exits_3(tmp_path):
+    result = _interrupt("fuzz", "--property", "frame-safety", "--seconds", "120", "--save", str(tmp_path), after=8)
+    assert result.returncode == 3, result.stdout + result.stderr
+    assert "interrupted" in result.stdout
+
+
+def test_every_limit_bounds_the_liveness_phase_too():
+    start = time.perf_counter()
+    result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", "5", "--timeout", "6",
+                             "--property", "walk-liveness", "--json"], cwd=ROOT, capture_output=True, text=True,
+                            timeout=300)
+    elapsed = time.perf_counter() - start
+    assert result.returncode == 3, result.stderr
+    info = json.loads(result.stdout)
+    assert not info["complete"] and "time limit (6 s)" in info["stopped"]
+    assert info["properties"][0]["verdict"] == "undecided"
+    assert elapsed < 6 * 1.1 + 4          # the limit plus start-up (imports, compiling the model)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
 from collections import Counter
@@ -19,6 +20,7 @@ SVG = "{http://www.w3.org/2000/svg}"
 def svg_edges(path: Path) -> Counter:
     """(source, target, head) for every edge Graphviz drew; head is 'open' or 'filled'."""
     root = ET.parse(path).getroot()
+    names = svg_labels(root)
     drawn = Counter()
     for group in root.iter(f"{SVG}g"):
         if group.get("class") != "edge":
@@ -26,13 +28,18 @@ def svg_edges(path: Path) -> Counter:
         source, target = group.find(f"{SVG}title").text.split("->")
         heads = [e.get("fill") for e in group.iter(f"{SVG}ellipse")]
         head = "none" if not heads else ("open" if heads[-1] == "none" else "filled")
-        drawn[(source, target, head)] += 1
+        drawn[(names[source], names[target], head)] += 1
     return drawn
 
 
+def svg_labels(root) -> dict[str, str]:
+    """Node identifier (generated: n0, n1, ...) to the name drawn in the box."""
+    return {g.find(f"{SVG}title").text: "".join(t.text or "" for t in g.iter(f"{SVG}text"))
+            for g in root.iter(f"{SVG}g") if g.get("class") == "node"}
+
+
 def svg_nodes(path: Path) -> list[str]:
-    root = ET.parse(path).getroot()
-    return [g.find(f"{SVG}title").text for g in root.iter(f"{SVG}g") if g.get("class") == "node"]
+    return list(svg_labels(ET.parse(path).getroot()).values())
 
 
 def test_every_signal_link_is_drawn_with_the_papers_arrowhead(tmp_path):
@@ -70,10 +77,11 @@ def test_io_view_adds_sensors_and_actuators():
 
 
 def test_clusters_by_layer_and_frame():
-    source = diagram(dante2()).source
-    for cluster in ("cluster_stand", "cluster_step", "cluster_walk", "cluster_posture",
-                    "cluster_stand_inner", "cluster_step_outer"):
-        assert f"subgraph {cluster}" in source
+    dot = diagram(dante2())
+    source = dot.source
+    layers = re.findall(r"\tsubgraph cluster_\d+ \{\n\t\t[^\n]*label=(\w+)", source)
+    assert layers == ["stand", "step", "walk", "posture"]
+    assert source.count("label=\"inner frame\"") == 2 and source.count("label=\"outer frame\"") == 2
 
 
 def test_unknown_focus_is_bad_input():

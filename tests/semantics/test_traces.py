@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 
 import pytest
@@ -31,7 +32,7 @@ def test_simulate_json_reports_the_run(tmp_path):
     assert info["events"] > 100 and info["trace"] == str(path)
     lines = path.read_text().splitlines()
     head, end = json.loads(lines[0]), json.loads(lines[-1])
-    assert head["schema"] == "gaitnet.trace" and head["version"] == 1
+    assert head["schema"] == "gaitnet.trace" and head["version"] == 2
     assert head["network"]["sha256"] and head["policy"] == {"name": "fifo"}
     assert end["end"]["events"] == len(lines) - 2 == info["events"]
 
@@ -53,8 +54,14 @@ def test_replay_detects_an_edited_trace(tmp_path):
     lines[5] = json.dumps(event, sort_keys=True, separators=(",", ":"))
     path.write_text("\n".join(lines) + "\n")
     result = run_gaitnet("replay", str(path))
+    assert result.returncode == 1 and "tampered" in result.stderr   # the content hash no longer matches
+    end = json.loads(lines[-1])
+    end["end"]["trace_sha256"] = hashlib.sha256("".join(l + "\n" for l in lines[:-1]).encode()).hexdigest()
+    lines[-1] = json.dumps(end, sort_keys=True, separators=(",", ":"))
+    path.write_text("\n".join(lines) + "\n")                       # a forger who also fixes the hash
+    result = run_gaitnet("replay", str(path))
     assert result.returncode == 1
-    assert "line 6" in result.stderr and "Traceback" not in result.stderr
+    assert "line 6" in result.stderr and "field 't'" in result.stderr and "Traceback" not in result.stderr
 
 
 def test_replay_of_garbage_is_bad_input(tmp_path):

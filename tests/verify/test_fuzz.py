@@ -98,7 +98,7 @@ def test_saved_trace_replays_to_the_violation(tmp_path):
     (["--property", "walk-liveness"], "decided by gaitnet check"),
     (["--property", "frame-safty"], "did you mean"),
     (["--fault-kinds", "quake"], "unknown fault kind"),
-    (["--seconds", "-1"], "positive"),
+    (["--seconds", "-1"], "out of range"),
 ])
 def test_bad_fuzz_input_exits_2(args, words):
     result = run_gaitnet("fuzz", *args)

@@ -51,7 +51,8 @@ def test_point_windows_run_exactly_as_the_untimed_engine():
     b = run_traced(net, plant, point, FIFO(), until=200 * 600)
     forms = lambda ts: [(c.name, c.window, repr(c.guard), repr(c.assign)) for c in ts.commands]  # noqa: E731
     assert forms(a.system) == forms(b.system) and not b.system.timed
-    assert a.lines[1:] == b.lines[1:] and len(a.lines) > 100
+    without_hash = lambda run: [l.split(',"trace_sha256"')[0] for l in run.lines[1:]]  # noqa: E731 (headers differ)
+    assert without_hash(a) == without_hash(b) and len(a.lines) > 100
     assert "timing" not in json.loads(a.lines[0])       # an untimed trace's header is as it always was
 
 

@@ -227,9 +227,12 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
                 if parts and parts[0] == "progress":
                     progress.update(int(parts[1]), int(parts[2]))
         out, err = proc.communicate()
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as stop:
+        cut = stop
         proc.send_signal(2)
         out, err = proc.communicate()
+    else:
+        cut = None
     result = None
     for line in out.splitlines():
         parts = line.split()
@@ -253,5 +256,10 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
         elif parts[0] == "live":
             result.live = {"0": False, "1": True}.get(parts[1])     # 2: undecided (lo = 0 commands)
     if result is None:
+        if cut is not None:
+            raise cut
         raise RuntimeError(f"the timed core gave no result (exit {proc.returncode}): {err[-500:]}")
+    if cut is not None and not result.complete:
+        from ..budget import interrupt_reason
+        result.reason = interrupt_reason(cut)
     return result

@@ -145,6 +145,17 @@ class _Runner:
 def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Property], limits,
                 symmetry=None, step_commands: Sequence[int] = (), progress=None,
                 bounds: Sequence[str] | None = None, frame_bound: int | None = None) -> TimedReport:
+    """Decide every property on the zone graph; the time and memory limits bound every phase
+    (each core search stops itself with a partial result; the watchdog is the backstop)."""
+    from ..budget import Watchdog
+    with Watchdog(limits.timeout, limits.max_memory_mb):
+        return _check_timed(network, ts, properties, limits, symmetry, step_commands, progress, bounds,
+                            frame_bound)
+
+
+def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Property], limits,
+                 symmetry, step_commands: Sequence[int], progress,
+                 bounds: Sequence[str] | None, frame_bound: int | None) -> TimedReport:
     start = time.perf_counter()
     run = _Runner(ts, properties, symmetry, limits, progress, step_commands)
     invariants = [p for p in properties if p.expr is not None]

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 from . import dbm
+from ..budget import interrupt_reason
 from .zone_graph import TimedView
 
 
@@ -148,8 +149,8 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
                 if max_memory_mb is not None and _rss_mb() > max_memory_mb:
                     result.complete, result.reason = False, f"memory limit ({max_memory_mb} MB) reached"
                     break
-    except KeyboardInterrupt:
-        result.complete, result.reason = False, "interrupted (Ctrl-C)"
+    except KeyboardInterrupt as stop:
+        result.complete, result.reason = False, interrupt_reason(stop)
     if progress is not None:
         progress.update(len(nodes), nodes[-1].depth, force=True)
     result.discrete = len({key[0] for key in passed})

@@ -1,0 +1,313 @@
+# expect: 2 duplicate key 'name'
+gaitnet: 1
+name: dante2
+name: other
+description: 'Dante II gait controller (Wettergreen, Pangels, Bares); the final design: roll, pitch and
+  clearance act at all times, also while the body translates'
+variant: posture-in-translation
+robot:
+  frames:
+    inner: [0, 1, 2, 3]
+    outer: [4, 5, 6, 7]
+behaviors:
+- {name: 'contact_foot[0]', type: contact_foot, leg: 0}
+- {name: 'contact_foot[1]', type: contact_foot, leg: 1}
+- {name: 'contact_foot[2]', type: contact_foot, leg: 2}
+- {name: 'contact_foot[3]', type: contact_foot, leg: 3}
+- {name: 'contact_foot[4]', type: contact_foot, leg: 4}
+- {name: 'contact_foot[5]', type: contact_foot, leg: 5}
+- {name: 'contact_foot[6]', type: contact_foot, leg: 6}
+- {name: 'contact_foot[7]', type: contact_foot, leg: 7}
+- {name: 'free_foot[0]', type: free_foot, leg: 0}
+- {name: 'free_foot[1]', type: free_foot, leg: 1}
+- {name: 'free_foot[2]', type: free_foot, leg: 2}
+- {name: 'free_foot[3]', type: free_foot, leg: 3}
+- {name: 'free_foot[4]', type: free_foot, leg: 4}
+- {name: 'free_foot[5]', type: free_foot, leg: 5}
+- {name: 'free_foot[6]', type: free_foot, leg: 6}
+- {name: 'free_foot[7]', type: free_foot, leg: 7}
+- {name: raise_legs, type: raise_legs}
+- {name: move_frame, type: move_frame}
+- {name: turn_frame, type: turn_frame}
+- {name: lower_legs, type: lower_legs}
+- {name: sit_still, type: sit_still}
+- {name: clearance, type: clearance}
+- name: roll
+  type: roll
+  params: {tolerance: 1.5}
+- name: pitch
+  type: pitch
+  params: {tolerance: 1.0}
+sensors:
+- {name: 'load[0]', type: load_cell, leg: 0}
+- {name: 'strain[0]', type: strain_gauge, leg: 0}
+- {name: 'extension[0]', type: leg_encoder, leg: 0}
+- {name: 'load[1]', type: load_cell, leg: 1}
+- {name: 'strain[1]', type: strain_gauge, leg: 1}
+- {name: 'extension[1]', type: leg_encoder, leg: 1}
+- {name: 'load[2]', type: load_cell, leg: 2}
+- {name: 'strain[2]', type: strain_gauge, leg: 2}
+- {name: 'extension[2]', type: leg_encoder, leg: 2}
+- {name: 'load[3]', type: load_cell, leg: 3}
+- {name: 'strain[3]', type: strain_gauge, leg: 3}
+- {name: 'extension[3]', type: leg_encoder, leg: 3}
+- {name: 'load[4]', type: load_cell, leg: 4}
+- {name: 'strain[4]', type: strain_gauge, leg: 4}
+- {name: 'extension[4]', type: leg_encoder, leg: 4}
+- {name: 'load[5]', type: load_cell, leg: 5}
+- {name: 'strain[5]', type: strain_gauge, leg: 5}
+- {name: 'extension[5]', type: leg_encoder, leg: 5}
+- {name: 'load[6]', type: load_cell, leg: 6}
+- {name: 'strain[6]', type: strain_gauge, leg: 6}
+- {name: 'extension[6]', type: leg_encoder, leg: 6}
+- {name: 'load[7]', type: load_cell, leg: 7}
+- {name: 'strain[7]', type: strain_gauge, leg: 7}
+- {name: 'extension[7]', type: leg_encoder, leg: 7}
+- {name: stroke, type: stroke_encoder}
+- {name: turn_angle, type: turn_encoder}
+- {name: inclinometer, type: inclinometer}
+- {name: tension, type: tether_tension}
+actuators:
+- {name: 'leg[0]', type: leg_servo, leg: 0}
+- {name: 'leg[1]', type: leg_servo, leg: 1}
+- {name: 'leg[2]', type: leg_servo, leg: 2}
+- {name: 'leg[3]', type: leg_servo, leg: 3}
+- {name: 'leg[4]', type: leg_servo, leg: 4}
+- {name: 'leg[5]', type: leg_servo, leg: 5}
+- {name: 'leg[6]', type: leg_servo, leg: 6}
+- {name: 'leg[7]', type: leg_servo, leg: 7}
+- {name: drive, type: drive}
+- {name: turn_drive, type: turn_drive}
+- {name: winch, type: winch}
+supervisors:
+- {name: operator, type: supervisor}
+links:
+- {from: operator, to: 'contact_foot[0]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[0]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[0]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[0]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[0]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[0]', to: 'contact_foot[0]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[0]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[0]', kind: inhibit, signal: release}
+- {from: operator, to: 'contact_foot[1]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[1]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[1]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[1]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[1]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[1]', to: 'contact_foot[1]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[1]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[1]', kind: inhibit, signal: release}
+- {from: operator, to: 'contact_foot[2]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[2]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[2]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[2]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[2]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[2]', to: 'contact_foot[2]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[2]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[2]', kind: inhibit, signal: release}
+- {from: operator, to: 'contact_foot[3]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[3]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[3]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[3]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[3]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[3]', to: 'contact_foot[3]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[3]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[3]', kind: inhibit, signal: release}
+- {from: operator, to: 'contact_foot[4]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[4]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[4]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[4]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[4]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[4]', to: 'contact_foot[4]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[4]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[4]', kind: inhibit, signal: release}
+- {from: operator, to: 'contact_foot[5]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[5]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[5]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[5]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[5]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[5]', to: 'contact_foot[5]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[5]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[5]', kind: inhibit, signal: release}
+- {from: operator, to: 'contact_foot[6]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[6]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[6]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[6]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[6]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[6]', to: 'contact_foot[6]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[6]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[6]', kind: inhibit, signal: release}
+- {from: operator, to: 'contact_foot[7]', kind: exhibit, signal: enable}
+- {from: 'contact_foot[7]', to: move_frame, kind: inhibit, signal: lowering}
+- {from: 'contact_foot[7]', to: turn_frame, kind: inhibit, signal: lowering}
+- {from: 'free_foot[7]', to: move_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[7]', to: turn_frame, kind: inhibit, signal: freeing}
+- {from: 'free_foot[7]', to: 'contact_foot[7]', kind: inhibit, signal: free}
+- {from: raise_legs, to: 'free_foot[7]', kind: exhibit, signal: free}
+- {from: lower_legs, to: 'free_foot[7]', kind: inhibit, signal: release}
+- {from: raise_legs, to: move_frame, kind: exhibit, signal: go}
+- {from: raise_legs, to: turn_frame, kind: exhibit, signal: go}
+- {from: move_frame, to: lower_legs, kind: exhibit, signal: done}
+- {from: turn_frame, to: lower_legs, kind: exhibit, signal: done}
+- {from: lower_legs, to: sit_still, kind: exhibit, signal: done}
+- {from: sit_still, to: raise_legs, kind: exhibit, signal: done}
+- {from: operator, to: roll, kind: exhibit, signal: enable}
+- {from: operator, to: pitch, kind: exhibit, signal: enable}
+- {from: operator, to: clearance, kind: exhibit, signal: enable}
+- {from: clearance, to: roll, kind: inhibit, signal: out_of_bounds}
+- {from: clearance, to: pitch, kind: inhibit, signal: out_of_bounds}
+- {from: 'load[0]', to: 'contact_foot[0]', kind: senses}
+- {from: 'extension[0]', to: 'contact_foot[0]', kind: senses}
+- {from: 'contact_foot[0]', to: 'leg[0]', kind: commands}
+- {from: 'load[0]', to: 'free_foot[0]', kind: senses}
+- {from: 'strain[0]', to: 'free_foot[0]', kind: senses}
+- {from: 'extension[0]', to: 'free_foot[0]', kind: senses}
+- {from: 'free_foot[0]', to: 'leg[0]', kind: commands}
+- {from: 'load[0]', to: raise_legs, kind: senses}
+- {from: 'extension[0]', to: raise_legs, kind: senses}
+- {from: 'load[0]', to: lower_legs, kind: senses}
+- {from: 'extension[0]', to: lower_legs, kind: senses}
+- {from: 'load[0]', to: pitch, kind: senses}
+- {from: 'extension[0]', to: pitch, kind: senses}
+- {from: 'load[0]', to: clearance, kind: senses}
+- {from: 'extension[0]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[0]', kind: commands}
+- {from: pitch, to: 'leg[0]', kind: commands}
+- {from: clearance, to: 'leg[0]', kind: commands}
+- {from: 'load[1]', to: 'contact_foot[1]', kind: senses}
+- {from: 'extension[1]', to: 'contact_foot[1]', kind: senses}
+- {from: 'contact_foot[1]', to: 'leg[1]', kind: commands}
+- {from: 'load[1]', to: 'free_foot[1]', kind: senses}
+- {from: 'strain[1]', to: 'free_foot[1]', kind: senses}
+- {from: 'extension[1]', to: 'free_foot[1]', kind: senses}
+- {from: 'free_foot[1]', to: 'leg[1]', kind: commands}
+- {from: 'load[1]', to: raise_legs, kind: senses}
+- {from: 'extension[1]', to: raise_legs, kind: senses}
+- {from: 'load[1]', to: lower_legs, kind: senses}
+- {from: 'extension[1]', to: lower_legs, kind: senses}
+- {from: 'load[1]', to: pitch, kind: senses}
+- {from: 'extension[1]', to: pitch, kind: senses}
+- {from: 'load[1]', to: clearance, kind: senses}
+- {from: 'extension[1]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[1]', kind: commands}
+- {from: pitch, to: 'leg[1]', kind: commands}
+- {from: clearance, to: 'leg[1]', kind: commands}
+- {from: 'load[2]', to: 'contact_foot[2]', kind: senses}
+- {from: 'extension[2]', to: 'contact_foot[2]', kind: senses}
+- {from: 'contact_foot[2]', to: 'leg[2]', kind: commands}
+- {from: 'load[2]', to: 'free_foot[2]', kind: senses}
+- {from: 'strain[2]', to: 'free_foot[2]', kind: senses}
+- {from: 'extension[2]', to: 'free_foot[2]', kind: senses}
+- {from: 'free_foot[2]', to: 'leg[2]', kind: commands}
+- {from: 'load[2]', to: raise_legs, kind: senses}
+- {from: 'extension[2]', to: raise_legs, kind: senses}
+- {from: 'load[2]', to: lower_legs, kind: senses}
+- {from: 'extension[2]', to: lower_legs, kind: senses}
+- {from: 'load[2]', to: pitch, kind: senses}
+- {from: 'extension[2]', to: pitch, kind: senses}
+- {from: 'load[2]', to: clearance, kind: senses}
+- {from: 'extension[2]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[2]', kind: commands}
+- {from: pitch, to: 'leg[2]', kind: commands}
+- {from: clearance, to: 'leg[2]', kind: commands}
+- {from: 'load[3]', to: 'contact_foot[3]', kind: senses}
+- {from: 'extension[3]', to: 'contact_foot[3]', kind: senses}
+- {from: 'contact_foot[3]', to: 'leg[3]', kind: commands}
+- {from: 'load[3]', to: 'free_foot[3]', kind: senses}
+- {from: 'strain[3]', to: 'free_foot[3]', kind: senses}
+- {from: 'extension[3]', to: 'free_foot[3]', kind: senses}
+- {from: 'free_foot[3]', to: 'leg[3]', kind: commands}
+- {from: 'load[3]', to: raise_legs, kind: senses}
+- {from: 'extension[3]', to: raise_legs, kind: senses}
+- {from: 'load[3]', to: lower_legs, kind: senses}
+- {from: 'extension[3]', to: lower_legs, kind: senses}
+- {from: 'load[3]', to: pitch, kind: senses}
+- {from: 'extension[3]', to: pitch, kind: senses}
+- {from: 'load[3]', to: clearance, kind: senses}
+- {from: 'extension[3]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[3]', kind: commands}
+- {from: pitch, to: 'leg[3]', kind: commands}
+- {from: clearance, to: 'leg[3]', kind: commands}
+- {from: 'load[4]', to: 'contact_foot[4]', kind: senses}
+- {from: 'extension[4]', to: 'contact_foot[4]', kind: senses}
+- {from: 'contact_foot[4]', to: 'leg[4]', kind: commands}
+- {from: 'load[4]', to: 'free_foot[4]', kind: senses}
+- {from: 'strain[4]', to: 'free_foot[4]', kind: senses}
+- {from: 'extension[4]', to: 'free_foot[4]', kind: senses}
+- {from: 'free_foot[4]', to: 'leg[4]', kind: commands}
+- {from: 'load[4]', to: raise_legs, kind: senses}
+- {from: 'extension[4]', to: raise_legs, kind: senses}
+- {from: 'load[4]', to: lower_legs, kind: senses}
+- {from: 'extension[4]', to: lower_legs, kind: senses}
+- {from: 'load[4]', to: pitch, kind: senses}
+- {from: 'extension[4]', to: pitch, kind: senses}
+- {from: 'load[4]', to: clearance, kind: senses}
+- {from: 'extension[4]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[4]', kind: commands}
+- {from: pitch, to: 'leg[4]', kind: commands}
+- {from: clearance, to: 'leg[4]', kind: commands}
+- {from: 'load[5]', to: 'contact_foot[5]', kind: senses}
+- {from: 'extension[5]', to: 'contact_foot[5]', kind: senses}
+- {from: 'contact_foot[5]', to: 'leg[5]', kind: commands}
+- {from: 'load[5]', to: 'free_foot[5]', kind: senses}
+- {from: 'strain[5]', to: 'free_foot[5]', kind: senses}
+- {from: 'extension[5]', to: 'free_foot[5]', kind: senses}
+- {from: 'free_foot[5]', to: 'leg[5]', kind: commands}
+- {from: 'load[5]', to: raise_legs, kind: senses}
+- {from: 'extension[5]', to: raise_legs, kind: senses}
+- {from: 'load[5]', to: lower_legs, kind: senses}
+- {from: 'extension[5]', to: lower_legs, kind: senses}
+- {from: 'load[5]', to: pitch, kind: senses}
+- {from: 'extension[5]', to: pitch, kind: senses}
+- {from: 'load[5]', to: clearance, kind: senses}
+- {from: 'extension[5]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[5]', kind: commands}
+- {from: pitch, to: 'leg[5]', kind: commands}
+- {from: clearance, to: 'leg[5]', kind: commands}
+- {from: 'load[6]', to: 'contact_foot[6]', kind: senses}
+- {from: 'extension[6]', to: 'contact_foot[6]', kind: senses}
+- {from: 'contact_foot[6]', to: 'leg[6]', kind: commands}
+- {from: 'load[6]', to: 'free_foot[6]', kind: senses}
+- {from: 'strain[6]', to: 'free_foot[6]', kind: senses}
+- {from: 'extension[6]', to: 'free_foot[6]', kind: senses}
+- {from: 'free_foot[6]', to: 'leg[6]', kind: commands}
+- {from: 'load[6]', to: raise_legs, kind: senses}
+- {from: 'extension[6]', to: raise_legs, kind: senses}
+- {from: 'load[6]', to: lower_legs, kind: senses}
+- {from: 'extension[6]', to: lower_legs, kind: senses}
+- {from: 'load[6]', to: pitch, kind: senses}
+- {from: 'extension[6]', to: pitch, kind: senses}
+- {from: 'load[6]', to: clearance, kind: senses}
+- {from: 'extension[6]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[6]', kind: commands}
+- {from: pitch, to: 'leg[6]', kind: commands}
+- {from: clearance, to: 'leg[6]', kind: commands}
+- {from: 'load[7]', to: 'contact_foot[7]', kind: senses}
+- {from: 'extension[7]', to: 'contact_foot[7]', kind: senses}
+- {from: 'contact_foot[7]', to: 'leg[7]', kind: commands}
+- {from: 'load[7]', to: 'free_foot[7]', kind: senses}
+- {from: 'strain[7]', to: 'free_foot[7]', kind: senses}
+- {from: 'extension[7]', to: 'free_foot[7]', kind: senses}
+- {from: 'free_foot[7]', to: 'leg[7]', kind: commands}
+- {from: 'load[7]', to: raise_legs, kind: senses}
+- {from: 'extension[7]', to: raise_legs, kind: senses}
+- {from: 'load[7]', to: lower_legs, kind: senses}
+- {from: 'extension[7]', to: lower_legs, kind: senses}
+- {from: 'load[7]', to: pitch, kind: senses}
+- {from: 'extension[7]', to: pitch, kind: senses}
+- {from: 'load[7]', to: clearance, kind: senses}
+- {from: 'extension[7]', to: clearance, kind: senses}
+- {from: roll, to: 'leg[7]', kind: commands}
+- {from: pitch, to: 'leg[7]', kind: commands}
+- {from: clearance, to: 'leg[7]', kind: commands}
+- {from: stroke, to: move_frame, kind: senses}
+- {from: tension, to: move_frame, kind: senses}
+- {from: move_frame, to: drive, kind: commands}
+- {from: move_frame, to: winch, kind: commands}
+- {from: turn_angle, to: turn_frame, kind: senses}
+- {from: turn_frame, to: turn_drive, kind: commands}
+- {from: stroke, to: lower_legs, kind: senses}
+- {from: turn_angle, to: lower_legs, kind: senses}
+- {from: inclinometer, to: roll, kind: senses}
+- {from: inclinometer, to: pitch, kind: senses}

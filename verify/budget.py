@@ -1,0 +1,113 @@
+"""Limits that bound a whole command, not only its first phase.
+
+A check runs in phases (the state search, the liveness graph, sup bounds,
+counterexample rebuilding), and each could outlive a ``--timeout`` or
+``--max-memory`` that only the first one polled. ``Watchdog`` watches the
+wall clock and the process's resident memory from a helper thread and, once a
+limit is passed, interrupts the main thread with ``LimitReached``, again every
+``REPEAT`` seconds until the command disarms it to print what it decided.
+
+``LimitReached`` is a ``KeyboardInterrupt`` on purpose: every phase that keeps
+its partial work on Ctrl-C keeps it the same way on a limit, and says which
+one it was through ``interrupt_reason``.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import signal
+import threading
+import time
+
+REPEAT = 0.25          # seconds between repeated interrupts while a limit stays passed
+POLL = 0.05            # seconds between memory polls
+
+
+class LimitReached(KeyboardInterrupt):
+    """A time or memory limit of the command was reached; ``reason`` says which."""
+
+    def __init__(self, reason: str) -> None:
+        super().__init__(reason)
+        self.reason = reason
+
+
+def interrupt_reason(err: BaseException) -> str:
+    """How a cut-short phase describes why it stopped."""
+    return err.reason if isinstance(err, LimitReached) else "interrupted (Ctrl-C)"
+
+
+def resident_mb() -> float:
+    """The process's current resident memory, in MB (its peak where /proc is missing)."""
+    try:
+        with open("/proc/self/statm", "rb") as handle:
+            pages = int(handle.read().split()[1])
+        return pages * os.sysconf("SC_PAGE_SIZE") / 1e6
+    except (OSError, ValueError, IndexError):
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+class Watchdog:
+    """Interrupt the main thread when ``timeout`` seconds pass or memory exceeds ``max_memory_mb``.
+
+    Use as a context manager around the work; ``disarm()`` before printing results.
+    A limit of None is not watched; with neither limit, no thread is started.
+    """
+
+    def __init__(self, timeout: float | None = None, max_memory_mb: float | None = None) -> None:
+        self.timeout, self.max_memory_mb = timeout, max_memory_mb
+        self.start = time.monotonic()
+        self.reason: str | None = None
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    def remaining(self) -> float | None:
+        """Seconds left of the time limit (None: no time limit)."""
+        if self.timeout is None:
+            return None
+        return max(0.0, self.timeout - (time.monotonic() - self.start))
+
+    def __enter__(self) -> "Watchdog":
+        if (self.timeout is None and self.max_memory_mb is None) or \
+                threading.current_thread() is not threading.main_thread():
+            return self
+        if not _ACTIVE:
+            _HANDLER[0] = signal.signal(signal.SIGUSR1, _interrupt)
+        _ACTIVE.append(self)
+        self._thread = threading.Thread(target=self._watch, name="gaitnet-watchdog", daemon=True)
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.disarm()
+
+    def disarm(self) -> None:
+        if self._thread is None:
+            return
+        self._stop.set()
+        self._thread.join()
+        self._thread = None
+        _ACTIVE.remove(self)
+        if not _ACTIVE:
+            signal.signal(signal.SIGUSR1, _HANDLER[0] or signal.SIG_DFL)
+
+    def _watch(self) -> None:
+        main = threading.main_thread().ident
+        while not self._stop.wait(POLL if self.reason is None else REPEAT):
+            if self.reason is None:
+                if self.timeout is not None and time.monotonic() - self.start > self.timeout:
+                    self.reason = f"time limit ({self.timeout:g} s) reached"
+                elif self.max_memory_mb is not None and resident_mb() > self.max_memory_mb:
+                    self.reason = f"memory limit ({self.max_memory_mb:g} MB) reached"
+            if self.reason is not None and not self._stop.is_set():
+                signal.pthread_kill(main, signal.SIGUSR1)
+
+
+_ACTIVE: list[Watchdog] = []        # nested watchdogs (a command's and a library call's) all hold
+_HANDLER: list = [None]             # the SIGUSR1 handler before the first one was armed
+
+
+def _interrupt(signum, frame) -> None:
+    for dog in _ACTIVE:
+        if dog.reason is not None:
+            raise LimitReached(dog.reason)
