@@ -42,7 +42,7 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
     add_timing_arguments(p, "0.008333", 0.0, shown="0.008333; with --timed 1t:0.008333 and jitter 0.1")
     p.add_argument("--faults", type=FAULT_BUDGET, default=1, metavar="N", help="fault budget of the environment (default 1)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K",
-                   help=f"which faults the environment may inject (of {', '.join(FAULT_KINDS)})")
+                   help=f"which faults the environment may inject (of {', '.join(FAULT_KINDS)}; or all)")
     p.add_argument("--stroke-steps", type=STROKE_STEPS, default=4, metavar="N", help="resolution of the abstract stroke")
     p.add_argument("--max-states", type=MAX_STATES, metavar="N", help="stop after N states (partial result)")
     p.add_argument("--max-memory", type=MAX_MEMORY, metavar="MB", help="stop when the process uses MB of memory")

@@ -14,6 +14,7 @@ import sys
 from typing import Callable, Sequence
 
 from network import NetworkError, printable
+from verify.budget import LimitReached
 
 from . import __version__
 from .arguments import OneLineParser
@@ -225,6 +226,9 @@ def _failure(args: argparse.Namespace, err: BaseException) -> int:
     if isinstance(err, RecursionError):
         _say(f"{command}: the input nests too deeply to process (fix: simplify the file or expression)")
         return BAD_INPUT
+    if isinstance(err, LimitReached):
+        _say(f"{command}: {err.reason} before any verdict could be reported (fix: raise the limit)")
+        return CUT_SHORT
     if isinstance(err, KeyboardInterrupt):
         _say(f"{command}: interrupted")
         return INTERRUPTED

@@ -36,13 +36,13 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_cosim(args: argparse.Namespace) -> int:
     require_pybullet("cosim")
-    from verify.cosim import SCENARIOS, CoSimulation, trace_text
     if not 0 < args.minutes <= 600:
         raise SemanticsError("--minutes must be between 0 and 600", entry="--minutes", fix="e.g. --minutes 5")
     if args.gui and not os.environ.get("DISPLAY"):
         raise SemanticsError("--gui needs a display and none is set (DISPLAY is empty)", entry="--gui",
                              fix="run without --gui and use --plot, or run on a desktop session")
-    network = network_from_arguments(args)
+    network = network_from_arguments(args)    # bad input is reported before pybullet prints its banner
+    from verify.cosim import SCENARIOS, CoSimulation, trace_text
     bar = ProgressBar(f"cosim {args.scenario}", args.minutes, "simulated min", enabled=None if not args.json else False)
     result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui, noise=args.noise).run(
         args.minutes * 60, lambda done, total: bar.update(round(done / 60, 1)))

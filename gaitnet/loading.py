@@ -29,6 +29,8 @@ def fault_kinds_from(text: str) -> tuple[str, ...]:
     """``--fault-kinds slip,bump``: known kinds only, in the order given."""
     from plant import FAULT_KINDS
     from semantics.errors import SemanticsError
+    if text.strip() == "all":
+        return tuple(FAULT_KINDS)
     kinds = tuple(k.strip() for k in text.split(",") if k.strip())
     for kind in kinds:
         if kind not in FAULT_KINDS:

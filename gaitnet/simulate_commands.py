@@ -75,7 +75,6 @@ def run_simulate(args: argparse.Namespace) -> int:
                      max_steps=args.steps, tool_version=__version__, delays=Drawn(args.timing_seed),
                      on_event=(lambda e, s: samples.append((e.time, s))) if args.plot else None,
                      interruptible=True)
-    write_atomic(args.output, run.text)
     result, tps = run.result, options.ticks_per_second
     seconds = result.time / tps
     summary = {
@@ -94,6 +93,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         title = f"{network.name}: feet ({first} dotted, {second} solid) and behaviors, {args.links} links"
         plot_run(network, run.system, samples, result.time, args.plot, plant.timings()["lift_height"], title)
         summary["plot"] = args.plot
+    write_atomic(args.output, run.text)     # after the plot: a plot that cannot be written leaves no trace either
     status = CUT_SHORT if run.interrupted else HOLDS
     if args.json:
         print(json.dumps(summary, indent=2))

@@ -63,7 +63,8 @@ def test_regress_interrupted_reports_the_scenarios_that_finished():
 
 def test_simulate_interrupted_writes_the_trace_and_json_of_what_ran(tmp_path):
     trace = tmp_path / "long.jsonl"
-    result = _interrupt("simulate", "--seconds", "1e6", "--json", "-o", str(trace), after=6)
+    result = _interrupt("simulate", "--seconds", "1e6", "--links", "delayed", "--latency", "1t:0.008333",
+                        "--jitter", "0.1", "--json", "-o", str(trace), after=5)
     assert result.returncode == 3, result.stderr
     info = json.loads(result.stdout)
     assert info["stopped"] == "interrupted (Ctrl-C)" and 0 < info["simulated_seconds"] < 1e6
