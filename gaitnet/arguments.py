@@ -36,6 +36,7 @@ def bounded(kind: type, lo: float, hi: float, what: str, exclusive_lo: bool = Fa
     return parse
 
 
+DEPTH = bounded(int, 1, 10**8, "a depth bound (whole steps)")
 SEED = bounded(int, 0, 2**63 - 1, "a whole-number seed")
 FAULT_BUDGET = bounded(int, 0, 16, "a fault budget (a whole number)")
 STROKE_STEPS = bounded(int, 1, 64, "a whole number of drive motions per step")

@@ -16,12 +16,13 @@ from verify.symmetry import leg_symmetry
 from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
 
 from . import __version__
-from .arguments import FAULT_BUDGET, MAX_MEMORY, MAX_STATES, STROKE_STEPS, TIMEOUT
+from .arguments import DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, STROKE_STEPS, TIMEOUT
 from .exitcodes import FAILS, HOLDS
 from .loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
                       network_from_arguments, timing_fields)
 
 INCONCLUSIVE = 3  # the search was cut short (limit or Ctrl-C) and no property failed
+LONG_PATH = 60    # a counterexample longer than this prints its first and last 30 steps
 
 
 def add_check_arguments(p: argparse.ArgumentParser) -> None:
@@ -44,6 +45,16 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K",
                    help=f"which faults the environment may inject (of {', '.join(FAULT_KINDS)}; or all)")
     p.add_argument("--stroke-steps", type=STROKE_STEPS, default=4, metavar="N", help="resolution of the abstract stroke")
+    p.add_argument("--search", choices=["bfs", "dfs"], default="bfs",
+                   help="bfs (default): breadth-first, shortest counterexamples, decides every property; dfs: "
+                        "depth-first, for bugs too deep for bfs (invariants and no-deadlock; walk-liveness stays "
+                        "undecided), with --depth and --shorten")
+    p.add_argument("--depth", type=DEPTH, default=100_000, metavar="N",
+                   help="with --search dfs: do not go deeper than N steps (default 100000); a search the bound "
+                        "cuts decides no 'holds'")
+    p.add_argument("--shorten", action="store_true",
+                   help="with --search dfs: after a counterexample, keep searching for shorter ones below its "
+                        "depth (as SPIN's -i) until the search ends or a limit stops it")
     p.add_argument("--max-states", type=MAX_STATES, metavar="N", help="stop after N states (partial result)")
     p.add_argument("--max-memory", type=MAX_MEMORY, metavar="MB", help="stop when the process uses MB of memory")
     p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="stop after S seconds")
@@ -113,8 +124,16 @@ def run_check(args: argparse.Namespace) -> int:
     if args.sup:
         raise SemanticsError("--sup needs --timed", entry="--sup", fix="add --timed")
     limits = Limits(args.max_states, args.max_memory, args.timeout)
-    report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                   set(step_commands(ts, network)))
+    if args.search == "dfs":
+        from verify.dfs import check_dfs
+        report = check_dfs(ts, properties, limits, Progress(None if not args.json else False), symmetry,
+                           args.depth, args.shorten)
+    else:
+        if args.shorten:
+            raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
+                                 fix="add --search dfs (breadth-first counterexamples are already shortest)")
+        report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
+                       set(step_commands(ts, network)))
     if symmetry is not None and any(p.kind == "liveness" for p in properties):
         report.reductions.append("walk-liveness searched on the full graph")
     counterexample_path = None
@@ -187,9 +206,16 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
             print(f"    worst-case time from a bump to the leg clearing it: {r.worst_seconds:g} s "
                   f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")
         if r.path is not None:
-            what = "a fair cycle that completes no step" if r.loop_start is not None else "shortest counterexample"
+            what = ("a fair cycle that completes no step" if r.loop_start is not None
+                    else "counterexample (depth-first)" if r.note.startswith("depth-first") else "shortest counterexample")
             print(f"    {what}, {r.depth} steps:")
-            for k, ((command, state), (_, before)) in enumerate(zip(r.path[1:], r.path), 1):
+            steps = list(enumerate(zip(r.path[1:], r.path), 1))
+            for k, ((command, state), (_, before)) in steps:
+                if len(steps) > LONG_PATH and LONG_PATH // 2 < k <= len(steps) - LONG_PATH // 2:
+                    if k == LONG_PATH // 2 + 1:
+                        print(f"    ... {len(steps) - LONG_PATH} steps (all of them in --json, --counterexample "
+                              "and --plot) ...")
+                    continue
                 mark = "  <- the cycle starts after this step" if r.loop_start == k else ""
                 print(f"    {k:>4}. {describe_step(ts, command, before, state)}{mark}")
     if counterexample:

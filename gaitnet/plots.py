@@ -95,6 +95,20 @@ def plot_run(network: Network, system: TransitionSystem, samples: Sequence[tuple
     return save_figure(fig, out)
 
 
+LONG_PATH = 150      # steps beyond which a counterexample is drawn compressed
+
+
+def _runs(indices: list[int]) -> list[tuple[int, int]]:
+    """Consecutive indices merged into (first, last) runs, so a long timeline stays a few bars."""
+    runs: list[tuple[int, int]] = []
+    for k in indices:
+        if runs and runs[-1][1] == k - 1:
+            runs[-1] = (runs[-1][0], k)
+        else:
+            runs.append((k, k))
+    return runs
+
+
 def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[int | None, tuple[int, ...]]],
               out: str | Path, title: str, loop_start: int | None = None) -> Path:
     """A counterexample as a timeline: one lane per behavior (filled while it exhibits), the
@@ -106,13 +120,14 @@ def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[i
     behaviors = [b.name for b in network.behaviors()]
     legs = [leg for legs in network.robot.frames.values() for leg in legs]
     steps = len(path)
+    long = steps > LONG_PATH      # a deep (depth-first) counterexample: runs merged, numbered ticks
     height = 0.22 * (len(behaviors) + len(legs)) + 2.2
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(max(8, 0.32 * steps + 4), height), sharex=True,
+    width = min(24, 0.08 * steps + 6) if long else max(8, 0.32 * steps + 4)
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(width, height), sharex=True,
                                       gridspec_kw={"height_ratios": [len(behaviors), max(len(legs), 1) + 1]})
     for row, name in enumerate(behaviors):
-        for k, (_, state) in enumerate(path):
-            if system.observe(f"exhibits.{name}", state):
-                top.broken_barh([(k - 0.5, 1.0)], (row - 0.4, 0.8), color="#2e7d32")
+        on = [k for k, (_, state) in enumerate(path) if system.observe(f"exhibits.{name}", state)]
+        top.broken_barh([(a - 0.5, b - a + 1.0) for a, b in _runs(on)], (row - 0.4, 0.8), color="#2e7d32")
     top.set_yticks(range(len(behaviors)), behaviors, fontsize=7)
     top.set_ylim(len(behaviors) - 0.4, -0.6)
     top.set_title(_plain(title), fontsize=10)
@@ -122,18 +137,26 @@ def plot_path(network: Network, system: TransitionSystem, path: Sequence[tuple[i
         name = f"foot_level[{leg}]"
         if name not in system.observables:
             continue
-        for k, (_, state) in enumerate(path):
-            level = system.observe(name, state)
-            colour = cmap(0.5 + 0.22 * level)
-            bottom.broken_barh([(k - 0.5, 1.0)], (row - 0.4, 0.8), color=colour)
-            if level:
-                bottom.text(k, row, str(level), ha="center", va="center", fontsize=6)
+        levels = [system.observe(name, state) for _, state in path]
+        for level in sorted(set(levels)):
+            at = [k for k, v in enumerate(levels) if v == level]
+            bottom.broken_barh([(a - 0.5, b - a + 1.0) for a, b in _runs(at)], (row - 0.4, 0.8),
+                               color=cmap(0.5 + 0.22 * level))
+        if not long:
+            for k, level in enumerate(levels):
+                if level:
+                    bottom.text(k, row, str(level), ha="center", va="center", fontsize=6)
     bottom.set_yticks(range(len(legs)), [f"leg {l} level" for l in legs], fontsize=7)
     bottom.set_ylim(len(legs) - 0.4, -0.6)
-    labels = ["start"] + [system.commands[c].name for c, _ in path[1:]]
-    bottom.set_xticks(range(steps), labels, rotation=75, ha="right", fontsize=6)
-    bottom.set_xlabel("step of the counterexample (level: 0 down, 1 clear, 2 high, negative: ground fell away)",
-                      fontsize=8)
+    if long:
+        bottom.set_xlim(-0.5, steps - 0.5)
+        bottom.set_xlabel(f"step of the counterexample, {steps - 1} in all (level: colour from 0 down to 2 high; "
+                          "the steps are named in --json and the trace)", fontsize=8)
+    else:
+        labels = ["start"] + [system.commands[c].name for c, _ in path[1:]]
+        bottom.set_xticks(range(steps), labels, rotation=75, ha="right", fontsize=6)
+        bottom.set_xlabel("step of the counterexample (level: 0 down, 1 clear, 2 high, negative: ground fell away)",
+                          fontsize=8)
     if loop_start is not None:
         for ax in (top, bottom):
             ax.axvspan(loop_start + 0.5, steps - 0.5, color="#fff3e0", zorder=0)

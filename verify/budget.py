@@ -4,8 +4,11 @@ A check runs in phases (the state search, the liveness graph, sup bounds,
 counterexample rebuilding), and each could outlive a ``--timeout`` or
 ``--max-memory`` that only the first one polled. ``Watchdog`` watches the
 wall clock and the process's resident memory from a helper thread and, once a
-limit is passed, interrupts the main thread with ``LimitReached``, again every
-``REPEAT`` seconds until the command disarms it to print what it decided.
+limit is passed, interrupts the main thread with ``LimitReached`` once; the
+phases after the interrupted one call ``poll()`` in their loops, which raises
+the same exception while the limit stays passed, until the command disarms the
+watchdog to print what it decided. (A repeated signal could land while the
+command leaves the guarded region; one signal and polling cannot.)
 
 ``LimitReached`` is a ``KeyboardInterrupt`` on purpose: every phase that keeps
 its partial work on Ctrl-C keeps it the same way on a limit, and says which
@@ -20,8 +23,7 @@ import signal
 import threading
 import time
 
-REPEAT = 0.25          # seconds between repeated interrupts while a limit stays passed
-POLL = 0.05            # seconds between memory polls
+POLL = 0.05            # seconds between the watchdog's looks at the clock and the memory
 
 
 class LimitReached(KeyboardInterrupt):
@@ -71,8 +73,9 @@ class Watchdog:
         if (self.timeout is None and self.max_memory_mb is None) or \
                 threading.current_thread() is not threading.main_thread():
             return self
-        if not _ACTIVE:
-            _HANDLER[0] = signal.signal(signal.SIGUSR1, _interrupt)
+        if not _HANDLER[0]:
+            signal.signal(signal.SIGUSR1, _interrupt)   # installed once, for good: a late signal is harmless
+            _HANDLER[0] = True
         _ACTIVE.append(self)
         self._thread = threading.Thread(target=self._watch, name="gaitnet-watchdog", daemon=True)
         self._thread.start()
@@ -88,26 +91,32 @@ class Watchdog:
         self._thread.join()
         self._thread = None
         _ACTIVE.remove(self)
-        if not _ACTIVE:
-            signal.signal(signal.SIGUSR1, _HANDLER[0] or signal.SIG_DFL)
 
     def _watch(self) -> None:
         main = threading.main_thread().ident
-        while not self._stop.wait(POLL if self.reason is None else REPEAT):
-            if self.reason is None:
-                if self.timeout is not None and time.monotonic() - self.start > self.timeout:
-                    self.reason = f"time limit ({self.timeout:g} s) reached"
-                elif self.max_memory_mb is not None and resident_mb() > self.max_memory_mb:
-                    self.reason = f"memory limit ({self.max_memory_mb:g} MB) reached"
-            if self.reason is not None and not self._stop.is_set():
-                signal.pthread_kill(main, signal.SIGUSR1)
+        while not self._stop.wait(POLL):
+            if self.timeout is not None and time.monotonic() - self.start > self.timeout:
+                self.reason = f"time limit ({self.timeout:g} s) reached"
+            elif self.max_memory_mb is not None and resident_mb() > self.max_memory_mb:
+                self.reason = f"memory limit ({self.max_memory_mb:g} MB) reached"
+            if self.reason is not None:
+                if not self._stop.is_set():
+                    signal.pthread_kill(main, signal.SIGUSR1)
+                return
 
 
 _ACTIVE: list[Watchdog] = []        # nested watchdogs (a command's and a library call's) all hold
-_HANDLER: list = [None]             # the SIGUSR1 handler before the first one was armed
+_HANDLER: list = [False]            # whether the SIGUSR1 handler is installed
+
+
+def poll() -> None:
+    """Raise ``LimitReached`` if an armed watchdog's limit has passed (call it in long loops)."""
+    for dog in _ACTIVE:
+        if dog.reason is not None and not dog._stop.is_set():
+            raise LimitReached(dog.reason)
 
 
 def _interrupt(signum, frame) -> None:
     for dog in _ACTIVE:
-        if dog.reason is not None:
+        if dog.reason is not None and not dog._stop.is_set():
             raise LimitReached(dog.reason)

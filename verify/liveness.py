@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 from semantics.system import TransitionSystem
 
+from .budget import poll
+
 
 @dataclass
 class LivenessResult:
@@ -42,6 +44,8 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
     queue = deque([0])
     while queue:
         k = queue.popleft()
+        if k & 4095 == 0:
+            poll()
         out = []
         for command, nxt in ts.successors(states[k]):
             j = ids.get(nxt)
@@ -72,6 +76,8 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
         stack.append(root)
         on_stack[root] = True
         while work:
+            if counter & 4095 == 0:
+                poll()
             v, i = work[-1]
             succ = edges[v]
             while i < len(succ) and succ[i][0] in step_commands:
