@@ -10,6 +10,10 @@ Printed per budget: states, our time to verdict, SPIN's time to verdict
 (Promela generation, C compilation and search) and its search time alone, and
 the two ratios the design targets: time to verdict (target: faster than SPIN)
 and states per second against SPIN's search (target: at least half).
+Then, for the delayed-link model (budgets 0 and 1): the time to the first
+deadlock, gaitnet's depth-first search (``--search dfs``, with and without the
+leg symmetry) against SPIN's depth-first search of the same export, and the
+depth each finds it at.
 Usage: python bench/checker.py [--faults 1 2 3] [--json]
 """
 
@@ -17,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import time
 from pathlib import Path
@@ -59,6 +64,31 @@ def measure(faults: int) -> dict:
                                       (spin.stored / max(spin.search_seconds, 1e-6)), 3)}
 
 
+def measure_deadlock(faults: int) -> dict:
+    """Time to the first delayed-link deadlock: gaitnet depth-first against SPIN."""
+    from verify.dfs import check_dfs
+    from verify.symmetry import leg_symmetry
+    net = dante2()
+    start = time.perf_counter()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(links="delayed", faults=faults))
+    props = [library_property("no-deadlock", net, ts)]
+    full = check_dfs(ts, props)
+    plain = time.perf_counter() - start
+    start = time.perf_counter()
+    reduced = check_dfs(ts, props, symmetry=leg_symmetry(net, ts, props))
+    reduced_s = time.perf_counter() - start
+    spin = run_spin(to_promela(ts, props))
+    depth = re.search(r"depth (\d+)", spin.output) if spin.deadlock else None
+    if full.results[0].holds is not False or not spin.deadlock:
+        raise SystemExit(f"delayed budget {faults}: gaitnet dfs {full.results[0].verdict}, SPIN deadlock {spin.deadlock}")
+    return {"faults": faults, "gaitnet_dfs_seconds": round(plain, 3), "gaitnet_dfs_depth": full.results[0].depth,
+            "gaitnet_dfs_symmetry_seconds": round(reduced_s, 3),
+            "gaitnet_dfs_symmetry_depth": reduced.results[0].depth,
+            "spin_seconds": round(spin.seconds, 3), "spin_search_seconds": round(spin.search_seconds, 3),
+            "spin_depth": int(depth.group(1)) if depth else None,
+            "ratio": round(spin.seconds / plain, 2)}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--faults", type=int, nargs="+", default=[1, 2, 3])
@@ -66,11 +96,12 @@ def main() -> int:
     args = parser.parse_args()
     try:
         rows = [measure(f) for f in args.faults]
+        deadlocks = [measure_deadlock(f) for f in (0, 1)]
     except SpinUnavailable as err:
         print(f"bench/checker.py: {err}", file=sys.stderr)
         return 2
     if args.json:
-        print(json.dumps(rows, indent=2))
+        print(json.dumps({"atomic": rows, "delayed_first_deadlock": deadlocks}, indent=2))
         return 0
     print("faults   states   gaitnet s   SPIN -DNOREDUCE s   SPIN default s   SPIN search s   verdict ratio   states/s ratio")
     for r in rows:
@@ -79,6 +110,14 @@ def main() -> int:
               f"{r['throughput_ratio']:>16}")
     print("verdict ratio = the faster SPIN run (generate, compile, search) / gaitnet (target > 1: faster than SPIN);")
     print("states/s ratio = gaitnet / SPIN search (target >= 0.5)")
+    print()
+    print("delayed links, time to the first deadlock (depth-first):")
+    print("faults   gaitnet s (depth)   gaitnet+symmetry s (depth)   SPIN s (search s, depth)   ratio")
+    for d in deadlocks:
+        print(f"{d['faults']:>6} {d['gaitnet_dfs_seconds']:>9} ({d['gaitnet_dfs_depth']:>5}) "
+              f"{d['gaitnet_dfs_symmetry_seconds']:>18} ({d['gaitnet_dfs_symmetry_depth']:>5}) "
+              f"{d['spin_seconds']:>14} ({d['spin_search_seconds']}, {d['spin_depth']})   {d['ratio']:>5}")
+    print("ratio = SPIN's whole pipeline (generate, compile, search) / gaitnet's (compile, search)")
     return 0
 
 

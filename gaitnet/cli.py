@@ -77,6 +77,7 @@ examples:
   gaitnet check broken.yaml --property frame-safety --counterexample cex.jsonl
   gaitnet check --invariant 'not (exhibits.move_frame and not loaded[5])'
   gaitnet check --promela model.pml               # the same model for SPIN
+  gaitnet check --links delayed --property no-deadlock --search dfs --plot dl.png   # a deep bug, depth-first
 exit status: 0 every property holds, 1 one fails, 2 bad input, 3 search cut short (no failure found).""",
     "fuzz": """\
 examples:

@@ -55,6 +55,14 @@ FAILURE_MEANING = {
         "move in that window (contact_foot has nothing to lower), so it is a property of the wiring, not a "
         "hazard to the robot."),
     ("gait-order", "delayed"): "as with atomic links: lower_legs acts on the sensed end of the stroke.",
+    ("no-deadlock", "delayed"): (
+        "Found by depth-first search (`gaitnet check --links delayed --search dfs`), far beyond the reach of "
+        "the breadth-first search, which the table's other delayed cells use. The robot walks several steps; "
+        "then a `release` pulse that lower_legs sent to a free foot at the end of one step is still on the "
+        "wire when raise_legs sends the next step's `free`. It arrives second, so the free foot is released "
+        "before it ever raises its leg; raise_legs waits for that leg to clear and nothing else can happen. "
+        "The run needs a delivery to wait for a whole step phase, which the real timing rules out: the timed "
+        "verdicts below decide no-deadlock *holds* under delayed links with their latencies."),
     ("frame-safety", "delayed"): (
         "The untimed search lets a delivery wait arbitrarily long. Here free_foot[0]'s `free` inhibition has "
         "not reached contact_foot[0] by the time leg 0 has been raised, so contact_foot lowers it again, the "
@@ -107,8 +115,10 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
                         figures.append({"property": r.name, "links": links, "faults": faults, "image": image,
                                         "meaning": FAILURE_MEANING.get(key, ""),
                                         "steps": [ts.commands[c].name for c, _ in r.path[1:]]})
+                elif links == "delayed" and r.name in DEEP:
+                    text = _deep(network, ts, r, symmetry, faults, out, image_dir, drawn, figures)
                 else:
-                    text = f"undecided (search cut at {report.states:,} states)"
+                    text = f"undecided (breadth-first search cut at {report.states:,} states)"
                 cells[r.name].append(text)
     return columns, cells, figures
 
@@ -181,6 +191,72 @@ def turning_table(out: Path, log) -> list[str]:
     return _rows(columns, cells, DEFAULT)
 
 
+def deadlock_findings(out: Path, log) -> list[str]:
+    """no-deadlock at every budget where its verdict changes: atomic links breadth-first (shortest
+    counterexamples, exhaustive where it holds), delayed links depth-first; the atomic-link
+    deadlock at four faults drawn."""
+    from verify.dfs import check_dfs
+    network = dante2()
+    rows = ["| links | fault budget | search | verdict |", "|---|---|---|---|"]
+    figure: list[str] = []
+    for links, faults in [("atomic", f) for f in range(5)] + [("delayed", f) for f in range(3)]:
+        ts = system(network, links, faults)
+        prop = library_property("no-deadlock", network, ts)
+        symmetry = leg_symmetry(network, ts, [prop])
+        start = time.perf_counter()
+        if links == "atomic":
+            report, how = check(ts, [prop], Limits(), None, symmetry), "breadth-first, exhaustive, symmetry-reduced"
+        else:
+            report, how = check_dfs(ts, [prop], Limits(timeout=DEEP_SECONDS), None, symmetry), "depth-first, symmetry-reduced"
+        r = report.results[0]
+        seconds = time.perf_counter() - start
+        log(f"  no-deadlock, {links} links, {faults} faults: {r.verdict}, {seconds:.1f} s")
+        verdict = {"holds": f"holds ({report.states:,} states)", "fails": f"fails ({r.depth} steps)"}.get(
+            r.verdict, f"undecided ({report.reason})")
+        rows.append(f"| {links} | {faults} | {how} | {verdict} |")
+        if links == "atomic" and r.holds is False and not figure:
+            image = "images/cex-no-deadlock-atomic.png"
+            plot_path(network, ts, r.path, out / image, f"no-deadlock fails, atomic links, fault budget {faults}")
+            figure = ["", f"The atomic-link deadlock at fault budget {faults}, {r.depth} steps (shortest):", "",
+                      "![the atomic-link deadlock](" + image + ")", "",
+                      "move_frame's late `done` (the overlap gait-order reports) has re-engaged lower_legs; "
+                      "while raise_legs raises the outer frame, the inner feet slip, lower_legs releases the "
+                      "outer free feet and re-plants the inner ones, and sit_still ends its pause with raise_legs "
+                      "already engaged, so no behavior has anything left to do. On the robot: it stands on all "
+                      "eight feet and walks no more until the operator restarts the cycle. It takes four faults in "
+                      "one step cycle.", "",
+                      f"Steps: {'; '.join(ts.commands[c].name for c, _ in r.path[1:])}.", ""]
+    return rows + figure
+
+
+DEEP = ("no-deadlock",)      # undecided delayed-link cells that depth-first search is asked to decide
+DEEP_SECONDS = 60.0
+
+
+def _deep(network, ts, r, symmetry, faults, out: Path, image_dir: str, drawn: set, figures: list) -> str:
+    """A cell breadth-first search left undecided, tried by depth-first search (which finds deep
+    counterexamples, or decides the property if it exhausts the space within its limits)."""
+    from verify.dfs import check_dfs
+    prop = library_property(r.name, network, ts)
+    report = check_dfs(ts, [prop], Limits(timeout=DEEP_SECONDS), None, symmetry)
+    found = report.results[0]
+    if found.holds is True:
+        return "holds (depth-first, exhaustive)"
+    if found.holds is None:
+        return f"undecided (breadth- and depth-first searches cut: {report.reason})"
+    key = (r.name, "delayed")
+    if key not in drawn:
+        drawn.add(key)
+        image = f"{image_dir}/cex-{r.name}-delayed-dfs.png"
+        plot_path(network, ts, found.path, out / image,
+                  f"{r.name} fails, delayed links, fault budget {faults} (depth-first search)")
+        steps = [ts.commands[c].name for c, _ in found.path[1:]]
+        figures.append({"property": r.name, "links": "delayed", "faults": faults, "image": image,
+                        "meaning": FAILURE_MEANING.get(key, ""),
+                        "steps": steps[:12] + [f"... {len(steps) - 24} steps ..."] + steps[-12:]})
+    return f"fails ({found.depth} steps, found by depth-first search)"
+
+
 def verdict_table(out: Path, delayed_states: int, log) -> tuple[list[str], list[str]]:
     columns, cells, drawn = verdict_grid(dante2(), out, "images", delayed_states, log)
     rows = _rows(columns, cells, DEFAULT)
@@ -226,6 +302,8 @@ def main(argv=None) -> int:
     timed = timed_table(log)
     log("mutations:")
     mutations = mutation_table(log)
+    log("deadlocks:")
+    deadlocks = deadlock_findings(out, log)
     meaning = [f"| `{n}` | {LIBRARY[n].doc} | {MEANING[n]} |" for n in DEFAULT]
     text = "\n".join([
         "# What the Dante II design guarantees",
@@ -234,9 +312,10 @@ def main(argv=None) -> int:
         "by hand. It checks the built-in Dante II network (docs/dante2.md) composed with the abstract",
         "framewalker (docs/semantics.md §3), under both link modes and fault budgets 0, 1 and 2 (faults: slip,",
         "bump, crumble), with every property of docs/properties.md. Atomic-link searches are exhaustive (with",
-        "the verified leg symmetry); untimed delayed-link searches are cut at "
-        f"{args.delayed_states:,} stored states and a cell they do not",
-        "decide says *undecided*. The timed columns decide the delayed-link model under its real timing",
+        "the verified leg symmetry); untimed delayed-link searches are breadth-first and cut at "
+        f"{args.delayed_states:,} stored states; a no-deadlock cell they do not decide is then searched",
+        f"depth-first for {DEEP_SECONDS:g} s, and a cell neither search decides says *undecided*, never",
+        "\"not violated\". Each cell says how it was decided. The timed columns decide the delayed-link model under its real timing",
         "(latency 1 tick to one 120 Hz sensing period per link, leg and drive motions within +-10 % of their",
         "nominal time): every cell there is exhaustive (docs/timed.md says how).",
         "",
@@ -287,6 +366,14 @@ def main(argv=None) -> int:
         "latency after the bump); `bump-clear` bounds the whole reaction. A bound written as a range was",
         "not attained exactly: the convex-hull search gives its upper end, a confirmed timed run its lower.",
         "",
+        "## Deadlock findings",
+        "",
+        "no-deadlock where its verdict changes. With atomic links deadlock freedom holds up to three faults and",
+        "ends at four. With untimed delayed links the model deadlocks at every budget, deep in a walk: a cell",
+        "breadth-first search cannot decide, which depth-first search (`gaitnet check --search dfs`) decides in",
+        "a fraction of a second. Under the real timing those runs are impossible (the timed verdicts above).",
+        "",
+        *deadlocks,
         "## Counterexamples",
         "",
         *figures,

@@ -34,6 +34,17 @@ class Limits:
     max_memory_mb: int | None = None
     timeout: float | None = None
 
+    def passed(self, states: int, start: float) -> str | None:
+        """Which limit a search that began at ``start`` (perf_counter) and holds ``states`` has
+        passed, in words, or None."""
+        if self.max_states is not None and states >= self.max_states:
+            return f"state limit ({self.max_states:,}) reached"
+        if self.timeout is not None and time.perf_counter() - start > self.timeout:
+            return f"time limit ({self.timeout:g} s) reached"
+        if self.max_memory_mb is not None and _rss_mb() > self.max_memory_mb:
+            return f"memory limit ({self.max_memory_mb} MB) reached"
+        return None
+
 
 def verdict(holds: bool | None, vacuous: str | None) -> str:
     """fails, vacuous, holds or undecided: a vacuous property is never reported as holding."""
@@ -197,14 +208,9 @@ def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
             n = len(parents)
             if n & 1023 == 0:
                 progress.update(n, depth)
-                if limits.max_states is not None and n >= limits.max_states:
-                    complete, reason = False, f"state limit ({limits.max_states:,}) reached"
-                    break
-                if limits.timeout is not None and time.perf_counter() - start > limits.timeout:
-                    complete, reason = False, f"time limit ({limits.timeout:g} s) reached"
-                    break
-                if limits.max_memory_mb is not None and _rss_mb() > limits.max_memory_mb:
-                    complete, reason = False, f"memory limit ({limits.max_memory_mb} MB) reached"
+                passed = limits.passed(n, start)
+                if passed:
+                    complete, reason = False, passed
                     break
     except KeyboardInterrupt as stop:
         complete, reason = False, interrupt_reason(stop)

@@ -23,7 +23,7 @@ from semantics.expr import guard_function
 from semantics.system import TransitionSystem
 
 from .budget import Watchdog, interrupt_reason
-from .checker import CheckReport, Limits, Progress, PropertyResult, _rss_mb, vacuity
+from .checker import CheckReport, Limits, Progress, PropertyResult, vacuity
 from .properties import Property
 
 DEFAULT_DEPTH = 100_000
@@ -120,14 +120,9 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
             count += 1
             if count & 1023 == 0:
                 progress.update(len(visited), depth)
-                if limits.max_states is not None and len(visited) >= limits.max_states:
-                    complete, reason = False, f"state limit ({limits.max_states:,}) reached"
-                    break
-                if limits.timeout is not None and time.perf_counter() - start > limits.timeout:
-                    complete, reason = False, f"time limit ({limits.timeout:g} s) reached"
-                    break
-                if limits.max_memory_mb is not None and _rss_mb() > limits.max_memory_mb:
-                    complete, reason = False, f"memory limit ({limits.max_memory_mb} MB) reached"
+                passed = limits.passed(len(visited), start)
+                if passed:
+                    complete, reason = False, passed
                     break
     except KeyboardInterrupt as stop:
         complete, reason = False, interrupt_reason(stop)
