@@ -121,8 +121,10 @@ def run_replay(args: argparse.Namespace) -> int:
         text, lines = read_trace_file(args.trace)
         run = replay(lines, make_plant, __version__, text)
         claim = lines[0].get("claim")
-        confirmed = (confirm(run_network(lines), run, claim, set(step_commands(run.system, run_network(lines))))
-                     if claim else None)
+        confirmed = None
+        if claim:
+            network = run_network(lines)
+            confirmed = confirm(network, run, claim, set(step_commands(run.system, network)))
     except ReplayMismatch as err:
         err.with_source(args.trace)
         if args.json:
