@@ -109,11 +109,19 @@ _ACTIVE: list[Watchdog] = []        # nested watchdogs (a command's and a librar
 _HANDLER: list = [False]            # whether the SIGUSR1 handler is installed
 
 
-def poll() -> None:
-    """Raise ``LimitReached`` if an armed watchdog's limit has passed (call it in long loops)."""
+def limit_passed() -> str | None:
+    """The reason of the first armed watchdog whose limit has passed, or None."""
     for dog in _ACTIVE:
         if dog.reason is not None and not dog._stop.is_set():
-            raise LimitReached(dog.reason)
+            return dog.reason
+    return None
+
+
+def poll() -> None:
+    """Raise ``LimitReached`` if an armed watchdog's limit has passed (call it in long loops)."""
+    reason = limit_passed()
+    if reason is not None:
+        raise LimitReached(reason)
 
 
 def _interrupt(signum, frame) -> None:

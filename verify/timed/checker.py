@@ -36,6 +36,7 @@ from verify.checker import vacuity, verdict
 from verify.properties import Property
 from verify.value_sets import can_hold, possible_values
 
+from ..budget import limit_passed
 from . import ccore
 from .concrete import Timed, concretize, longest
 from .observers import Episode, episodes
@@ -132,8 +133,12 @@ class _Runner:
         if fallback:
             timeout = min(timeout, FALLBACK_S) if timeout is not None else FALLBACK_S
             memory = memory or FALLBACK_MB
-        result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
-                           sym is not None, threshold, stop, self.progress)
+        passed = limit_passed()
+        if passed is not None:      # a limit has passed: no further search starts (each would get 1 s more)
+            result = ccore.CoreResult(0, 0, 0, 0.0, False, passed)
+        else:
+            result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
+                               sym is not None, threshold, stop, self.progress)
         self.searches.append({"search": {0: "exact zone graph (inclusion)", 1: "exact zone graph (equality)",
                                          2: "convex-hull zone graph", 3: "convex-hull zone graph with edges"}[mode],
                               "for": episode.name if episode else "properties", "zones": result.nodes,
