@@ -215,7 +215,7 @@ def read_trace_file(source: str | Path | TextIO) -> tuple[str, list[dict]]:
         raise SemanticsError(f"cannot read the trace ({err})", source=name,
                              fix="give a .jsonl trace written by gaitnet simulate") from None
     lines = []
-    for number, raw in enumerate(text.split("\n")[:-1] if text.endswith("\n") else text.split("\n"), 1):
+    for number, raw in enumerate(_text_lines(text), 1):
         try:
             item = json.loads(raw, object_pairs_hook=_unique_keys)
         except _DuplicateKey as err:
@@ -235,6 +235,14 @@ def read_trace_file(source: str | Path | TextIO) -> tuple[str, list[dict]]:
         raise SemanticsError(f"trace schema version {lines[0].get('version')!r} is not supported", source=name,
                              entry="line 1", fix=f"this gaitnet reads version {VERSION}; re-record the trace")
     return text, lines
+
+
+def _text_lines(text: str) -> list[str]:
+    """A trace's lines as written: split at newlines, the final newline ending the last line."""
+    lines = text.split("\n")
+    if text.endswith("\n"):
+        lines.pop()
+    return lines
 
 
 class _DuplicateKey(ValueError):
@@ -264,9 +272,7 @@ def _whole(value, entry: str, most: int, allow_none: bool = True) -> int | None:
 
 def verify_content_hash(text: str) -> None:
     """The end line's ``trace_sha256`` must be the hash of the lines before it."""
-    lines = text.split("\n")
-    if lines and lines[-1] == "":
-        lines.pop()
+    lines = _text_lines(text)
     try:
         end = json.loads(lines[-1]).get("end", {})
     except (ValueError, AttributeError, IndexError):
@@ -383,8 +389,7 @@ def _fault(doc, k: int) -> ScheduledFault:
 
 def _compare(lines: list[dict], regenerated: list[str], text: str | None) -> None:
     """The file must be exactly the regenerated lines: the first difference names line and field."""
-    given = (text.split("\n")[:-1] if text.endswith("\n") else text.split("\n")) if text is not None \
-        else [dumps_line(l) for l in lines]
+    given = _text_lines(text) if text is not None else [dumps_line(l) for l in lines]
     for number, (raw, fresh) in enumerate(zip(given, regenerated), 1):
         if raw != fresh:
             field = _first_difference(lines[number - 1], json.loads(fresh))

@@ -73,9 +73,8 @@ class Watchdog:
         if (self.timeout is None and self.max_memory_mb is None) or \
                 threading.current_thread() is not threading.main_thread():
             return self
-        if not _HANDLER[0]:
+        if signal.getsignal(signal.SIGUSR1) is not _interrupt:
             signal.signal(signal.SIGUSR1, _interrupt)   # installed once, for good: a late signal is harmless
-            _HANDLER[0] = True
         _ACTIVE.append(self)
         self._thread = threading.Thread(target=self._watch, name="gaitnet-watchdog", daemon=True)
         self._thread.start()
@@ -106,7 +105,6 @@ class Watchdog:
 
 
 _ACTIVE: list[Watchdog] = []        # nested watchdogs (a command's and a library call's) all hold
-_HANDLER: list = [False]            # whether the SIGUSR1 handler is installed
 
 
 def limit_passed() -> str | None:
