@@ -10,6 +10,13 @@ the same exception while the limit stays passed, until the command disarms the
 watchdog to print what it decided. (A repeated signal could land while the
 command leaves the guarded region; one signal and polling cannot.)
 
+The signal raises only inside an ``interruptible()`` region, which each phase
+opens *inside* its ``try ... except KeyboardInterrupt``: a signal that lands
+after a phase has left its region (say, the search stopped on its own limit
+check a moment before the watchdog fired) is dropped, and the limit is seen by
+the next ``poll()`` or the next region's entry instead of escaping as an
+exception nobody catches.
+
 ``LimitReached`` is a ``KeyboardInterrupt`` on purpose: every phase that keeps
 its partial work on Ctrl-C keeps it the same way on a limit, and says which
 one it was through ``interrupt_reason``.
@@ -19,6 +26,8 @@ from __future__ import annotations
 
 import os
 import resource
+from contextlib import contextmanager
+from typing import Iterator
 import signal
 import threading
 import time
@@ -122,7 +131,27 @@ def poll() -> None:
         raise LimitReached(reason)
 
 
+_GUARDED = [0]          # how many interruptible() regions the main thread is inside
+
+
+@contextmanager
+def interruptible() -> Iterator[None]:
+    """A region the watchdog's signal may interrupt; open it inside the phase's ``try``.
+
+    Entering raises at once if a limit has already passed, so a phase that starts
+    after the one signal was spent (or dropped) stops too.
+    """
+    _GUARDED[0] += 1
+    try:
+        poll()
+        yield
+    finally:
+        _GUARDED[0] -= 1
+
+
 def _interrupt(signum, frame) -> None:
+    if _GUARDED[0] <= 0:
+        return                  # outside every region: the next poll() sees the limit
     for dog in _ACTIVE:
         if dog.reason is not None and not dog._stop.is_set():
             raise LimitReached(dog.reason)

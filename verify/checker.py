@@ -24,7 +24,7 @@ from typing import Sequence
 from semantics.expr import guard_function
 from semantics.system import TransitionSystem
 
-from .budget import Watchdog, interrupt_reason
+from .budget import Watchdog, interrupt_reason, interruptible
 from .properties import Property
 
 
@@ -184,34 +184,35 @@ def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
 
     look(initial, 0)
     try:
-        while frontier:
-            if wanted and len(failed) == wanted and not liveness:
-                complete, reason = False, "every property failed; search stopped"
-                break
-            state = frontier.popleft()
-            d = parents[state][2]
-            if d > depth:
-                depth = d
-            succ = successors(state)
-            transitions += len(succ)
-            if not succ:
-                for i in deadlock:
-                    failed.setdefault(i, state)
-            for command, nxt in succ:
-                if symmetry is not None:
-                    nxt = canon(nxt)
-                if nxt not in parents:
-                    parents[nxt] = (state, command, d + 1)
-                    frontier.append(nxt)
-                    if invariants or watching:
-                        look(nxt, d + 1)
-            n = len(parents)
-            if n & 1023 == 0:
-                progress.update(n, depth)
-                passed = limits.passed(n, start)
-                if passed:
-                    complete, reason = False, passed
+        with interruptible():
+            while frontier:
+                if wanted and len(failed) == wanted and not liveness:
+                    complete, reason = False, "every property failed; search stopped"
                     break
+                state = frontier.popleft()
+                d = parents[state][2]
+                if d > depth:
+                    depth = d
+                succ = successors(state)
+                transitions += len(succ)
+                if not succ:
+                    for i in deadlock:
+                        failed.setdefault(i, state)
+                for command, nxt in succ:
+                    if symmetry is not None:
+                        nxt = canon(nxt)
+                    if nxt not in parents:
+                        parents[nxt] = (state, command, d + 1)
+                        frontier.append(nxt)
+                        if invariants or watching:
+                            look(nxt, d + 1)
+                n = len(parents)
+                if n & 1023 == 0:
+                    progress.update(n, depth)
+                    passed = limits.passed(n, start)
+                    if passed:
+                        complete, reason = False, passed
+                        break
     except KeyboardInterrupt as stop:
         complete, reason = False, interrupt_reason(stop)
     progress.update(len(parents), depth, force=True)
@@ -240,7 +241,8 @@ def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
     for i, prop in enumerate(properties):
         if i in liveness:
             try:
-                result = _liveness(ts, prop, step_commands or set(), limits, exhausted)
+                with interruptible():
+                    result = _liveness(ts, prop, step_commands or set(), limits, exhausted)
             except KeyboardInterrupt as stop:
                 complete, reason = False, f"{interrupt_reason(stop)} in the liveness phase"
                 result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")

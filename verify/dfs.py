@@ -22,7 +22,7 @@ from typing import Sequence
 from semantics.expr import guard_function
 from semantics.system import TransitionSystem
 
-from .budget import Watchdog, interrupt_reason
+from .budget import Watchdog, interrupt_reason, interruptible
 from .checker import CheckReport, Limits, Progress, PropertyResult, vacuity
 from .properties import Property
 
@@ -91,39 +91,40 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
 
     look(ts.initial, 0)
     try:
-        pending.append(expand(ts.initial))
-        count = 0
-        while pending:
-            if not shorten and wanted and len(found) == wanted:
-                complete, reason = False, "every property failed; search stopped"
-                break
-            if not pending[-1]:
-                pending.pop()
-                path.pop()
-                continue
-            depth = len(path)           # the depth of the successor about to be entered
-            if depth > bound:
-                cut = True
-                pending[-1] = []
-                continue
-            command, nxt = pending[-1].pop()
-            key = canon(nxt)
-            seen = visited.get(key)
-            if seen is not None and seen <= depth:
-                continue
-            visited[key] = depth
-            path.append((command, nxt))
-            if depth > deepest:
-                deepest = depth
-            look(nxt, depth)
-            pending.append(expand(nxt))
-            count += 1
-            if count & 1023 == 0:
-                progress.update(len(visited), depth)
-                passed = limits.passed(len(visited), start)
-                if passed:
-                    complete, reason = False, passed
+        with interruptible():
+            pending.append(expand(ts.initial))
+            count = 0
+            while pending:
+                if not shorten and wanted and len(found) == wanted:
+                    complete, reason = False, "every property failed; search stopped"
                     break
+                if not pending[-1]:
+                    pending.pop()
+                    path.pop()
+                    continue
+                depth = len(path)           # the depth of the successor about to be entered
+                if depth > bound:
+                    cut = True
+                    pending[-1] = []
+                    continue
+                command, nxt = pending[-1].pop()
+                key = canon(nxt)
+                seen = visited.get(key)
+                if seen is not None and seen <= depth:
+                    continue
+                visited[key] = depth
+                path.append((command, nxt))
+                if depth > deepest:
+                    deepest = depth
+                look(nxt, depth)
+                pending.append(expand(nxt))
+                count += 1
+                if count & 1023 == 0:
+                    progress.update(len(visited), depth)
+                    passed = limits.passed(len(visited), start)
+                    if passed:
+                        complete, reason = False, passed
+                        break
     except KeyboardInterrupt as stop:
         complete, reason = False, interrupt_reason(stop)
     progress.update(len(visited), deepest, force=True)

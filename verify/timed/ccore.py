@@ -26,6 +26,7 @@ from typing import Sequence
 from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
 from semantics.system import FAULT, TransitionSystem
 
+from ..budget import interrupt_reason, interruptible
 from .observers import Episode
 from .symmetry import LEG
 
@@ -221,12 +222,13 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
             str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found))]
     proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        if progress is not None:
-            for line in proc.stderr:
-                parts = line.split()
-                if parts and parts[0] == "progress":
-                    progress.update(int(parts[1]), int(parts[2]))
-        out, err = proc.communicate()
+        with interruptible():
+            if progress is not None:
+                for line in proc.stderr:
+                    parts = line.split()
+                    if parts and parts[0] == "progress":
+                        progress.update(int(parts[1]), int(parts[2]))
+            out, err = proc.communicate()
     except KeyboardInterrupt as stop:
         cut = stop
         proc.send_signal(2)
@@ -260,6 +262,5 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
             raise cut
         raise RuntimeError(f"the timed core gave no result (exit {proc.returncode}): {err[-500:]}")
     if cut is not None and not result.complete:
-        from ..budget import interrupt_reason
         result.reason = interrupt_reason(cut)
     return result
