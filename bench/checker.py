@@ -10,6 +10,14 @@ Printed per budget: states, our time to verdict, SPIN's time to verdict
 (Promela generation, C compilation and search) and its search time alone, and
 the two ratios the design targets: time to verdict (target: faster than SPIN)
 and states per second against SPIN's search (target: at least half).
+The state store and successor core (``--core``), on the atomic model with
+frame-safety alone (it holds at every budget, so both tools search everything):
+gaitnet's compiled core and its Python reference (up to ``--python-up-to``)
+against SPIN's ``-DSAFETY -DNOREDUCE`` verifier for fault budgets 3 to 6 (``--core-faults``):
+states per second of the search alone and bytes per stored state (gaitnet: all
+the store allocated, hash table, parents and slack included; SPIN: its
+"equivalent memory usage for states", which leaves its hash table out), with the
+two ratios the issue sets: throughput >= 0.5x SPIN, memory <= 2x SPIN.
 Then, for the delayed-link model (budgets 0 and 1): the time to the first
 deadlock, gaitnet's depth-first search (``--search dfs``, with and without the
 leg symmetry) against SPIN's depth-first search of the same export, and the
@@ -64,6 +72,32 @@ def measure(faults: int) -> dict:
                                       (spin.stored / max(spin.search_seconds, 1e-6)), 3)}
 
 
+def measure_core(faults: int, python: bool) -> dict:
+    """One budget of the store and core comparison; see the module docstring."""
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
+    props = [library_property("frame-safety", net, ts)]
+    compiled = check(ts, props, core="compiled")
+    spin = run_spin(to_promela(ts, props), deadlock=False, safety=True)
+    if spin.stored != compiled.states or (spin.errors == 0) != compiled.all_hold:
+        raise SystemExit(f"disagreement at budget {faults}: SPIN {spin.stored} states, gaitnet {compiled.states}")
+    spin_rate = spin.stored / max(spin.pan_seconds or spin.search_seconds, 1e-6)
+    row = {"faults": faults, "states": compiled.states,
+           "compiled_states_per_s": round(compiled.states / max(compiled.seconds, 1e-6)),
+           "compiled_bytes_per_state": round(compiled.store_bytes / compiled.states, 1),
+           "spin_states_per_s": round(spin_rate), "spin_bytes_per_state": round(spin.state_bytes or 0, 1),
+           "spin_total_mb": spin.total_memory_mb}
+    row["throughput_ratio"] = round(row["compiled_states_per_s"] / spin_rate, 2)
+    row["memory_ratio"] = round(row["compiled_bytes_per_state"] / max(row["spin_bytes_per_state"], 1e-9), 2)
+    if python:
+        reference = check(ts, props, core="python")
+        if reference.states != compiled.states:
+            raise SystemExit(f"the cores disagree at budget {faults}: {reference.states} vs {compiled.states}")
+        row["python_states_per_s"] = round(reference.states / reference.seconds)
+        row["python_throughput_ratio"] = round(row["python_states_per_s"] / spin_rate, 3)
+    return row
+
+
 def measure_deadlock(faults: int) -> dict:
     """Time to the first delayed-link deadlock: gaitnet depth-first against SPIN."""
     from verify.dfs import check_dfs
@@ -92,16 +126,20 @@ def measure_deadlock(faults: int) -> dict:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--faults", type=int, nargs="+", default=[1, 2, 3])
+    parser.add_argument("--core-faults", type=int, nargs="+", default=[3, 4, 5, 6])
+    parser.add_argument("--python-up-to", type=int, default=3,
+                        help="also time the Python reference core up to this budget (it is slow beyond)")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     try:
         rows = [measure(f) for f in args.faults]
+        cores = [measure_core(f, f <= args.python_up_to) for f in args.core_faults]
         deadlocks = [measure_deadlock(f) for f in (0, 1)]
     except SpinUnavailable as err:
         print(f"bench/checker.py: {err}", file=sys.stderr)
         return 2
     if args.json:
-        print(json.dumps({"atomic": rows, "delayed_first_deadlock": deadlocks}, indent=2))
+        print(json.dumps({"atomic": rows, "core": cores, "delayed_first_deadlock": deadlocks}, indent=2))
         return 0
     print("faults   states   gaitnet s   SPIN -DNOREDUCE s   SPIN default s   SPIN search s   verdict ratio   states/s ratio")
     for r in rows:
@@ -110,6 +148,15 @@ def main() -> int:
               f"{r['throughput_ratio']:>16}")
     print("verdict ratio = the faster SPIN run (generate, compile, search) / gaitnet (target > 1: faster than SPIN);")
     print("states/s ratio = gaitnet / SPIN search (target >= 0.5)")
+    print()
+    print("state store and core, frame-safety on the atomic model, against SPIN -DSAFETY -DNOREDUCE:")
+    print("faults     states   compiled st/s   SPIN st/s   ratio   compiled B/st   SPIN B/st   ratio   python st/s (ratio)")
+    for r in cores:
+        extra = (f"{r['python_states_per_s']:>11} ({r['python_throughput_ratio']})" if "python_states_per_s" in r else "")
+        print(f"{r['faults']:>6} {r['states']:>10} {r['compiled_states_per_s']:>15} {r['spin_states_per_s']:>11} "
+              f"{r['throughput_ratio']:>7} {r['compiled_bytes_per_state']:>15} {r['spin_bytes_per_state']:>11} "
+              f"{r['memory_ratio']:>7}   {extra}")
+    print("targets: states/s ratio >= 0.5, bytes/state ratio <= 2 (gaitnet counts its hash table, SPIN does not)")
     print()
     print("delayed links, time to the first deadlock (depth-first):")
     print("faults   gaitnet s (depth)   gaitnet+symmetry s (depth)   SPIN s (search s, depth)   ratio")

@@ -55,6 +55,11 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--shorten", action="store_true",
                    help="with --search dfs: after a counterexample, keep searching for shorter ones below its "
                         "depth (as SPIN's -i) until the search ends or a limit stops it")
+    p.add_argument("--core", choices=["auto", "python", "compiled"], default="auto",
+                   help="the breadth-first state search: python (the reference), compiled (the same search "
+                        "generated as C, states packed into a few bytes; needs a C compiler) or auto (default: "
+                        "python, and a model past 50,000 states is searched again by the compiled core when "
+                        "a compiler is present); verdicts, counts and counterexamples are the same")
     p.add_argument("--max-states", type=MAX_STATES, metavar="N", help="stop after N states (partial result)")
     p.add_argument("--max-memory", type=MAX_MEMORY, metavar="MB", help="stop when the process uses MB of memory")
     p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="stop after S seconds")
@@ -133,7 +138,7 @@ def run_check(args: argparse.Namespace) -> int:
             raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
                                  fix="add --search dfs (breadth-first counterexamples are already shortest)")
         report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                       set(step_commands(ts, network)))
+                       set(step_commands(ts, network)), core=args.core)
     if symmetry is not None and any(p.kind == "liveness" for p in properties):
         report.reductions.append("walk-liveness searched on the full graph")
     counterexample_path = None
@@ -183,7 +188,10 @@ def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str 
     return {"properties": results, "states": report.states, "transitions": report.transitions,
             "seconds": round(report.seconds, 4), "states_per_second": round(report.states / max(report.seconds, 1e-9)),
             "depth": report.depth, "complete": report.complete, "stopped": report.reason,
-            "reductions": report.reductions, "options": options.as_dict(), "counterexample_trace": counterexample,
+            "reductions": report.reductions, "core": report.core,
+            "store_bytes_per_state": (round(report.store_bytes / max(report.states, 1), 1)
+                                      if report.store_bytes is not None else None),
+            "options": options.as_dict(), "counterexample_trace": counterexample,
             "warnings": [f"{r.name} is vacuous: {r.vacuous}" for r in report.vacuous]}
 
 
@@ -194,6 +202,9 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
     rate = report.states / max(report.seconds, 1e-9)
     print(f"  {report.states:,} states, {report.transitions:,} transitions, depth {report.depth}, "
           f"{report.seconds:.2f} s ({rate:,.0f} states/s); reductions: {', '.join(report.reductions) or 'none'}")
+    if report.core == "compiled":
+        per = report.store_bytes / max(report.states, 1) if report.store_bytes is not None else 0
+        print(f"  searched by the compiled core ({per:,.0f} bytes a state allocated)")
     if not report.complete:
         print(f"  search incomplete: {report.reason}")
     for r in report.results:

@@ -21,7 +21,7 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from semantics.expr import guard_function
+from semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
 from semantics.system import TransitionSystem
 
 from .budget import Watchdog, interrupt_reason, interruptible
@@ -88,6 +88,8 @@ class CheckReport:
     complete: bool
     reason: str
     reductions: list[str] = field(default_factory=list)
+    core: str = "python"                     # which state search ran: python or compiled
+    store_bytes: int | None = None           # the compiled core: bytes its state store allocated
 
     @property
     def all_hold(self) -> bool:
@@ -132,33 +134,110 @@ class Progress:
             sys.stderr.write("\n")
 
 
+AUTO_HANDOFF = 50_000     # core="auto": the Python search hands a model this large to the compiled core
+CORES = ("auto", "python", "compiled")
+
+
 def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
-          progress: Progress | None = None, symmetry=None, step_commands: set[int] | None = None) -> CheckReport:
+          progress: Progress | None = None, symmetry=None, step_commands: set[int] | None = None,
+          core: str = "auto") -> CheckReport:
     """Explore every reachable state of ``ts`` and decide each property.
 
     With ``symmetry`` (a ``verify.symmetry.LegSymmetry``) only one state per orbit is stored;
     counterexamples are then rebuilt as real runs by following the orbit path. The time and
     memory limits bound the whole call, the liveness phase after the search included.
+
+    ``core`` chooses the state search: ``python`` (the reference), ``compiled`` (``verify/native.py``,
+    the same search generated as C; it needs a C compiler) or ``auto``: Python, and a model
+    that grows past ``AUTO_HANDOFF`` states is searched again from the start by the compiled
+    core when a compiler is present (so small models never pay for the compiler, large ones
+    never for the interpreter). Both store the same states in the same order, so verdicts,
+    counts and counterexamples do not depend on the choice.
     """
-    limits = limits or Limits()
-    with Watchdog(limits.timeout, limits.max_memory_mb):
-        return _check(ts, properties, limits, progress, symmetry, step_commands)
-
-
-def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
-           progress: Progress | None, symmetry, step_commands: set[int] | None) -> CheckReport:
-    canon = symmetry.canonical if symmetry is not None else (lambda s: s)
+    from . import native
+    if core not in CORES:
+        raise ValueError(f"unknown core {core!r}: one of {', '.join(CORES)}")
+    if core == "compiled" and not native.available():
+        raise RuntimeError("the compiled core needs a C compiler: install gcc (apt-get install gcc) "
+                           "or set $CC, or use --core python")
     limits = limits or Limits()
     progress = progress or Progress(False)
-    invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties) if p.expr is not None]
-    deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
-    liveness = [i for i, p in enumerate(properties) if p.kind == "liveness"]
-    response = [i for i, p in enumerate(properties) if p.kind == "response"]
-    # each property's antecedent, watched until some state satisfies it (then its depth is kept)
-    watching = {i: guard_function(p.antecedent, f"{p.name} antecedent") for i, p in enumerate(properties)
-                if p.antecedent is not None and p.constant_reason() is None}
+    with Watchdog(limits.timeout, limits.max_memory_mb):
+        plan = _Plan(ts, properties, symmetry)
+        start = time.perf_counter()
+        outcome = None
+        if core != "compiled":
+            handoff = AUTO_HANDOFF if core == "auto" and native.available() else None
+            outcome = _search_python(plan, limits, progress, handoff)
+        if outcome is None:
+            outcome = _search_native(plan, limits, progress, start)
+        progress.close()
+        return _verdicts(plan, outcome, limits, step_commands)
+
+
+class _Plan:
+    """What a search looks for: the properties sorted by how they are decided."""
+
+    def __init__(self, ts: TransitionSystem, properties: Sequence[Property], symmetry) -> None:
+        self.ts, self.properties, self.symmetry = ts, list(properties), symmetry
+        self.canon = symmetry.canonical if symmetry is not None else (lambda s: s)
+        self.invariants = [i for i, p in enumerate(properties) if p.expr is not None]
+        self.deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
+        self.liveness = [i for i, p in enumerate(properties) if p.kind == "liveness"]
+        self.response = [i for i, p in enumerate(properties) if p.kind == "response"]
+        # each property's antecedent, watched until some state satisfies it (then its depth is kept)
+        self.antecedents = [i for i, p in enumerate(properties)
+                            if p.antecedent is not None and p.constant_reason() is None]
+        self.bump_vars = [i for i, v in enumerate(ts.variables) if v.name.startswith("leg.bump[")]
+        self.wanted = len(properties) - len(self.liveness)
+        # the search may stop early once every property it decides has failed
+        self.stop_all = bool(self.wanted) and not self.liveness and \
+            self.wanted == len(self.invariants) + len(self.deadlock)
+
+    def bump_watch(self) -> Expr | None:
+        """The first bump is watched only when a response property needs its run."""
+        if not self.response or not self.bump_vars:
+            return None
+        return any_of(cmp("!=", Var(v), Const(0)) for v in self.bump_vars)
+
+    def real_path(self, orbit: list[tuple[int | None, tuple[int, ...]]]) -> list[tuple[int | None, tuple[int, ...]]]:
+        """A run of ``ts`` through the orbits of a representatives' path (itself without symmetry)."""
+        if self.symmetry is None:
+            return orbit
+        ts, canon = self.ts, self.canon
+        real = [(None, ts.initial)]
+        for _, representative in orbit[1:]:
+            here = real[-1][1]
+            real.append(next((c, t) for c, t in ts.successors(here) if canon(t) == representative))
+        return real
+
+
+@dataclass
+class _Outcome:
+    """What a search found: representatives' paths to the first violations, antecedent depths."""
+
+    states: int
+    transitions: int
+    seconds: float
+    depth: int
+    exhausted: bool
+    reason: str
+    failed: dict = field(default_factory=dict)       # property index -> a function giving its orbit path
+    reached: dict = field(default_factory=dict)      # property index -> depth its antecedent first held
+    first_bump: object = None                        # a function giving the orbit path to the first bump
+    core: str = "python"
+    store_bytes: int | None = None                   # the compiled core: what its store allocated
+
+
+def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int | None) -> _Outcome | None:
+    """The reference breadth-first search; None if it handed the model over at ``handoff`` states."""
+    ts, canon, symmetry = plan.ts, plan.canon, plan.symmetry
+    invariants = [(i, guard_function(plan.properties[i].expr, plan.properties[i].name)) for i in plan.invariants]
+    deadlock = plan.deadlock
+    watching = {i: guard_function(plan.properties[i].antecedent, f"{plan.properties[i].name} antecedent")
+                for i in plan.antecedents}
     reached: dict[int, int] = {}
-    bump_vars = [i for i, v in enumerate(ts.variables) if v.name.startswith("leg.bump[")]
+    response, bump_vars = plan.response, plan.bump_vars
     first_bump: list[tuple[int, ...]] = []
     failed: dict[int, tuple[int, ...]] = {}
     start = time.perf_counter()
@@ -168,7 +247,7 @@ def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
     transitions, depth = 0, 0
     complete, reason = True, "state space exhausted"
     successors = ts.successors
-    wanted = len(properties) - len(liveness)
+    wanted = plan.wanted
 
     def look(state: tuple[int, ...], depth: int) -> None:
         for i, inv in invariants:
@@ -186,7 +265,7 @@ def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
     try:
         with interruptible():
             while frontier:
-                if wanted and len(failed) == wanted and not liveness:
+                if plan.stop_all and len(failed) == wanted:
                     complete, reason = False, "every property failed; search stopped"
                     break
                 state = frontier.popleft()
@@ -208,6 +287,8 @@ def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
                             look(nxt, d + 1)
                 n = len(parents)
                 if n & 1023 == 0:
+                    if handoff is not None and n >= handoff:
+                        return None
                     progress.update(n, depth)
                     passed = limits.passed(n, start)
                     if passed:
@@ -216,51 +297,86 @@ def _check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits,
     except KeyboardInterrupt as stop:
         complete, reason = False, interrupt_reason(stop)
     progress.update(len(parents), depth, force=True)
-    progress.close()
-    seconds = time.perf_counter() - start
 
-    def path_to(state: tuple[int, ...]) -> list[tuple[int | None, tuple[int, ...]]]:
-        orbit = []
-        cursor: tuple[int, ...] | None = state
-        while cursor is not None:
-            parent, command, _ = parents[cursor]
-            orbit.append((command, cursor))
-            cursor = parent
-        orbit.reverse()
-        if symmetry is None:
+    def orbit_to(state: tuple[int, ...]):
+        def path() -> list[tuple[int | None, tuple[int, ...]]]:
+            orbit = []
+            cursor: tuple[int, ...] | None = state
+            while cursor is not None:
+                parent, command, _ = parents[cursor]
+                orbit.append((command, cursor))
+                cursor = parent
+            orbit.reverse()
             return orbit
-        # follow the orbits with real states: from each real state some successor lies in the next orbit
-        real = [(None, ts.initial)]
-        for _, representative in orbit[1:]:
-            here = real[-1][1]
-            real.append(next((c, t) for c, t in successors(here) if canon(t) == representative))
-        return real
+        return path
 
-    exhausted = complete and not frontier
+    return _Outcome(len(parents), transitions, time.perf_counter() - start, depth, complete and not frontier,
+                    reason, {i: orbit_to(s) for i, s in failed.items()}, reached,
+                    orbit_to(first_bump[0]) if first_bump else None)
+
+
+def _search_native(plan: _Plan, limits: Limits, progress: Progress, start: float) -> _Outcome:
+    """The same search by the compiled core (the limits count from ``start``, the whole check's)."""
+    from . import native
+    from .runs import rerun
+    ts, props = plan.ts, plan.properties
+    watches = [props[i].antecedent for i in plan.antecedents]
+    bump = plan.bump_watch()
+    if bump is not None:
+        watches.append(bump)
+    left = Limits(limits.max_states, limits.max_memory_mb,
+                  None if limits.timeout is None else max(0.001, limits.timeout - (time.perf_counter() - start)))
+    got = native.search(ts, [props[i].expr for i in plan.invariants], watches, bool(plan.deadlock),
+                        plan.symmetry, left, plan.stop_all, progress)
+    if got.reason.startswith("time limit"):
+        got.reason = f"time limit ({limits.timeout:g} s) reached"
+    progress.update(got.states, got.depth, force=True)
+
+    def orbit(commands: list[int]):
+        return lambda: rerun(ts, commands, plan.canon if plan.symmetry is not None else None)
+
+    failed = {plan.invariants[k]: orbit(cmds) for k, cmds in got.found.items()}
+    if got.deadlock is not None:
+        for i in plan.deadlock:
+            failed[i] = orbit(got.deadlock)
+    reached = {plan.antecedents[k]: depth for k, (depth, _) in got.watched.items() if k < len(plan.antecedents)}
+    first_bump = None
+    if bump is not None and len(plan.antecedents) in got.watched:
+        first_bump = orbit(got.watched[len(plan.antecedents)][1])
+    return _Outcome(got.states, got.transitions, got.seconds, got.depth, got.exhausted, got.reason,
+                    failed, reached, first_bump, "compiled", got.store_bytes)
+
+
+def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set[int] | None) -> CheckReport:
+    ts, properties = plan.ts, plan.properties
+    exhausted = outcome.exhausted
+    complete, reason = outcome.exhausted, outcome.reason
     results = []
     for i, prop in enumerate(properties):
-        if i in liveness:
+        if i in plan.liveness:
             try:
                 with interruptible():
                     result = _liveness(ts, prop, step_commands or set(), limits, exhausted)
             except KeyboardInterrupt as stop:
                 complete, reason = False, f"{interrupt_reason(stop)} in the liveness phase"
                 result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")
-        elif i in failed:
-            result = PropertyResult(prop.name, prop.doc, False, path_to(failed[i]))
+        elif i in outcome.failed:
+            result = PropertyResult(prop.name, prop.doc, False, plan.real_path(outcome.failed[i]()))
         else:
             result = PropertyResult(prop.name, prop.doc, True if exhausted else None)
-            if i in response and result.holds:
-                _worst_bump_response(ts, result, path_to(first_bump[0]) if first_bump else None)
+            if i in plan.response and result.holds:
+                to_bump = plan.real_path(outcome.first_bump()) if outcome.first_bump else None
+                _worst_bump_response(ts, result, to_bump)
         result.level = prop.level
-        result.antecedent_depth = reached.get(i)
+        result.antecedent_depth = outcome.reached.get(i)
         if result.holds is not False:
-            result.vacuous = vacuity(prop, i in reached, exhausted)
-            if result.vacuous is None and prop.antecedent is not None and i not in reached:
+            result.vacuous = vacuity(prop, i in outcome.reached, exhausted)
+            if result.vacuous is None and prop.antecedent is not None and i not in outcome.reached:
                 result.note = result.note or "its antecedent is not reached so far"
         results.append(result)
-    return CheckReport(results, len(parents), transitions, seconds, depth,
-                       complete and not frontier, reason, [symmetry.describe()] if symmetry is not None else [])
+    reductions = [plan.symmetry.describe()] if plan.symmetry is not None else []
+    return CheckReport(results, outcome.states, outcome.transitions, outcome.seconds, outcome.depth,
+                       complete, reason, reductions, outcome.core, outcome.store_bytes)
 
 
 def vacuity(prop: Property, antecedent_reached: bool, exhausted: bool) -> str | None:

@@ -9,6 +9,8 @@ recorded) that ``gaitnet replay`` re-executes to the same violation.
 
 from __future__ import annotations
 
+import signal
+import threading
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
@@ -166,40 +168,82 @@ def campaign(target: FuzzTarget, seconds: float | None = 60.0, examples: int | N
                          include_urgent=include_urgent)
     report = CampaignReport(0, 0.0)
     start = time.perf_counter()
-    batch = 0
+    ctrl_c = _DeferredInterrupt()
     try:
-        while report.violated is None:
-            spent = time.perf_counter() - start
-            if seconds is not None and spent >= seconds:
-                break
-            if examples is not None and report.runs >= examples:
-                break
-            size = config["batch"] if examples is None else min(config["batch"], examples - report.runs)
-
-            @settings(max_examples=max(size, 1), deadline=None, database=None, derandomize=config["derandomize"],
-                      suppress_health_check=list(HealthCheck), phases=(Phase.generate, Phase.shrink),
-                      report_multiple_bugs=False)
-            @given(strategy)
-            def probe(schedule: Schedule) -> None:
-                report.runs += 1
-                outcome = target.run(schedule, report.visited)
-                if outcome.violated is not None:
-                    raise _Found(schedule, outcome)
-
-            if not config["derandomize"]:
-                probe = hypothesis_seed(seed * 100_003 + batch)(probe)
-            try:
-                probe()
-            except _Found as found:
-                report.violated, report.schedule = found.outcome.violated, found.schedule
-                report.outcome = target.run(found.schedule)   # the shrunk run, re-run for its report
-            batch += 1
-            report.seconds = time.perf_counter() - start
-            if progress is not None:
-                progress(report)
-            if config["derandomize"]:
-                break
+        with ctrl_c:
+            _search(target, strategy, config, report, start, seconds, examples, seed, progress, ctrl_c)
     except KeyboardInterrupt:
         report.interrupted = True
     report.seconds = time.perf_counter() - start
     return report
+
+
+class _DeferredInterrupt:
+    """Ctrl-C during a campaign only sets a flag; the next probe raises KeyboardInterrupt.
+
+    A SIGINT raised wherever the interpreter happens to be can land in a garbage-collector
+    callback (hypothesis installs one), where Python prints and drops it, and the campaign
+    would run to its end. So the signal is recorded here and acted on where it cannot be lost.
+    """
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous = None
+
+    def __enter__(self) -> "_DeferredInterrupt":
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+        if self.requested and exc[0] is None:
+            raise KeyboardInterrupt
+
+    def _handle(self, signum, frame) -> None:
+        self.requested = True
+
+    def check(self) -> None:
+        if self.requested:
+            raise KeyboardInterrupt
+
+
+def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, start: float,
+            seconds: float | None, examples: int | None, seed: int,
+            progress: Callable[[CampaignReport], None] | None, ctrl_c: _DeferredInterrupt) -> None:
+    """Batches of hypothesis examples until the time or examples are spent or a property fails."""
+    batch = 0
+    while report.violated is None:
+        ctrl_c.check()
+        spent = time.perf_counter() - start
+        if seconds is not None and spent >= seconds:
+            break
+        if examples is not None and report.runs >= examples:
+            break
+        size = config["batch"] if examples is None else min(config["batch"], examples - report.runs)
+
+        @settings(max_examples=max(size, 1), deadline=None, database=None, derandomize=config["derandomize"],
+                  suppress_health_check=list(HealthCheck), phases=(Phase.generate, Phase.shrink),
+                  report_multiple_bugs=False)
+        @given(strategy)
+        def probe(schedule: Schedule) -> None:
+            ctrl_c.check()
+            report.runs += 1
+            outcome = target.run(schedule, report.visited)
+            if outcome.violated is not None:
+                raise _Found(schedule, outcome)
+
+        if not config["derandomize"]:
+            probe = hypothesis_seed(seed * 100_003 + batch)(probe)
+        try:
+            probe()
+        except _Found as found:
+            report.violated, report.schedule = found.outcome.violated, found.schedule
+            report.outcome = target.run(found.schedule)   # the shrunk run, re-run for its report
+        batch += 1
+        report.seconds = time.perf_counter() - start
+        if progress is not None:
+            progress(report)
+        if config["derandomize"]:
+            break

@@ -51,7 +51,25 @@ def expression(e: Expr, names: Sequence[str]) -> str:
     raise TypeError(f"not an expression: {e!r}")
 
 
-def to_promela(ts: TransitionSystem, properties: Sequence[Property] = ()) -> str:
+# With ``switchable``, each invariant's assertion can be switched off when pan starts
+# (GAITNET_OFF=0,3 in its environment), so one compiled verifier serves every rerun of
+# the SPIN back end. The test runs inside the atomic block: no state is added.
+SWITCHES = """c_decl {
+  static unsigned char gn_flags[4096]; static int gn_ready = 0;
+  static unsigned char *gn_table(void) {
+    if (!gn_ready) {
+      const char *e = getenv("GAITNET_OFF");
+      while (e && *e) { int v = atoi(e); if (v >= 0 && v < 4096) gn_flags[v] = 1;
+                        while (*e && *e != ',') e++; if (*e) e++; }
+      gn_ready = 1;
+    }
+    return gn_flags;
+  }
+#define GNOFF (gn_table())
+}"""
+
+
+def to_promela(ts: TransitionSystem, properties: Sequence[Property] = (), switchable: bool = False) -> str:
     names = []
     taken: set[str] = set()
     for v in ts.variables:
@@ -83,6 +101,10 @@ def to_promela(ts: TransitionSystem, properties: Sequence[Property] = ()) -> str
             lines.append(f"#define INV{i} {expression(p.expr, names)}  /* {p.name} */")
         check = " && ".join(f"INV{i}" for i in range(len(invariants)))
         lines.append(f"#define INVARIANTS ({check})")
+        if switchable:
+            if len(invariants) > 4096:
+                raise ValueError("at most 4,096 switchable invariants")
+            lines.append(SWITCHES)
     # The invariants are asserted after every step. The initial state is not asserted here: an
     # assert before the loop would be a step of its own and add one state to SPIN's count;
     # gaitnet's checker evaluates the initial state itself.
@@ -98,7 +120,10 @@ def to_promela(ts: TransitionSystem, properties: Sequence[Property] = ()) -> str
             body.append(f"{names[index]} = scratch[{k}]")
         for k in range(len(c.assign)):
             body.append(f"scratch[{k}] = 0")
-        if invariants:
+        if invariants and switchable:
+            body += [f"if :: c_expr {{ !GNOFF[{i}] }} -> assert(INV{i}) :: else -> skip fi"
+                     for i in range(len(invariants))]
+        elif invariants:
             body.append("assert(INVARIANTS)")
         statements = "; ".join(body) if body else "skip"
         lines.append(f"  :: atomic {{ {guard} -> {statements} }}  /* {c.name} */")

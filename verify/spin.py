@@ -27,6 +27,9 @@ class SpinResult:
     seconds: float          # generation, compilation and search together
     search_seconds: float
     output: str
+    state_bytes: float | None = None     # "equivalent memory usage for states" per stored state
+    total_memory_mb: float | None = None  # pan's "total actual memory usage" (hash table and stack included)
+    pan_seconds: float | None = None     # pan's own elapsed time for the search
 
 
 class SpinUnavailable(RuntimeError):
@@ -34,7 +37,8 @@ class SpinUnavailable(RuntimeError):
 
 
 def run_spin(model: str, depth: int = 1_000_000, workdir: str | Path | None = None,
-             deadlock: bool = True, reduce: bool = False) -> SpinResult:
+             deadlock: bool = True, reduce: bool = False, safety: bool = False) -> SpinResult:
+    """``safety``: compile pan with -DSAFETY (no acceptance-cycle machinery), as for a pure safety run."""
     spin, cc = shutil.which("spin"), shutil.which("cc") or shutil.which("gcc")
     if spin is None or cc is None:
         raise SpinUnavailable("SPIN and a C compiler are needed (apt-get install spin gcc)")
@@ -43,7 +47,7 @@ def run_spin(model: str, depth: int = 1_000_000, workdir: str | Path | None = No
         path.write_text(model)
         start = time.perf_counter()
         subprocess.run([spin, "-a", "model.pml"], cwd=tmp, check=True, capture_output=True, text=True)
-        flags = ["-O2"] + ([] if reduce else ["-DNOREDUCE"]) + ["-DVECTORSZ=4096"]
+        flags = ["-O2"] + ([] if reduce else ["-DNOREDUCE"]) + (["-DSAFETY"] if safety else []) + ["-DVECTORSZ=4096"]
         subprocess.run([cc, *flags, "-o", "pan", "pan.c"], cwd=tmp, check=True, capture_output=True, text=True)
         args = ["./pan", f"-m{depth}", "-n"] + ([] if deadlock else ["-E"])
         search_start = time.perf_counter()
@@ -53,6 +57,12 @@ def run_spin(model: str, depth: int = 1_000_000, workdir: str | Path | None = No
     stored = int(re.search(r"(\d+) states, stored", out).group(1))
     transitions = re.search(r"(\d+) transitions", out)
     errors = int(re.search(r"errors: (\d+)", out).group(1))
+    equivalent = re.search(r"([\d.]+)\s+equivalent memory usage for states", out)
+    total = re.search(r"([\d.]+)\s+total actual memory usage", out)
+    elapsed = re.search(r"pan: elapsed time ([\d.e+-]+) seconds", out)
     return SpinResult(stored, int(transitions.group(1)) if transitions else 0, errors,
                       "assertion violated" in out, "invalid end state" in out,
-                      end - start, end - search_start, out)
+                      end - start, end - search_start, out,
+                      float(equivalent.group(1)) * 2**20 / max(stored, 1) if equivalent else None,
+                      float(total.group(1)) if total else None,
+                      float(elapsed.group(1)) if elapsed else None)

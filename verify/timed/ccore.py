@@ -13,58 +13,22 @@ one, ``available()`` is False and the checker uses the Python search.
 
 from __future__ import annotations
 
-import hashlib
-import os
-import shutil
 import subprocess
-import tempfile
 from dataclasses import dataclass, field
 from itertools import permutations
 from pathlib import Path
 from typing import Sequence
 
-from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from semantics.expr import Expr
 from semantics.system import FAULT, TransitionSystem
 
+from .. import cbuild
 from ..budget import interrupt_reason, interruptible
+from ..cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
 from .observers import Episode
 from .symmetry import LEG
 
 CORE = Path(__file__).with_name("core.c")
-
-
-def compiler() -> str | None:
-    for name in (os.environ.get("CC"), "cc", "gcc", "clang"):
-        if name and shutil.which(name):
-            return shutil.which(name)
-    return None
-
-
-def available() -> bool:
-    return compiler() is not None
-
-
-def c_expr(e: Expr, s: str = "s") -> str:
-    if isinstance(e, Const):
-        return str(int(e.value))
-    if isinstance(e, Var):
-        return f"{s}[{e.index}]"
-    if isinstance(e, Not):
-        return f"!({c_expr(e.arg, s)})"
-    if isinstance(e, And):
-        return "(" + " && ".join(c_expr(a, s) for a in e.args) + ")"
-    if isinstance(e, Or):
-        return "(" + " || ".join(c_expr(a, s) for a in e.args) + ")"
-    if isinstance(e, (Cmp, Arith)):
-        return f"({c_expr(e.left, s)} {e.op} {c_expr(e.right, s)})"
-    if isinstance(e, Ite):
-        return f"({c_expr(e.cond, s)} ? {c_expr(e.then, s)} : {c_expr(e.other, s)})"
-    raise TypeError(f"not an expression: {e!r}")
-
-
-def _array(ctype: str, name: str, values: Sequence[int]) -> str:
-    body = ", ".join(str(int(v)) for v in values) or "0"
-    return f"static const {ctype} {name}[] = {{{body}}};"
 
 
 def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Episode | None, cap: int,
@@ -72,31 +36,24 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     """model.h for ``core.c``: every part generated from the IR of ``ts``."""
     n, w = len(ts.commands), len(ts.variables)
     out = [f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}"]
-    out.append(_array("int", "INIT", ts.initial))
-    out.append(_array("int", "LO", [c.window[0] for c in ts.commands]))
-    out.append(_array("int", "HI", [c.window[1] for c in ts.commands]))
+    out.append(c_array("int", "INIT", ts.initial))
+    out.append(c_array("int", "LO", [c.window[0] for c in ts.commands]))
+    out.append(c_array("int", "HI", [c.window[1] for c in ts.commands]))
     urgent = list(ts.urgent)
-    out.append(_array("unsigned char", "URG", urgent))
-    out.append(_array("unsigned char", "CLK", [not urgent[i] and c.klass != FAULT for i, c in enumerate(ts.commands)]))
+    out.append(c_array("unsigned char", "URG", urgent))
+    out.append(c_array("unsigned char", "CLK", [not urgent[i] and c.klass != FAULT for i, c in enumerate(ts.commands)]))
     steps = set(step_commands)
-    out.append(_array("unsigned char", "STEP", [i in steps for i in range(n)]))
+    out.append(c_array("unsigned char", "STEP", [i in steps for i in range(n)]))
     out.append("static void guards(const V *s, unsigned char *en) {")
     for i, c in enumerate(ts.commands):
         out.append(f"    en[{i}] = {c_expr(c.guard)};")
     out.append("}")
-    out.append("static void effect(int c, const V *s, V *t) {\n    memcpy(t, s, W);\n    switch (c) {")
-    for i, c in enumerate(ts.commands):
-        assigns = " ".join(f"t[{v}] = (V)({c_expr(e)});" for v, e in c.assign)
-        out.append(f"    case {i}: {assigns} break;")
-    out.append("    }\n}")
-    out.append("static int invariant(int k, const V *s) {\n    switch (k) {")
-    for k, e in enumerate(invariants):
-        out.append(f"    case {k}: return {c_expr(e)};")
-    out.append("    }\n    return 1;\n}")
+    out.append(cbuild.c_effect(ts))
+    out.append(cbuild.c_cases("invariant", invariants, 1))
     if episode is not None:
         tags = list(episode.during)
         out += ["#define OBS_ON 1", f"#define OBS_BRANCH {int(episode.branch)}", f"#define OBS_CAP {cap}",
-                f"#define NOBS_TAGS {len(tags)}", _array("int", "OBS_TAGS", tags)]
+                f"#define NOBS_TAGS {len(tags)}", c_array("int", "OBS_TAGS", tags)]
         out.append("static int obs_p(int tag, const V *s) {\n    switch (tag) {")
         for tag, e in episode.during.items():
             out.append(f"    case {tag}: return {c_expr(e)};")
@@ -122,7 +79,7 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
         k = len(frames[0])
         out.append(f"#define NFRAMES {len(frames)}")
         out.append(f"#define BLOCKLEN {len(next(iter(symmetry.blocks.values())))}")
-        out.append(_array("int", "FRAME_K", [len(f) for f in frames]))
+        out.append(c_array("int", "FRAME_K", [len(f) for f in frames]))
         width = max(len(f) for f in frames)
         rows = ", ".join("{" + ", ".join(str(x) for x in list(f) + [0] * (width - len(f))) + "}" for f in frames)
         out.append(f"static const int FRAME_LEGS[][{width}] = {{{rows}}};")
@@ -140,7 +97,7 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
                 # pos_of[i] = new position of the leg at position i
                 pi = {f[i]: f[pos_of[i]] for i in range(len(f))}
                 perms.extend(symmetry.command_perm(pi))
-            tables.append(_array("int16_t", f"CPERM_{len(tables)}", perms))
+            tables.append(c_array("int16_t", f"CPERM_{len(tables)}", perms))
         out += tables
         out.append("static const int16_t *CPERM[] = {" + ", ".join(f"CPERM_{i}" for i in range(len(frames))) + "};")
         del k
@@ -162,26 +119,7 @@ def ts_legs(ts: TransitionSystem) -> list[int]:
 
 def build(source: str) -> Path:
     """Compile core.c with ``source`` as model.h; cached by the hash of both."""
-    core = CORE.read_text()
-    digest = hashlib.sha256((core + "\0" + source).encode()).hexdigest()[:24]
-    root = Path(os.environ.get("GAITNET_CACHE", Path.home() / ".cache" / "gaitnet")) / "timed"
-    binary = root / f"core-{digest}"
-    if binary.exists():
-        return binary
-    root.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(dir=root) as work:
-        Path(work, "model.h").write_text(source)
-        Path(work, "core.c").write_text(core)
-        out = Path(work, "core")
-        cc = compiler()
-        if cc is None:
-            raise RuntimeError("no C compiler")
-        done = subprocess.run([cc, "-O2", "-std=c99", "-o", str(out), str(Path(work, "core.c"))],
-                              capture_output=True, text=True)
-        if done.returncode != 0:
-            raise RuntimeError(f"the timed core did not compile: {done.stderr[:2000]}")
-        os.replace(out, binary)
-    return binary
+    return cbuild.build(CORE, source, "timed")
 
 
 @dataclass

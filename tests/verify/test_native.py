@@ -1,0 +1,137 @@
+"""The compiled core against the Python search: same states, same order, same verdicts and runs.
+
+Every model family the suite uses is searched by both cores (with and without the leg
+symmetry, atomic and delayed links, the Dante II variants, the example networks and
+link-removal mutants); a difference in any count, verdict, counterexample, antecedent
+depth or response witness fails. Delayed-link models are cut at a state limit, which
+both cores must reach at the same state.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from network import dante2, load_network
+from network.dante2 import VARIANTS
+from plant import AbstractFramewalker
+from semantics.compile import CompileOptions, compile_network
+from semantics.engine import step_commands
+from verify import native
+from verify.checker import Limits, check
+from verify.mutation import without_link
+from verify.runs import rerun
+from verify.properties import DEFAULT, library_property
+from verify.symmetry import leg_symmetry
+
+from conftest import run_gaitnet
+
+pytestmark = pytest.mark.skipif(not native.available(), reason="no C compiler for the compiled core")
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def _signature(report) -> tuple:
+    return (report.states, report.transitions, report.depth, report.complete, report.reason,
+            [(r.name, r.verdict, r.note, r.antecedent_depth, r.worst_seconds,
+              None if r.path is None else [c for c, _ in r.path], None if r.path is None else r.path[-1][1],
+              None if r.witness is None else [c for c, _ in r.witness]) for r in report.results])
+
+
+def _both(net, options: CompileOptions, reduce: bool, max_states: int | None = None,
+          names=tuple(n for n in DEFAULT if n != "walk-liveness")):
+    ts = compile_network(net, AbstractFramewalker(net), options)
+    props = [library_property(n, net, ts) for n in names]
+    symmetry = leg_symmetry(net, ts, props) if reduce else None
+    python = check(ts, props, Limits(max_states=max_states), None, symmetry, set(step_commands(ts, net)), core="python")
+    compiled = check(ts, props, Limits(max_states=max_states), None, symmetry, set(step_commands(ts, net)),
+                     core="compiled")
+    assert compiled.core == "compiled" and python.core == "python"
+    assert _signature(compiled) == _signature(python)
+    return python, compiled
+
+
+@pytest.mark.parametrize("faults", [0, 1, 2, 3])
+@pytest.mark.parametrize("reduce", [False, True], ids=["full", "symmetry"])
+def test_dante_atomic(faults, reduce):
+    python, _ = _both(dante2(), CompileOptions(faults=faults), reduce)
+    assert python.complete
+
+
+@pytest.mark.parametrize("faults", [0, 1])
+@pytest.mark.parametrize("reduce", [False, True], ids=["full", "symmetry"])
+def test_dante_delayed_up_to_a_state_limit(faults, reduce):
+    python, _ = _both(dante2(), CompileOptions(links="delayed", faults=faults), reduce, max_states=20_000)
+    assert not python.complete and "state limit" in python.reason
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
+def test_dante_variants(variant):
+    _both(dante2(variant), CompileOptions(faults=1, fault_kinds=("slip", "bump", "crumble", "tilt")), True)
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.rglob("*.yaml")), ids=lambda p: p.stem)
+@pytest.mark.parametrize("links", ["atomic", "delayed"])
+def test_example_networks(path, links):
+    _both(load_network(path), CompileOptions(links=links, faults=1), True, max_states=20_000)
+
+
+@pytest.mark.parametrize("k", [0, 7, 15, 23])
+def test_link_removal_mutants(k):
+    net = dante2()
+    links = list(net.links())
+    _both(without_link(net, links[k % len(links)]), CompileOptions(faults=1), False)
+
+
+def test_large_model_verdicts_and_store():
+    """Fault budget 5: the deadlock and static-stability failures, in a store of a few dozen bytes a state."""
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=5))
+    props = [library_property(n, net, ts) for n in ("frame-safety", "static-stability", "no-deadlock")]
+    report = check(ts, props, core="compiled")
+    assert report.complete and report.states > 1_000_000
+    assert [r.verdict for r in report.results] == ["holds", "fails", "fails"]
+    assert report.store_bytes / report.states < 100
+    for r in report.results[1:]:              # the runs are real: every step a successor in ts
+        for (_, before), (command, after) in zip(r.path, r.path[1:]):
+            assert (command, after) in ts.successors(before)
+
+
+def test_auto_hands_a_large_model_to_the_compiled_core():
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=3))
+    props = [library_property("frame-safety", net, ts)]
+    assert check(ts, props, core="auto").core == "compiled"          # 118,000 states
+    small = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=0))
+    assert check(small, [library_property("frame-safety", net, small)], core="auto").core == "python"
+
+
+def test_a_time_limit_stops_the_compiled_core():
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(links="delayed", faults=2))
+    props = [library_property("no-deadlock", net, ts)]
+    report = check(ts, props, Limits(timeout=1.0), core="compiled")
+    assert not report.complete and report.reason == "time limit (1 s) reached"
+    assert report.results[0].holds is None and report.seconds < 5
+
+
+def test_a_path_that_is_not_a_run_is_refused():
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=0))
+    enabled = {c for c, _ in ts.successors(ts.initial)}
+    bogus = next(c for c in range(len(ts.commands)) if c not in enabled)
+    with pytest.raises(RuntimeError, match="not a successor"):
+        rerun(ts, [bogus])
+
+
+def test_cli_reports_the_core_and_its_store(tmp_path):
+    trace = tmp_path / "cx.jsonl"
+    result = run_gaitnet("check", "--faults", "4", "--property", "no-deadlock", "--core", "compiled",
+                         "--counterexample", str(trace), "--json")
+    assert result.returncode == 1, result.stderr
+    info = json.loads(result.stdout)
+    assert info["core"] == "compiled" and 0 < info["store_bytes_per_state"] < 400
+    assert info["properties"][0]["verdict"] == "fails"
+    replay = run_gaitnet("replay", str(trace))
+    assert replay.returncode == 0, replay.stdout + replay.stderr

@@ -1,0 +1,239 @@
+/* The compiled untimed state search: checker.py's breadth-first search, in C.
+ *
+ * gaitnet generates model.h (guards, effects, domains, the packing of a state into
+ * 64-bit words, invariants, watched antecedents, the leg-symmetry blocks) from the
+ * compiled system's IR and compiles this file with it; nothing here knows Dante II.
+ * checker.py's Python search is the reference: tests check that both store the same
+ * states in the same order and give the same verdicts and counterexamples.
+ *
+ * The state store: states are packed by their variables' domains into WORDS words
+ * and kept in one array in breadth-first order (which is also the queue: the search
+ * expands index head, so no frontier is stored). A state's parent is a 32-bit index
+ * and the command that reached it 16 bits; the hash set is an open-addressing table
+ * of 32-bit indices into the array. Depth is not stored: in breadth-first order it
+ * only grows with the index, so level boundaries give it.
+ *
+ * Output (stdout, after the search; progress lines go to stderr, which is closed
+ * first so a reader draining stderr can never block the results):
+ *   stats <states> <transitions> <seconds> <depth> <exhausted> <why> <peak kB> <store bytes>
+ *   found <invariant> <length> <command>...      (the path from the initial state)
+ *   deadlock <length> <command>...
+ *   watch <k> <depth> <length> <command>...
+ *   error <words>                                 (then exit status 4)
+ * why: exhausted, states, time, memory, interrupted, failed (every property failed).
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef int32_t V;
+
+#include "model.h"
+
+static volatile sig_atomic_t interrupted = 0;
+static void on_signal(int sig) { (void)sig; interrupted = 1; }
+
+static uint64_t *store;  static size_t store_cap;     /* WORDS words per state */
+static uint32_t *parent; static uint16_t *via;
+static uint32_t *table;  static size_t table_size;     /* entries: index + 1, 0 = empty */
+static size_t n;
+
+static void fail_memory(void) { printf("error out of memory after %zu states\n", n); exit(3); }
+
+static inline uint64_t mix(uint64_t h) {
+    h ^= h >> 33; h *= 0xff51afd7ed558ccdULL; h ^= h >> 33; h *= 0xc4ceb9fe1a85ec53ULL; h ^= h >> 33;
+    return h;
+}
+
+static inline uint64_t hash_words(const uint64_t *p) {
+    uint64_t h = 0x9E3779B97F4A7C15ULL;
+    for (int i = 0; i < WORDS; i++) h = mix(h ^ p[i]) + 0x9E3779B97F4A7C15ULL * (uint64_t)(i + 1);
+    return h;
+}
+
+static void table_grow(void) {
+    size_t size = table_size ? table_size * 2 : (1u << 16);
+    uint32_t *t = (uint32_t *)calloc(size, sizeof(uint32_t));
+    if (!t) fail_memory();
+    for (size_t i = 0; i < n; i++) {
+        size_t k = (size_t)hash_words(store + i * WORDS) & (size - 1);
+        while (t[k]) k = (k + 1) & (size - 1);
+        t[k] = (uint32_t)(i + 1);
+    }
+    free(table);
+    table = t;
+    table_size = size;
+}
+
+static void store_reserve(size_t need) {
+    if (need <= store_cap) return;
+    size_t cap = store_cap ? store_cap * 2 : (1u << 16);
+    while (cap < need) cap *= 2;
+    store = (uint64_t *)realloc(store, cap * WORDS * sizeof(uint64_t));
+    parent = (uint32_t *)realloc(parent, cap * sizeof(uint32_t));
+    via = (uint16_t *)realloc(via, cap * sizeof(uint16_t));
+    if (!store || !parent || !via) fail_memory();
+    store_cap = cap;
+}
+
+/* Insert p (reached from state from by command c); 1 if it was new. */
+static int insert(const uint64_t *p, uint32_t from, uint16_t c) {
+    if ((n + 1) * 4 > table_size * 3) table_grow();
+    size_t k = (size_t)hash_words(p) & (table_size - 1);
+    while (table[k]) {
+        const uint64_t *q = store + (size_t)(table[k] - 1) * WORDS;
+        if (memcmp(q, p, WORDS * sizeof(uint64_t)) == 0) return 0;
+        k = (k + 1) & (table_size - 1);
+    }
+    if (n >= 0xFFFFFFFEu) { printf("error more than 4,294,967,294 states\n"); exit(3); }
+    store_reserve(n + 1);
+    memcpy(store + n * WORDS, p, WORDS * sizeof(uint64_t));
+    parent[n] = from;
+    via[n] = c;
+    table[k] = (uint32_t)(++n);
+    return 1;
+}
+
+static void canonical(V *s) {
+#if NFRAMES > 0
+    V blocks[MAXK][BLOCKLEN], tmp[BLOCKLEN];
+    for (int f = 0; f < NFRAMES; f++) {
+        int k = FRAME_K[f];
+        for (int i = 0; i < k; i++)
+            for (int j = 0; j < BLOCKLEN; j++) blocks[i][j] = s[BLOCK[FRAME_LEGS[f][i]][j]];
+        for (int i = 1; i < k; i++) {            /* insertion sort: lexicographic, stable */
+            memcpy(tmp, blocks[i], sizeof tmp);
+            int j = i - 1;
+            while (j >= 0) {
+                int cmp = 0;
+                for (int x = 0; x < BLOCKLEN && !cmp; x++) cmp = (blocks[j][x] > tmp[x]) - (blocks[j][x] < tmp[x]);
+                if (cmp <= 0) break;
+                memcpy(blocks[j + 1], blocks[j], sizeof tmp);
+                j--;
+            }
+            memcpy(blocks[j + 1], tmp, sizeof tmp);
+        }
+        for (int i = 0; i < k; i++)
+            for (int j = 0; j < BLOCKLEN; j++) s[BLOCK[FRAME_LEGS[f][i]][j]] = blocks[i][j];
+    }
+#else
+    (void)s;
+#endif
+}
+
+static long peak_kb(void) {
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[256];
+    long kb = -1;
+    if (!f) return -1;
+    while (fgets(line, sizeof line, f))
+        if (strncmp(line, "VmHWM:", 6) == 0) { kb = strtol(line + 6, NULL, 10); break; }
+    fclose(f);
+    return kb;
+}
+
+static long current_kb(void) {
+    FILE *f = fopen("/proc/self/statm", "r");
+    long pages = 0, resident = 0;
+    if (!f) return 0;
+    if (fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    fclose(f);
+    return resident * 4;
+}
+
+static void print_path(uint32_t i) {
+    size_t len = 0;
+    for (uint32_t k = i; k != 0; k = parent[k]) len++;
+    uint16_t *cmds = (uint16_t *)malloc((len + 1) * sizeof(uint16_t));
+    size_t at = len;
+    for (uint32_t k = i; k != 0; k = parent[k]) cmds[--at] = via[k];
+    printf("%zu", len);
+    for (size_t j = 0; j < len; j++) printf(" %u", cmds[j]);
+    printf("\n");
+    free(cmds);
+}
+
+int main(int argc, char **argv) {
+    if (argc < 7) { printf("error usage: core max_states timeout max_mb symmetry deadlock stop_all\n"); return 2; }
+    unsigned long long max_states = strtoull(argv[1], NULL, 10);
+    double timeout = atof(argv[2]);
+    long max_mb = atol(argv[3]);
+    int symmetry = atoi(argv[4]), deadlock = atoi(argv[5]), stop_all = atoi(argv[6]);
+    signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+
+    V s[W], t[W];
+    uint64_t p[WORDS];
+    int16_t chosen[NC + 1];
+    long found[NINV + 1];
+    int nfound = 0;
+    long watch_at[NWATCH + 1], watch_depth[NWATCH + 1];
+    long dead = -1;
+    for (int k = 0; k < NINV; k++) found[k] = -1;
+    for (int k = 0; k < NWATCH; k++) watch_at[k] = -1;
+    int wanted = NINV + (deadlock ? 1 : 0);
+
+    memcpy(s, INIT, sizeof s);
+    if (symmetry) canonical(s);
+    pack(s, p);
+    insert(p, 0, 0xFFFF);
+    for (int k = 0; k < NINV; k++) if (!invariant(k, s)) { found[k] = 0; nfound++; }
+    for (int k = 0; k < NWATCH; k++) if (watch(k, s)) { watch_at[k] = 0; watch_depth[k] = 0; }
+
+    const char *why = "exhausted";
+    long depth = 0;
+    size_t head = 0, next_level = 1;
+    unsigned long long transitions = 0;
+    int exhausted = 1;
+    while (head < n) {
+        if (stop_all && wanted && nfound + (dead >= 0 ? 1 : 0) == wanted) { why = "failed"; exhausted = 0; break; }
+        if (head == next_level) { depth++; next_level = n; }
+        unpack(store + head * WORDS, s);
+        int count = successors(s, chosen);
+        transitions += (unsigned long long)count;
+        if (count == 0 && deadlock && dead < 0) dead = (long)head;
+        for (int j = 0; j < count; j++) {
+            int c = chosen[j];
+            effect(c, s, t);
+            if (!in_domain(t)) {
+                printf("error command %d leaves a variable's domain\n", c);
+                return 4;
+            }
+            if (symmetry) canonical(t);
+            pack(t, p);
+            if (insert(p, (uint32_t)head, (uint16_t)c)) {
+                for (int k = 0; k < NINV; k++)
+                    if (found[k] < 0 && !invariant(k, t)) { found[k] = (long)(n - 1); nfound++; }
+                for (int k = 0; k < NWATCH; k++)
+                    if (watch_at[k] < 0 && watch(k, t)) { watch_at[k] = (long)(n - 1); watch_depth[k] = depth + 1; }
+            }
+        }
+        head++;
+        if ((n & 1023) == 0) {
+            if (max_states && n >= max_states) { why = "states"; exhausted = 0; break; }
+            clock_gettime(CLOCK_MONOTONIC, &t1);
+            double secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
+            if (timeout > 0 && secs > timeout) { why = "time"; exhausted = 0; break; }
+            if (max_mb > 0 && current_kb() / 1024 > max_mb) { why = "memory"; exhausted = 0; break; }
+        }
+        if (interrupted) { why = "interrupted"; exhausted = 0; break; }
+        if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %ld\n", n, depth); fflush(stderr); }
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    double secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
+    fclose(stderr);
+    size_t bytes = store_cap * (WORDS * sizeof(uint64_t) + sizeof(uint32_t) + sizeof(uint16_t))
+                   + table_size * sizeof(uint32_t);
+    printf("stats %zu %llu %.6f %ld %d %s %ld %zu\n", n, transitions, secs, depth, exhausted, why, peak_kb(), bytes);
+    for (int k = 0; k < NINV; k++)
+        if (found[k] >= 0) { printf("found %d ", k); print_path((uint32_t)found[k]); }
+    if (dead >= 0) { printf("deadlock "); print_path((uint32_t)dead); }
+    for (int k = 0; k < NWATCH; k++)
+        if (watch_at[k] >= 0) { printf("watch %d %ld ", k, watch_depth[k]); print_path((uint32_t)watch_at[k]); }
+    return 0;
+}

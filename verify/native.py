@@ -1,0 +1,184 @@
+"""The compiled untimed core: the checker's breadth-first search generated as C and run.
+
+Why: the Python search spends most of its time in the interpreter (a 47-element
+tuple built per successor, a dict entry and a parent triple per state: about
+500 bytes a state). Here a state is packed by its variables' domains into one
+or two 64-bit words, the store is one array in breadth-first order with a
+32-bit parent index and a 16-bit command per state, and the hash set is a table
+of 32-bit indices (``native.c``). The model part (guards, effects, domains,
+packing, invariants, antecedents, symmetry blocks) is generated from the
+compiled system's IR, as ``semantics/successors.py`` generates the Python
+successor function: one transition system, two executors. The Python search is
+the reference; ``tests/verify/test_native.py`` checks that both store the same
+states and give the same verdicts and counterexamples on every model the suite
+uses. Without a C compiler, ``available()`` is False and the checker searches in
+Python.
+
+What comes back is a list of commands per counterexample; ``verify.runs.rerun``
+re-executes them through ``TransitionSystem`` itself, so a path the core reports
+is a run of the one compiled system or an internal error, never trusted as is.
+"""
+
+from __future__ import annotations
+
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+from semantics.expr import Expr
+from semantics.system import TransitionSystem
+
+from . import cbuild
+from .budget import interrupt_reason, interruptible
+
+CORE = Path(__file__).with_name("native.c")
+WHY = {"exhausted": "state space exhausted", "failed": "every property failed; search stopped",
+       "interrupted": "interrupted"}
+
+
+def available() -> bool:
+    return cbuild.available()
+
+
+def _layout(ts: TransitionSystem) -> list[tuple[int, int, int]]:
+    """(word, bit offset, width) per variable: packed by domain, never across a word."""
+    out, word, offset = [], 0, 0
+    for v in ts.variables:
+        width = max(1, (max(v.domain, 1) - 1).bit_length())
+        if offset + width > 64:
+            word, offset = word + 1, 0
+        out.append((word, offset, width))
+        offset += width
+    return out
+
+
+def model_source(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr],
+                 symmetry=None) -> str:
+    """model.h for ``native.c``, every part generated from the IR of ``ts``."""
+    if len(ts.commands) >= 0xFFFF:
+        raise ValueError(f"{len(ts.commands):,} commands: the compiled core numbers them in 16 bits")
+    layout = _layout(ts)
+    words = layout[-1][0] + 1 if layout else 1
+    w = len(ts.variables)
+    out = [f"#define W {max(w, 1)}", f"#define NC {len(ts.commands)}", f"#define WORDS {words}",
+           f"#define NINV {len(invariants)}", f"#define NWATCH {len(watches)}",
+           cbuild.c_array("V", "INIT", ts.initial or (0,)),
+           cbuild.c_array("uint32_t", "DOM", [v.domain for v in ts.variables] or (1,))]
+    out.append("static inline void pack(const V *s, uint64_t *p) {")
+    for k in range(words):
+        parts = [f"((uint64_t)s[{i}] << {off})" for i, (word, off, _) in enumerate(layout) if word == k]
+        out.append(f"    p[{k}] = " + (" | ".join(parts) or "0") + ";")
+    out.append("}")
+    out.append("static inline void unpack(const uint64_t *p, V *s) {")
+    for i, (word, off, width) in enumerate(layout):
+        out.append(f"    s[{i}] = (V)((p[{word}] >> {off}) & {(1 << width) - 1}ULL);")
+    out.append("}")
+    out.append("static inline int in_domain(const V *t) {\n    for (int i = 0; i < W; i++)\n"
+               "        if ((uint32_t)t[i] >= DOM[i]) return 0;\n    return 1;\n}")
+    out.append("static int successors(const V *s, int16_t *out) {\n    int n = 0;")
+    for urgent_pass in (True, False):
+        for k, c in enumerate(ts.commands):
+            if ts.urgent[k] == urgent_pass:
+                out.append(f"    if ({cbuild.c_expr(c.guard)}) out[n++] = {k};")
+        if urgent_pass:
+            out.append("    if (n) return n;")
+    out.append("    return n;\n}")
+    out.append(cbuild.c_effect(ts))
+    out.append(cbuild.c_cases("invariant", invariants, 1))
+    out.append(cbuild.c_cases("watch", watches, 0))
+    if symmetry is not None:
+        frames = list(symmetry.frames.values())
+        blen = len(next(iter(symmetry.blocks.values())))
+        maxk = max(len(f) for f in frames)
+        nlegs = max(symmetry.blocks) + 1
+        out += [f"#define NFRAMES {len(frames)}", f"#define MAXK {maxk}", f"#define BLOCKLEN {blen}",
+                cbuild.c_array("int", "FRAME_K", [len(f) for f in frames])]
+        rows = ", ".join("{" + ", ".join(str(x) for x in list(f) + [0] * (maxk - len(f))) + "}" for f in frames)
+        out.append(f"static const int FRAME_LEGS[][{maxk}] = {{{rows}}};")
+        block_rows = ", ".join("{" + ", ".join(str(x) for x in symmetry.blocks.get(leg, (0,) * blen)) + "}"
+                               for leg in range(nlegs))
+        out.append(f"static const int BLOCK[][{blen}] = {{{block_rows}}};")
+    else:
+        out.append("#define NFRAMES 0")
+    return "\n".join(out) + "\n"
+
+
+@dataclass
+class NativeResult:
+    states: int
+    transitions: int
+    seconds: float
+    depth: int
+    exhausted: bool
+    reason: str
+    peak_kb: int                        # the core's peak resident memory
+    store_bytes: int                    # what its state store and hash table hold allocated
+    found: dict[int, list[int]] = field(default_factory=dict)      # invariant -> commands from the start
+    deadlock: list[int] | None = None
+    watched: dict[int, tuple[int, list[int]]] = field(default_factory=dict)   # watch -> (depth, commands)
+
+
+def build(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], symmetry=None) -> Path:
+    """The core's binary for this model (compiled once; cached by the hash of its source)."""
+    return cbuild.build(CORE, model_source(ts, invariants, watches, symmetry), "native")
+
+
+def search(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], deadlock: bool,
+           symmetry=None, limits=None, stop_all: bool = False, progress=None) -> NativeResult:
+    """Run the compiled breadth-first search; ``limits`` as ``verify.checker.Limits``."""
+    binary = build(ts, invariants, watches, symmetry)
+    max_states = getattr(limits, "max_states", None)
+    timeout = getattr(limits, "timeout", None)
+    memory = getattr(limits, "max_memory_mb", None)
+    args = [str(binary), str(max_states or 0), repr(float(timeout or 0)), str(int(memory or 0)),
+            str(int(symmetry is not None)), str(int(deadlock)), str(int(stop_all))]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    cut: BaseException | None = None
+    try:
+        with interruptible():
+            for line in proc.stderr:
+                parts = line.split()
+                if progress is not None and len(parts) == 3 and parts[0] == "progress":
+                    progress.update(int(parts[1]), int(parts[2]))
+            out, _ = proc.communicate()
+    except KeyboardInterrupt as stop:
+        cut = stop
+        proc.send_signal(2)
+        out, _ = proc.communicate()
+    return _parse(out, proc.returncode, limits, cut)
+
+
+def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> NativeResult:
+    result = None
+    for line in out.splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "error":
+            words = " ".join(parts[1:])
+            if status == 3:
+                raise MemoryError(f"the compiled core: {words}")
+            raise RuntimeError(f"the compiled core: {words} (exit {status})")
+        if parts[0] == "stats":
+            why = parts[6]
+            reason = WHY.get(why)
+            if why in ("states", "time", "memory"):
+                reason = {"states": f"state limit ({getattr(limits, 'max_states', 0) or 0:,}) reached",
+                          "time": f"time limit ({getattr(limits, 'timeout', 0) or 0:g} s) reached",
+                          "memory": f"memory limit ({getattr(limits, 'max_memory_mb', 0)} MB) reached"}[why]
+            if why == "interrupted" and cut is not None:
+                reason = interrupt_reason(cut)
+            result = NativeResult(int(parts[1]), int(parts[2]), float(parts[3]), int(parts[4]),
+                                  parts[5] == "1", reason or why, int(parts[7]), int(parts[8]))
+        elif parts[0] == "found":
+            result.found[int(parts[1])] = [int(x) for x in parts[3:]]
+        elif parts[0] == "deadlock":
+            result.deadlock = [int(x) for x in parts[2:]]
+        elif parts[0] == "watch":
+            result.watched[int(parts[1])] = (int(parts[2]), [int(x) for x in parts[4:]])
+    if result is None:
+        if cut is not None:
+            raise cut
+        raise RuntimeError(f"the compiled core gave no result (exit {status})")
+    return result
