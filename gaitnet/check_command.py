@@ -16,7 +16,7 @@ from verify.symmetry import leg_symmetry
 from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
 
 from . import __version__
-from .arguments import DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, STROKE_STEPS, TIMEOUT
+from .arguments import DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, SPIN_BITS, SPIN_CORES, STROKE_STEPS, TIMEOUT
 from .exitcodes import FAILS, HOLDS
 from .loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
                       network_from_arguments, timing_fields)
@@ -60,6 +60,15 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
                         "generated as C, states packed into a few bytes; needs a C compiler) or auto (default: "
                         "python, and a model past 50,000 states is searched again by the compiled core when "
                         "a compiler is present); verdicts, counts and counterexamples are the same")
+    p.add_argument("--backend", choices=["gaitnet", "spin"], default="gaitnet",
+                   help="gaitnet (default): gaitnet's own search; spin: export to Promela, build SPIN's verifier "
+                        "once per model (cached) and read its verdicts and trails back as gaitnet "
+                        "counterexamples (invariants and no-deadlock; no symmetry reduction)")
+    p.add_argument("--spin-bitstate", type=SPIN_BITS, metavar="N",
+                   help="with --backend spin: bitstate search in 2^N bits (partial: what it does not violate "
+                        "stays undecided, with SPIN's hash factor and a coverage estimate)")
+    p.add_argument("--spin-cores", type=SPIN_CORES, default=1, metavar="N",
+                   help="with --backend spin: SPIN's multi-core search (-DNCORE=N)")
     p.add_argument("--max-states", type=MAX_STATES, metavar="N", help="stop after N states (partial result)")
     p.add_argument("--max-memory", type=MAX_MEMORY, metavar="MB", help="stop when the process uses MB of memory")
     p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="stop after S seconds")
@@ -129,7 +138,17 @@ def run_check(args: argparse.Namespace) -> int:
     if args.sup:
         raise SemanticsError("--sup needs --timed", entry="--sup", fix="add --timed")
     limits = Limits(args.max_states, args.max_memory, args.timeout)
-    if args.search == "dfs":
+    if args.backend != "spin" and (args.spin_bitstate is not None or args.spin_cores != 1):
+        raise SemanticsError("--spin-bitstate and --spin-cores need --backend spin", entry="--spin-bitstate",
+                             fix="add --backend spin")
+    if args.backend == "spin":
+        if args.search != "bfs" or args.core != "auto" or args.max_states is not None:
+            raise SemanticsError("--backend spin runs SPIN's own search", entry="--backend",
+                                 fix="leave out --search, --core and --max-states (use --spin-bitstate for "
+                                     "models too large to store)")
+        from verify.spin_backend import SpinOptions, check_spin
+        report = check_spin(ts, properties, limits, SpinOptions(bitstate=args.spin_bitstate, cores=args.spin_cores))
+    elif args.search == "dfs":
         from verify.dfs import check_dfs
         report = check_dfs(ts, properties, limits, Progress(None if not args.json else False), symmetry,
                            args.depth, args.shorten)
@@ -139,7 +158,7 @@ def run_check(args: argparse.Namespace) -> int:
                                  fix="add --search dfs (breadth-first counterexamples are already shortest)")
         report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
                        set(step_commands(ts, network)), core=args.core)
-    if symmetry is not None and any(p.kind == "liveness" for p in properties):
+    if symmetry is not None and args.backend != "spin" and any(p.kind == "liveness" for p in properties):
         report.reductions.append("walk-liveness searched on the full graph")
     counterexample_path = None
     failing = [r for r in report.results if r.holds is False]
@@ -202,13 +221,16 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
     rate = report.states / max(report.seconds, 1e-9)
     print(f"  {report.states:,} states, {report.transitions:,} transitions, depth {report.depth}, "
           f"{report.seconds:.2f} s ({rate:,.0f} states/s); reductions: {', '.join(report.reductions) or 'none'}")
+    if report.core == "spin":
+        print("  searched by SPIN; its trails were re-executed through the compiled system")
     if report.core == "compiled":
         per = report.store_bytes / max(report.states, 1) if report.store_bytes is not None else 0
         print(f"  searched by the compiled core ({per:,.0f} bytes a state allocated)")
     if not report.complete:
         print(f"  search incomplete: {report.reason}")
     for r in report.results:
-        verdict = {"holds": "holds", "fails": "FAILS", "undecided": "not violated so far",
+        searched = not r.note.startswith("not decided")        # a search that was cut short, not one never run
+        verdict = {"holds": "holds", "fails": "FAILS", "undecided": "not violated so far" if searched else "UNDECIDED",
                    "vacuous": f"VACUOUS: {r.vacuous}"}[r.verdict]
         print(f"  {r.name:<18} {verdict}" + (f" ({r.note})" if r.note else ""))
         if r.antecedent_depth is not None and r.verdict != "fails":
@@ -218,7 +240,7 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
                   f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")
         if r.path is not None:
             what = ("a fair cycle that completes no step" if r.loop_start is not None
-                    else "counterexample (depth-first)" if r.note.startswith("depth-first") else "shortest counterexample")
+                    else "counterexample (depth-first)" if "depth-first" in r.note else "shortest counterexample")
             print(f"    {what}, {r.depth} steps:")
             steps = list(enumerate(zip(r.path[1:], r.path), 1))
             for k, ((command, state), (_, before)) in steps:

@@ -103,8 +103,9 @@ def _spin_version(spin: str) -> str:
     return subprocess.run([spin, "-V"], capture_output=True, text=True).stdout.strip()
 
 
-def compile_pan(model: str, flags: Sequence[str]) -> Path:
-    """pan for ``model`` built with ``flags``; cached under the cache root by the hash of all three."""
+def compile_pan(model: str, flags: Sequence[str], timeout: float | None = None) -> Path:
+    """pan for ``model`` built with ``flags``; cached under the cache root by the hash of all three.
+    A build that would outlast ``timeout`` seconds is stopped (``_Cut``)."""
     spin, cc = _tools()
     key = hashlib.sha256("\0".join([model, " ".join(flags), _spin_version(spin)]).encode()).hexdigest()[:24]
     root = cache_root() / "spin"
@@ -112,12 +113,22 @@ def compile_pan(model: str, flags: Sequence[str]) -> Path:
     if binary.exists():
         return binary
     root.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+
+    def left() -> float | None:
+        return None if timeout is None else max(0.01, timeout - (time.perf_counter() - start))
+
     with tempfile.TemporaryDirectory(dir=root) as work:
         Path(work, "model.pml").write_text(model)
-        done = subprocess.run([spin, "-a", "model.pml"], cwd=work, capture_output=True, text=True)
-        if done.returncode != 0:
-            raise RuntimeError(f"spin -a refused the export: {done.stdout[-1500:]}{done.stderr[-500:]}")
-        done = subprocess.run([cc, *flags, "-o", "pan", "pan.c"], cwd=work, capture_output=True, text=True)
+        try:
+            done = subprocess.run([spin, "-a", "model.pml"], cwd=work, capture_output=True, text=True,
+                                  timeout=left())
+            if done.returncode != 0:
+                raise RuntimeError(f"spin -a refused the export: {done.stdout[-1500:]}{done.stderr[-500:]}")
+            done = subprocess.run([cc, *flags, "-o", "pan", "pan.c"], cwd=work, capture_output=True, text=True,
+                                  timeout=left())
+        except subprocess.TimeoutExpired:
+            raise _Cut(f"time limit ({timeout:g} s) reached while building SPIN's verifier", "") from None
         if done.returncode != 0:
             raise RuntimeError(f"pan did not compile: {done.stderr[-1500:]}")
         os.replace(Path(work, "pan"), binary)
@@ -172,7 +183,10 @@ def run_pan(model: str, ts: TransitionSystem, options: SpinOptions, deadlock: bo
     flags = options.flags(deadlock)
     if max_memory_mb:
         flags = flags + [f"-DMEMLIM={int(max_memory_mb)}"]
-    binary = compile_pan(model, flags)
+    start = time.perf_counter()
+    binary = compile_pan(model, flags, timeout)
+    if timeout is not None:
+        timeout = max(0.01, timeout - (time.perf_counter() - start))
     args = [str(binary), f"-m{options.depth}", "-n"] + ([] if deadlock else ["-E"])
     if options.bitstate is not None:
         args.append(f"-w{options.bitstate}")
@@ -289,6 +303,9 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
                     open_.remove(i)
     except _Cut as cut:
         complete, reason = False, cut.reason
+        if cut.reason.startswith("time limit") and limits.timeout is not None:     # the user's limit, not what was left
+            reason = f"time limit ({limits.timeout:g} s) reached" + (" while building SPIN's verifier"
+                                                                      if "building" in cut.reason else "")
     except KeyboardInterrupt as stop:
         complete, reason = False, interrupt_reason(stop)
     out = []

@@ -1,0 +1,102 @@
+"""--backend spin: SPIN decides, gaitnet re-executes what it reports.
+
+The verdicts must equal gaitnet's own on the same model, the final search must store
+exactly gaitnet's states, every counterexample must be a run of the compiled system
+that shows the violation, and a bitstate search must never claim *holds*.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from conftest import need_binary, run_gaitnet
+from network import dante2
+from plant import AbstractFramewalker
+from semantics.compile import CompileOptions, compile_network
+from semantics.expr import guard_function
+from verify.checker import Limits, check
+from verify.properties import library_property
+from verify.spin_backend import SpinOptions, check_spin, coverage_estimate
+
+pytestmark = pytest.mark.slow
+NAMES = ("frame-safety", "static-stability", "no-deadlock")      # the same model as the CLI test below
+
+
+def _model(faults: int, links: str = "atomic"):
+    need_binary("spin", "spin")
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults, links=links))
+    return net, ts, [library_property(n, net, ts) for n in NAMES]
+
+
+def test_verdicts_states_and_runs_agree_with_gaitnet():
+    _, ts, props = _model(4)
+    ours = check(ts, props)
+    spin = check_spin(ts, props)
+    assert spin.core == "spin" and spin.complete
+    assert [r.verdict for r in spin.results] == [r.verdict for r in ours.results] == ["holds", "fails", "fails"]
+    assert spin.states == ours.states          # the last pan run searched everything
+    for prop, result in zip(props, spin.results):
+        if result.holds is False:
+            for (_, before), (command, after) in zip(result.path, result.path[1:]):
+                assert (command, after) in ts.successors(before)
+            last = result.path[-1][1]
+            if prop.expr is not None:
+                assert not guard_function(prop.expr)(last)
+            else:
+                assert not ts.successors(last)
+
+
+def test_the_verifier_is_built_once_per_model(monkeypatch):
+    import verify.spin_backend as backend
+    _, ts, props = _model(4)
+    check_spin(ts, props)
+    calls: list[list[str]] = []
+    real = backend.subprocess.run
+
+    def spy(args, *rest, **kw):
+        calls.append([str(a) for a in args])
+        return real(args, *rest, **kw)
+
+    monkeypatch.setattr(backend.subprocess, "run", spy)
+    again = check_spin(ts, props)
+    assert [r.verdict for r in again.results] == ["holds", "fails", "fails"]
+    assert not any(c[1:2] == ["-a"] for c in calls)                    # spin -a not run again
+    assert not any(Path(c[0]).name in ("cc", "gcc", "clang") for c in calls)   # nor the compiler
+
+
+def test_bitstate_never_claims_holds():
+    _, ts, props = _model(2)
+    report = check_spin(ts, props, options=SpinOptions(bitstate=16))
+    assert not report.complete and "partial" in report.reason and "hash factor" in report.reason
+    assert all(r.holds is None for r in report.results)       # budget 2 has no violation; none is proven
+
+
+def test_coverage_estimate_is_a_fraction_that_grows_with_the_hash_factor():
+    assert 0 < coverage_estimate(1.0) < coverage_estimate(10.0) < coverage_estimate(1000.0) <= 1.0
+
+
+def test_a_time_limit_cuts_the_search_and_decides_nothing():
+    _, ts, props = _model(2, "delayed")
+    report = check_spin(ts, props, Limits(timeout=3))
+    assert not report.complete
+    assert all(r.holds in (None, False) for r in report.results)
+
+
+def test_cli_counterexample_from_spin_replays(tmp_path):
+    need_binary("spin", "spin")
+    trace, plot = tmp_path / "spin.jsonl", tmp_path / "spin.png"
+    args = ["check", "--faults", "4", "--backend", "spin", "--counterexample", str(trace), "--plot", str(plot),
+            "--json"] + [x for n in NAMES for x in ("--property", n)]
+    result = run_gaitnet(*args)
+    assert result.returncode == 1, result.stderr
+    info = json.loads(result.stdout)
+    assert info["core"] == "spin" and [p["verdict"] for p in info["properties"]] == ["holds", "fails", "fails"]
+    assert plot.stat().st_size > 0
+    replay = run_gaitnet("replay", str(trace))
+    assert replay.returncode == 0 and "claim confirmed" in replay.stdout, replay.stdout + replay.stderr
+    refused = run_gaitnet("check", "--backend", "spin", "--search", "dfs")
+    assert refused.returncode == 2 and "Traceback" not in refused.stderr
