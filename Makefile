@@ -39,7 +39,7 @@ demo: setup
 # pytest exits 5 when it collects no test; that is not a failure of the suite.
 test: setup
 	@bash .ci/tchecker
-	@PATH="$$PATH:$$HOME/.local/bin" $(BIN)/python -m pytest -m "slow or exhaustive or pybullet or not slow" -p no:cacheprovider; \
+	@PATH="$$PATH:$$HOME/.local/bin" $(BIN)/python -m pytest -m "slow or exhaustive or pybullet or not slow" -p no:cacheprovider $(PYTEST_ARGS); \
 	  rc=$$?; if [ $$rc -eq 5 ]; then echo "pytest collected no tests"; rc=0; fi; exit $$rc
 
 fast: setup

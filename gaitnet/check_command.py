@@ -74,6 +74,10 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="stop after S seconds")
     p.add_argument("--no-reduce", action="store_true",
                    help="explore without symmetry reduction (as SPIN does with -DNOREDUCE)")
+    p.add_argument("--por", action="store_true",
+                   help="partial-order reduction (stubborn sets with the visibility condition and the cycle "
+                        "proviso; docs/properties.md): fewer interleavings of independent commands, for "
+                        "delayed links; searched by the Python core, without the leg symmetry")
     p.add_argument("--counterexample", metavar="OUT.jsonl",
                    help="write the first counterexample as a trace that gaitnet replay re-executes")
     p.add_argument("--promela", metavar="OUT.pml", help="also write the model as Promela for SPIN")
@@ -131,7 +135,10 @@ def run_check(args: argparse.Namespace) -> int:
     if args.promela:
         from verify.promela import to_promela
         write_atomic(args.promela, to_promela(ts, properties))
-    symmetry = None if args.no_reduce else leg_symmetry(network, ts, properties)
+    symmetry = None if (args.no_reduce or args.por) else leg_symmetry(network, ts, properties)
+    if args.por and (args.timed or args.backend == "spin" or args.search == "dfs" or args.core == "compiled"):
+        raise SemanticsError("--por is a reduction of the breadth-first search in the Python core", entry="--por",
+                             fix="leave out --timed, --backend spin, --search dfs and --core compiled")
     if args.timed:
         from .timed_check import run_timed
         return run_timed(args, network, plant, ts, options, properties, symmetry)
@@ -157,7 +164,7 @@ def run_check(args: argparse.Namespace) -> int:
             raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
                                  fix="add --search dfs (breadth-first counterexamples are already shortest)")
         report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                       set(step_commands(ts, network)), core=args.core)
+                       set(step_commands(ts, network)), core=args.core, por=args.por)
     if symmetry is not None and args.backend != "spin" and any(p.kind == "liveness" for p in properties):
         report.reductions.append("walk-liveness searched on the full graph")
     counterexample_path = None

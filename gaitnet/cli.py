@@ -191,6 +191,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "run", None):
         parser.print_help(sys.stderr)
         return BAD_INPUT
+    from verify.budget import record_ctrl_c
+    record_ctrl_c()
     try:
         return args.run(args)
     except BaseException as err:        # every way out is one line and a documented status

@@ -24,6 +24,7 @@ from semantics.compile import CompileOptions
 from semantics.policy import FIFO
 from semantics.schedule import ScheduledFault
 from semantics.trace import run_traced
+from verify.budget import ctrl_c_pending
 
 from . import __version__
 from .exitcodes import HOLDS
@@ -201,6 +202,9 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
         try:
             stage()
         except KeyboardInterrupt:
+            interrupted = words
+            break
+        if ctrl_c_pending():            # its KeyboardInterrupt was lost in a callback: stop here all the same
             interrupted = words
             break
     if progress is not None and interrupted is None:

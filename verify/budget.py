@@ -155,3 +155,29 @@ def _interrupt(signum, frame) -> None:
     for dog in _ACTIVE:
         if dog.reason is not None and not dog._stop.is_set():
             raise LimitReached(dog.reason)
+
+
+_CTRL_C = [False]
+
+
+def record_ctrl_c() -> None:
+    """Make Ctrl-C leave a mark as well as raise (main thread; the command line installs it).
+
+    Python raises KeyboardInterrupt wherever the interpreter is when SIGINT arrives, and
+    inside a garbage-collector or weak-reference callback it prints the exception and drops
+    it. A long command that checks ``ctrl_c_pending()`` between its phases therefore stops
+    at the next phase at the latest, even when the exception itself was lost.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return
+
+    def handler(signum, frame) -> None:
+        _CTRL_C[0] = True
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGINT, handler)
+
+
+def ctrl_c_pending() -> bool:
+    """Has Ctrl-C been pressed since ``record_ctrl_c`` (whether or not its exception survived)?"""
+    return _CTRL_C[0]

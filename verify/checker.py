@@ -24,7 +24,7 @@ from typing import Sequence
 from semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
 from semantics.system import TransitionSystem
 
-from .budget import Watchdog, interrupt_reason, interruptible
+from .budget import Watchdog, ctrl_c_pending, interrupt_reason, interruptible
 from .properties import Property
 
 
@@ -37,6 +37,8 @@ class Limits:
     def passed(self, states: int, start: float) -> str | None:
         """Which limit a search that began at ``start`` (perf_counter) and holds ``states`` has
         passed, in words, or None."""
+        if ctrl_c_pending():            # its KeyboardInterrupt was swallowed by a callback
+            return "interrupted (Ctrl-C)"
         if self.max_states is not None and states >= self.max_states:
             return f"state limit ({self.max_states:,}) reached"
         if self.timeout is not None and time.perf_counter() - start > self.timeout:
@@ -140,7 +142,7 @@ CORES = ("auto", "python", "compiled")
 
 def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
           progress: Progress | None = None, symmetry=None, step_commands: set[int] | None = None,
-          core: str = "auto") -> CheckReport:
+          core: str = "auto", por: bool = False) -> CheckReport:
     """Explore every reachable state of ``ts`` and decide each property.
 
     With ``symmetry`` (a ``verify.symmetry.LegSymmetry``) only one state per orbit is stored;
@@ -153,6 +155,9 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     core when a compiler is present (so small models never pay for the compiler, large ones
     never for the interpreter). Both store the same states in the same order, so verdicts,
     counts and counterexamples do not depend on the choice.
+
+    ``por``: partial-order reduction (``verify/por.py``), searched by the Python core; it
+    cannot be combined with ``symmetry``.
     """
     from . import native
     if core not in CORES:
@@ -160,14 +165,18 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     if core == "compiled" and not native.available():
         raise RuntimeError("the compiled core needs a C compiler: install gcc (apt-get install gcc) "
                            "or set $CC, or use --core python")
+    if por and symmetry is not None:
+        raise ValueError("partial-order reduction and the leg symmetry are not combined; pass symmetry=None")
+    if por and core == "compiled":
+        raise ValueError("partial-order reduction runs in the Python core; use core='python' or 'auto'")
     limits = limits or Limits()
     progress = progress or Progress(False)
     with Watchdog(limits.timeout, limits.max_memory_mb):
-        plan = _Plan(ts, properties, symmetry)
+        plan = _Plan(ts, properties, symmetry, por)
         start = time.perf_counter()
         outcome = None
         if core != "compiled":
-            handoff = AUTO_HANDOFF if core == "auto" and native.available() else None
+            handoff = AUTO_HANDOFF if core == "auto" and native.available() and not por else None
             outcome = _search_python(plan, limits, progress, handoff)
         if outcome is None:
             outcome = _search_native(plan, limits, progress, start)
@@ -178,7 +187,7 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
 class _Plan:
     """What a search looks for: the properties sorted by how they are decided."""
 
-    def __init__(self, ts: TransitionSystem, properties: Sequence[Property], symmetry) -> None:
+    def __init__(self, ts: TransitionSystem, properties: Sequence[Property], symmetry, por: bool = False) -> None:
         self.ts, self.properties, self.symmetry = ts, list(properties), symmetry
         self.canon = symmetry.canonical if symmetry is not None else (lambda s: s)
         self.invariants = [i for i, p in enumerate(properties) if p.expr is not None]
@@ -193,6 +202,11 @@ class _Plan:
         # the search may stop early once every property it decides has failed
         self.stop_all = bool(self.wanted) and not self.liveness and \
             self.wanted == len(self.invariants) + len(self.deadlock)
+        self.por = None
+        if por:
+            from .por import StubbornSets, visible_variables
+            seen = [p.expr for p in properties] + [p.antecedent for p in properties]
+            self.por = StubbornSets(ts, visible_variables(ts, seen, self.bump_vars if self.response else ()))
 
     def bump_watch(self) -> Expr | None:
         """The first bump is watched only when a response property needs its run."""
@@ -248,6 +262,7 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
     complete, reason = True, "state space exhausted"
     successors = ts.successors
     wanted = plan.wanted
+    por = plan.por
 
     def look(state: tuple[int, ...], depth: int) -> None:
         for i, inv in invariants:
@@ -273,10 +288,19 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
                 if d > depth:
                     depth = d
                 succ = successors(state)
-                transitions += len(succ)
                 if not succ:
                     for i in deadlock:
                         failed.setdefault(i, state)
+                elif por is not None and len(succ) > 1:
+                    chosen = por.ample(state, [c for c, _ in succ])
+                    if chosen is not None:
+                        reduced = [(c, t) for c, t in succ if c in chosen]
+                        # the cycle proviso: every cycle has an edge to a state no deeper than its
+                        # source (breadth-first depths cannot rise all the way round); expand those fully
+                        if all(parents.get(canon(t), (None, None, d + 1))[2] > d for _, t in reduced):
+                            succ = reduced
+                            por.reduced += 1
+                transitions += len(succ)
                 for command, nxt in succ:
                     if symmetry is not None:
                         nxt = canon(nxt)
@@ -375,6 +399,9 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
                 result.note = result.note or "its antecedent is not reached so far"
         results.append(result)
     reductions = [plan.symmetry.describe()] if plan.symmetry is not None else []
+    if plan.por is not None:
+        reductions.append(f"partial-order reduction (stubborn sets; {plan.por.reduced:,} of "
+                          f"{outcome.states:,} states expanded in part)")
     return CheckReport(results, outcome.states, outcome.transitions, outcome.seconds, outcome.depth,
                        complete, reason, reductions, outcome.core, outcome.store_bytes)
 

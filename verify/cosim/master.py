@@ -43,6 +43,7 @@ from semantics.engine import Engine, step_commands
 from semantics.errors import SemanticsError
 from semantics.expr import FALSE, bits_function, guard_function
 
+from ..budget import ctrl_c_pending
 from ..mutation import with_params
 from ..properties import library_property
 from .record import POSTURE, RunRecord
@@ -382,8 +383,11 @@ class CoSimulation:
                 log.monitors(now, state, self.monitors)
                 if k % SAMPLE_EVERY == 0:
                     log.samples.append(self._sample(now, r))
-                if k % SENSING_HZ == 0 and progress is not None:
-                    progress(now, seconds)
+                if k % SENSING_HZ == 0:
+                    if ctrl_c_pending():        # a Ctrl-C whose exception a callback swallowed
+                        raise KeyboardInterrupt
+                    if progress is not None:
+                        progress(now, seconds)
                 self.actuate(state, r, posture, bits)
                 if k % (SENSING_HZ // 10) == 0:
                     w.update_tether(r.pitch_deg)
