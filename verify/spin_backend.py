@@ -62,9 +62,10 @@ class SpinOptions:
     cores: int = 1                  # -DNCORE (multi-core safety search)
     depth: int = 10_000_000         # pan's -m: the depth-first stack bound
     collapse: bool = True           # -DCOLLAPSE: compress stored states (exhaustive mode)
+    optimize: str = "-O2"           # -O0 builds 7x faster and searches 2x slower: for many small models
 
     def flags(self, deadlock: bool) -> list[str]:
-        flags = ["-O2", "-DSAFETY", "-DVECTORSZ=4096"]
+        flags = [self.optimize, "-DSAFETY", "-DVECTORSZ=4096"]
         if self.bitstate is not None:
             flags.append("-DBITSTATE")
         elif self.collapse:

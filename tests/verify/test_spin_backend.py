@@ -100,3 +100,33 @@ def test_cli_counterexample_from_spin_replays(tmp_path):
     assert replay.returncode == 0 and "claim confirmed" in replay.stdout, replay.stdout + replay.stderr
     refused = run_gaitnet("check", "--backend", "spin", "--search", "dfs")
     assert refused.returncode == 2 and "Traceback" not in refused.stderr
+
+
+def _families():
+    from pathlib import Path
+    from network import load_network
+    from network.dante2 import VARIANTS
+    from verify.mutation import without_link
+    examples = Path(__file__).resolve().parents[2] / "examples"
+    out = [(f"dante-atomic-{f}", dante2(), CompileOptions(faults=f)) for f in (0, 1, 2, 3)]
+    out += [(f"variant-{v}", dante2(v), CompileOptions(faults=1)) for v in sorted(VARIANTS)]
+    for path in sorted(examples.rglob("*.yaml")):
+        out.append((f"{path.stem}-atomic", load_network(path), CompileOptions(faults=1)))
+        if path.stem.startswith("shuffler"):             # small enough to decide with delayed links
+            out.append((f"{path.stem}-delayed", load_network(path), CompileOptions(links="delayed", faults=1)))
+    links = list(dante2().links())
+    out += [(f"mutant-{k}", without_link(dante2(), links[k]), CompileOptions(faults=1)) for k in (0, 7, 15, 23)]
+    return out
+
+
+@pytest.mark.parametrize("name,net,options", _families(), ids=[f[0] for f in _families()])
+def test_same_verdicts_as_the_native_checker(name, net, options):
+    """--backend spin against gaitnet's own search, on every model family of the suite."""
+    need_binary("spin", "spin")
+    from verify.properties import DEFAULT
+    ts = compile_network(net, AbstractFramewalker(net), options)
+    props = [library_property(n, net, ts) for n in DEFAULT if n != "walk-liveness"]
+    ours = check(ts, props)
+    spin = check_spin(ts, props, options=SpinOptions(optimize="-O0"))
+    assert ours.complete and spin.complete
+    assert [(r.name, r.holds) for r in spin.results] == [(r.name, r.holds) for r in ours.results]
