@@ -173,6 +173,7 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     progress = progress or Progress(False)
     with Watchdog(limits.timeout, limits.max_memory_mb):
         plan = _Plan(ts, properties, symmetry, por)
+        plan.core = core
         start = time.perf_counter()
         outcome = None
         if core != "compiled":
@@ -189,6 +190,7 @@ class _Plan:
 
     def __init__(self, ts: TransitionSystem, properties: Sequence[Property], symmetry, por: bool = False) -> None:
         self.ts, self.properties, self.symmetry = ts, list(properties), symmetry
+        self.core = "python"            # set by check(): which core the phases after the search may use
         self.canon = symmetry.canonical if symmetry is not None else (lambda s: s)
         self.invariants = [i for i, p in enumerate(properties) if p.expr is not None]
         self.deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
@@ -380,7 +382,7 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
         if i in plan.liveness:
             try:
                 with interruptible():
-                    result = _liveness(ts, prop, step_commands or set(), limits, exhausted)
+                    result = _liveness(ts, prop, step_commands or set(), limits, exhausted, plan.core)
             except KeyboardInterrupt as stop:
                 complete, reason = False, f"{interrupt_reason(stop)} in the liveness phase"
                 result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")
@@ -418,11 +420,30 @@ def vacuity(prop: Property, antecedent_reached: bool, exhausted: bool) -> str | 
 
 
 def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], limits: Limits,
-              exhausted: bool) -> PropertyResult:
+              exhausted: bool, core: str = "python") -> PropertyResult:
+    """walk-liveness on the full graph; with core auto a graph past AUTO_HANDOFF states (or any,
+    with core compiled) is built by the compiled core, which gives the same verdict."""
+    from . import native
     from .liveness import check_walk_liveness
     if not exhausted:
         return PropertyResult(prop.name, prop.doc, None)
-    found = check_walk_liveness(ts, step_commands, limits.max_states)
+    use_native = core == "compiled" or (core == "auto" and native.available())
+    found = None
+    if step_commands and use_native:
+        if core == "auto":
+            cap = AUTO_HANDOFF if limits.max_states is None else min(AUTO_HANDOFF, limits.max_states)
+            found = check_walk_liveness(ts, step_commands, cap)
+            if found.holds is None and (limits.max_states is None or limits.max_states > cap):
+                found = None                        # too big for the interpreter: hand it over
+        if found is None:
+            got = native.walk_liveness(ts, sorted(step_commands), limits)
+            if got.holds is False:
+                from .runs import rerun
+                path = rerun(ts, got.stem + got.cycle)
+                return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(got.stem))
+            return PropertyResult(prop.name, prop.doc, got.holds, note=got.reason)
+    if found is None:
+        found = check_walk_liveness(ts, step_commands, limits.max_states)
     if found.holds is False:
         path = found.stem + found.cycle
         return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(found.stem) - 1)

@@ -157,6 +157,177 @@ static void print_path(uint32_t i) {
     free(cmds);
 }
 
+
+/* ---------------------------------------------------------------- walk-liveness (mode 1)
+ * The same algorithm as liveness.py: the full graph with its edges, Tarjan's components
+ * of the edges that complete no step, and the first component (in Tarjan's order) with an
+ * inner edge in which every command enabled in all its states labels an inner edge: a
+ * weakly fair cycle that completes no step. Output: "live 1", or "live 0" then
+ * "stem <length> <commands>" (to the component's first state in breadth-first order) and
+ * "cycle <length> <commands>" (a shortest cycle back to it inside the component).
+ */
+#define CW ((NC + 63) / 64)
+
+static uint32_t *edge_start, *edge_to; static uint16_t *edge_cmd;
+static size_t edge_len, edge_cap;
+
+static void add_edge(uint32_t to, uint16_t c) {
+    if (edge_len == edge_cap) {
+        edge_cap = edge_cap ? edge_cap * 2 : (1u << 16);
+        edge_to = (uint32_t *)realloc(edge_to, edge_cap * sizeof(uint32_t));
+        edge_cmd = (uint16_t *)realloc(edge_cmd, edge_cap * sizeof(uint16_t));
+        if (!edge_to || !edge_cmd) fail_memory();
+    }
+    edge_to[edge_len] = to; edge_cmd[edge_len] = c; edge_len++;
+}
+
+static uint32_t lookup(const uint64_t *p) {
+    size_t k = (size_t)hash_words(p) & (table_size - 1);
+    while (table[k]) {
+        if (memcmp(store + (size_t)(table[k] - 1) * WORDS, p, WORDS * sizeof(uint64_t)) == 0) return table[k] - 1;
+        k = (k + 1) & (table_size - 1);
+    }
+    return 0xFFFFFFFFu;
+}
+
+static int liveness(unsigned long long max_states, double timeout, long max_mb, struct timespec t0) {
+    V s[W], t[W];
+    uint64_t p[WORDS];
+    int16_t chosen[NC + 1];
+    memcpy(s, INIT, sizeof s);
+    pack(s, p);
+    insert(p, 0, 0xFFFF);
+    size_t head = 0;
+    edge_start = (uint32_t *)malloc(sizeof(uint32_t) * 1024);
+    size_t start_cap = 1024;
+    const char *why = NULL;
+    while (head < n) {
+        if (head + 2 > start_cap) {
+            start_cap *= 2;
+            edge_start = (uint32_t *)realloc(edge_start, start_cap * sizeof(uint32_t));
+            if (!edge_start) fail_memory();
+        }
+        edge_start[head] = (uint32_t)edge_len;
+        unpack(store + head * WORDS, s);
+        int count = successors(s, chosen);
+        for (int j = 0; j < count; j++) {
+            effect(chosen[j], s, t);
+            if (!in_domain(t)) { printf("error command %d leaves a variable's domain\n", chosen[j]); return 4; }
+            pack(t, p);
+            uint32_t to = lookup(p);
+            if (to == 0xFFFFFFFFu) { insert(p, (uint32_t)head, (uint16_t)chosen[j]); to = (uint32_t)(n - 1); }
+            add_edge(to, (uint16_t)chosen[j]);
+        }
+        head++;
+        if (max_states && n > max_states) { why = "states"; break; }
+        if ((head & 4095) == 0) {
+            struct timespec t1;
+            clock_gettime(CLOCK_MONOTONIC, &t1);
+            double secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
+            if (timeout > 0 && secs > timeout) { why = "time"; break; }
+            if (max_mb > 0 && current_kb() / 1024 > max_mb) { why = "memory"; break; }
+            if (interrupted) { why = "interrupted"; break; }
+        }
+    }
+    fclose(stderr);
+    if (why) { printf("live 2 %s %zu\n", why, n); return 0; }
+    edge_start[n] = (uint32_t)edge_len;
+    /* iterative Tarjan over the edges that complete no step */
+    int32_t *index = (int32_t *)malloc(n * sizeof(int32_t)), *low = (int32_t *)malloc(n * sizeof(int32_t));
+    int32_t *comp = (int32_t *)malloc(n * sizeof(int32_t));
+    uint8_t *on = (uint8_t *)calloc(n, 1);
+    uint32_t *stack = (uint32_t *)malloc(n * sizeof(uint32_t)), *wv = (uint32_t *)malloc(n * sizeof(uint32_t));
+    uint32_t *wi = (uint32_t *)malloc(n * sizeof(uint32_t)), *members = (uint32_t *)malloc(n * sizeof(uint32_t));
+    if (!index || !low || !comp || !on || !stack || !wv || !wi || !members) fail_memory();
+    for (size_t i = 0; i < n; i++) index[i] = -1;
+    int32_t counter = 0, ncomp = 0;
+    size_t sp = 0;
+    uint64_t always[CW], taken[CW], here[CW];
+    for (size_t root = 0; root < n; root++) {
+        if (index[root] != -1) continue;
+        size_t wp = 0;
+        wv[wp] = (uint32_t)root; wi[wp] = edge_start[root]; wp++;
+        index[root] = low[root] = counter++;
+        stack[sp++] = (uint32_t)root; on[root] = 1;
+        while (wp) {
+            uint32_t v = wv[wp - 1], i = wi[wp - 1];
+            while (i < edge_start[v + 1] && STEP[edge_cmd[i]]) i++;
+            if (i < edge_start[v + 1]) {
+                wi[wp - 1] = i + 1;
+                uint32_t w = edge_to[i];
+                if (index[w] == -1) {
+                    index[w] = low[w] = counter++;
+                    stack[sp++] = w; on[w] = 1;
+                    wv[wp] = w; wi[wp] = edge_start[w]; wp++;
+                } else if (on[w] && index[w] < low[v]) low[v] = index[w];
+                continue;
+            }
+            wp--;
+            if (wp && low[v] < low[wv[wp - 1]]) low[wv[wp - 1]] = low[v];
+            if (low[v] != index[v]) continue;
+            size_t m = 0;
+            uint32_t w;
+            do { w = stack[--sp]; on[w] = 0; comp[w] = ncomp; members[m++] = w; } while (w != v);
+            /* is there a weakly fair cycle in this component? */
+            int inner = 0;
+            memset(taken, 0, sizeof taken);
+            for (int x = 0; x < CW; x++) always[x] = ~0ULL;
+            uint32_t entry = members[0];
+            for (size_t k = 0; k < m; k++) {
+                uint32_t u = members[k];
+                if (u < entry) entry = u;
+                memset(here, 0, sizeof here);
+                for (uint32_t e = edge_start[u]; e < edge_start[u + 1]; e++) {
+                    here[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
+                    if (comp[edge_to[e]] == ncomp && !STEP[edge_cmd[e]]) {
+                        inner = 1;
+                        taken[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
+                    }
+                }
+                for (int x = 0; x < CW; x++) always[x] &= here[x];
+            }
+            int fair = inner;
+            for (int x = 0; x < CW && fair; x++) if (always[x] & ~taken[x]) fair = 0;
+            if (fair) {
+                printf("live 0\nstem ");
+                print_path(entry);
+                /* a shortest cycle from entry back to it over the component's inner edges */
+                uint32_t *back = wv, *queue = wi;        /* reused: the DFS is over */
+                uint16_t *bcmd = (uint16_t *)malloc(n * sizeof(uint16_t));
+                for (size_t k = 0; k < m; k++) back[members[k]] = 0xFFFFFFFFu;
+                size_t qh = 0, qt = 0;
+                int done = 0;
+                uint32_t from = entry;
+                for (;;) {
+                    for (uint32_t e = edge_start[from]; e < edge_start[from + 1] && !done; e++) {
+                        uint32_t w2 = edge_to[e];
+                        if (comp[w2] != ncomp || STEP[edge_cmd[e]] || back[w2] != 0xFFFFFFFFu) continue;
+                        back[w2] = from; bcmd[w2] = edge_cmd[e]; queue[qt++] = w2;
+                        if (w2 == entry) done = 1;
+                    }
+                    if (done || qh == qt) break;
+                    from = queue[qh++];
+                }
+                size_t len = 0;
+                uint32_t k2 = entry;
+                do { len++; k2 = back[k2]; } while (k2 != entry);
+                uint16_t *cyc = (uint16_t *)malloc(len * sizeof(uint16_t));
+                size_t at = len;
+                k2 = entry;
+                do { cyc[--at] = bcmd[k2]; k2 = back[k2]; } while (k2 != entry);
+                printf("cycle %zu", len);
+                for (size_t j = 0; j < len; j++) printf(" %u", cyc[j]);
+                printf("\n");
+                printf("states %zu\n", n);
+                return 0;
+            }
+            ncomp++;
+        }
+    }
+    printf("live 1\nstates %zu\n", n);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     if (argc < 7) { printf("error usage: core max_states timeout max_mb symmetry deadlock stop_all\n"); return 2; }
     unsigned long long max_states = strtoull(argv[1], NULL, 10);
@@ -166,6 +337,7 @@ int main(int argc, char **argv) {
     signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (argc > 7 && atoi(argv[7]) == 1) return liveness(max_states, timeout, max_mb, t0);
 
     V s[W], t[W];
     uint64_t p[WORDS];

@@ -54,7 +54,7 @@ def _layout(ts: TransitionSystem) -> list[tuple[int, int, int]]:
 
 
 def model_source(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr],
-                 symmetry=None) -> str:
+                 symmetry=None, steps: Sequence[int] = ()) -> str:
     """model.h for ``native.c``, every part generated from the IR of ``ts``."""
     if len(ts.commands) >= 0xFFFF:
         raise ValueError(f"{len(ts.commands):,} commands: the compiled core numbers them in 16 bits")
@@ -64,7 +64,8 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequ
     out = [f"#define W {max(w, 1)}", f"#define NC {len(ts.commands)}", f"#define WORDS {words}",
            f"#define NINV {len(invariants)}", f"#define NWATCH {len(watches)}",
            cbuild.c_array("V", "INIT", ts.initial or (0,)),
-           cbuild.c_array("uint32_t", "DOM", [v.domain for v in ts.variables] or (1,))]
+           cbuild.c_array("uint32_t", "DOM", [v.domain for v in ts.variables] or (1,)),
+           cbuild.c_array("unsigned char", "STEP", [k in set(steps) for k in range(len(ts.commands))] or (0,))]
     out.append("static inline void pack(const V *s, uint64_t *p) {")
     for k in range(words):
         parts = [f"((uint64_t)s[{i}] << {off})" for i, (word, off, _) in enumerate(layout) if word == k]
@@ -119,9 +120,10 @@ class NativeResult:
     watched: dict[int, tuple[int, list[int]]] = field(default_factory=dict)   # watch -> (depth, commands)
 
 
-def build(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], symmetry=None) -> Path:
+def build(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], symmetry=None,
+          steps: Sequence[int] = ()) -> Path:
     """The core's binary for this model (compiled once; cached by the hash of its source)."""
-    return cbuild.build(CORE, model_source(ts, invariants, watches, symmetry), "native")
+    return cbuild.build(CORE, model_source(ts, invariants, watches, symmetry, steps), "native")
 
 
 def search(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], deadlock: bool,
@@ -181,4 +183,54 @@ def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> N
         if cut is not None:
             raise cut
         raise RuntimeError(f"the compiled core gave no result (exit {status})")
+    return result
+
+
+@dataclass
+class NativeLiveness:
+    holds: bool | None
+    states: int
+    stem: list[int] | None = None        # commands from the initial state to the cycle's first state
+    cycle: list[int] | None = None       # commands around the cycle, back to that state
+    reason: str = ""
+
+
+def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=None) -> NativeLiveness:
+    """``verify.liveness.check_walk_liveness`` by the compiled core (the full graph, no symmetry)."""
+    if not step_commands:
+        return NativeLiveness(None, 0, reason="the network has no step-completing command (no lower_legs)")
+    binary = build(ts, [], [], None, sorted(step_commands))
+    max_states = getattr(limits, "max_states", None)
+    timeout = getattr(limits, "timeout", None)
+    memory = getattr(limits, "max_memory_mb", None)
+    args = [str(binary), str(max_states or 0), repr(float(timeout or 0)), str(int(memory or 0)), "0", "0", "0", "1"]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        with interruptible():
+            out, _ = proc.communicate()
+    except KeyboardInterrupt:
+        proc.send_signal(2)
+        proc.communicate()
+        raise
+    result = NativeLiveness(None, 0)
+    for line in out.splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "error":
+            words = " ".join(parts[1:])
+            raise (MemoryError if proc.returncode == 3 else RuntimeError)(f"the compiled core: {words}")
+        if parts[0] == "live":
+            result.holds = {"0": False, "1": True}.get(parts[1])
+            if parts[1] == "2":
+                result.states = int(parts[3])
+                result.reason = {"states": f"state limit ({max_states or 0:,}) reached",
+                                 "time": f"time limit ({timeout or 0:g} s) reached",
+                                 "memory": f"memory limit ({memory} MB) reached"}.get(parts[2], parts[2])
+        elif parts[0] == "stem":
+            result.stem = [int(x) for x in parts[2:]]
+        elif parts[0] == "cycle":
+            result.cycle = [int(x) for x in parts[2:]]
+        elif parts[0] == "states":
+            result.states = int(parts[1])
     return result

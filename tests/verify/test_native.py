@@ -135,3 +135,30 @@ def test_cli_reports_the_core_and_its_store(tmp_path):
     assert info["properties"][0]["verdict"] == "fails"
     replay = run_gaitnet("replay", str(trace))
     assert replay.returncode == 0, replay.stdout + replay.stderr
+
+
+@pytest.mark.parametrize("faults", [0, 1, 2])
+@pytest.mark.parametrize("broken", [False, True], ids=["dante", "livelock"])
+def test_walk_liveness_same_verdict_and_lasso(faults, broken):
+    from semantics.engine import step_commands as steps_of
+    from verify.liveness import check_walk_liveness
+    from test_checker import without
+    net = without(dante2(), "free_foot[2]", "contact_foot[2]") if broken else dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
+    steps = set(steps_of(ts, net))
+    ours, reference = native.walk_liveness(ts, sorted(steps)), check_walk_liveness(ts, steps)
+    assert (ours.holds, ours.states) == (reference.holds, reference.states) == (not broken, reference.states)
+    if broken:
+        assert ours.stem == [c for c, _ in reference.stem[1:]] and ours.cycle == [c for c, _ in reference.cycle]
+        run = rerun(ts, ours.stem + ours.cycle)               # a lasso: it closes on itself
+        assert run[len(ours.stem)][1] == run[-1][1]
+
+
+def test_check_hands_a_large_liveness_graph_to_the_compiled_core():
+    net = dante2()
+    ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=3))
+    props = [library_property("walk-liveness", net, ts)]
+    steps = set(step_commands(ts, net))
+    auto = check(ts, props, step_commands=steps, symmetry=leg_symmetry(net, ts, props))
+    python = check(ts, props, step_commands=steps, core="python")
+    assert auto.results[0].verdict == python.results[0].verdict == "holds"
