@@ -151,8 +151,8 @@ def search(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[E
     return _parse(out, proc.returncode, limits, cut)
 
 
-def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> NativeResult:
-    result = None
+def _records(out: str, status: int | None):
+    """The core's output lines as word lists; an ``error`` line raises (MemoryError for status 3)."""
     for line in out.splitlines():
         parts = line.split()
         if not parts:
@@ -162,6 +162,12 @@ def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> N
             if status == 3:
                 raise MemoryError(f"the compiled core: {words}")
             raise RuntimeError(f"the compiled core: {words} (exit {status})")
+        yield parts
+
+
+def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> NativeResult:
+    result = None
+    for parts in _records(out, status):
         if parts[0] == "stats":
             why = parts[6]
             reason = WHY.get(why)
@@ -213,13 +219,7 @@ def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=Non
         proc.communicate()
         raise
     result = NativeLiveness(None, 0)
-    for line in out.splitlines():
-        parts = line.split()
-        if not parts:
-            continue
-        if parts[0] == "error":
-            words = " ".join(parts[1:])
-            raise (MemoryError if proc.returncode == 3 else RuntimeError)(f"the compiled core: {words}")
+    for parts in _records(out, proc.returncode):
         if parts[0] == "live":
             result.holds = {"0": False, "1": True}.get(parts[1])
             if parts[1] == "2":
