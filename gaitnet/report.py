@@ -29,9 +29,9 @@ from verify.budget import ctrl_c_pending
 from . import __version__
 from .exitcodes import HOLDS
 from .loading import has_pybullet, network_from_arguments
-from .plots import plot_run
+from .plots import plot_path, plot_run
 from .progress import ProgressBar
-from .verification_doc import MEANING, timed_grid, verdict_grid
+from .verification_doc import MEANING, deadlock_grid, timed_grid, verdict_grid
 
 STYLE = """
 body { font-family: Helvetica, Arial, sans-serif; margin: 2em auto; max-width: 1150px; color: #222; }
@@ -103,6 +103,7 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                         "sensing period, motions +-10 %. Exhaustive on the zone graph; bounds computed with "
                         "clocks (docs/timed.md).</p>"
                         f"<table id='timed-verdicts'><tr><th>property</th>{t_head}</tr>{t_rows}{b_rows}</table>")
+        deadlock_section(quick)
         if figures:
             parts = ["<h2>Counterexamples</h2>"]
             for f in figures:
@@ -111,6 +112,34 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                              f"alt='counterexample to {html.escape(f['property'])}'>")
             sections.append("".join(parts))
             summary["counterexamples"] = figures
+
+    def deadlock_section(quick: bool) -> None:
+        """Where deadlock freedom ends: atomic budgets breadth-first, delayed ones depth-first, drawn."""
+        cells = deadlock_grid(network, log, range(5), range(2 if quick else 3))
+        summary["deadlocks"] = [{k: c[k] for k in ("links", "faults", "how", "verdict")} for c in cells]
+        rows = "".join(f"<tr><td>{c['links']}</td><td>{c['faults']}</td><td>{html.escape(c['how'])}</td>"
+                       f"<td class='{_cell_class(c['verdict'])}'>{html.escape(c['verdict'])}</td></tr>" for c in cells)
+        parts = ["<h2>Deadlock findings</h2><p class='note'>no-deadlock at every budget: atomic links "
+                 "breadth-first (exhaustive where it holds, shortest runs where it fails), delayed links "
+                 "depth-first, which reaches the deep deadlocks breadth-first search cannot.</p>"
+                 f"<table id='deadlocks'><tr><th>links</th><th>fault budget</th><th>search</th><th>verdict</th></tr>"
+                 f"{rows}</table>"]
+        meaning = {"atomic": "A reachable state where no behavior, link or plant command can act: the robot "
+                             "stands and walks no more until the operator restarts the cycle.",
+                   "delayed": "Found with signals that may wait arbitrarily long on their wires: a run where a "
+                              "delivery arrives after the step it belonged to. Whether the real latencies allow "
+                              "it is the timed verdicts' question (no-deadlock in the table above)."}
+        for links in ("atomic", "delayed"):
+            found = next((c for c in cells if c["links"] == links and c["path"] is not None), None)
+            if found is None:
+                continue
+            image = f"images/deadlock-{links}.png"
+            plot_path(network, found["system"], found["path"], out / image,
+                      f"no-deadlock fails, {links} links, fault budget {found['faults']}")
+            parts.append(f"<h3>{links} links, fault budget {found['faults']}: {len(found['path']) - 1} steps</h3>"
+                         f"<p>{html.escape(meaning[links])}</p><img class='counterexample' src='{image}' "
+                         f"alt='deadlock, {links} links'>")
+        sections.append("".join(parts))
 
     def simulation() -> None:
         plant = AbstractFramewalker(network)

@@ -191,33 +191,44 @@ def turning_table(out: Path, log) -> list[str]:
     return _rows(columns, cells, DEFAULT)
 
 
-def deadlock_findings(out: Path, log) -> list[str]:
-    """no-deadlock at every budget where its verdict changes: atomic links breadth-first (shortest
-    counterexamples, exhaustive where it holds), delayed links depth-first; the atomic-link
-    deadlock at four faults drawn."""
+def deadlock_grid(network, log, atomic=range(5), delayed=range(3)) -> list[dict]:
+    """no-deadlock at each budget: atomic links breadth-first (shortest counterexamples, exhaustive
+    where it holds), delayed links depth-first (the deadlocks lie far beyond breadth-first reach).
+    One entry per cell: links, faults, how it was decided, the verdict in words, the system and
+    the counterexample path (None where it holds or is undecided)."""
     from verify.dfs import check_dfs
-    network = dante2()
-    rows = ["| links | fault budget | search | verdict |", "|---|---|---|---|"]
-    figure: list[str] = []
-    for links, faults in [("atomic", f) for f in range(5)] + [("delayed", f) for f in range(3)]:
+    cells = []
+    for links, faults in [("atomic", f) for f in atomic] + [("delayed", f) for f in delayed]:
         ts = system(network, links, faults)
         prop = library_property("no-deadlock", network, ts)
         symmetry = leg_symmetry(network, ts, [prop])
         start = time.perf_counter()
+        reduced = ", symmetry-reduced" if symmetry is not None else ""
         if links == "atomic":
-            report, how = check(ts, [prop], Limits(), None, symmetry), "breadth-first, exhaustive, symmetry-reduced"
+            report, how = check(ts, [prop], Limits(), None, symmetry), "breadth-first, exhaustive" + reduced
         else:
-            report, how = check_dfs(ts, [prop], Limits(timeout=DEEP_SECONDS), None, symmetry), "depth-first, symmetry-reduced"
+            report, how = check_dfs(ts, [prop], Limits(timeout=DEEP_SECONDS), None, symmetry), "depth-first" + reduced
         r = report.results[0]
-        seconds = time.perf_counter() - start
-        log(f"  no-deadlock, {links} links, {faults} faults: {r.verdict}, {seconds:.1f} s")
+        log(f"  no-deadlock, {links} links, {faults} faults: {r.verdict}, {time.perf_counter() - start:.1f} s")
         verdict = {"holds": f"holds ({report.states:,} states)", "fails": f"fails ({r.depth} steps)"}.get(
             r.verdict, f"undecided ({report.reason})")
-        rows.append(f"| {links} | {faults} | {how} | {verdict} |")
-        if links == "atomic" and r.holds is False and not figure:
+        cells.append({"links": links, "faults": faults, "how": how, "verdict": verdict, "system": ts,
+                      "path": r.path if r.holds is False else None})
+    return cells
+
+
+def deadlock_findings(out: Path, log) -> list[str]:
+    """The Deadlock findings section of docs/verification.md, with the atomic-link deadlock drawn."""
+    network = dante2()
+    rows = ["| links | fault budget | search | verdict |", "|---|---|---|---|"]
+    figure: list[str] = []
+    for cell in deadlock_grid(network, log):
+        rows.append(f"| {cell['links']} | {cell['faults']} | {cell['how']} | {cell['verdict']} |")
+        path, ts, faults = cell["path"], cell["system"], cell["faults"]
+        if cell["links"] == "atomic" and path is not None and not figure:
             image = "images/cex-no-deadlock-atomic.png"
-            plot_path(network, ts, r.path, out / image, f"no-deadlock fails, atomic links, fault budget {faults}")
-            figure = ["", f"The atomic-link deadlock at fault budget {faults}, {r.depth} steps (shortest):", "",
+            plot_path(network, ts, path, out / image, f"no-deadlock fails, atomic links, fault budget {faults}")
+            figure = ["", f"The atomic-link deadlock at fault budget {faults}, {len(path) - 1} steps (shortest):", "",
                       "![the atomic-link deadlock](" + image + ")", "",
                       "move_frame's late `done` (the overlap gait-order reports) has re-engaged lower_legs; "
                       "while raise_legs raises the outer frame, the inner feet slip, lower_legs releases the "
@@ -225,7 +236,7 @@ def deadlock_findings(out: Path, log) -> list[str]:
                       "already engaged, so no behavior has anything left to do. On the robot: it stands on all "
                       "eight feet and walks no more until the operator restarts the cycle. It takes four faults in "
                       "one step cycle.", "",
-                      f"Steps: {'; '.join(ts.commands[c].name for c, _ in r.path[1:])}.", ""]
+                      f"Steps: {'; '.join(ts.commands[c].name for c, _ in path[1:])}.", ""]
     return rows + figure
 
 

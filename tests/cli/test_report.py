@@ -28,6 +28,10 @@ def test_quick_report_on_dante2(tmp_path):
     assert summary["simulation"]["steps"] >= 7
     assert summary["verdicts"]["cells"]["frame-safety"][0] == "holds"
     assert summary["fuzzing"]["schedules"] > 100
+    deadlocks = {(d["links"], d["faults"]): d["verdict"] for d in summary["deadlocks"]}
+    assert deadlocks[("atomic", 3)].startswith("holds") and deadlocks[("atomic", 4)].startswith("fails")
+    assert deadlocks[("delayed", 0)].startswith("fails")
+    assert "id='deadlocks'" in page and "images/deadlock-atomic.png" in images and "images/deadlock-delayed.png" in images
 
 
 def test_report_on_the_example_network(tmp_path):
