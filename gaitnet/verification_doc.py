@@ -300,8 +300,8 @@ def mutation_table(log) -> list[str]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default="docs", help="the docs folder (default docs)")
-    parser.add_argument("--delayed-states", type=int, default=100_000,
-                        help="state limit for delayed-link searches (default 100000)")
+    parser.add_argument("--delayed-states", type=int, default=10_000_000,
+                        help="state limit for the untimed delayed-link searches (default 10000000; the compiled core stores a state in a few dozen bytes)")
     args = parser.parse_args(argv)
     out = Path(args.out)
     log = lambda text: print(text, file=sys.stderr)
