@@ -57,7 +57,7 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
                         "depth (as SPIN's -i) until the search ends or a limit stops it")
     p.add_argument("--core", choices=["auto", "python", "compiled"], default="auto",
                    help="the breadth-first state search: python (the reference), compiled (the same search "
-                        "generated as C, states packed into a few bytes; needs a C compiler) or auto (default: "
+                        "generated as C, a few dozen bytes a state; needs a C compiler) or auto (default: "
                         "python, and a model past 50,000 states is searched again by the compiled core when "
                         "a compiler is present); verdicts, counts and counterexamples are the same")
     p.add_argument("--backend", choices=["gaitnet", "spin"], default="gaitnet",

@@ -78,6 +78,8 @@ examples:
   gaitnet check --invariant 'not (exhibits.move_frame and not loaded[5])'
   gaitnet check --promela model.pml               # the same model for SPIN
   gaitnet check --links delayed --property no-deadlock --search dfs --plot dl.png   # a deep bug, depth-first
+  gaitnet check --faults 6 --property frame-safety   # 4.5 million states: the compiled core, seconds
+  gaitnet check --faults 4 --backend spin --counterexample cex.jsonl   # SPIN decides; its trail replays
 exit status: 0 every property holds, 1 one fails, 2 bad input, 3 search cut short (no failure found).""",
     "fuzz": """\
 examples:

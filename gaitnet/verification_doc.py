@@ -54,7 +54,10 @@ FAILURE_MEANING = {
         "leg's contact_foot is still on the wire: for one latency both behaviors exhibit. The leg cannot "
         "move in that window (contact_foot has nothing to lower), so it is a property of the wiring, not a "
         "hazard to the robot."),
-    ("gait-order", "delayed"): "as with atomic links: lower_legs acts on the sensed end of the stroke.",
+    ("gait-order", "delayed"): (
+        "raise_legs's `go` to turn_frame is still on the wire through the whole stroke; it arrives while lower_legs is already lowering the feet, so turn_frame engages after the step has ended and is still engaged when sit_still begins: a body-motion phase and the sit phase at once. Under the real timing the signal arrives within one latency (8.3 ms), long before a stroke ends, and the timed verdicts decide gait-order *holds*."),
+    ("bump-response", "delayed"): (
+        'The reaction is one delivery late: in the bumped state free_foot[0] already asserts `freeing`, but its inhibition of move_frame is still on the wire, so the drive is still commanded. The timed verdicts fail it too and bound the delay: unsafe-motion, at most one latency.'),
     ("no-deadlock", "delayed"): (
         "Found by depth-first search (`gaitnet check --links delayed --search dfs`), far beyond the reach of "
         "the breadth-first search, which the table's other delayed cells use. The robot walks several steps; "

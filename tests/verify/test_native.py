@@ -26,9 +26,13 @@ from verify.runs import rerun
 from verify.properties import DEFAULT, library_property
 from verify.symmetry import leg_symmetry
 
-from conftest import run_gaitnet
+from conftest import need_binary, run_gaitnet
 
-pytestmark = pytest.mark.skipif(not native.available(), reason="no C compiler for the compiled core")
+@pytest.fixture(autouse=True)
+def _compiler():
+    """Skip without a C compiler, except in CI, where its absence is a failure."""
+    if not native.available():
+        need_binary("cc", "gcc")
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
