@@ -79,14 +79,15 @@ def test_fuzz_interrupted_exits_3(tmp_path):
     assert "interrupted" in result.stdout
 
 
-def test_every_limit_bounds_the_liveness_phase_too():
+@pytest.mark.parametrize("core,faults", [("python", "5"), ("auto", "7")])   # auto: the liveness graph in C
+def test_every_limit_bounds_the_liveness_phase_too(core, faults):
     start = time.perf_counter()
-    result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", "5", "--timeout", "6",
-                             "--property", "walk-liveness", "--json"], cwd=ROOT, capture_output=True, text=True,
-                            timeout=300)
+    result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", faults, "--timeout", "6",
+                             "--core", core, "--property", "walk-liveness", "--json"], cwd=ROOT,
+                            capture_output=True, text=True, timeout=300)
     elapsed = time.perf_counter() - start
     assert result.returncode == 3, result.stderr
     info = json.loads(result.stdout)
-    assert not info["complete"] and "time limit (6 s)" in info["stopped"]
+    assert not info["complete"] and "time limit (6 s) reached in the liveness phase" in info["stopped"]
     assert info["properties"][0]["verdict"] == "undecided"
     assert elapsed < 6 * 1.1 + 4          # the limit plus start-up (imports, compiling the model)
