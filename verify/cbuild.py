@@ -20,6 +20,8 @@ from typing import Sequence
 
 from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
 
+from .budget import interruptible
+
 
 def compiler() -> str | None:
     """The C compiler gaitnet uses: ``$CC``, else the first of cc, gcc, clang on the PATH."""
@@ -101,3 +103,29 @@ def build(core: Path, source: str, kind: str) -> Path:
             raise RuntimeError(f"the {kind} core did not compile ({cc}): {done.stderr[:2000]}")
         os.replace(out, binary)          # atomic: a concurrent build of the same model is harmless
     return binary
+
+
+def run_core(args: Sequence[str], progress=None) -> tuple[str, str, int | None, BaseException | None]:
+    """Run a compiled core: (stdout, stderr, exit status, the interrupt that cut it or None).
+
+    ``progress N DEPTH`` lines on stderr feed ``progress`` as they come. Ctrl-C or a
+    limit (the watchdog) sends the core SIGINT, and the core then prints what it has,
+    so a cut-short search still reports its partial result.
+    """
+    proc = subprocess.Popen(list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    cut: BaseException | None = None
+    seen: list[str] = []
+    try:
+        with interruptible():
+            for line in proc.stderr:
+                parts = line.split()
+                if progress is not None and len(parts) >= 3 and parts[0] == "progress":
+                    progress.update(int(parts[1]), int(parts[2]))
+                else:
+                    seen.append(line)
+            out, err = proc.communicate()
+    except KeyboardInterrupt as stop:
+        cut = stop
+        proc.send_signal(2)
+        out, err = proc.communicate()
+    return out, "".join(seen) + (err or ""), proc.returncode, cut

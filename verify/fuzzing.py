@@ -9,8 +9,6 @@ recorded) that ``gaitnet replay`` re-executes to the same violation.
 
 from __future__ import annotations
 
-import signal
-import threading
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
@@ -25,6 +23,7 @@ from semantics.plant_interface import PlantModel
 from semantics.policy import External
 from semantics.trace import Run, run_traced
 
+from .budget import ctrl_c_pending
 from .properties import Property
 from .strategies import Schedule, schedules
 
@@ -168,54 +167,31 @@ def campaign(target: FuzzTarget, seconds: float | None = 60.0, examples: int | N
                          include_urgent=include_urgent)
     report = CampaignReport(0, 0.0)
     start = time.perf_counter()
-    ctrl_c = _DeferredInterrupt()
     try:
-        with ctrl_c:
-            _search(target, strategy, config, report, start, seconds, examples, seed, progress, ctrl_c)
+        _search(target, strategy, config, report, start, seconds, examples, seed, progress)
     except KeyboardInterrupt:
         report.interrupted = True
     report.seconds = time.perf_counter() - start
     return report
 
 
-class _DeferredInterrupt:
-    """Ctrl-C during a campaign only sets a flag; the next probe raises KeyboardInterrupt.
-
-    A SIGINT raised wherever the interpreter happens to be can land in a garbage-collector
-    callback (hypothesis installs one), where Python prints and drops it, and the campaign
-    would run to its end. So the signal is recorded here and acted on where it cannot be lost.
-    """
-
-    def __init__(self) -> None:
-        self.requested = False
-        self._previous = None
-
-    def __enter__(self) -> "_DeferredInterrupt":
-        if threading.current_thread() is threading.main_thread():
-            self._previous = signal.signal(signal.SIGINT, self._handle)
-        return self
-
-    def __exit__(self, *exc) -> None:
-        if self._previous is not None:
-            signal.signal(signal.SIGINT, self._previous)
-        if self.requested and exc[0] is None:
-            raise KeyboardInterrupt
-
-    def _handle(self, signum, frame) -> None:
-        self.requested = True
-
-    def check(self) -> None:
-        if self.requested:
-            raise KeyboardInterrupt
+def _stop_on_ctrl_c() -> None:
+    if ctrl_c_pending():
+        raise KeyboardInterrupt
 
 
 def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, start: float,
             seconds: float | None, examples: int | None, seed: int,
-            progress: Callable[[CampaignReport], None] | None, ctrl_c: _DeferredInterrupt) -> None:
-    """Batches of hypothesis examples until the time or examples are spent or a property fails."""
+            progress: Callable[[CampaignReport], None] | None) -> None:
+    """Batches of hypothesis examples until the time or examples are spent or a property fails.
+
+    Each example first checks Ctrl-C's mark (``verify.budget.ctrl_c_pending``): hypothesis
+    installs a garbage-collector callback, and a KeyboardInterrupt raised inside it is printed
+    and dropped, so the campaign would otherwise run to its end.
+    """
     batch = 0
     while report.violated is None:
-        ctrl_c.check()
+        _stop_on_ctrl_c()
         spent = time.perf_counter() - start
         if seconds is not None and spent >= seconds:
             break
@@ -228,7 +204,7 @@ def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, 
                   report_multiple_bugs=False)
         @given(strategy)
         def probe(schedule: Schedule) -> None:
-            ctrl_c.check()
+            _stop_on_ctrl_c()
             report.runs += 1
             outcome = target.run(schedule, report.visited)
             if outcome.violated is not None:

@@ -21,7 +21,6 @@ is a run of the one compiled system or an internal error, never trusted as is.
 
 from __future__ import annotations
 
-import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
@@ -30,7 +29,7 @@ from semantics.expr import Expr
 from semantics.system import TransitionSystem
 
 from . import cbuild
-from .budget import interrupt_reason, interruptible
+from .budget import interrupt_reason
 
 CORE = Path(__file__).with_name("native.c")
 WHY = {"exhausted": "state space exhausted", "failed": "every property failed; search stopped",
@@ -135,20 +134,8 @@ def search(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[E
     memory = getattr(limits, "max_memory_mb", None)
     args = [str(binary), str(max_states or 0), repr(float(timeout or 0)), str(int(memory or 0)),
             str(int(symmetry is not None)), str(int(deadlock)), str(int(stop_all))]
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    cut: BaseException | None = None
-    try:
-        with interruptible():
-            for line in proc.stderr:
-                parts = line.split()
-                if progress is not None and len(parts) == 3 and parts[0] == "progress":
-                    progress.update(int(parts[1]), int(parts[2]))
-            out, _ = proc.communicate()
-    except KeyboardInterrupt as stop:
-        cut = stop
-        proc.send_signal(2)
-        out, _ = proc.communicate()
-    return _parse(out, proc.returncode, limits, cut)
+    out, _, status, cut = cbuild.run_core(args, progress)
+    return _parse(out, status, limits, cut)
 
 
 def _records(out: str, status: int | None):
@@ -210,16 +197,11 @@ def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=Non
     timeout = getattr(limits, "timeout", None)
     memory = getattr(limits, "max_memory_mb", None)
     args = [str(binary), str(max_states or 0), repr(float(timeout or 0)), str(int(memory or 0)), "0", "0", "0", "1"]
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        with interruptible():
-            out, _ = proc.communicate()
-    except KeyboardInterrupt:
-        proc.send_signal(2)
-        proc.communicate()
-        raise
+    out, _, status, cut = cbuild.run_core(args)
+    if cut is not None:
+        raise cut               # the liveness phase reports the limit; a partial graph decides nothing
     result = NativeLiveness(None, 0)
-    for parts in _records(out, proc.returncode):
+    for parts in _records(out, status):
         if parts[0] == "live":
             result.holds = {"0": False, "1": True}.get(parts[1])
             if parts[1] == "2":

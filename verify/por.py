@@ -107,7 +107,7 @@ class StubbornSets:
         # commands an ample set may not hold: they change what the properties see, or urgency
         self.excluded = _bits(k for k, w in enumerate(writes_of) if w & visible or w & urgent_reads)
         self.urgent = _bits(k for k in range(n) if ts.urgent[k])
-        self.reduced = self.full = 0      # states expanded each way (for the report)
+        self.reduced = 0                  # states expanded in part (for the report)
 
     def _enabling(self, command: int, state: tuple[int, ...]) -> int:
         for holds, writers in self.conjuncts[command]:

@@ -64,7 +64,7 @@ class SpinOptions:
     collapse: bool = True           # -DCOLLAPSE: compress stored states (exhaustive mode)
     optimize: str = "-O2"           # -O0 builds 7x faster and searches 2x slower: for many small models
 
-    def flags(self, deadlock: bool) -> list[str]:
+    def flags(self) -> list[str]:
         flags = [self.optimize, "-DSAFETY", "-DVECTORSZ=4096"]
         if self.bitstate is not None:
             flags.append("-DBITSTATE")
@@ -181,7 +181,7 @@ def run_pan(model: str, ts: TransitionSystem, options: SpinOptions, deadlock: bo
             timeout: float | None, max_memory_mb: int | None, off: Sequence[int] = ()) -> PanRun:
     """One pan search; ``off``: the invariants (by their number in the export) not asserted."""
     spin, _ = _tools()
-    flags = options.flags(deadlock)
+    flags = options.flags()
     if max_memory_mb:
         flags = flags + [f"-DMEMLIM={int(max_memory_mb)}"]
     start = time.perf_counter()

@@ -13,7 +13,6 @@ one, ``available()`` is False and the checker uses the Python search.
 
 from __future__ import annotations
 
-import subprocess
 from dataclasses import dataclass, field
 from itertools import permutations
 from pathlib import Path
@@ -23,7 +22,7 @@ from semantics.expr import Expr
 from semantics.system import FAULT, TransitionSystem
 
 from .. import cbuild
-from ..budget import interrupt_reason, interruptible
+from ..budget import interrupt_reason
 from ..cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
 from .observers import Episode
 from .symmetry import LEG
@@ -76,7 +75,6 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     out.append(f"#define NLEGS {max(legs) + 1 if legs else 0}")
     if symmetry is not None:
         frames = symmetry.frames
-        k = len(frames[0])
         out.append(f"#define NFRAMES {len(frames)}")
         out.append(f"#define BLOCKLEN {len(next(iter(symmetry.blocks.values())))}")
         out.append(c_array("int", "FRAME_K", [len(f) for f in frames]))
@@ -100,7 +98,6 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
             tables.append(c_array("int16_t", f"CPERM_{len(tables)}", perms))
         out += tables
         out.append("static const int16_t *CPERM[] = {" + ", ".join(f"CPERM_{i}" for i in range(len(frames))) + "};")
-        del k
     else:
         out.append("#define NFRAMES 0")
     return "\n".join(out) + "\n"
@@ -158,21 +155,7 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
         progress=None) -> CoreResult:
     args = [str(binary), str(mode), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
             str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found))]
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        with interruptible():
-            if progress is not None:
-                for line in proc.stderr:
-                    parts = line.split()
-                    if parts and parts[0] == "progress":
-                        progress.update(int(parts[1]), int(parts[2]))
-            out, err = proc.communicate()
-    except KeyboardInterrupt as stop:
-        cut = stop
-        proc.send_signal(2)
-        out, err = proc.communicate()
-    else:
-        cut = None
+    out, err, status, cut = cbuild.run_core(args, progress)
     result = None
     for line in out.splitlines():
         parts = line.split()
@@ -198,7 +181,7 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
     if result is None:
         if cut is not None:
             raise cut
-        raise RuntimeError(f"the timed core gave no result (exit {proc.returncode}): {err[-500:]}")
+        raise RuntimeError(f"the timed core gave no result (exit {status}): {err[-500:]}")
     if cut is not None and not result.complete:
         result.reason = interrupt_reason(cut)
     return result
