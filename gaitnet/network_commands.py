@@ -117,11 +117,12 @@ def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
         head = ("# walk-liveness fails if an accepting cycle exists: "
                 "tck-liveness -a couvscc -l nostep,tick FILE\n")
         return head + to_tchecker(ts, name=network.name, steps=step_commands(ts, network)), None
-    exprs = [p.expr for p in (library_property(n, network, ts) for n in names) if p.expr is not None]
+    chosen = [p for p in (library_property(n, network, ts) for n in names) if p.expr is not None]
+    exprs, titles = [p.expr for p in chosen], [p.name for p in chosen]
     if args.format == "tchecker":
-        head = "".join(f"# bad_{k}: {n} fails\n" for k, n in enumerate(names))
+        head = "".join(f"# bad_{k}: {n} fails\n" for k, n in enumerate(titles))
         return head + to_tchecker(ts, exprs, name=network.name), None
-    return to_uppaal(ts, exprs)
+    return to_uppaal(ts, exprs, network.name, titles)
 
 
 def promela_text(network, args: argparse.Namespace) -> str:

@@ -8,11 +8,13 @@ import json
 from network import Network, printable, write_atomic
 from semantics.compile import CompileOptions
 from semantics.engine import step_commands
+from semantics.errors import SemanticsError
 from semantics.system import TransitionSystem
 from semantics.trace import timed_trace
 from verify.checker import Limits, Progress
 from verify.properties import Property
 from verify.timed.checker import TimedReport, TimedResult, check_timed
+from verify.timed.observers import BOUND_NAMES
 
 from . import __version__
 from .check_command import claim_for
@@ -35,7 +37,11 @@ def _commands(ts: TransitionSystem, r: TimedResult) -> list[dict] | None:
 def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionSystem, options: CompileOptions,
               properties: list[Property], symmetry) -> int:
     limits = Limits(args.max_states, args.max_memory, args.timeout)
-    bounds = args.sup or None
+    bounds = [name.strip() for given in args.sup for name in given.split(",") if name.strip()] or None
+    for name in bounds or ():
+        if name not in BOUND_NAMES:
+            raise SemanticsError(f"unknown bound {name!r}", entry="--sup",
+                                 fix=f"use one of {', '.join(BOUND_NAMES)} (comma-separated or --sup repeated)")
     report = check_timed(network, ts, properties, limits, symmetry, step_commands(ts, network),
                          Progress(None if not args.json else False), bounds)
     failing = [r for r in report.results if r.kind == "property" and r.holds is False and r.run is not None]

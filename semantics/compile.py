@@ -39,6 +39,7 @@ from .timing import jittered, parse_window
 TICKS_PER_SECOND = 600          # the least common multiple of 120 Hz sensing and 150 Hz servo loops
 SENSING_HZ, SERVO_HZ = 120, 150
 LINK_MODES = ("atomic", "delayed")
+BUDGET_VARIABLE = "env.faults"  # the faults the environment may still inject (absent with no budget)
 
 
 @dataclass(frozen=True)
@@ -399,7 +400,7 @@ class _Compiler:
         if unknown:
             raise SemanticsError(f"the plant has no fault kind '{unknown[0]}'", entry="fault kinds",
                                  fix=f"use: {', '.join(self.plant.fault_kinds)}")
-        budget = self.ctx.declare("env.faults", self.opt.faults + 1, self.opt.faults, "environment")
+        budget = self.ctx.declare(BUDGET_VARIABLE, self.opt.faults + 1, self.opt.faults, "environment")
         for spec in self.plant.faults(self.ctx, tuple(self.opt.fault_kinds)):
             assign = dict(spec.assign)
             assign[budget.index] = arith("-", budget, Const(1))

@@ -182,6 +182,56 @@ def test_built_in_network_timed_verdicts_and_bounds_at_fault_budget_one():
 
 @needs_cc
 @pytest.mark.slow
+def test_a_bound_the_hull_overestimates_is_made_exact_by_the_episode_exact_search():
+    """Two slips: the convex hull lets the second slip's delivery ages mix with the first's and
+    bounds the hazard above one latency; exact zones while the hazard lasts give 5 ticks, attained."""
+    net = dante2()
+    options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=2, fault_kinds=("slip",))
+    ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), options)
+    props = [library_property("frame-safety", net, ts)]
+    report = check_timed(net, ts, props, Limits(), leg_symmetry(net, ts, props), step_commands(ts, net),
+                         bounds=["unsafe-motion"])
+    unsafe = next(r for r in report.results if r.name == "unsafe-motion")
+    hull, hybrid = [s for s in report.searches if s["for"] == "unsafe-motion"]
+    assert hull["search"] == "convex-hull zone graph" and hull["sup_ticks"] > 5
+    assert hybrid["search"].startswith("zone graph exact during the episode") and hybrid["sup_ticks"] == 5
+    assert unsafe.value_ticks == 5 and unsafe.lower_ticks is None and unsafe.how.startswith("exact")
+    held = unsafe.run.end - unsafe.run.times[unsafe.run.start - 1]
+    assert held == 5                                  # the witness run keeps the hazard for the bound
+    assert next(r for r in report.results if r.name == "timed-frame-safety").holds is True
+
+
+@needs_cc
+def test_a_budget_floor_leaves_the_sub_model_of_fewer_faults():
+    """With a floor of 1 in a budget-1 model no fault fires: the zone graph is the budget-0 model's."""
+    net = quick(hexapod())
+    _, _, none = compiled(net, links="delayed", faults=0)
+    _, _, one = compiled(net, links="delayed", faults=1)
+    sizes = []
+    for ts, floor in ((none, None), (one, 1), (one, None)):
+        binary = ccore.build(ccore.model_source(ts, [], None, 0, None, step_commands(ts, net)))
+        sizes.append(ccore.run(binary, 2, None, None, None, False, budget_floor=floor).nodes)
+    assert sizes[0] == sizes[1] < sizes[2]
+
+
+@needs_cc
+@pytest.mark.slow
+def test_bound_searches_bracket_the_exact_bound():
+    """hull >= episode-exact >= exact for every bound (the exact search is the reference)."""
+    from verify.timed.observers import episodes
+    net = quick(hexapod())
+    _, _, ts = compiled(net, links="delayed", faults=1)
+    for name, episode in episodes(net, ts).items():
+        binary = ccore.build(ccore.model_source(ts, [], episode, 3600 * 600, None, step_commands(ts, net)))
+        hull, hybrid, exact = (ccore.run(binary, mode, None, None, None, False).sup for mode in (2, 4, 0))
+        if exact is not None:
+            assert hull >= hybrid >= exact, name
+        else:
+            assert hull is None and hybrid is None, name
+
+
+@needs_cc
+@pytest.mark.slow
 def test_planted_violations_fail_the_timed_check():
     base = network_to_document(dante2())
     # a removed inhibit into move_frame: the body moves while a foot is lowering
@@ -267,7 +317,10 @@ def test_exports_for_timed_tools(tmp_path):
     assert _gaitnet("export", "--format", "uppaal", "--links", "delayed", "-o", str(model)).returncode == 0
     doc = minidom.parse(str(model))
     assert len(doc.getElementsByTagName("transition")) > 50
-    assert (tmp_path / "m.xml.q").read_text().startswith("A[]")
+    queries = (tmp_path / "m.xml.q").read_text()
+    assert "A[] not P_mon.bad0" in queries and "A[] not P_mon.dead" in queries and "frame-safety fails" in queries
+    # the two exports print one network of automata: the same processes, locations and edges
+    assert _network_shape_uppaal(doc) == _network_shape_tchecker(tck.read_text())
     live = tmp_path / "live.tck"
     assert _gaitnet("export", "--format", "tchecker", "--property", "walk-liveness", "-o", str(live)).returncode == 0
     assert "labels:nostep" in live.read_text() and "labels:tick" in live.read_text()
@@ -277,6 +330,32 @@ def test_exports_for_timed_tools(tmp_path):
         for path in (tck, live):
             done = subprocess.run(["tck-syntax", "-c", str(path)], capture_output=True, text=True)
             assert "Syntax OK" in done.stdout + done.stderr
+
+
+def _network_shape_tchecker(text: str) -> dict:
+    shape: dict = {}
+    for line in text.splitlines():
+        kind, _, rest = line.partition(":")
+        if kind == "location":
+            head, _, attrs = rest.partition("{")
+            proc, name = head.split(":")
+            shape.setdefault(proc, [set(), 0])[0].add((name, "urgent:" in attrs, "invariant:" in attrs))
+        elif kind == "edge":
+            shape.setdefault(rest.split(":", 1)[0], [set(), 0])[1] += 1
+    return shape
+
+
+def _network_shape_uppaal(doc) -> dict:
+    shape: dict = {}
+    for template in doc.getElementsByTagName("template"):
+        proc = template.getElementsByTagName("name")[0].firstChild.data.removeprefix("P_")
+        locations = set()
+        for loc in template.getElementsByTagName("location"):
+            labels = [lab.getAttribute("kind") for lab in loc.getElementsByTagName("label")]
+            locations.add((loc.getElementsByTagName("name")[0].firstChild.data,
+                           bool(loc.getElementsByTagName("urgent")), "invariant" in labels))
+        shape[proc] = [locations, len(template.getElementsByTagName("transition"))]
+    return shape
 
 
 def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fault_kinds=("slip", "bump", "crumble"),

@@ -18,6 +18,7 @@ from itertools import permutations
 from pathlib import Path
 from typing import Sequence
 
+from semantics.compile import BUDGET_VARIABLE
 from semantics.expr import Expr
 from semantics.system import FAULT, TransitionSystem
 
@@ -36,6 +37,7 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     n, w = len(ts.commands), len(ts.variables)
     out = [f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}"]
     out.append(c_array("int", "INIT", ts.initial))
+    out.append(f"#define BUDGET {ts.index.get(BUDGET_VARIABLE, -1)}")
     out.append(c_array("int", "LO", [c.window[0] for c in ts.commands]))
     out.append(c_array("int", "HI", [c.window[1] for c in ts.commands]))
     urgent = list(ts.urgent)
@@ -152,9 +154,10 @@ def _path(fields: list[str]) -> CorePath:
 
 def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, max_memory_mb: int | None,
         symmetry: bool, sup_threshold: int | None = None, stop_when_found: bool = False,
-        progress=None) -> CoreResult:
+        progress=None, budget_floor: int | None = None) -> CoreResult:
     args = [str(binary), str(mode), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
-            str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found))]
+            str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found)),
+            str(-1 if budget_floor is None else budget_floor)]
     out, err, status, cut = cbuild.run_core(args, progress)
     result = None
     for line in out.splitlines():

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 from network import Network
+from semantics.compile import BUDGET_VARIABLE
 from semantics.expr import Expr, guard_function
 from semantics.system import TransitionSystem
 from verify.checker import vacuity, verdict
@@ -122,7 +123,8 @@ class _Runner:
         return max(1.0, self.limits.timeout - (time.perf_counter() - start))
 
     def core(self, mode: int, invariants: Sequence[Expr], episode: Episode | None, start: float,
-             threshold: int | None = None, stop: bool = False, use_sym: bool = True, fallback: bool = False):
+             threshold: int | None = None, stop: bool = False, use_sym: bool = True, fallback: bool = False,
+             budget_floor: int | None = None):
         """``fallback``: an exact search that refines a hull result; it runs within the
         user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds."""
         cap = 3_600 * self.ts.ticks_per_second
@@ -138,12 +140,16 @@ class _Runner:
             result = ccore.CoreResult(0, 0, 0, 0.0, False, passed)
         else:
             result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
-                               sym is not None, threshold, stop, self.progress)
-        self.searches.append({"search": {0: "exact zone graph (inclusion)", 1: "exact zone graph (equality)",
-                                         2: "convex-hull zone graph", 3: "convex-hull zone graph with edges"}[mode],
+                               sym is not None, threshold, stop, self.progress, budget_floor)
+        what = {0: "exact zone graph (inclusion)", 1: "exact zone graph (equality)",
+                2: "convex-hull zone graph", 3: "convex-hull zone graph with edges",
+                4: "zone graph exact during the episode, convex hull before it"}[mode]
+        if budget_floor is not None:
+            what += f", runs leaving at least {budget_floor} of the fault budget"
+        self.searches.append({"search": what,
                               "for": episode.name if episode else "properties", "zones": result.nodes,
                               "discrete_states": result.discrete, "seconds": result.seconds,
-                              "complete": result.complete, "stopped": result.reason})
+                              "complete": result.complete, "stopped": result.reason, "sup_ticks": result.sup})
         return result
 
 
@@ -399,16 +405,49 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     upper = hull.sup
     commands = _real_path(ts, run.zsym, hull.sup_path)
     timed = _witness(ts, episode, commands, None, upper)
-    lower = timed.end - timed.times[timed.start - 1] if timed is not None and timed.start else (
-        timed.end if timed is not None else None)
+    lower = _held(timed)
+    if not hull.complete:
+        return TimedResult(episode.name, episode.doc, None, f"undecided: the search was cut short "
+                           f"({hull.reason}); a timed run attains {lower or 0} ticks", timed, value_ticks=None,
+                           lower_ticks=lower or 0, kind="bound", speed=episode.speed, note=hull.reason)
     if timed is not None and lower is not None and lower >= upper and hull.complete:
         return TimedResult(episode.name, episode.doc, None, "exact: the convex-hull zone graph's bound is "
                            "attained by a timed run", timed, value_ticks=upper, kind="bound", speed=episode.speed)
+    # the hull before the episode, exact zones while it lasts: still an over-approximation
+    # (so its bound is an upper bound), usually as tight as the exact graph at a fraction of its size
+    hybrid = run.core(4, [], episode, start, fallback=True)
+    if hybrid.complete and hybrid.sup is not None and hybrid.sup <= upper:
+        upper = hybrid.sup
+        attempt = _witness(ts, episode, _real_path(ts, run.zsym, hybrid.sup_path), None, upper)
+        got = _held(attempt)
+        if got is not None and got >= upper:
+            return TimedResult(episode.name, episode.doc, None, "exact: the bound of the zone graph that is exact "
+                               "during the episode (convex hull before it) is attained by a timed run", attempt,
+                               value_ticks=upper, kind="bound", speed=episode.speed)
+        if got is not None and (lower is None or got > lower):
+            timed, lower = attempt, got
+    # a witness among the runs that use fewer faults (each a run of this model): the same search
+    # on the sub-model where the budget never falls below a floor, largest sub-model first
+    budget = ts.index.get(BUDGET_VARIABLE)
+    for floor in range(1, ts.initial[budget] + 1) if budget is not None else ():
+        sub = run.core(4, [], episode, start, fallback=True, budget_floor=floor)
+        if not sub.complete or sub.sup is None:
+            continue
+        attempt = _witness(ts, episode, _real_path(ts, run.zsym, sub.sup_path), None, upper)
+        got = _held(attempt)
+        if got is not None and got >= upper:
+            used = ts.initial[budget] - floor
+            return TimedResult(episode.name, episode.doc, None, f"exact: the upper bound is attained by a timed run "
+                               f"that uses {used} fault{'s' if used != 1 else ''}", attempt, value_ticks=upper,
+                               kind="bound", speed=episode.speed)
+        if got is not None and (lower is None or got > lower):
+            timed, lower = attempt, got
+        break           # the largest sub-model that fits gives the best lower bound
     exact = run.core(0, [], episode, start, fallback=True)
     if exact.complete and exact.sup is not None:
         commands = _real_path(ts, run.zsym, exact.sup_path)
-        timed = _witness(ts, episode, commands, None, exact.sup)
-        return TimedResult(episode.name, episode.doc, None, "exact zone graph", timed, value_ticks=exact.sup,
+        return TimedResult(episode.name, episode.doc, None, "exact zone graph",
+                           _witness(ts, episode, commands, None, exact.sup), value_ticks=exact.sup,
                            kind="bound", speed=episode.speed)
     if lower is None:
         return TimedResult(episode.name, episode.doc, None, f"at most {upper} ticks (the convex-hull zone graph's "
@@ -417,6 +456,13 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     return TimedResult(episode.name, episode.doc, None, f"between {lower} and {upper} ticks: the exact search "
                        f"was cut short ({exact.reason})", timed, value_ticks=upper, lower_ticks=lower,
                        kind="bound", speed=episode.speed)
+
+
+def _held(timed: Timed | None) -> int | None:
+    """How long a witness run keeps its episode going (ticks), or None without a witness."""
+    if timed is None:
+        return None
+    return timed.end - timed.times[timed.start - 1] if timed.start else timed.end
 
 
 def _witness(ts: TransitionSystem, episode: Episode, commands: list[int], tag: int | None,

@@ -9,6 +9,11 @@
  * Modes: 0 = reachability with zone inclusion (safety, deadlock, sup);
  *        1 = exact zone graph (zone equality) with edges kept, then the liveness
  *            search for a reachable cycle of non-step edges that lets time diverge.
+ *        2 = convex hull: one zone per discrete state, widened to the hull of every
+ *            zone that reaches it; 3 = the same with edges kept (liveness).
+ *        4 = hull outside an observed episode, zone inclusion inside it: the hull
+ *            before an episode covers every way into it, and the exact zones while
+ *            it lasts keep the clock differences that decide how long it can last.
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -272,6 +277,9 @@ int main(int argc, char **argv) {
     int use_sym = argc > 5 ? atoi(argv[5]) : 1;
     long sup_threshold = argc > 6 ? atol(argv[6]) : -1;
     int stop_when_found = argc > 7 ? atoi(argv[7]) : 0;
+    /* with a floor, no firing takes the fault budget below it: the sub-model of runs that use at
+       most (budget - floor) faults, each of them a run of the whole model */
+    int budget_floor = argc > 8 ? atoi(argv[8]) : -1;
     signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
     clock_t t0 = clock();
     setvbuf(stdout, NULL, _IOFBF, 1 << 16);
@@ -316,7 +324,7 @@ int main(int argc, char **argv) {
         if (stop_when_found && watches && nfound == watches) { complete = 0; reason = "every watched property failed; search stopped"; break; }
         size_t id = (size_t)queue[head++];
         queued[id] = 0;
-        if (!alive[id] && mode == 0) continue;
+        if (!alive[id] && (mode == 0 || mode == 4)) continue;
         memcpy(s, st + id * W, W);
         tag = tagv[id];
         na = nact[id];
@@ -334,6 +342,7 @@ int main(int argc, char **argv) {
             memcpy(z2, z, sizeof(B) * m * m);
             if (pos[c] && LO[c]) { constrain(z2, n, 0, pos[c], -LO[c]); if (empty(z2)) continue; }
             effect(c, s, t);
+            if (budget_floor >= 0 && BUDGET >= 0 && (int)t[BUDGET] < budget_floor) continue;
             guards(t, ent);
             int tna = 0, turg = 0;
             for (int d = 0; d < NC; d++) if (ent[d]) { if (CLK[d]) tact[tna++] = (uint16_t)d; if (URG[d]) turg = 1; }
@@ -375,7 +384,7 @@ int main(int argc, char **argv) {
                 int32_t target = -1;
                 if (first >= 0) {
                     int covered = 0;
-                    if (hull) {                 /* one zone per discrete state: widen to the hull */
+                    if (hull && (mode != 4 || ctag == 0)) {     /* one zone per discrete state: widen to the hull */
                         B *old = zones + z_off[first];
                         int grew = 0;
                         for (int i = 0; i < len; i++) if (z3[i] > old[i]) { old[i] = z3[i]; grew = 1; }
@@ -384,7 +393,7 @@ int main(int argc, char **argv) {
                         continue;
                     }
                     for (int32_t o = first; o >= 0; o = same_next[o]) {
-                        if (mode == 0) {
+                        if (mode == 0 || mode == 4) {
                             if (alive[o] && includes(zones + z_off[o], z3, len)) { covered = 1; target = o; break; }
                         } else if (memcmp(zones + z_off[o], z3, sizeof(B) * len) == 0) { covered = 1; target = o; break; }
                     }
@@ -392,7 +401,7 @@ int main(int argc, char **argv) {
                         if (keep_edges) add_edge((int32_t)id, target, c);
                         continue;
                     }
-                    if (mode == 0)
+                    if (mode == 0 || mode == 4)
                         for (int32_t o = first; o >= 0; o = same_next[o])
                             if (alive[o] && includes(z3, zones + z_off[o], len)) alive[o] = 0;
                 }

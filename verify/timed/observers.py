@@ -23,6 +23,9 @@ from verify.properties import _behaviors, _obs, body_motion, frame_safety
 from .zone_graph import Observer
 
 
+BOUND_NAMES = ("bump-clear", "unsafe-motion", "slip-stop")     # every bound ``episodes`` can define
+
+
 @dataclass(frozen=True)
 class Episode:
     name: str

@@ -1,0 +1,278 @@
+"""The timed system as a network of timed automata: one structure, printed for TChecker and UPPAAL.
+
+Both exports print this network, so the encoding that ``tck-reach`` cross-checks
+against gaitnet's zone graph is the one UPPAAL users get (docs/timed.md,
+"Cross-checks"). The translation, in short: every command with a clock is its
+own process ``pC`` with locations ``off`` (guard false; its clock ``xC`` is
+constrained by nothing), ``on`` (guard true; invariant ``xC <= hi``) and ``u``
+(urgent: it has just fired). Clockless commands (urgent reactions and faults)
+belong to one process ``sys`` whose location says whether an urgent command is
+enabled (``hurry``, urgent, so time stops) or not (``calm``).
+
+A firing edge makes the command's assignments and starts an *update chain*: the
+integer ``turn`` names, one after another, every process whose guard reads a
+variable the command wrote; each moves to ``on`` (resetting its clock when it
+was off) or ``off`` by its guard, and the firing process moves last, so some
+process is in an urgent location until the chain ends and time cannot pass
+inside it. A clock is therefore reset exactly when its command becomes enabled,
+or fires and stays enabled, as docs/semantics.md §11 says. Synchronisation is
+never used: every edge belongs to one process.
+
+A monitor process ``mon`` moves to ``bad_K`` when invariant K is false, or to
+``dead`` when nothing is enabled, both only between chains. Nothing here is a
+second semantics: the guards, assignments and windows are the compiled
+commands' own expressions; only the chain bookkeeping is added.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Sequence
+
+from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
+from semantics.system import FAULT, TransitionSystem
+
+
+@dataclass(frozen=True)
+class IntVar:
+    name: str
+    lo: int
+    hi: int
+    initial: int
+
+
+@dataclass
+class Location:
+    name: str
+    initial: bool = False
+    urgent: bool = False
+    invariant: tuple[str, int] | None = None     # (clock, hi): clock <= hi
+    label: str | None = None
+
+
+@dataclass
+class Edge:
+    source: str
+    target: str
+    event: str
+    guard: list[Expr] = field(default_factory=list)           # a conjunction over integer variables
+    clock_guard: tuple[str, int] | None = None                # (clock, lo): clock >= lo
+    resets: list[str] = field(default_factory=list)           # clocks set to 0
+    updates: list[list[tuple[int, Expr]]] = field(default_factory=list)   # groups, each assigned at once
+
+
+@dataclass
+class Process:
+    name: str
+    locations: list[Location] = field(default_factory=list)
+    edges: list[Edge] = field(default_factory=list)
+
+    def initial(self) -> Location:
+        return next(loc for loc in self.locations if loc.initial)
+
+
+@dataclass
+class Automata:
+    name: str
+    comment: list[str]
+    ints: list[IntVar]              # index i is Var(i) in every expression
+    clocks: list[str]
+    processes: list[Process]
+    events: list[str]
+    labels: dict[str, str]          # label -> what reaching it means
+
+    def var(self, name: str) -> Var:
+        return Var(next(i for i, v in enumerate(self.ints) if v.name == name), name)
+
+
+def ident(name: str) -> str:
+    text = re.sub(r"[^A-Za-z0-9_]", "_", name)
+    return text if text[:1].isalpha() else "v_" + text
+
+
+def identifiers(ts: TransitionSystem) -> list[str]:
+    """One identifier per variable, unique, for the timed tools' formats."""
+    names: list[str] = []
+    for v in ts.variables:
+        name = ident(v.name)
+        while name in names:
+            name += "_"
+        names.append(name)
+    return names
+
+
+def reads_of(e: Expr) -> list[Var]:
+    out, stack = [], [e]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, Var):
+            out.append(x)
+        elif isinstance(x, Not):
+            stack.append(x.arg)
+        elif isinstance(x, (And, Or)):
+            stack.extend(x.args)
+        elif isinstance(x, (Cmp, Arith)):
+            stack.extend((x.left, x.right))
+        elif isinstance(x, Ite):
+            stack.extend((x.cond, x.then, x.other))
+    return out
+
+
+def update_chains(ts: TransitionSystem) -> tuple[list[int], dict[int, list[int]]]:
+    """(clocked commands, the chain of members each command's firing updates).
+
+    Members are clocked command indices and ``-1`` for ``sys``. A clocked
+    command's chain starts with ``sys`` (its urgency may change) and ends with
+    the command itself; a clockless command's chain ends with ``sys``.
+    """
+    clocked = [i for i, c in enumerate(ts.commands) if not ts.urgent[i] and c.klass != FAULT]
+    reads = {c: {x.index for x in reads_of(ts.commands[c].guard)} for c in clocked}
+    chains: dict[int, list[int]] = {}
+    for i in range(len(ts.commands)):
+        written = set(ts.writes[i])
+        others = [d for d in clocked if d != i and written & reads[d]]
+        chains[i] = [-1] + others + [i] if i in reads else others + [-1]
+    return clocked, chains
+
+
+def _is(var: Var, value: int) -> Expr:
+    return Cmp("==", var, Const(value))
+
+
+def automata(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bool = True,
+             name: str = "gaitnet", steps: Sequence[int] | None = None,
+             titles: Sequence[str] = ()) -> Automata:
+    """The network of timed automata of ``ts``; labels ``bad_K`` for invariant K, ``dead`` for deadlock.
+
+    ``titles`` name the invariants in what the labels mean.
+
+    With ``steps`` (the commands that complete a step) the network is for liveness
+    instead: a process ``live`` may at any moment guess that no step follows
+    (location ``quiet``, label ``nostep``; the step commands' edges are then closed),
+    and a process ``clockwork`` with clock ``y`` visits its label ``tick`` at most
+    once a tick, only while a non-fault command is enabled. An accepting cycle
+    through ``nostep`` and ``tick`` is a non-Zeno run that fires commands for ever
+    and completes no step: a walk-liveness violation (docs/properties.md).
+    """
+    names = identifiers(ts)
+    n = len(ts.commands)
+    clocked, chains = update_chains(ts)
+    urgent = any_of(c.guard for i, c in enumerate(ts.commands) if ts.urgent[i])
+    hurry0 = any(ts.guards[i](ts.initial) for i in range(n) if ts.urgent[i])
+    ints = [IntVar(ident_, 0, v.domain - 1, v.initial) for v, ident_ in zip(ts.variables, names)]
+    idle = len(clocked) + 1
+    extra = ["urg", "turn", "fired"] + (["quiet"] if steps is not None else [])
+    for e in extra:                         # the bookkeeping must not shadow a model variable
+        if e in names:
+            raise ValueError(f"a variable of the compiled system is named {e!r}, which the timed export reserves")
+    ints += [IntVar("urg", 0, 1, int(hurry0)), IntVar("turn", 0, idle, idle), IntVar("fired", 0, max(n - 1, 0), 0)]
+    how = ["pC: command C with clock xC (off / on / u just fired); sys: clockless commands;",
+           f"turn: the process updating its location after a firing ({idle}: none); fired: the command"]
+    if steps is not None:
+        ints.append(IntVar("quiet", 0, 1, 0))
+    net = Automata(name, [f"{name}: generated by gaitnet from the compiled system {ts.fingerprint()[:16]}"] + how,
+                   ints, (["y"] if steps is not None else []) + [f"x{c}" for c in clocked], [],
+                   [f"e{i}" for i in range(n)] + ["update", "tau"], {})
+    quiet = net.var("quiet") if steps is not None else None
+    step_guard = {i: [_is(quiet, 0)] for i in (steps or ())}
+    _chain(net, ts, clocked, chains, urgent, hurry0, step_guard)
+    between = [_is(net.var("turn"), idle)]      # the monitor and the liveness gadget act only between chains
+    if steps is not None:
+        acting = any_of(c.guard for c in ts.commands if c.klass != FAULT)
+        net.processes.append(Process("live", [Location("free", initial=True), Location("quiet", label="nostep")],
+                                     [Edge("free", "quiet", "tau", list(between), None, [],
+                                           [[(quiet.index, Const(1))]])]))
+        net.processes.append(Process("clockwork", [Location("wait", initial=True), Location("tick", label="tick")],
+                                     [Edge("wait", "tick", "tau", [_is(quiet, 1)] + between + [acting],
+                                           ("y", 1), ["y"], []),
+                                      Edge("tick", "wait", "tau")]))
+        net.labels = {"nostep": "no step follows", "tick": "a tick passed while a command is enabled"}
+        return net
+    monitor = Process("mon", [Location("ok", initial=True)])
+    for k, e in enumerate(invariants):
+        monitor.locations.append(Location(f"bad{k}", label=f"bad_{k}"))
+        monitor.edges.append(Edge("ok", f"bad{k}", "tau", between + [Not(e)]))
+        net.labels[f"bad_{k}"] = f"{titles[k] if k < len(titles) else f'invariant {k}'} fails"
+    if deadlock:
+        monitor.locations.append(Location("dead", label="dead"))
+        monitor.edges.append(Edge("ok", "dead", "tau", between + [Not(any_of(c.guard for c in ts.commands))]))
+        net.labels["dead"] = "nothing can happen"
+    net.processes.append(monitor)
+    return net
+
+
+def _fire_guard(ts: TransitionSystem, i: int, step_guard: dict[int, list[Expr]]) -> tuple[list[Expr], tuple | None]:
+    """A command's own firing condition: its guard, its step closure, its window's lower end."""
+    c = ts.commands[i]
+    clock_guard = (f"x{i}", c.window[0]) if not ts.urgent[i] and c.klass != FAULT and c.window[0] else None
+    return [c.guard] + step_guard.get(i, []), clock_guard
+
+
+def _chain(net: Automata, ts: TransitionSystem, clocked: list[int], chains: dict[int, list[int]],
+           urgent: Expr, hurry0: bool, step_guard: dict[int, list[Expr]]) -> None:
+    """Every firing is followed by an update chain: ``turn`` names each process whose guard
+    the firing may change, one after another, and each moves by its guard's new value."""
+    n = len(ts.commands)
+    pos = {c: k for k, c in enumerate(clocked)}
+    pos[-1] = len(clocked)
+    idle = len(clocked) + 1
+    urg, turn, fired = net.var("urg"), net.var("turn"), net.var("fired")
+
+    def successor(member: int) -> Expr:
+        """``turn``'s next value after ``member`` updates, by the command that fired."""
+        nexts: dict[int, list[int]] = {}
+        for i, chain in chains.items():
+            if member in chain:
+                k = chain.index(member)
+                nexts.setdefault(idle if k + 1 == len(chain) else pos[chain[k + 1]], []).append(i)
+        if not nexts:
+            return Const(idle)
+        common = max(sorted(nexts), key=lambda v: len(nexts[v]))
+        out: Expr = Const(common)
+        for value in sorted(nexts, reverse=True):
+            if value == common:
+                continue
+            for i in nexts[value]:
+                out = Ite(_is(fired, i), Const(value), out)
+        return out
+
+    def fire(i: int, source: str) -> Edge:
+        c = ts.commands[i]
+        own, clock_guard = _fire_guard(ts, i, step_guard)
+        guard = [_is(turn, idle)] + own[:1]
+        if not ts.urgent[i] and c.klass != FAULT and not (isinstance(urgent, Const) and not urgent.value):
+            guard.append(_is(urg, 0))
+        guard += own[1:]
+        updates = [list(c.assign)] if c.assign else []
+        updates += [[(urg.index, urgent)], [(fired.index, Const(i))], [(turn.index, Const(pos[chains[i][0]]))]]
+        return Edge(source, "u", f"e{i}", guard, clock_guard, [], updates)
+
+    # when the chain ends, which command fired is forgotten: states differ only in what matters
+    forget = [(fired.index, Ite(_is(turn, idle), Const(0), fired))]
+    system = Process("sys", [Location("calm", initial=not hurry0), Location("hurry", initial=hurry0, urgent=True),
+                             Location("u", urgent=True)])
+    for i in range(n):
+        if i not in pos:
+            system.edges.append(fire(i, "hurry" if ts.urgent[i] else "calm"))
+    after = successor(-1)
+    for source in ("calm", "hurry", "u"):
+        for target, value in (("hurry", 1), ("calm", 0)):
+            system.edges.append(Edge(source, target, "update", [_is(turn, pos[-1]), _is(urg, value)], None, [],
+                                     [[(turn.index, after)], forget]))
+    net.processes.append(system)
+    for c in clocked:
+        cmd = ts.commands[c]
+        on0 = bool(ts.guards[c](ts.initial))
+        proc = Process(f"p{c}", [Location("off", initial=not on0),
+                                 Location("on", initial=on0, invariant=(f"x{c}", cmd.window[1])),
+                                 Location("u", urgent=True)])
+        proc.edges.append(fire(c, "on"))
+        after = successor(c)
+        for source in ("off", "on", "u"):
+            resets = [] if source == "on" else [f"x{c}"]
+            proc.edges.append(Edge(source, "on", "update", [_is(turn, pos[c]), cmd.guard], None, resets,
+                                   [[(turn.index, after)], forget]))
+            proc.edges.append(Edge(source, "off", "update", [_is(turn, pos[c]), Not(cmd.guard)], None, [],
+                                   [[(turn.index, after)], forget]))
+        net.processes.append(proc)
