@@ -12,6 +12,7 @@ current code, so the page can be regenerated whenever the semantics change.
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 import time
 from pathlib import Path
@@ -179,6 +180,16 @@ def timed_table(log, budgets=(0, 1, 2)) -> list[str]:
     for name in BOUNDS:
         rows.append(f"| `{name}` | " + " | ".join(bounds[name]) + " |")
     return rows
+
+
+def _bounds_reading(rows: list[str]) -> str:
+    """What the bound cells mean: every bound exact, or which were left as ranges."""
+    cells = [c for r in rows if r.startswith("| `") for c in r.split("|")[2:] if c.strip().endswith("ms")]
+    if any("at most" in c or re.search(r"\d-\d", c) for c in cells):
+        return ("A bound written as a range or \"at most\" was not attained exactly: the zone-graph search gives "
+                "its upper end, a confirmed timed run its lower.")
+    return ("Every bound given is exact: a timed run attains the upper bound the zone graph proves "
+            "(docs/timed.md, \"How verdicts are reached\", says which search settled each).")
 
 
 def _rows(columns: list[str], cells: dict[str, list[str]], names) -> list[str]:
@@ -377,8 +388,8 @@ def main(argv=None) -> int:
         "unloaded or freeing; `unsafe-motion` is that worst case, and `slip-stop` the worst time from a slip",
         "under a moving body to the drive stopping. leg-exclusion fails for one latency whenever a foot is",
         "released. bump-response as a state invariant cannot hold with latency (the pause arrives one",
-        "latency after the bump); `bump-clear` bounds the whole reaction. A bound written as a range was",
-        "not attained exactly: the convex-hull search gives its upper end, a confirmed timed run its lower.",
+        "latency after the bump); `bump-clear` bounds the whole reaction.",
+        _bounds_reading(timed),
         "",
         "## Deadlock findings",
         "",
