@@ -22,6 +22,9 @@ Then, for the delayed-link model (budgets 0 and 1): the time to the first
 deadlock, gaitnet's depth-first search (``--search dfs``, with and without the
 leg symmetry) against SPIN's depth-first search of the same export, and the
 depth each finds it at.
+Last, the timed checker against TChecker's tck-reach on the same exported model
+(``bench/timed.py``): symbolic states per second of each and the ratio of times
+to verdict (goal: gaitnet within 2x of TChecker).
 Usage: python bench/checker.py [--faults 1 2 3] [--json]
 """
 
@@ -138,8 +141,12 @@ def main() -> int:
     except SpinUnavailable as err:
         print(f"bench/checker.py: {err}", file=sys.stderr)
         return 2
+    import timed as timed_bench         # bench/timed.py, next to this script
+    why = timed_bench.missing()
+    timed_rows = timed_bench.measure() if why is None else []
     if args.json:
-        print(json.dumps({"atomic": rows, "core": cores, "delayed_first_deadlock": deadlocks}, indent=2))
+        print(json.dumps({"atomic": rows, "core": cores, "delayed_first_deadlock": deadlocks,
+                          "timed_against_tchecker": timed_rows or why}, indent=2))
         return 0
     print("faults   states   gaitnet s   SPIN -DNOREDUCE s   SPIN default s   SPIN search s   verdict ratio   states/s ratio")
     for r in rows:
@@ -165,6 +172,12 @@ def main() -> int:
               f"{d['gaitnet_dfs_symmetry_seconds']:>18} ({d['gaitnet_dfs_symmetry_depth']:>5}) "
               f"{d['spin_seconds']:>14} ({d['spin_search_seconds']}, {d['spin_depth']})   {d['ratio']:>5}")
     print("ratio = SPIN's whole pipeline (generate, compile, search) / gaitnet's (compile, search)")
+    print()
+    print("timed: gaitnet's zone-graph core against tck-reach -a covreach, frame-safety:")
+    if why is None:
+        timed_bench.show(timed_rows)
+    else:
+        print(f"  not run: {why}")
     return 0
 
 

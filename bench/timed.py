@@ -5,7 +5,7 @@ For each case, gaitnet's compiled zone-graph core (exact zone inclusion, as
 tck-reach decides it on the TChecker export of the same compiled system. Both
 verdicts must agree. Printed: symbolic states and seconds for each, symbolic
 states per second, and the ratio of times to verdict (gaitnet's includes
-generating and compiling its core; TChecker's includes reading the model).
+generating its core, and compiling it unless a cached build exists; TChecker's includes reading the model).
 The cases are the built-in network with atomic links at a small timing
 configuration (motions of a few ticks) and at the default timing (the robot's
 motion times, +-10 %). With delayed links at the default timing tck-reach does
@@ -32,13 +32,8 @@ from verify.timed.tchecker import reach, to_tchecker  # noqa: E402
 from timed_models import compiled, dante, quick  # noqa: E402
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--json", action="store_true")
-    args = parser.parse_args(argv)
-    if shutil.which("tck-reach") is None or not ccore.available():
-        print("bench/timed.py needs tck-reach (make test builds it) and a C compiler", file=sys.stderr)
-        return 2
+def measure() -> list[dict]:
+    """One row per case; raises RuntimeError when the two checkers' verdicts differ."""
     rows = []
     cases = [(timing, net, jitter, links, faults)
              for timing, net, jitter in (("small", quick(dante()), 0.25), ("default", dante(), 0.1))
@@ -55,8 +50,7 @@ def main(argv=None) -> int:
         theirs, stats = reach(model, ["bad_0"])
         theirs_s = time.perf_counter() - start
         if theirs != (0 in ours.found):
-            print(f"verdicts differ: gaitnet {0 in ours.found}, tck-reach {theirs}", file=sys.stderr)
-            return 1
+            raise RuntimeError(f"verdicts differ: gaitnet {0 in ours.found}, tck-reach {theirs}")
         tck_states = int(stats.get("VISITED_STATES", 0))
         rows.append({"timing": timing, "links": links, "faults": faults, "gaitnet_zones": ours.nodes,
                      "gaitnet_seconds": round(ours_s, 3),
@@ -64,15 +58,42 @@ def main(argv=None) -> int:
                      "tchecker_states": tck_states, "tchecker_seconds": round(theirs_s, 3),
                      "tchecker_states_per_second": round(tck_states / max(theirs_s, 1e-6)),
                      "time_to_verdict_ratio": round(theirs_s / max(ours_s, 1e-6), 2)})
-    if args.json:
-        print(json.dumps(rows, indent=2))
-        return 0
+    return rows
+
+
+def missing() -> str | None:
+    """Why the comparison cannot run here, or None."""
+    if shutil.which("tck-reach") is None or not ccore.available():
+        return "needs tck-reach (make test builds it) and a C compiler"
+    return None
+
+
+def show(rows: list[dict]) -> None:
     print("timing  case            gaitnet zones   s       zones/s   tck states   s       states/s   tck s / gaitnet s")
     for r in rows:
         print(f"{r['timing']:<7} {r['links']:>7} {r['faults']} faults {r['gaitnet_zones']:>10} {r['gaitnet_seconds']:>7} "
               f"{r['gaitnet_zones_per_second']:>10} {r['tchecker_states']:>10} {r['tchecker_seconds']:>8} "
               f"{r['tchecker_states_per_second']:>10} {r['time_to_verdict_ratio']:>12}")
     print("ratio > 1: gaitnet reaches the verdict faster (goal: gaitnet within 2x of TChecker, i.e. ratio >= 0.5)")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    why = missing()
+    if why is not None:
+        print(f"bench/timed.py {why}", file=sys.stderr)
+        return 2
+    try:
+        rows = measure()
+    except RuntimeError as err:
+        print(f"bench/timed.py: {err}", file=sys.stderr)
+        return 1
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    else:
+        show(rows)
     return 0
 
 
