@@ -412,6 +412,24 @@ def test_tchecker_agrees_at_the_default_timing(label, faults):
 @tck
 @needs_cc
 @pytest.mark.slow
+def test_tchecker_agrees_on_the_hexapod_with_delayed_links_at_the_default_timing():
+    """Latency 1 tick to one sensing period on every link, the robot's motion times +-10 %.
+    Every safety property and deadlock freedom hold for both checkers: one tck-reach search
+    for the label ``bad``, which every violation location carries, decides them all."""
+    from verify.timed.tchecker import reach, to_tchecker
+    net = hexapod()
+    _, _, ts = compiled(net, links="delayed", faults=0, latency=(1, 5), jitter=0.1)
+    props = _props(net, ts)
+    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+    ours = ccore.run(ccore.build(source), 0, None, None, None, False)
+    assert ours.complete and not ours.found and ours.deadlock is None
+    theirs, stats = reach(to_tchecker(ts, [p.expr for p in props]), ["bad"], timeout=900)
+    assert theirs is False and int(stats["VISITED_STATES"]) > ours.nodes
+
+
+@tck
+@needs_cc
+@pytest.mark.slow
 def test_tchecker_agrees_on_a_latency_longer_than_a_leg_motion():
     """Every free_foot -> move_frame inhibit takes 20 ticks, longer than the 9-15 tick leg motion.
 

@@ -48,7 +48,7 @@ class Location:
     initial: bool = False
     urgent: bool = False
     invariant: tuple[str, int] | None = None     # (clock, hi): clock <= hi
-    label: str | None = None
+    labels: tuple[str, ...] = ()
 
 
 @dataclass
@@ -143,7 +143,8 @@ def _is(var: Var, value: int) -> Expr:
 def automata(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bool = True,
              name: str = "gaitnet", steps: Sequence[int] | None = None,
              titles: Sequence[str] = ()) -> Automata:
-    """The network of timed automata of ``ts``; labels ``bad_K`` for invariant K, ``dead`` for deadlock.
+    """The network of timed automata of ``ts``; labels ``bad_K`` for invariant K, ``dead`` for deadlock,
+    and ``bad`` on all of them (one search decides that every property holds).
 
     ``titles`` name the invariants in what the labels mean.
 
@@ -180,10 +181,10 @@ def automata(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bo
     between = [_is(net.var("turn"), idle)]      # the monitor and the liveness gadget act only between chains
     if steps is not None:
         acting = any_of(c.guard for c in ts.commands if c.klass != FAULT)
-        net.processes.append(Process("live", [Location("free", initial=True), Location("quiet", label="nostep")],
+        net.processes.append(Process("live", [Location("free", initial=True), Location("quiet", labels=("nostep",))],
                                      [Edge("free", "quiet", "tau", list(between), None, [],
                                            [[(quiet.index, Const(1))]])]))
-        net.processes.append(Process("clockwork", [Location("wait", initial=True), Location("tick", label="tick")],
+        net.processes.append(Process("clockwork", [Location("wait", initial=True), Location("tick", labels=("tick",))],
                                      [Edge("wait", "tick", "tau", [_is(quiet, 1)] + between + [acting],
                                            ("y", 1), ["y"], []),
                                       Edge("tick", "wait", "tau")]))
@@ -191,13 +192,15 @@ def automata(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bo
         return net
     monitor = Process("mon", [Location("ok", initial=True)])
     for k, e in enumerate(invariants):
-        monitor.locations.append(Location(f"bad{k}", label=f"bad_{k}"))
+        monitor.locations.append(Location(f"bad{k}", labels=(f"bad_{k}", "bad")))
         monitor.edges.append(Edge("ok", f"bad{k}", "tau", between + [Not(e)]))
         net.labels[f"bad_{k}"] = f"{titles[k] if k < len(titles) else f'invariant {k}'} fails"
     if deadlock:
-        monitor.locations.append(Location("dead", label="dead"))
+        monitor.locations.append(Location("dead", labels=("dead", "bad")))
         monitor.edges.append(Edge("ok", "dead", "tau", between + [Not(any_of(c.guard for c in ts.commands))]))
         net.labels["dead"] = "nothing can happen"
+    if monitor.locations[1:]:
+        net.labels["bad"] = "some property fails or nothing can happen (one search for all of them)"
     net.processes.append(monitor)
     return net
 

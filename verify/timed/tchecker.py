@@ -93,8 +93,8 @@ def print_tchecker(net: Automata) -> str:
             attrs = (["initial:"] if loc.initial else []) + (["urgent:"] if loc.urgent else [])
             if loc.invariant is not None:
                 attrs.append(f"invariant:{loc.invariant[0]}<={loc.invariant[1]}")
-            if loc.label is not None:
-                attrs.append(f"labels:{loc.label}")
+            if loc.labels:
+                attrs.append(f"labels:{','.join(loc.labels)}")
             lines.append(f"location:{proc.name}:{loc.name}{{{':'.join(attrs)}}}")
         lines += [edge(proc.name, e) for e in proc.edges]
     return "\n".join(lines) + "\n"

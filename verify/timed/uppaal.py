@@ -110,8 +110,8 @@ def print_uppaal(net: Automata) -> tuple[str, str]:
     queries = []
     if monitor is not None:
         for loc in monitor.locations:
-            if loc.label is not None:
-                queries.append(f"// {loc.label}: {net.labels.get(loc.label, '')}")
+            if loc.labels:
+                queries.append(f"// {loc.labels[0]}: {net.labels.get(loc.labels[0], '')}")
                 queries.append(f"A[] not P_mon.{loc.name}")
     return "\n".join(xml) + "\n", "\n".join(queries) + "\n"
 
