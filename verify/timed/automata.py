@@ -30,7 +30,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
+from semantics.expr import Cmp, Const, Expr, Ite, Not, Var, any_of, reads
 from semantics.system import FAULT, TransitionSystem
 
 
@@ -102,23 +102,6 @@ def identifiers(ts: TransitionSystem) -> list[str]:
     return names
 
 
-def reads_of(e: Expr) -> list[Var]:
-    out, stack = [], [e]
-    while stack:
-        x = stack.pop()
-        if isinstance(x, Var):
-            out.append(x)
-        elif isinstance(x, Not):
-            stack.append(x.arg)
-        elif isinstance(x, (And, Or)):
-            stack.extend(x.args)
-        elif isinstance(x, (Cmp, Arith)):
-            stack.extend((x.left, x.right))
-        elif isinstance(x, Ite):
-            stack.extend((x.cond, x.then, x.other))
-    return out
-
-
 def update_chains(ts: TransitionSystem) -> tuple[list[int], dict[int, list[int]]]:
     """(clocked commands, the chain of members each command's firing updates).
 
@@ -127,12 +110,12 @@ def update_chains(ts: TransitionSystem) -> tuple[list[int], dict[int, list[int]]
     the command itself; a clockless command's chain ends with ``sys``.
     """
     clocked = [i for i, c in enumerate(ts.commands) if not ts.urgent[i] and c.klass != FAULT]
-    reads = {c: {x.index for x in reads_of(ts.commands[c].guard)} for c in clocked}
+    read = {c: reads(ts.commands[c].guard) for c in clocked}
     chains: dict[int, list[int]] = {}
     for i in range(len(ts.commands)):
         written = set(ts.writes[i])
-        others = [d for d in clocked if d != i and written & reads[d]]
-        chains[i] = [-1] + others + [i] if i in reads else others + [-1]
+        others = [d for d in clocked if d != i and written & read[d]]
+        chains[i] = [-1] + others + [i] if i in read else others + [-1]
     return clocked, chains
 
 
@@ -210,13 +193,6 @@ def _clock(ts: TransitionSystem, c: int) -> str | None:
     return f"x{c}" if ts.commands[c].window[1] > 0 else None
 
 
-def _fire_guard(ts: TransitionSystem, i: int, step_guard: dict[int, list[Expr]]) -> tuple[list[Expr], tuple | None]:
-    """A command's own firing condition: its guard, its step closure, its window's lower end."""
-    c = ts.commands[i]
-    clock_guard = (f"x{i}", c.window[0]) if not ts.urgent[i] and c.klass != FAULT and c.window[0] else None
-    return [c.guard] + step_guard.get(i, []), clock_guard
-
-
 def _chain(net: Automata, ts: TransitionSystem, clocked: list[int], chains: dict[int, list[int]],
            urgent: Expr, hurry0: bool, step_guard: dict[int, list[Expr]]) -> None:
     """Every firing is followed by an update chain: ``turn`` names each process whose guard
@@ -247,11 +223,11 @@ def _chain(net: Automata, ts: TransitionSystem, clocked: list[int], chains: dict
 
     def fire(i: int, source: str) -> Edge:
         c = ts.commands[i]
-        own, clock_guard = _fire_guard(ts, i, step_guard)
-        guard = [_is(turn, idle)] + own[:1]
+        guard = [_is(turn, idle), c.guard]
         if not ts.urgent[i] and c.klass != FAULT and not (isinstance(urgent, Const) and not urgent.value):
             guard.append(_is(urg, 0))
-        guard += own[1:]
+        guard += step_guard.get(i, [])
+        clock_guard = (f"x{i}", c.window[0]) if i in pos and c.window[0] else None
         updates = [list(c.assign)] if c.assign else []
         updates += [[(urg.index, urgent)], [(fired.index, Const(i))], [(turn.index, Const(pos[chains[i][0]]))]]
         return Edge(source, "u", f"e{i}", guard, clock_guard, [], updates)

@@ -418,8 +418,7 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     hybrid = run.core(4, [], episode, start, fallback=True)
     if hybrid.complete and hybrid.sup is not None and hybrid.sup <= upper:
         upper = hybrid.sup
-        attempt = _witness(ts, episode, _real_path(ts, run.zsym, hybrid.sup_path), None, upper)
-        got = _held(attempt)
+        attempt, got = _attempt(run, ts, episode, hybrid.sup_path, upper)
         if got is not None and got >= upper:
             return TimedResult(episode.name, episode.doc, None, "exact: the bound of the zone graph that is exact "
                                "during the episode (convex hull before it) is attained by a timed run", attempt,
@@ -433,8 +432,7 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
         sub = run.core(4, [], episode, start, fallback=True, budget_floor=floor)
         if not sub.complete or sub.sup is None:
             continue
-        attempt = _witness(ts, episode, _real_path(ts, run.zsym, sub.sup_path), None, upper)
-        got = _held(attempt)
+        attempt, got = _attempt(run, ts, episode, sub.sup_path, upper)
         if got is not None and got >= upper:
             used = ts.initial[budget] - floor
             return TimedResult(episode.name, episode.doc, None, f"exact: the upper bound is attained by a timed run "
@@ -456,6 +454,13 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     return TimedResult(episode.name, episode.doc, None, f"between {lower} and {upper} ticks: the exact search "
                        f"was cut short ({exact.reason})", timed, value_ticks=upper, lower_ticks=lower,
                        kind="bound", speed=episode.speed)
+
+
+def _attempt(run: _Runner, ts: TransitionSystem, episode: Episode, path: ccore.CorePath,
+             target: int) -> tuple[Timed | None, int | None]:
+    """A search's sup path as a timed witness held toward ``target``, and how long it holds."""
+    attempt = _witness(ts, episode, _real_path(ts, run.zsym, path), None, target)
+    return attempt, _held(attempt)
 
 
 def _held(timed: Timed | None) -> int | None:
