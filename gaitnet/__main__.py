@@ -1,7 +1,5 @@
 """``python -m gaitnet`` is the ``gaitnet`` command."""
 
-import sys
+from .entry import run
 
-from .cli import main
-
-sys.exit(main())
+run()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 
 from network import printable, write_atomic
 from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
@@ -11,17 +12,17 @@ from semantics.compile import CompileOptions, compile_network
 from semantics.engine import step_commands
 from semantics.errors import SemanticsError
 from semantics.trace import path_trace
-from verify.checker import CheckReport, Limits, Progress, check
+from verify.budget import STOPPED, interrupt_reason
+from verify.checker import CheckReport, Limits, Progress, check, stopped_report
 from verify.symmetry import leg_symmetry
 from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
 
 from . import __version__
 from .arguments import DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, SPIN_BITS, SPIN_CORES, STROKE_STEPS, TIMEOUT
-from .exitcodes import FAILS, HOLDS
+from .exitcodes import BAD_INPUT, CUT_SHORT, FAILS, HOLDS
 from .loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
                       network_from_arguments, timing_fields)
 
-INCONCLUSIVE = 3  # the search was cut short (limit or Ctrl-C) and no property failed
 LONG_PATH = 60    # a counterexample longer than this prints its first and last 30 steps
 
 
@@ -148,23 +149,10 @@ def run_check(args: argparse.Namespace) -> int:
     if args.backend != "spin" and (args.spin_bitstate is not None or args.spin_cores != 1):
         raise SemanticsError("--spin-bitstate and --spin-cores need --backend spin", entry="--spin-bitstate",
                              fix="add --backend spin")
-    if args.backend == "spin":
-        if args.search != "bfs" or args.core != "auto" or args.max_states is not None:
-            raise SemanticsError("--backend spin runs SPIN's own search", entry="--backend",
-                                 fix="leave out --search, --core and --max-states (use --spin-bitstate for "
-                                     "models too large to store)")
-        from verify.spin_backend import SpinOptions, check_spin
-        report = check_spin(ts, properties, limits, SpinOptions(bitstate=args.spin_bitstate, cores=args.spin_cores))
-    elif args.search == "dfs":
-        from verify.dfs import check_dfs
-        report = check_dfs(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                           args.depth, args.shorten)
-    else:
-        if args.shorten:
-            raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
-                                 fix="add --search dfs (breadth-first counterexamples are already shortest)")
-        report = check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                       set(step_commands(ts, network)), core=args.core, por=args.por)
+    try:
+        report = _search(args, network, ts, properties, limits, symmetry)
+    except STOPPED as stop:         # a limit or Ctrl-C before the search could report: every verdict open
+        report = stopped_report(properties, interrupt_reason(stop))
     if symmetry is not None and args.backend != "spin" and any(p.kind == "liveness" for p in properties):
         report.reductions.append("walk-liveness searched on the full graph")
     counterexample_path = None
@@ -174,21 +162,52 @@ def run_check(args: argparse.Namespace) -> int:
         from .plots import plot_path
         plot_path(network, ts, first.path, args.plot, f"{network.name}: counterexample to {first.name}",
                   first.loop_start)
+    unwritten: list[str] = []
     if args.counterexample and failing:
         run = path_trace(network, plant, ts, options, first.path, __version__,
                          claim=claim_for(first.name, args.invariant, "check", first.loop_start))
-        write_atomic(args.counterexample, run.text)
-        counterexample_path = args.counterexample
+        try:
+            write_atomic(args.counterexample, run.text)
+            counterexample_path = args.counterexample
+        except OSError as err:      # the verdict is still printed; the missing file is reported after it
+            unwritten.append(f"cannot write the counterexample {args.counterexample}: {err.strerror or err} "
+                             "(fix: check the path and its permissions)")
     _print.plot = args.plot if (args.plot and first is not None) else None
     if args.json:
         info = _json(report, ts, options, counterexample_path)
         info["plot"] = _print.plot
+        if unwritten:
+            info["errors"] = unwritten
         print(json.dumps(info, indent=2))
     else:
         _print(report, ts, network, options, counterexample_path)
+    if unwritten:
+        print(f"gaitnet check: {printable(unwritten[0])}", file=sys.stderr)
+        return BAD_INPUT
     if report.any_fails or (args.strict and report.vacuous):
         return FAILS
-    return HOLDS if report.complete else INCONCLUSIVE
+    return HOLDS if report.complete else CUT_SHORT
+
+
+def _search(args: argparse.Namespace, network, ts, properties, limits: Limits, symmetry) -> CheckReport:
+    """The untimed search the options ask for (the option rules are checked before)."""
+    if args.backend == "spin":
+        if args.search != "bfs" or args.core != "auto" or args.max_states is not None:
+            raise SemanticsError("--backend spin runs SPIN's own search", entry="--backend",
+                                 fix="leave out --search, --core and --max-states (use --spin-bitstate for "
+                                     "models too large to store)")
+        from verify.spin_backend import SpinOptions, check_spin
+        return check_spin(ts, properties, limits, SpinOptions(bitstate=args.spin_bitstate, cores=args.spin_cores))
+    elif args.search == "dfs":
+        from verify.dfs import check_dfs
+        return check_dfs(ts, properties, limits, Progress(None if not args.json else False), symmetry,
+                           args.depth, args.shorten)
+    else:
+        if args.shorten:
+            raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
+                                 fix="add --search dfs (breadth-first counterexamples are already shortest)")
+        return check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
+                       set(step_commands(ts, network)), core=args.core, por=args.por)
 
 
 def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str | None) -> dict:

@@ -10,15 +10,17 @@ user's input can cause) becomes one line naming the file, the entry and the fix.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from typing import Callable, Sequence
 
 from network import NetworkError, printable
-from verify.budget import LimitReached
+from verify.budget import INTERRUPTED, CtrlCMarks, LimitReached, ctrl_c_pending
+from verify.processes import kill_all
 
 from . import __version__
 from .arguments import OneLineParser
-from .exitcodes import BAD_INPUT, CUT_SHORT, INTERNAL, INTERRUPTED
+from .exitcodes import BAD_INPUT, CUT_SHORT, INTERNAL
 from .loading import add_network_arguments
 from .network_commands import run_export, run_render, run_validate
 from .check_command import add_check_arguments, run_check
@@ -187,59 +189,93 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if not getattr(args, "run", None):
-        parser.print_help(sys.stderr)
-        return BAD_INPUT
-    from verify.budget import record_ctrl_c
-    record_ctrl_c()
-    try:
-        return args.run(args)
-    except BaseException as err:        # every way out is one line and a documented status
-        return _failure(args, err)
+def main(argv: Sequence[str] | None = None, early_mark: list[bool] | None = None) -> int:
+    """Parse, run, and answer on every exit: one line on stderr (one JSON document on stdout with
+    ``--json``) and a documented status. Every child process is gone when this returns."""
+    with CtrlCMarks(pressed_already=bool(early_mark and early_mark[0])):
+        try:
+            parser = build_parser()
+            args = parser.parse_args(argv)
+        except KeyboardInterrupt:
+            _say("gaitnet: interrupted")
+            return CUT_SHORT
+        try:
+            if not getattr(args, "run", None):
+                parser.print_help(sys.stderr)
+                return BAD_INPUT
+            if ctrl_c_pending():
+                raise LimitReached(INTERRUPTED)
+            return args.run(args)
+        except BaseException as err:        # every way out is one line and a documented status
+            return _failure(args, err)
+        finally:
+            kill_all()
 
 
 def _failure(args: argparse.Namespace, err: BaseException) -> int:
-    """One line on stderr and the exit status for an exception that ended a command.
+    """One line on stderr (and with ``--json`` one JSON document on stdout) and the exit status
+    for an exception that ended a command.
 
-    Bad input (a ``NetworkError``) is 2, running out of memory 3 (the work was cut short),
-    Ctrl-C 130 where the command could keep nothing, and anything else is a defect of
-    gaitnet's own: 4, never 1, which would read as "a property fails".
+    Bad input (a ``NetworkError``) is 2, a limit, Ctrl-C or running out of memory 3 (the
+    work was cut short), and anything else is a defect of gaitnet's own: 4, never 1, which
+    would read as "a property fails".
     """
-    command = f"gaitnet {args.command}"
     if isinstance(err, SystemExit):
         raise err
+    status, message, stopped = _classify(args, err)
+    _say(message)
+    if getattr(args, "json", False) and not isinstance(err, BrokenPipeError):
+        document = {"command": args.command, "complete": False, "exit": status, "error": printable(message),
+                    "stopped": stopped}
+        names = planned_properties(args)
+        if names:
+            document["properties"] = [{"name": n, "verdict": "undecided", "holds": None} for n in names]
+            document["states"] = 0
+        try:
+            print(json.dumps(document, indent=2))
+        except OSError:
+            pass
+    return status
+
+
+def _classify(args: argparse.Namespace, err: BaseException) -> tuple[int, str, str | None]:
+    """(exit status, the one line, the phase or limit that stopped the work) for ``err``."""
+    command = f"gaitnet {args.command}"
     if isinstance(err, BrokenPipeError):
         _silence_stdout()            # the reader (head, less) has gone: nothing more to say to it
-        return CUT_SHORT
+        return CUT_SHORT, f"{command}: the output was closed", "output closed"
+    if isinstance(err, LimitReached):
+        return CUT_SHORT, f"{command}: {err.reason} before any verdict could be reported (fix: raise the limit)", \
+            err.reason
+    if isinstance(err, KeyboardInterrupt):
+        return CUT_SHORT, f"{command}: interrupted", INTERRUPTED
     if isinstance(err, NetworkError):
         if getattr(args, "file", None):
             err.with_source(args.file)
-        _say(f"{command}: {err}")
-        return BAD_INPUT
+        return BAD_INPUT, f"{command}: {err}", None
     if isinstance(err, OSError):
         target = getattr(err, "filename", None) or ""
-        _say(f"{command}: cannot write or read {target}: {err.strerror or err} "
-             "(fix: check the path and its permissions)")
-        return BAD_INPUT
+        return BAD_INPUT, (f"{command}: cannot write or read {target}: {err.strerror or err} "
+                           "(fix: check the path and its permissions)"), None
     if isinstance(err, MemoryError):
-        _say(f"{command}: ran out of memory before the work was done (fix: a smaller fault budget or "
-             "horizon, or --max-memory MB to stop in time with a partial result)")
-        return CUT_SHORT
+        return CUT_SHORT, (f"{command}: ran out of memory before the work was done (fix: a smaller fault budget "
+                           "or horizon, or --max-memory MB to stop in time with a partial result)"), "memory"
     if isinstance(err, RecursionError):
-        _say(f"{command}: the input nests too deeply to process (fix: simplify the file or expression)")
-        return BAD_INPUT
-    if isinstance(err, LimitReached):
-        _say(f"{command}: {err.reason} before any verdict could be reported (fix: raise the limit)")
-        return CUT_SHORT
-    if isinstance(err, KeyboardInterrupt):
-        _say(f"{command}: interrupted")
-        return INTERRUPTED
-    _say(f"{command}: internal error: {type(err).__name__}: {err} (fix: this is a defect in gaitnet "
-         f"{__version__}; please report it with the command line and the input file)")
-    return INTERNAL
+        return BAD_INPUT, f"{command}: the input nests too deeply to process (fix: simplify the file or expression)", \
+            None
+    return INTERNAL, (f"{command}: internal error: {type(err).__name__}: {err} (fix: this is a defect in gaitnet "
+                      f"{__version__}; please report it with the command line and the input file)"), None
+
+
+def planned_properties(args: argparse.Namespace) -> list[str]:
+    """The properties a ``check`` was asked for, as names (for the JSON of a check stopped early)."""
+    if args.command != "check" or getattr(args, "list_names", False):
+        return []
+    from verify.properties import DEFAULT
+    names = list(getattr(args, "property", []) or [])
+    if getattr(args, "all", False) or (not names and not getattr(args, "invariant", [])):
+        names = [n for n in DEFAULT if n not in names] + names
+    return list(dict.fromkeys(names)) + list(getattr(args, "invariant", []) or [])
 
 
 def _say(line: str) -> None:

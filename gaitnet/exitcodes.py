@@ -5,4 +5,4 @@ FAILS = 1          # a property fails (a counterexample was found)
 BAD_INPUT = 2      # bad input or usage: the message says which entry and how to fix it
 CUT_SHORT = 3      # a limit or Ctrl-C ended the work before every verdict was reached; what ran is kept
 INTERNAL = 4       # a defect in gaitnet itself: the message asks for a report with the file
-INTERRUPTED = 130  # Ctrl-C where nothing could be kept (the shell's 128 + SIGINT)
+

@@ -13,20 +13,25 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Sequence
 
-from network import Network, printable
+from network import Network, printable, write_atomic
 from semantics.system import TransitionSystem
 
 
 def save_figure(fig, out: str | Path) -> Path:
-    """Write a matplotlib figure atomically (a temporary file, then a rename) and close it."""
+    """Write a matplotlib figure atomically and close it.
+
+    The image is drawn in memory and written through ``write_atomic`` (a temporary file
+    created with a unique name and O_EXCL in the target folder, then renamed), so a file or
+    symbolic link planted under a predictable name is never written through, and two
+    commands writing into one folder cannot collide."""
+    import io
     import matplotlib.pyplot as plt
     fig.tight_layout()
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
-    fig.savefig(tmp, dpi=110)
+    image = io.BytesIO()
+    fig.savefig(image, dpi=110, format=(out.suffix[1:].lower() or "png"))
     plt.close(fig)
-    tmp.replace(out)
+    write_atomic(out, image.getvalue())
     return out
 
 

@@ -16,6 +16,7 @@ from semantics.errors import ReplayMismatch, ScheduleError, SemanticsError
 from semantics.policy import POLICIES, make_policy
 from semantics.schedule import load_schedule, parse_fault
 from semantics.trace import read_trace_file, replay, run_traced
+from verify.budget import stop_check
 
 from . import __version__
 from .arguments import EVENTS, SEED, SIM_SECONDS, STEPS, STROKE_STEPS
@@ -74,7 +75,7 @@ def run_simulate(args: argparse.Namespace) -> int:
                      until=round(args.seconds * options.ticks_per_second), max_events=args.events,
                      max_steps=args.steps, tool_version=__version__, delays=Drawn(args.timing_seed),
                      on_event=(lambda e, s: samples.append((e.time, s))) if args.plot else None,
-                     interruptible=True)
+                     stop=stop_check())
     result, tps = run.result, options.ticks_per_second
     seconds = result.time / tps
     summary = {

@@ -17,6 +17,8 @@ from .catalog import BUILTIN_TYPES
 from .errors import SchemaError
 from .graph import Link, Network, Node, Robot
 from .kinds import LinkKind, NodeKind, SignalMode, choices
+from .names import IDENTIFIER_FIX, is_identifier
+from .safe_text import printable
 from .types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
 from .validate import validate
 
@@ -96,6 +98,15 @@ def _text(value: Any, entry: str, field: str, required: bool = True) -> str | No
     return value
 
 
+def _identifier(value: Any, entry: str, field: str) -> str:
+    """A name that reaches generated code: a plain identifier (``network.names``)."""
+    text = _text(value, entry, field)
+    if not is_identifier(text):
+        raise SchemaError(f"field '{field}' ({printable(text)[:40]!r}) is not a plain identifier", entry=entry,
+                          fix=IDENTIFIER_FIX)
+    return text
+
+
 def _number(value: Any, entry: str, field: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise SchemaError(f"'{field}' must be a finite number, found {_shape(value)}",
@@ -125,7 +136,7 @@ def _layer(value: Any, entry: str) -> str:
 def _parse_type(raw: Any, entry: str) -> NodeType:
     raw = _mapping(raw, entry, "a type declaration")
     _keys(raw, TYPE_KEYS, entry)
-    name = _text(raw.get("name"), entry, "name")
+    name = _identifier(raw.get("name"), entry, "name")
     entry = f"{entry} ({name})"
     if name in BUILTIN_TYPES:
         raise SchemaError(f"type '{name}' is built in and cannot be declared again", entry=entry,
@@ -144,7 +155,7 @@ def _parse_type(raw: Any, entry: str) -> NodeType:
         if not kinds or not all(k.is_signal for k in kinds):
             raise SchemaError("an output port carries exhibit and/or inhibit signals only",
                               entry=pentry, fix="set kinds to [exhibit], [inhibit] or both")
-        outputs.append(OutputPort(_text(port.get("name"), pentry, "name"), kinds,
+        outputs.append(OutputPort(_identifier(port.get("name"), pentry, "name"), kinds,
                                   _enum(port.get("mode", "level"), SignalMode, pentry, "signal mode"),
                                   str(port.get("doc", ""))))
     params = []
@@ -158,11 +169,11 @@ def _parse_type(raw: Any, entry: str) -> NodeType:
         if not lo <= default <= hi:
             raise SchemaError(f"default {default:g} lies outside [{lo:g}, {hi:g}]", entry=pentry,
                               fix="move the default inside the range or widen the range")
-        params.append(Parameter(_text(prm.get("name"), pentry, "name"), default,
+        params.append(Parameter(_identifier(prm.get("name"), pentry, "name"), default,
                                 str(prm.get("unit", "")), lo, hi, str(prm.get("doc", ""))))
     accepts = tuple(_enum(k, LinkKind, entry, "link kind")
                     for k in _list(raw.get("accepts", ["exhibit", "inhibit"]), f"{entry}.accepts"))
-    names = lambda key: tuple(_text(v, f"{entry}.{key}", key)
+    names = lambda key: tuple(_identifier(v, f"{entry}.{key}", key)
                               for v in _list(raw.get(key, []), f"{entry}.{key}"))
     per_leg = raw.get("per_leg", False)
     if not isinstance(per_leg, bool):
@@ -255,7 +266,7 @@ def network_from_document(doc: Any) -> Network:
     seen_legs: dict[int, str] = {}
     for frame, legs in _mapping(robot_doc.get("frames", {}) or {}, "robot.frames", "frames").items():
         entry = f"robot.frames.{frame}"
-        _text(frame, entry, "frame name")
+        _identifier(frame, entry, "frame name")
         leg_list = []
         for leg in _list(legs, entry):
             if isinstance(leg, bool) or not isinstance(leg, int) or leg < 0 or leg > 10_000:

@@ -12,23 +12,20 @@ carries.
 
 from __future__ import annotations
 
-import re
 
 from .errors import ValidationError
 from .graph import Link, Network, Node
 from .kinds import LinkKind, NodeKind
+from .names import NODE_NAME_FIX, is_node_name
 
-NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*(\[[0-9]+\])?$")
 SIGNAL_SOURCES = (NodeKind.BEHAVIOR, NodeKind.SUPERVISOR)
 
 
 def _node_problems(network: Network, node: Node) -> list[ValidationError]:
     entry = f"{node.kind.value} {node.name}"
     found = []
-    if not NAME.match(node.name):
-        found.append(ValidationError(
-            "the name is not a plain identifier", entry=entry,
-            fix="use letters, digits, '_' or '-', optionally ending in an index like [3]"))
+    if not is_node_name(node.name):
+        found.append(ValidationError("the name is not a plain identifier", entry=entry, fix=NODE_NAME_FIX))
     node_type = network.types.get(node.type)
     if node_type is None:
         known = sorted(t.name for t in network.types.values() if t.kind == node.kind)

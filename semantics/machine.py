@@ -20,6 +20,9 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
+from network import printable
+from network.names import IDENT_MAX, IDENTIFIER_FIX, is_identifier, is_label
+
 from .errors import MachineError
 
 TABLE_KEYS = ("locations", "outputs", "actions", "transitions", "initially_engaged", "doc")
@@ -98,6 +101,27 @@ def _names(value: Any, entry: str) -> tuple[str, ...]:
     if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
         raise MachineError("expected a location name or a list of them", entry=entry,
                            fix="write in: moving or in: [ready, moving]")
+    for v in value:
+        _identifier(v, entry, "name")
+    return tuple(value)
+
+
+def _identifier(value: Any, entry: str, what: str) -> str:
+    """``value`` if it is a plain identifier (``network.names``): it reaches generated code."""
+    if not is_identifier(value):
+        raise MachineError(f"the {what} {printable(str(value))[:40]!r} is not a plain identifier", entry=entry,
+                           fix=IDENTIFIER_FIX)
+    return value
+
+
+def _emits(value: Any, entry: str) -> tuple[str, ...]:
+    if value is None:
+        return ()
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+        raise MachineError("expected a signal name or a list of them", entry=entry,
+                           fix="write emit: go or emit: [go, go@front]")
     return tuple(value)
 
 
@@ -150,6 +174,7 @@ def parse_machine(raw: Any, entry: str = "machine") -> Machine:
         signal = item.get("signal")
         if not isinstance(signal, str) or not signal:
             raise MachineError("missing 'signal'", entry=where, fix="name one of the type's output signals")
+        _identifier(signal, where, "signal")
         locs = _names(item.get("in"), where)
         check_locations(locs, where)
         outputs.append(Output(signal, locs, _when(item.get("when"), where)))
@@ -161,6 +186,7 @@ def parse_machine(raw: Any, entry: str = "machine") -> Machine:
             if not isinstance(item.get(key), str) or not item.get(key):
                 raise MachineError(f"missing '{key}'", entry=where,
                                    fix="write e.g. {actuator: leg_servo, command: up}")
+            _identifier(item[key], where, key)
         locs = _names(item.get("in"), where)
         check_locations(locs, where)
         actions.append(Action(item["actuator"], item["command"], locs, _when(item.get("when"), where)))
@@ -174,8 +200,11 @@ def parse_machine(raw: Any, entry: str = "machine") -> Machine:
                                fix="write e.g. {from: idle, to: moving}")
         check_locations((source, target), where)
         emits = []
-        for name in _names(item.get("emit"), where):
+        for name in _emits(item.get("emit"), where):
             signal, _, frame = name.partition("@")
+            _identifier(signal, where, "emitted signal")
+            if frame:
+                _identifier(frame, where, "frame")
             emits.append(Emit(signal, frame or None))
         delay = item.get("delay", 0.0)
         if isinstance(delay, str) and _is_number(delay):
@@ -188,6 +217,11 @@ def parse_machine(raw: Any, entry: str = "machine") -> Machine:
         consume = item.get("consume", False)
         if not isinstance(consume, bool):
             raise MachineError("'consume' must be true or false", entry=where, fix="write consume: true")
+        label = item.get("label", "")
+        if label not in ("", None) and not is_label(label):
+            raise MachineError(f"the label {printable(str(label))[:40]!r} is not words of identifier characters",
+                               entry=where, fix=f"write words of ASCII letters, digits and '_' separated by "
+                                                f"single spaces, at most {IDENT_MAX} characters")
         transitions.append(Transition(source, target, _when(item.get("when"), where), tuple(emits),
                                       consume, float(delay) if not isinstance(delay, str) else delay,
                                       str(item.get("label", ""))))

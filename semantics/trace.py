@@ -31,9 +31,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import signal
-import threading
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, TextIO
@@ -131,12 +128,12 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
                tool_version: str = "0", system: TransitionSystem | None = None,
                on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None,
                extra_delays: dict[str, int] | None = None, claim: dict | None = None,
-               delays: DelaySource | None = None, interruptible: bool = False) -> Run:
+               delays: DelaySource | None = None, stop: Callable[[], bool] | None = None) -> Run:
     """Compile (unless given ``system``), run the engine and record the run as trace lines.
 
     ``extra_delays`` maps command names to ticks added to their delay (the fuzzer's signal
     delays); ``on_event`` returning True stops the run there (a monitor's violation). With
-    ``interruptible``, Ctrl-C ends the run between two events and the trace records what ran
+    ``stop`` (polled between events; the command line passes Ctrl-C's mark), the run ends between two events and the trace records what ran
     (``Run.interrupted``), as a run with that many events.
     """
     schedule = sorted(schedule)
@@ -153,15 +150,20 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
         head["timing"] = delays.describe()
     lines = [dumps_line(head)]
 
+    engine: Engine | None = None
+
     def record(event: Event, state: tuple[int, ...]) -> bool | None:
         lines.append(dumps_line(event_line(system, event)))
+        if stop is not None and len(lines) & 63 == 0 and stop():
+            engine.interrupted = True       # the run ends before the next event: the trace stays whole
         return on_event(event, state) if on_event is not None else None
 
     by_index = {system.command_index[n]: t for n, t in extra.items() if n in system.command_index}
     engine = Engine(system, policy, schedule, record, step_commands(system, network),
                     (lambda ci: by_index.get(ci, 0)) if by_index else None, delays=delays)
-    with _clean_interrupt(engine, interruptible):
-        result = engine.run(until, max_events, max_steps)
+    if stop is not None and stop():
+        engine.interrupted = True
+    result = engine.run(until, max_events, max_steps)
     interrupted = result.reason == INTERRUPTED
     if interrupted:
         # what ran is a run with an event limit: say so in the header, so replay stops there too
@@ -174,27 +176,6 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
         "faults_pending": [f.as_dict() for f in result.faults_pending],
         "state_sha256": state_sha256(result.state)}))
     return Run(result, lines, system, interrupted=interrupted)
-
-
-@contextmanager
-def _clean_interrupt(engine: Engine, enabled: bool):
-    """Ctrl-C during a traced run stops the engine between two events (never inside one), so the
-    trace of what ran is whole and replays."""
-    if not enabled or threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.getsignal(signal.SIGINT)
-
-    def stop(signum, frame) -> None:
-        if engine.interrupted:            # a second Ctrl-C: the user means it
-            raise KeyboardInterrupt
-        engine.interrupted = True
-
-    signal.signal(signal.SIGINT, stop)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
 
 
 def read_trace(source: str | Path | TextIO) -> list[dict]:

@@ -1,51 +1,57 @@
-"""Limits that bound a whole command, not only its first phase.
+"""Limits that bound a whole command: deadlines the work polls, never an exception from elsewhere.
 
-A check runs in phases (the state search, the liveness graph, sup bounds,
-counterexample rebuilding), and each could outlive a ``--timeout`` or
-``--max-memory`` that only the first one polled. ``Watchdog`` watches the
-wall clock and the process's resident memory from a helper thread and, once a
-limit is passed, interrupts the main thread with ``LimitReached`` once; the
-phases after the interrupted one call ``poll()`` in their loops, which raises
-the same exception while the limit stays passed, until the command disarms the
-watchdog to print what it decided. (A repeated signal could land while the
-command leaves the guarded region; one signal and polling cannot.)
+A check runs in phases (compiling, the state search, the liveness graph, sup
+bounds, counterexample rebuilding), each of which could outlive a ``--timeout``
+or ``--max-memory`` that only the first one looked at. A ``Deadline`` is opened
+around the whole command; every long loop calls ``poll()`` (or reads
+``limit_passed()``), which raises ``LimitReached`` *in the loop that called it*
+once a deadline has passed, and the phase that owns the loop keeps its partial
+work. Child processes (the compiled cores, SPIN's ``pan``, the C compiler,
+TChecker) are given what is left as their own limit and are stopped by their
+process id when it runs out (``verify.processes``).
 
-The signal raises only inside an ``interruptible()`` region, which each phase
-opens *inside* its ``try ... except KeyboardInterrupt``: a signal that lands
-after a phase has left its region (say, the search stopped on its own limit
-check a moment before the watchdog fired) is dropped, and the limit is seen by
-the next ``poll()`` or the next region's entry instead of escaping as an
-exception nobody catches.
+Why polling and not a timer that interrupts: an exception raised into the main
+thread from a signal handler or a helper thread lands wherever the interpreter
+happens to be, including code that has just stopped on its own limit, a
+``finally`` block, or the test runner. A limit that decides "undecided" against
+"holds" must fire only where it is looked for.
 
-``LimitReached`` is a ``KeyboardInterrupt`` on purpose: every phase that keeps
-its partial work on Ctrl-C keeps it the same way on a limit, and says which
-one it was through ``interrupt_reason``.
+Ctrl-C is the one asynchronous event. ``install_ctrl_c`` makes the first press
+only set a mark, which the same polls read (so it stops the work at the next
+poll, as a limit does, and the command reports what it finished); a second
+press raises ``KeyboardInterrupt`` to let a user leave a phase that does not
+poll. ``LimitReached`` is an ordinary ``Exception``: should one ever escape, it
+fails one call, never a test runner or an interpreter.
 """
 
 from __future__ import annotations
 
 import os
 import resource
-from contextlib import contextmanager
-from typing import Iterator
 import signal
 import threading
 import time
+from typing import Callable
 
-POLL = 0.05            # seconds between the watchdog's looks at the clock and the memory
+MEMORY_EVERY = 0.05        # seconds between looks at the resident memory (reading it costs ~10 µs)
 
 
-class LimitReached(KeyboardInterrupt):
-    """A time or memory limit of the command was reached; ``reason`` says which."""
+class LimitReached(Exception):
+    """A time or memory limit of the command was reached, or Ctrl-C pressed; ``reason`` says which."""
 
     def __init__(self, reason: str) -> None:
         super().__init__(reason)
         self.reason = reason
 
 
+# What a phase catches to keep its partial work: a polled limit, or a second Ctrl-C.
+STOPPED = (LimitReached, KeyboardInterrupt)
+INTERRUPTED = "interrupted (Ctrl-C)"
+
+
 def interrupt_reason(err: BaseException) -> str:
     """How a cut-short phase describes why it stopped."""
-    return err.reason if isinstance(err, LimitReached) else "interrupted (Ctrl-C)"
+    return err.reason if isinstance(err, LimitReached) else INTERRUPTED
 
 
 def resident_mb() -> float:
@@ -58,19 +64,19 @@ def resident_mb() -> float:
         return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-class Watchdog:
-    """Interrupt the main thread when ``timeout`` seconds pass or memory exceeds ``max_memory_mb``.
+class Deadline:
+    """A command's time and memory limits, counted from when it is opened.
 
-    Use as a context manager around the work; ``disarm()`` before printing results.
-    A limit of None is not watched; with neither limit, no thread is started.
+    Use as a context manager around the work: while open, ``poll()`` and
+    ``limit_passed()`` anywhere in the process see it. Nested deadlines (a command's
+    and a library call's) all hold. A limit of None is not watched.
     """
 
     def __init__(self, timeout: float | None = None, max_memory_mb: float | None = None) -> None:
         self.timeout, self.max_memory_mb = timeout, max_memory_mb
         self.start = time.monotonic()
         self.reason: str | None = None
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
+        self._memory_at = 0.0
 
     def remaining(self) -> float | None:
         """Seconds left of the time limit (None: no time limit)."""
@@ -78,106 +84,93 @@ class Watchdog:
             return None
         return max(0.0, self.timeout - (time.monotonic() - self.start))
 
-    def __enter__(self) -> "Watchdog":
-        if (self.timeout is None and self.max_memory_mb is None) or \
-                threading.current_thread() is not threading.main_thread():
-            return self
-        if signal.getsignal(signal.SIGUSR1) is not _interrupt:
-            signal.signal(signal.SIGUSR1, _interrupt)   # installed once, for good: a late signal is harmless
+    def passed(self) -> str | None:
+        """Which limit has passed, in words, or None; once passed it stays passed."""
+        if self.reason is None:
+            now = time.monotonic()
+            if self.timeout is not None and now - self.start >= self.timeout:
+                self.reason = f"time limit ({self.timeout:g} s) reached"
+            elif self.max_memory_mb is not None and now - self._memory_at >= MEMORY_EVERY:
+                self._memory_at = now
+                if resident_mb() > self.max_memory_mb:
+                    self.reason = f"memory limit ({self.max_memory_mb:g} MB) reached"
+        return self.reason
+
+    def __enter__(self) -> "Deadline":
         _ACTIVE.append(self)
-        self._thread = threading.Thread(target=self._watch, name="gaitnet-watchdog", daemon=True)
-        self._thread.start()
         return self
 
     def __exit__(self, *exc) -> None:
-        self.disarm()
-
-    def disarm(self) -> None:
-        if self._thread is None:
-            return
-        self._stop.set()
-        self._thread.join()
-        self._thread = None
-        _ACTIVE.remove(self)
-
-    def _watch(self) -> None:
-        main = threading.main_thread().ident
-        while not self._stop.wait(POLL):
-            if self.timeout is not None and time.monotonic() - self.start > self.timeout:
-                self.reason = f"time limit ({self.timeout:g} s) reached"
-            elif self.max_memory_mb is not None and resident_mb() > self.max_memory_mb:
-                self.reason = f"memory limit ({self.max_memory_mb:g} MB) reached"
-            if self.reason is not None:
-                if not self._stop.is_set():
-                    signal.pthread_kill(main, signal.SIGUSR1)
-                return
+        if self in _ACTIVE:
+            _ACTIVE.remove(self)
 
 
-_ACTIVE: list[Watchdog] = []        # nested watchdogs (a command's and a library call's) all hold
+_ACTIVE: list[Deadline] = []
+
+
+def remaining() -> float | None:
+    """Seconds left before the nearest open deadline (None: no time limit is open)."""
+    left = [d.remaining() for d in _ACTIVE if d.timeout is not None]
+    return min(left) if left else None
 
 
 def limit_passed() -> str | None:
-    """The reason of the first armed watchdog whose limit has passed, or None."""
-    for dog in _ACTIVE:
-        if dog.reason is not None and not dog._stop.is_set():
-            return dog.reason
+    """Ctrl-C's mark or the reason of the first open deadline that has passed, or None."""
+    if _CTRL_C[0]:
+        return INTERRUPTED
+    for deadline in _ACTIVE:
+        reason = deadline.passed()
+        if reason is not None:
+            return reason
     return None
 
 
 def poll() -> None:
-    """Raise ``LimitReached`` if an armed watchdog's limit has passed (call it in long loops)."""
+    """Raise ``LimitReached`` here if Ctrl-C was pressed or a deadline has passed (call it in long loops)."""
     reason = limit_passed()
     if reason is not None:
         raise LimitReached(reason)
 
 
-_GUARDED = [0]          # how many interruptible() regions the main thread is inside
-
-
-@contextmanager
-def interruptible() -> Iterator[None]:
-    """A region the watchdog's signal may interrupt; open it inside the phase's ``try``.
-
-    Entering raises at once if a limit has already passed, so a phase that starts
-    after the one signal was spent (or dropped) stops too.
-    """
-    _GUARDED[0] += 1
-    try:
-        poll()
-        yield
-    finally:
-        _GUARDED[0] -= 1
-
-
-def _interrupt(signum, frame) -> None:
-    if _GUARDED[0] <= 0:
-        return                  # outside every region: the next poll() sees the limit
-    for dog in _ACTIVE:
-        if dog.reason is not None and not dog._stop.is_set():
-            raise LimitReached(dog.reason)
-
-
 _CTRL_C = [False]
 
 
-def record_ctrl_c() -> None:
-    """Make Ctrl-C leave a mark as well as raise (main thread; the command line installs it).
+def _mark(signum, frame) -> None:
+    if _CTRL_C[0]:
+        raise KeyboardInterrupt         # the second press: the user means it, even inside a phase that does not poll
+    _CTRL_C[0] = True
 
-    Python raises KeyboardInterrupt wherever the interpreter is when SIGINT arrives, and
-    inside a garbage-collector or weak-reference callback it prints the exception and drops
-    it. A long command that checks ``ctrl_c_pending()`` between its phases therefore stops
-    at the next phase at the latest, even when the exception itself was lost.
+
+class CtrlCMarks:
+    """While open, Ctrl-C sets a mark that every poll reads instead of raising wherever the
+    interpreter is; on close the previous handler is back and the mark is cleared.
+
+    Opened by the command line (main thread only). Library callers keep Python's own
+    KeyboardInterrupt, which every phase treats as it treats a limit.
     """
-    if threading.current_thread() is not threading.main_thread():
-        return
 
-    def handler(signum, frame) -> None:
-        _CTRL_C[0] = True
-        raise KeyboardInterrupt
+    def __init__(self, pressed_already: bool = False) -> None:
+        self.pressed_already = pressed_already
+        self._previous = None
 
-    signal.signal(signal.SIGINT, handler)
+    def __enter__(self) -> "CtrlCMarks":
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, _mark)
+        if self.pressed_already:
+            _CTRL_C[0] = True
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+        _CTRL_C[0] = False
 
 
 def ctrl_c_pending() -> bool:
-    """Has Ctrl-C been pressed since ``record_ctrl_c`` (whether or not its exception survived)?"""
+    """Has Ctrl-C been pressed since ``install_ctrl_c``?"""
     return _CTRL_C[0]
+
+
+def stop_check() -> Callable[[], bool]:
+    """A callable for layers below verify (the engine's run loop): True once the work should stop."""
+    return lambda: limit_passed() is not None

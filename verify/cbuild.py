@@ -13,14 +13,17 @@ from __future__ import annotations
 import hashlib
 import os
 import shutil
-import subprocess
+import signal
+import stat
 import tempfile
 from pathlib import Path
 from typing import Sequence
 
+from network import NetworkError, printable
 from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
 
-from .budget import interruptible
+from . import processes
+from .budget import LimitReached
 
 
 def compiler() -> str | None:
@@ -77,55 +80,132 @@ def c_cases(name: str, exprs: Sequence[Expr], default: int) -> str:
     return "\n".join(out)
 
 
+class ToolchainError(NetworkError):
+    """The C compiler (or another tool gaitnet builds with) failed or is missing: exit 2, with its message."""
+
+
+class CompileStopped(LimitReached):
+    """A limit or Ctrl-C passed while a core was being compiled: the phase reports it like any limit."""
+
+    def __init__(self, limit: str) -> None:
+        super().__init__(f"{limit} while compiling the model (the compile was stopped; a compiled core is "
+                         "cached once its compile finishes, and later runs then start searching at once)")
+        self.limit = limit
+
+
 def cache_root() -> Path:
-    return Path(os.environ.get("GAITNET_CACHE", Path.home() / ".cache" / "gaitnet"))
+    """Where compiled cores and pan binaries are kept: ``$GAITNET_CACHE`` if set and not empty,
+    else ~/.cache/gaitnet. Created private (0700); a folder owned by someone else, or writable by
+    others, is refused, since whatever it holds would be executed."""
+    given = os.environ.get("GAITNET_CACHE", "")
+    root = Path(given).expanduser() if given.strip() else Path.home() / ".cache" / "gaitnet"
+    root = root.absolute()
+    return root
+
+
+def private_dir(path: Path) -> Path:
+    """``path`` as a folder only this user can write, created 0700 if missing; refused otherwise."""
+    path.mkdir(mode=0o700, parents=True, exist_ok=True)
+    info = os.lstat(path)
+    if stat.S_ISLNK(info.st_mode) or not stat.S_ISDIR(info.st_mode):
+        raise ToolchainError(f"the cache folder {path} is not a plain folder", entry="GAITNET_CACHE",
+                             fix="remove it or point GAITNET_CACHE at a folder of your own")
+    if info.st_uid != os.getuid():
+        raise ToolchainError(f"the cache folder {path} belongs to another user", entry="GAITNET_CACHE",
+                             fix="point GAITNET_CACHE at a folder of your own")
+    if info.st_mode & 0o022:
+        os.chmod(path, info.st_mode & ~0o077)
+    return path
+
+
+def _digest_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def trusted(binary: Path) -> bool:
+    """May this cached binary be executed? Ours, a regular file, writable by nobody else, and its
+    content what was recorded when it was built (``NAME.sha256`` beside it)."""
+    try:
+        info = os.lstat(binary)
+        record = binary.with_name(binary.name + ".sha256")
+        rinfo = os.lstat(record)
+    except OSError:
+        return False
+    for i in (info, rinfo):
+        if not stat.S_ISREG(i.st_mode) or i.st_uid != os.getuid() or i.st_mode & 0o022:
+            return False
+    try:
+        return record.read_text().strip() == _digest_file(binary)
+    except OSError:
+        return False
+
+
+def install(built: Path, binary: Path) -> None:
+    """Move a freshly built binary into the cache with the record of its content (both atomically)."""
+    digest = _digest_file(built)
+    fd, tmp = tempfile.mkstemp(prefix=f".{binary.name}.", suffix=".sha256", dir=binary.parent)
+    with os.fdopen(fd, "w") as handle:
+        handle.write(digest + "\n")
+    os.chmod(built, 0o700)
+    os.replace(built, binary)           # atomic: a concurrent build of the same model is harmless
+    os.replace(tmp, binary.with_name(binary.name + ".sha256"))
+
+
+def compile_c(args: Sequence[str], what: str, cwd: str | os.PathLike | None = None) -> None:
+    """Run the compiler; a failure is a ``ToolchainError`` with its message, a limit ``CompileStopped``."""
+    try:
+        done = processes.run(list(args), cwd=cwd, stop_signal=signal.SIGKILL, grace=0.5)
+    except OSError as err:
+        raise ToolchainError(f"the C compiler {args[0]} could not be started: {err.strerror or err}",
+                             entry="CC", fix="install gcc (apt-get install gcc) or set $CC to a working compiler") \
+            from None
+    if done.stopped is not None:
+        raise CompileStopped(done.stopped)
+    if done.returncode != 0:
+        message = printable((done.stderr or done.stdout).strip()[-1500:]) or f"exit status {done.returncode}"
+        raise ToolchainError(f"{what} did not compile with {args[0]}: {message}", entry="CC",
+                             fix="check that $CC names a working C compiler (unset it to use cc)")
 
 
 def build(core: Path, source: str, kind: str) -> Path:
-    """Compile ``core`` with ``source`` as its model.h; cached under the cache root by both hashes."""
+    """Compile ``core`` with ``source`` as its model.h; cached under the cache root by both hashes.
+    A cached binary that fails ``trusted`` is built again."""
     text = core.read_text()
     digest = hashlib.sha256((text + "\0" + source).encode()).hexdigest()[:24]
-    root = cache_root() / kind
+    root = private_dir(private_dir(cache_root()) / kind)
     binary = root / f"core-{digest}"
-    if binary.exists():
+    if trusted(binary):
         return binary
-    root.mkdir(parents=True, exist_ok=True)
     cc = compiler()
     if cc is None:
-        raise RuntimeError("no C compiler: install gcc (apt-get install gcc) or set $CC")
+        raise ToolchainError("no C compiler", entry="CC", fix="install gcc (apt-get install gcc) or set $CC")
     with tempfile.TemporaryDirectory(dir=root) as work:
         Path(work, "model.h").write_text(source)
         Path(work, core.name).write_text(text)
         out = Path(work, "core")
-        done = subprocess.run([cc, "-O2", "-std=c99", "-o", str(out), str(Path(work, core.name))],
-                              capture_output=True, text=True)
-        if done.returncode != 0:
-            raise RuntimeError(f"the {kind} core did not compile ({cc}): {done.stderr[:2000]}")
-        os.replace(out, binary)          # atomic: a concurrent build of the same model is harmless
+        compile_c([cc, "-O2", "-std=c99", "-o", str(out), str(Path(work, core.name))], f"the {kind} core")
+        install(out, binary)
     return binary
 
 
-def run_core(args: Sequence[str], progress=None) -> tuple[str, str, int | None, BaseException | None]:
-    """Run a compiled core: (stdout, stderr, exit status, the interrupt that cut it or None).
+def run_core(args: Sequence[str], progress=None) -> tuple[str, str, int | None, str | None]:
+    """Run a compiled core: (stdout, stderr, exit status, the limit that stopped it or None).
 
     ``progress N DEPTH`` lines on stderr feed ``progress`` as they come. Ctrl-C or a
-    limit (the watchdog) sends the core SIGINT, and the core then prints what it has,
+    limit sends the core SIGINT (by its process id), and the core then prints what it has,
     so a cut-short search still reports its partial result.
     """
-    proc = subprocess.Popen(list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    cut: BaseException | None = None
-    seen: list[str] = []
-    try:
-        with interruptible():
-            for line in proc.stderr:
-                parts = line.split()
-                if progress is not None and len(parts) >= 3 and parts[0] == "progress":
-                    progress.update(int(parts[1]), int(parts[2]))
-                else:
-                    seen.append(line)
-            out, err = proc.communicate()
-    except KeyboardInterrupt as stop:
-        cut = stop
-        proc.send_signal(2)
-        out, err = proc.communicate()
-    return out, "".join(seen) + (err or ""), proc.returncode, cut
+    def on_line(line: str) -> bool:
+        parts = line.split()
+        if len(parts) >= 3 and parts[0] == "progress":
+            if progress is not None:
+                progress.update(int(parts[1]), int(parts[2]))
+            return True
+        return False
+
+    done = processes.run(list(args), on_stderr_line=on_line)
+    return done.stdout, done.stderr, done.returncode, done.stopped

@@ -14,7 +14,6 @@ a property then *holds so far* (``holds`` is None) unless it already failed.
 
 from __future__ import annotations
 
-import resource
 import sys
 import time
 from collections import deque
@@ -24,7 +23,7 @@ from typing import Sequence
 from semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
 from semantics.system import TransitionSystem
 
-from .budget import Watchdog, ctrl_c_pending, interrupt_reason, interruptible
+from .budget import STOPPED, Deadline, interrupt_reason, limit_passed, poll, resident_mb
 from .properties import Property
 
 
@@ -37,8 +36,9 @@ class Limits:
     def passed(self, states: int, start: float) -> str | None:
         """Which limit a search that began at ``start`` (perf_counter) and holds ``states`` has
         passed, in words, or None."""
-        if ctrl_c_pending():            # its KeyboardInterrupt was swallowed by a callback
-            return "interrupted (Ctrl-C)"
+        passed = limit_passed()         # Ctrl-C's mark, or an open deadline (the whole command's)
+        if passed is not None:
+            return passed
         if self.max_states is not None and states >= self.max_states:
             return f"state limit ({self.max_states:,}) reached"
         if self.timeout is not None and time.perf_counter() - start > self.timeout:
@@ -110,8 +110,15 @@ class CheckReport:
         return [r for r in self.results if r.verdict == "vacuous"]
 
 
+def stopped_report(properties: Sequence[Property], reason: str, core: str = "python") -> CheckReport:
+    """The report of a check that a limit or Ctrl-C stopped before its search reported anything
+    (say, while the compiled core was being compiled): every verdict undecided, with the reason."""
+    results = [PropertyResult(p.name, p.doc, None, note=f"undecided: {reason}", level=p.level) for p in properties]
+    return CheckReport(results, 0, 0, 0.0, 0, False, reason, [], core)
+
+
 def _rss_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    return resident_mb()
 
 
 class Progress:
@@ -171,16 +178,23 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
         raise ValueError("partial-order reduction runs in the Python core; use core='python' or 'auto'")
     limits = limits or Limits()
     progress = progress or Progress(False)
-    with Watchdog(limits.timeout, limits.max_memory_mb):
+    with Deadline(limits.timeout, limits.max_memory_mb):
         plan = _Plan(ts, properties, symmetry, por)
         plan.core = core
         start = time.perf_counter()
         outcome = None
+        if core == "compiled":
+            from .representable import require
+            require(ts, plan.native_exprs(), "compiled")
         if core != "compiled":
-            handoff = AUTO_HANDOFF if core == "auto" and native.available() and not por else None
+            handoff = AUTO_HANDOFF if core == "auto" and native.available() and not por and \
+                native.fits(ts, plan.native_exprs()) else None
             outcome = _search_python(plan, limits, progress, handoff)
         if outcome is None:
-            outcome = _search_native(plan, limits, progress, start)
+            try:
+                outcome = _search_native(plan, limits, progress, start)
+            except STOPPED as stop:     # stopped while the core was compiled: nothing searched in C yet
+                outcome = _Outcome(0, 0, time.perf_counter() - start, 0, False, interrupt_reason(stop), core="compiled")
         progress.close()
         return _verdicts(plan, outcome, limits, step_commands)
 
@@ -209,6 +223,13 @@ class _Plan:
             from .por import StubbornSets, visible_variables
             seen = [p.expr for p in properties] + [p.antecedent for p in properties]
             self.por = StubbornSets(ts, visible_variables(ts, seen, self.bump_vars if self.response else ()))
+
+    def native_exprs(self) -> list[Expr]:
+        """Every expression the compiled core would be given: invariants and watches."""
+        exprs = [self.properties[i].expr for i in self.invariants]
+        exprs += [self.properties[i].antecedent for i in self.antecedents]
+        bump = self.bump_watch()
+        return exprs + ([bump] if bump is not None else [])
 
     def bump_watch(self) -> Expr | None:
         """The first bump is watched only when a response property needs its run."""
@@ -260,7 +281,7 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
     initial = canon(ts.initial)
     parents: dict[tuple[int, ...], tuple[tuple[int, ...] | None, int | None, int]] = {initial: (None, None, 0)}
     frontier: deque[tuple[int, ...]] = deque([initial])
-    transitions, depth = 0, 0
+    transitions, depth, popped = 0, 0, 0
     complete, reason = True, "state space exhausted"
     successors = ts.successors
     wanted = plan.wanted
@@ -280,47 +301,53 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
 
     look(initial, 0)
     try:
-        with interruptible():
-            while frontier:
-                if plan.stop_all and len(failed) == wanted:
-                    complete, reason = False, "every property failed; search stopped"
+        poll()
+        while frontier:
+            if plan.stop_all and len(failed) == wanted:
+                complete, reason = False, "every property failed; search stopped"
+                break
+            state = frontier.popleft()
+            d = parents[state][2]
+            if d > depth:
+                depth = d
+            succ = successors(state)
+            if not succ:
+                for i in deadlock:
+                    failed.setdefault(i, state)
+            elif por is not None and len(succ) > 1:
+                chosen = por.ample(state, [c for c, _ in succ])
+                if chosen is not None:
+                    reduced = [(c, t) for c, t in succ if c in chosen]
+                    # the cycle proviso: every cycle has an edge to a state no deeper than its
+                    # source (breadth-first depths cannot rise all the way round); expand those fully
+                    if all(parents.get(canon(t), (None, None, d + 1))[2] > d for _, t in reduced):
+                        succ = reduced
+                        por.reduced += 1
+            transitions += len(succ)
+            for command, nxt in succ:
+                if symmetry is not None:
+                    nxt = canon(nxt)
+                if nxt not in parents:
+                    parents[nxt] = (state, command, d + 1)
+                    frontier.append(nxt)
+                    if invariants or watching:
+                        look(nxt, d + 1)
+            n = len(parents)
+            if n & 1023 == 0:
+                if handoff is not None and n >= handoff:
+                    return None
+                progress.update(n, depth)
+                passed = limits.passed(n, start)
+                if passed:
+                    complete, reason = False, passed
                     break
-                state = frontier.popleft()
-                d = parents[state][2]
-                if d > depth:
-                    depth = d
-                succ = successors(state)
-                if not succ:
-                    for i in deadlock:
-                        failed.setdefault(i, state)
-                elif por is not None and len(succ) > 1:
-                    chosen = por.ample(state, [c for c, _ in succ])
-                    if chosen is not None:
-                        reduced = [(c, t) for c, t in succ if c in chosen]
-                        # the cycle proviso: every cycle has an edge to a state no deeper than its
-                        # source (breadth-first depths cannot rise all the way round); expand those fully
-                        if all(parents.get(canon(t), (None, None, d + 1))[2] > d for _, t in reduced):
-                            succ = reduced
-                            por.reduced += 1
-                transitions += len(succ)
-                for command, nxt in succ:
-                    if symmetry is not None:
-                        nxt = canon(nxt)
-                    if nxt not in parents:
-                        parents[nxt] = (state, command, d + 1)
-                        frontier.append(nxt)
-                        if invariants or watching:
-                            look(nxt, d + 1)
-                n = len(parents)
-                if n & 1023 == 0:
-                    if handoff is not None and n >= handoff:
-                        return None
-                    progress.update(n, depth)
-                    passed = limits.passed(n, start)
-                    if passed:
-                        complete, reason = False, passed
-                        break
-    except KeyboardInterrupt as stop:
+            popped += 1
+            if popped & 255 == 0:       # time, memory and Ctrl-C even while no new state is stored
+                passed = limits.passed(0, start)
+                if passed:
+                    complete, reason = False, passed
+                    break
+    except STOPPED as stop:
         complete, reason = False, interrupt_reason(stop)
     progress.update(len(parents), depth, force=True)
 
@@ -381,9 +408,9 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
     for i, prop in enumerate(properties):
         if i in plan.liveness:
             try:
-                with interruptible():
-                    result = _liveness(ts, prop, step_commands or set(), limits, exhausted, plan.core)
-            except KeyboardInterrupt as stop:
+                poll()
+                result = _liveness(ts, prop, step_commands or set(), limits, exhausted, plan.core)
+            except STOPPED as stop:
                 complete, reason = False, f"{interrupt_reason(stop)} in the liveness phase"
                 result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")
         elif i in outcome.failed:
@@ -427,7 +454,7 @@ def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], lim
     from .liveness import check_walk_liveness
     if not exhausted:
         return PropertyResult(prop.name, prop.doc, None)
-    use_native = core == "compiled" or (core == "auto" and native.available())
+    use_native = native.fits(ts) and (core == "compiled" or (core == "auto" and native.available()))
     found = None
     if step_commands and use_native:
         if core == "auto":

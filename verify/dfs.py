@@ -22,7 +22,7 @@ from typing import Sequence
 from semantics.expr import guard_function
 from semantics.system import TransitionSystem
 
-from .budget import Watchdog, interrupt_reason, interruptible
+from .budget import STOPPED, Deadline, interrupt_reason, poll
 from .checker import CheckReport, Limits, Progress, PropertyResult, vacuity
 from .properties import Property
 
@@ -34,7 +34,7 @@ def check_dfs(ts: TransitionSystem, properties: Sequence[Property], limits: Limi
               shorten: bool = False) -> CheckReport:
     """Decide invariants and deadlock freedom by depth-first search (liveness: see ``check``)."""
     limits = limits or Limits()
-    with Watchdog(limits.timeout, limits.max_memory_mb):
+    with Deadline(limits.timeout, limits.max_memory_mb):
         return _dfs(ts, properties, limits, progress or Progress(False), symmetry, depth_bound, shorten)
 
 
@@ -91,41 +91,44 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
 
     look(ts.initial, 0)
     try:
-        with interruptible():
-            pending.append(expand(ts.initial))
-            count = 0
-            while pending:
-                if not shorten and wanted and len(found) == wanted:
-                    complete, reason = False, "every property failed; search stopped"
+        poll()
+        pending.append(expand(ts.initial))
+        count = steps = 0
+        while pending:
+            if not shorten and wanted and len(found) == wanted:
+                complete, reason = False, "every property failed; search stopped"
+                break
+            steps += 1
+            if steps & 1023 == 0:
+                poll()                  # Ctrl-C and the command's deadline, while backtracking too
+            if not pending[-1]:
+                pending.pop()
+                path.pop()
+                continue
+            depth = len(path)           # the depth of the successor about to be entered
+            if depth > bound:
+                cut = True
+                pending[-1] = []
+                continue
+            command, nxt = pending[-1].pop()
+            key = canon(nxt)
+            seen = visited.get(key)
+            if seen is not None and seen <= depth:
+                continue
+            visited[key] = depth
+            path.append((command, nxt))
+            if depth > deepest:
+                deepest = depth
+            look(nxt, depth)
+            pending.append(expand(nxt))
+            count += 1
+            if count & 1023 == 0:
+                progress.update(len(visited), depth)
+                passed = limits.passed(len(visited), start)
+                if passed:
+                    complete, reason = False, passed
                     break
-                if not pending[-1]:
-                    pending.pop()
-                    path.pop()
-                    continue
-                depth = len(path)           # the depth of the successor about to be entered
-                if depth > bound:
-                    cut = True
-                    pending[-1] = []
-                    continue
-                command, nxt = pending[-1].pop()
-                key = canon(nxt)
-                seen = visited.get(key)
-                if seen is not None and seen <= depth:
-                    continue
-                visited[key] = depth
-                path.append((command, nxt))
-                if depth > deepest:
-                    deepest = depth
-                look(nxt, depth)
-                pending.append(expand(nxt))
-                count += 1
-                if count & 1023 == 0:
-                    progress.update(len(visited), depth)
-                    passed = limits.passed(len(visited), start)
-                    if passed:
-                        complete, reason = False, passed
-                        break
-    except KeyboardInterrupt as stop:
+    except STOPPED as stop:
         complete, reason = False, interrupt_reason(stop)
     progress.update(len(visited), deepest, force=True)
     progress.close()

@@ -28,8 +28,8 @@ from typing import Sequence
 from semantics.expr import Expr
 from semantics.system import TransitionSystem
 
-from . import cbuild
-from .budget import interrupt_reason
+from . import cbuild, representable
+from .budget import LimitReached
 
 CORE = Path(__file__).with_name("native.c")
 WHY = {"exhausted": "state space exhausted", "failed": "every property failed; search stopped",
@@ -119,9 +119,16 @@ class NativeResult:
     watched: dict[int, tuple[int, list[int]]] = field(default_factory=dict)   # watch -> (depth, commands)
 
 
+def fits(ts: TransitionSystem, exprs: Sequence[Expr] = ()) -> bool:
+    """Can the compiled core represent this model (and these invariants and watches) exactly?"""
+    return len(ts.commands) < 0xFFFF and representable.fits(ts, list(exprs), "compiled")
+
+
 def build(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], symmetry=None,
           steps: Sequence[int] = ()) -> Path:
-    """The core's binary for this model (compiled once; cached by the hash of its source)."""
+    """The core's binary for this model (compiled once; cached by the hash of its source); a model
+    whose values the core's 32-bit arithmetic cannot hold is refused (``Unrepresentable``)."""
+    representable.require(ts, list(invariants) + list(watches), "compiled")
     return cbuild.build(CORE, model_source(ts, invariants, watches, symmetry, steps), "native")
 
 
@@ -152,7 +159,7 @@ def _records(out: str, status: int | None):
         yield parts
 
 
-def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> NativeResult:
+def _parse(out: str, status: int | None, limits, cut: str | None) -> NativeResult:
     result = None
     for parts in _records(out, status):
         if parts[0] == "stats":
@@ -163,7 +170,7 @@ def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> N
                           "time": f"time limit ({getattr(limits, 'timeout', 0) or 0:g} s) reached",
                           "memory": f"memory limit ({getattr(limits, 'max_memory_mb', 0)} MB) reached"}[why]
             if why == "interrupted" and cut is not None:
-                reason = interrupt_reason(cut)
+                reason = cut
             result = NativeResult(int(parts[1]), int(parts[2]), float(parts[3]), int(parts[4]),
                                   parts[5] == "1", reason or why, int(parts[7]), int(parts[8]))
         elif parts[0] == "found":
@@ -174,7 +181,7 @@ def _parse(out: str, status: int | None, limits, cut: BaseException | None) -> N
             result.watched[int(parts[1])] = (int(parts[2]), [int(x) for x in parts[4:]])
     if result is None:
         if cut is not None:
-            raise cut
+            raise LimitReached(cut)
         raise RuntimeError(f"the compiled core gave no result (exit {status})")
     return result
 
@@ -199,7 +206,7 @@ def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=Non
     args = [str(binary), str(max_states or 0), repr(float(timeout or 0)), str(int(memory or 0)), "0", "0", "0", "1"]
     out, _, status, cut = cbuild.run_core(args)
     if cut is not None:
-        raise cut               # the liveness phase reports the limit; a partial graph decides nothing
+        raise LimitReached(cut)  # the liveness phase reports the limit; a partial graph decides nothing
     result = NativeLiveness(None, 0)
     for parts in _records(out, status):
         if parts[0] == "live":

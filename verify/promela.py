@@ -15,12 +15,24 @@ Nothing here interprets the semantics: it prints the same IR the engine runs.
 
 from __future__ import annotations
 
+import re
 from typing import Sequence
 
 from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
 from semantics.system import TransitionSystem
 
 from .properties import Property
+from .representable import require
+
+
+_COMMENT_KEEP = re.compile(r"[^A-Za-z0-9_ .,:;=\[\](){}'<>+-]")
+
+
+def comment_text(text: object) -> str:
+    """Text for a Promela comment: only characters that cannot end the comment (no ``*`` or
+    ``/``), start a preprocessor line (no newline or ``#``), or quote. Names are identifiers
+    by construction already (``network.names``); this keeps any other text harmless too."""
+    return _COMMENT_KEEP.sub("_", str(text))
 
 
 def _ident(name: str) -> str:
@@ -70,6 +82,8 @@ SWITCHES = """c_decl {
 
 
 def to_promela(ts: TransitionSystem, properties: Sequence[Property] = (), switchable: bool = False) -> str:
+    """The model for SPIN; refused (``Unrepresentable``) if SPIN's 32-bit integers cannot hold it."""
+    require(ts, [p.expr for p in properties if p.expr is not None], "spin")
     names = []
     taken: set[str] = set()
     for v in ts.variables:
@@ -83,13 +97,13 @@ def to_promela(ts: TransitionSystem, properties: Sequence[Property] = (), switch
         "/* gaitnet: Promela export of a compiled transition system.",
         f"   network sha256 {ts.network_fingerprint}",
         f"   system sha256  {ts.fingerprint()}",
-        f"   options: {dict(ts.options)}",
+        f"   options: {comment_text(dict(ts.options))}",
         "   Check with: spin -a model.pml && cc -O2 -DNOREDUCE -o pan pan.c && ./pan -m100000 */",
         "",
     ]
     for name, v in zip(names, ts.variables):
         kind = "byte" if v.domain <= 256 else "int"
-        comment = f"  /* {v.name}" + (f": {', '.join(v.labels)}" if v.labels else "") + " */"
+        comment = f"  /* {comment_text(v.name)}" + (f": {comment_text(', '.join(v.labels))}" if v.labels else "") + " */"
         lines.append(f"{kind} {name} = {v.initial};{comment}")
     if widest:
         lines.append(f"int scratch[{widest}];")
@@ -98,7 +112,7 @@ def to_promela(ts: TransitionSystem, properties: Sequence[Property] = (), switch
     invariants = [p for p in properties if p.expr is not None]
     if invariants:
         for i, p in enumerate(invariants):
-            lines.append(f"#define INV{i} {expression(p.expr, names)}  /* {p.name} */")
+            lines.append(f"#define INV{i} {expression(p.expr, names)}  /* {comment_text(p.name)} */")
         check = " && ".join(f"INV{i}" for i in range(len(invariants)))
         lines.append(f"#define INVARIANTS ({check})")
         if switchable:
@@ -126,6 +140,6 @@ def to_promela(ts: TransitionSystem, properties: Sequence[Property] = (), switch
         elif invariants:
             body.append("assert(INVARIANTS)")
         statements = "; ".join(body) if body else "skip"
-        lines.append(f"  :: atomic {{ {guard} -> {statements} }}  /* {c.name} */")
+        lines.append(f"  :: atomic {{ {guard} -> {statements} }}  /* {comment_text(c.name)} */")
     lines += ["  od", "}", ""]
     return "\n".join(lines)

@@ -34,18 +34,20 @@ import os
 import re
 import shutil
 import signal
-import subprocess
 import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
-from semantics.expr import guard_function
+from semantics.expr import guard_function, not_
 from semantics.system import TransitionSystem
 
-from .budget import interrupt_reason, interruptible
-from .cbuild import cache_root, compiler
+from network import printable
+
+from . import processes, representable
+from .budget import STOPPED, LimitReached, interrupt_reason, poll
+from .cbuild import CompileStopped, ToolchainError, cache_root, compile_c, compiler, install, private_dir, trusted
 from .checker import CheckReport, Limits, PropertyResult, vacuity
 from .promela import to_promela
 from .properties import Property
@@ -101,38 +103,31 @@ def _tools() -> tuple[str, str]:
 
 
 def _spin_version(spin: str) -> str:
-    return subprocess.run([spin, "-V"], capture_output=True, text=True).stdout.strip()
+    return processes.run([spin, "-V"], timeout=30, watch_limits=False).stdout.strip()
 
 
 def compile_pan(model: str, flags: Sequence[str], timeout: float | None = None) -> Path:
-    """pan for ``model`` built with ``flags``; cached under the cache root by the hash of all three.
-    A build that would outlast ``timeout`` seconds is stopped (``_Cut``)."""
+    """pan for ``model`` built with ``flags``; cached under the cache root by the hash of all three
+    (a cached pan runs only if ``cbuild.trusted``). A limit passing during the build stops it
+    (``CompileStopped``); SPIN refusing the model or the compiler failing is a ``ToolchainError``."""
     spin, cc = _tools()
     key = hashlib.sha256("\0".join([model, " ".join(flags), _spin_version(spin)]).encode()).hexdigest()[:24]
-    root = cache_root() / "spin"
+    root = private_dir(private_dir(cache_root()) / "spin")
     binary = root / f"pan-{key}"
-    if binary.exists():
+    if trusted(binary):
         return binary
-    root.mkdir(parents=True, exist_ok=True)
-    start = time.perf_counter()
-
-    def left() -> float | None:
-        return None if timeout is None else max(0.01, timeout - (time.perf_counter() - start))
-
     with tempfile.TemporaryDirectory(dir=root) as work:
         Path(work, "model.pml").write_text(model)
-        try:
-            done = subprocess.run([spin, "-a", "model.pml"], cwd=work, capture_output=True, text=True,
-                                  timeout=left())
-            if done.returncode != 0:
-                raise RuntimeError(f"spin -a refused the export: {done.stdout[-1500:]}{done.stderr[-500:]}")
-            done = subprocess.run([cc, *flags, "-o", "pan", "pan.c"], cwd=work, capture_output=True, text=True,
-                                  timeout=left())
-        except subprocess.TimeoutExpired:
-            raise _Cut(f"time limit ({timeout:g} s) reached while building SPIN's verifier", "") from None
+        done = processes.run([spin, "-a", "model.pml"], cwd=work, timeout=timeout, merge_stderr=True,
+                             stop_signal=signal.SIGKILL, grace=0.5)
+        if done.stopped is not None:
+            raise CompileStopped(done.stopped)
         if done.returncode != 0:
-            raise RuntimeError(f"pan did not compile: {done.stderr[-1500:]}")
-        os.replace(Path(work, "pan"), binary)
+            raise ToolchainError(f"spin -a refused the export: {printable(done.stdout.strip()[-1500:])}",
+                                 entry="--backend spin",
+                                 fix="check the network with gaitnet validate, or use --backend gaitnet")
+        compile_c([cc, *flags, "-o", "pan", "pan.c"], "SPIN's verifier (pan.c)", cwd=work)
+        install(Path(work, "pan"), binary)
     return binary
 
 
@@ -158,7 +153,9 @@ def _trail_commands(spin: str, work: Path, lines: dict[int, int]) -> list[int]:
     statement of a line is printed, that line's command fires once more (the switchable
     assertions inside the option print further statements, and steps, of their own).
     """
-    done = subprocess.run([spin, "-t", "-p", "model.pml"], cwd=work, capture_output=True, text=True)
+    done = processes.run([spin, "-t", "-p", "model.pml"], cwd=work)
+    if done.stopped is not None:
+        raise LimitReached(done.stopped)
     steps: list[tuple[int, int]] = []
     for text in done.stdout.splitlines():
         m = STEP.match(text)
@@ -196,33 +193,44 @@ def run_pan(model: str, ts: TransitionSystem, options: SpinOptions, deadlock: bo
         (work / "model.pml").write_text(model)
         start = time.perf_counter()
         env = dict(os.environ, GAITNET_OFF=",".join(str(k) for k in off))
-        proc = subprocess.Popen(args, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                env=env)
-        try:
-            out, _ = proc.communicate(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.send_signal(signal.SIGINT)      # pan prints its statistics on SIGINT
-            out, _ = proc.communicate()
-            raise _Cut(f"time limit ({timeout:g} s) reached", out)
-        except KeyboardInterrupt as stop:
-            proc.send_signal(signal.SIGINT)
-            out, _ = proc.communicate()
-            raise _Cut(interrupt_reason(stop), out)
+        done = processes.run(args, cwd=work, env=env, timeout=timeout, merge_stderr=True)
+        out = done.stdout
         seconds = time.perf_counter() - start
+        if done.stopped is not None:        # pan prints its statistics on SIGINT; a cut search decides nothing
+            raise _Cut(done.stopped, out)
+        incomplete = _incomplete(out, max_memory_mb)
         stored = re.search(r"(\d+) states, stored", out)
-        if stored is None:
-            if "pan: out of memory" in out or "memory limit" in out.lower():
-                raise _Cut(f"memory limit ({max_memory_mb} MB) reached" if max_memory_mb else "pan ran out of memory",
-                           out)
-            raise RuntimeError(f"pan gave no statistics: {out[-1500:]}")
+        errors = re.search(r"errors: (\d+)", out)
+        if stored is None or errors is None:
+            if incomplete is not None:
+                raise _Cut(incomplete, out)
+            raise RuntimeError(f"pan gave no statistics (exit {done.returncode}): {printable(out[-1500:])}")
+        errors = int(errors.group(1))
+        if not errors and incomplete is not None:
+            raise _Cut(incomplete, out)
         transitions = re.search(r"(\d+) transitions", out)
         depth = re.search(r"depth reached (\d+)", out)
-        errors = int(re.search(r"errors: (\d+)", out).group(1))
         factor = re.search(r"hash factor: ([\d.e+]+)", out)
         trail = _trail_commands(spin, work, _option_lines(model, ts)) if errors else None
     return PanRun(int(stored.group(1)), int(transitions.group(1)) if transitions else 0,
                   int(depth.group(1)) if depth else 0, errors > 0, "max search depth too small" in out,
                   float(factor.group(1)) if factor else None, seconds, trail, out)
+
+
+def _incomplete(out: str, max_memory_mb: int | None) -> str | None:
+    """Why pan's own report says its search did not cover the state space, or None.
+
+    pan stops at its memory bound (-DMEMLIM) or when malloc fails and still prints
+    statistics, with "Search not completed"; that must never read as a verdict. (A search
+    stopped at its first error also says "Search not completed": the caller decides that
+    case by the error, which is re-executed.) The depth bound is reported separately.
+    """
+    if "reached -DMEMLIM bound" in out or "out of memory" in out:
+        return f"memory limit ({max_memory_mb} MB) reached in SPIN's search" if max_memory_mb else \
+            "SPIN's verifier ran out of memory"
+    if "Search not completed" in out and "max search depth too small" not in out:
+        return "SPIN's verifier did not complete its search (pan: Search not completed)"
+    return None
 
 
 class _Cut(Exception):
@@ -239,9 +247,17 @@ def coverage_estimate(hash_factor: float, k: int = BITS_PER_STATE) -> float:
 
 def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
                options: SpinOptions | None = None) -> CheckReport:
-    """Decide invariants and no-deadlock with SPIN; see the module docstring."""
+    """Decide invariants and no-deadlock with SPIN; see the module docstring.
+
+    Vacuity is decided as the built-in search decides it: each property's antecedent is
+    watched, here as one more switchable assertion ``!antecedent`` whose violation means the
+    antecedent is reached (its run is re-executed like any other). An antecedent never
+    reached by an exhaustive search makes its property vacuous, never "holds".
+    """
     limits, options = limits or Limits(), options or SpinOptions()
     _tools()
+    representable.require(ts, [p.expr for p in properties if p.expr is not None]
+                          + [p.antecedent for p in properties if p.antecedent is not None], "spin")
     start = time.perf_counter()
     results: dict[int, PropertyResult] = {}
     open_: list[int] = []
@@ -256,58 +272,66 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
         if p.expr is not None and not guard_function(p.expr, p.name)(ts.initial):
             results[i] = PropertyResult(p.name, p.doc, False, [(None, ts.initial)])
             open_.remove(i)
+    # antecedents to watch: a watch is a pseudo-property whose "violation" is the antecedent reached
+    reached: set[int] = set()
+    watched: dict[int, Property] = {}
+    for i, p in enumerate(properties):
+        if p.antecedent is not None and p.constant_reason() is None and i not in results:
+            if guard_function(p.antecedent, p.name)(ts.initial):
+                reached.add(i)
+            else:
+                watched[i] = Property(f"watch{i}", "", not_(p.antecedent))
     stored = transitions = depth = 0
     complete, reason = True, "state space exhausted (SPIN)"
-    asserted = [i for i in open_ if properties[i].expr is not None]
-    number = {i: k for k, i in enumerate(asserted)}          # invariant -> its INVk in the export
-    model = to_promela(ts, [properties[i] for i in asserted], switchable=True)
+    asserted = [("p", i) for i in open_ if properties[i].expr is not None] + [("w", i) for i in watched]
+    number = {key: k for k, key in enumerate(asserted)}        # what INVk of the export stands for
+    model = to_promela(ts, [properties[i] if kind == "p" else watched[i] for kind, i in asserted], switchable=True)
+    watching = set(watched)
     partial_note = ""
     runs = 0
     try:
-        with interruptible():
-            while open_:
-                remaining = None if limits.timeout is None else limits.timeout - (time.perf_counter() - start)
-                if remaining is not None and remaining <= 0:
-                    complete, reason = False, f"time limit ({limits.timeout:g} s) reached"
-                    break
-                deadlock = any(properties[i].kind == "deadlock" for i in open_)
-                off = [k for i, k in number.items() if i not in open_]
-                run = run_pan(model, ts, options, deadlock, remaining, limits.max_memory_mb, off)
-                runs += 1
-                # pan counts each switchable assertion as a step of its own: one command is 1 + K steps
-                stored, transitions = max(stored, run.stored), max(transitions, run.transitions)
-                depth = max(depth, run.depth // (1 + len(asserted)))
-                if not run.error:
-                    if run.depth_cut:
-                        complete, reason = False, f"pan's depth bound (-m{options.depth}) cut the search"
-                    elif options.bitstate is not None:
-                        complete = False
-                        cover = coverage_estimate(run.hash_factor) if run.hash_factor else None
-                        reason = (f"bitstate search (partial): SPIN's hash factor {run.hash_factor:g}"
-                                  + (f", estimated coverage {100 * cover:.4f} %" if cover is not None else ""))
-                        partial_note = "not violated in a partial (bitstate) search"
-                    break
-                path = rerun(ts, run.trail)
-                last = path[-1][1]
-                shown = []
-                for i in open_:
-                    p = properties[i]
-                    if (p.expr is not None and not guard_function(p.expr, p.name)(last)) or \
-                            (p.kind == "deadlock" and not ts.successors(last)):
-                        shown.append(i)
-                if not shown:
-                    raise RuntimeError("SPIN reported an error whose run violates none of the properties; "
-                                       "please report it")
-                for i in shown:
-                    results[i] = PropertyResult(properties[i].name, properties[i].doc, False, path,
-                                                note="found by SPIN (depth-first): not necessarily the shortest")
-                    open_.remove(i)
+        poll()
+        while open_ or watching:
+            remaining = None if limits.timeout is None else limits.timeout - (time.perf_counter() - start)
+            if remaining is not None and remaining <= 0:
+                complete, reason = False, f"time limit ({limits.timeout:g} s) reached"
+                break
+            deadlock = any(properties[i].kind == "deadlock" for i in open_)
+            off = [k for (kind, i), k in number.items() if (i not in open_ if kind == "p" else i not in watching)]
+            run = run_pan(model, ts, options, deadlock, remaining, limits.max_memory_mb, off)
+            runs += 1
+            # pan counts each switchable assertion as a step of its own: one command is 1 + K steps
+            stored, transitions = max(stored, run.stored), max(transitions, run.transitions)
+            depth = max(depth, run.depth // (1 + len(asserted)))
+            if not run.error:
+                if run.depth_cut:
+                    complete, reason = False, f"pan's depth bound (-m{options.depth}) cut the search"
+                elif options.bitstate is not None:
+                    complete = False
+                    cover = coverage_estimate(run.hash_factor) if run.hash_factor else None
+                    reason = (f"bitstate search (partial): SPIN's hash factor {run.hash_factor:g}"
+                              + (f", estimated coverage {100 * cover:.4f} %" if cover is not None else ""))
+                    partial_note = "not violated in a partial (bitstate) search"
+                break
+            path = rerun(ts, run.trail)
+            last = path[-1][1]
+            shown = [i for i in open_ if _violated(ts, properties[i], last)]
+            seen = [i for i in watching if guard_function(properties[i].antecedent, properties[i].name)(last)]
+            if not shown and not seen:
+                raise RuntimeError("SPIN reported an error whose run violates none of the properties; "
+                                   "please report it")
+            for i in shown:
+                results[i] = PropertyResult(properties[i].name, properties[i].doc, False, path,
+                                            note="found by SPIN (depth-first): not necessarily the shortest")
+                open_.remove(i)
+            for i in seen:
+                reached.add(i)
+                watching.discard(i)
     except _Cut as cut:
         complete, reason = False, cut.reason
         if cut.reason.startswith("time limit") and limits.timeout is not None:     # the user's limit, not what was left
-            reason = f"time limit ({limits.timeout:g} s) reached" + (" while building SPIN's verifier"
-                                                                      if "building" in cut.reason else "")
-    except KeyboardInterrupt as stop:
+            reason = f"time limit ({limits.timeout:g} s) reached"
+    except STOPPED as stop:
         complete, reason = False, interrupt_reason(stop)
     out = []
     for i, p in enumerate(properties):
@@ -316,7 +340,14 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
             result = PropertyResult(p.name, p.doc, True if complete else None, note="" if complete else partial_note)
         result.level = p.level
         if result.holds is not False:
-            result.vacuous = vacuity(p, True, False)
+            result.vacuous = vacuity(p, i in reached, complete)
+            if result.vacuous is None and p.antecedent is not None and i not in reached:
+                result.note = result.note or "its antecedent is not reached so far"
         out.append(result)
     how = [options.describe() + f", {runs} pan run{'s' if runs != 1 else ''}"]
     return CheckReport(out, stored, transitions, time.perf_counter() - start, depth, complete, reason, how, "spin")
+
+
+def _violated(ts: TransitionSystem, p: Property, state: tuple[int, ...]) -> bool:
+    return (p.expr is not None and not guard_function(p.expr, p.name)(state)) or \
+        (p.kind == "deadlock" and not ts.successors(state))

@@ -23,7 +23,8 @@ from semantics.expr import Expr
 from semantics.system import FAULT, TransitionSystem
 
 from .. import cbuild
-from ..budget import interrupt_reason
+from ..representable import Unrepresentable, require
+from ..budget import LimitReached
 from ..cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
 from .observers import Episode
 from .symmetry import LEG
@@ -35,7 +36,10 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
                  symmetry, step_commands: Sequence[int] = ()) -> str:
     """model.h for ``core.c``: every part generated from the IR of ``ts``."""
     n, w = len(ts.commands), len(ts.variables)
-    out = [f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}"]
+    refuse(ts, invariants, symmetry)
+    widest = max((v.domain for v in ts.variables), default=1)
+    storage = "uint8_t" if widest <= 1 << 8 else "uint16_t" if widest <= 1 << 16 else "uint32_t"
+    out = [f"typedef {storage} V;", f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}"]
     out.append(c_array("int", "INIT", ts.initial))
     out.append(f"#define BUDGET {ts.index.get(BUDGET_VARIABLE, -1)}")
     out.append(c_array("int", "LO", [c.window[0] for c in ts.commands]))
@@ -105,6 +109,35 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     return "\n".join(out) + "\n"
 
 
+MAX_COMMANDS = 32_000      # commands are numbered in 16 bits
+MAX_LEGS = 255             # leg permutations are stored a byte per leg
+MAX_FRAME_LEGS = 6         # symmetry tables hold k! permutations per frame of k legs
+
+
+def refuse(ts: TransitionSystem, invariants: Sequence[Expr], symmetry=None) -> None:
+    """Raise ``Unrepresentable`` for a model the timed core's fixed layout cannot hold exactly."""
+    require(ts, list(invariants), "timed")
+    why = None
+    if len(ts.commands) > MAX_COMMANDS:
+        why = f"{len(ts.commands):,} commands (at most {MAX_COMMANDS:,})"
+    legs = ts_legs(ts)
+    if legs and max(legs) + 1 > MAX_LEGS:
+        why = f"legs numbered up to {max(legs)} (at most {MAX_LEGS - 1})"
+    if symmetry is not None and any(len(f) > MAX_FRAME_LEGS for f in symmetry.frames):
+        why = f"a frame of more than {MAX_FRAME_LEGS} legs under the leg symmetry"
+    if why is not None:
+        raise Unrepresentable(f"the compiled timed core cannot represent this model: {why}", entry="--timed",
+                              fix="the Python timed search decides it (no C compiler, or a smaller model)")
+
+
+def fits(ts: TransitionSystem, invariants: Sequence[Expr]) -> bool:
+    try:
+        refuse(ts, invariants)
+    except Unrepresentable:
+        return False
+    return True
+
+
 def ts_legs(ts: TransitionSystem) -> list[int]:
     found = set()
     for v in ts.variables:
@@ -165,7 +198,10 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
         if not parts:
             continue
         if parts[0] == "error":
-            raise MemoryError(line)
+            if len(parts) > 1 and parts[1] == "clocks":
+                raise Unrepresentable(f"the compiled timed core cannot represent this model: {' '.join(parts[2:])}",
+                                      entry="--timed", fix="fewer commands with a delay window enabled at once")
+            raise MemoryError(f"the timed core: {' '.join(parts[1:])}")
         if parts[0] == "stats":
             result = CoreResult(int(parts[1]), int(parts[2]), int(parts[3]), float(parts[4]), parts[5] == "1",
                                 " ".join(parts[6:]))
@@ -183,8 +219,8 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
             result.live = {"0": False, "1": True}.get(parts[1])     # 2: undecided (lo = 0 commands)
     if result is None:
         if cut is not None:
-            raise cut
+            raise LimitReached(cut)
         raise RuntimeError(f"the timed core gave no result (exit {status}): {err[-500:]}")
     if cut is not None and not result.complete:
-        result.reason = interrupt_reason(cut)
+        result.reason = cut
     return result

@@ -112,9 +112,13 @@ FALLBACK_S = 300.0      # nor longer than this
 class _Runner:
     def __init__(self, ts, properties, symmetry, limits, progress, step_commands) -> None:
         self.ts, self.limits, self.progress = ts, limits, progress
+        if symmetry is not None and any(len(f) > ccore.MAX_FRAME_LEGS for f in symmetry.frames.values()):
+            symmetry = None         # its permutation tables would grow as k! (sound without it, only slower)
         self.zsym = ZoneSymmetry(ts, symmetry) if symmetry is not None else None
         self.steps = sorted(step_commands)
-        self.backend = "compiled" if ccore.available() else "python"
+        exprs = [p.expr for p in properties if p.expr is not None]
+        # a model the compiled core cannot represent exactly is searched by the Python reference
+        self.backend = "compiled" if ccore.available() and ccore.fits(ts, exprs) else "python"
         self.searches: list[dict] = []
 
     def remaining(self, start: float) -> float | None:
@@ -158,8 +162,8 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
                 bounds: Sequence[str] | None = None, frame_bound: int | None = None) -> TimedReport:
     """Decide every property on the zone graph; the time and memory limits bound every phase
     (each core search stops itself with a partial result; the watchdog is the backstop)."""
-    from ..budget import Watchdog
-    with Watchdog(limits.timeout, limits.max_memory_mb):
+    from ..budget import Deadline
+    with Deadline(limits.timeout, limits.max_memory_mb):
         return _check_timed(network, ts, properties, limits, symmetry, step_commands, progress, bounds,
                             frame_bound)
 

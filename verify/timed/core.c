@@ -22,9 +22,11 @@
 #include <time.h>
 #include <signal.h>
 
-typedef unsigned char V;
+/* V, the type a state's variables are stored in, is chosen per model in model.h (the narrowest
+   unsigned type that holds every domain) */
 typedef int32_t B;
 #define INF 1000000000
+#define MAXACT 62      /* active clocks a zone holds at most: the zone matrices are 64 x 64 */
 
 #include "model.h"
 
@@ -36,7 +38,7 @@ static void on_signal(int sig) { (void)sig; interrupted = 1; }
     while (nc < (need)) nc *= 2; ptr = (type *)realloc(ptr, nc * sizeof(type)); \
     if (!ptr) { printf("error out of memory\n"); exit(3); } cap = nc; } } while (0)
 
-static V *st; static size_t st_cap;                 /* W bytes per node */
+static V *st; static size_t st_cap;                 /* W values per node */
 static int8_t *tagv; static size_t tag_cap;
 static uint8_t *nact; static size_t nact_cap;
 static uint64_t *act_off; static size_t act_off_cap;
@@ -63,7 +65,7 @@ static uint64_t hash_key(const V *s, int tag) {
 }
 
 static int same_key(size_t node, const V *s, int tag) {
-    return tagv[node] == tag && memcmp(st + node * W, s, W) == 0;
+    return tagv[node] == tag && memcmp(st + node * W, s, sizeof(V) * W) == 0;
 }
 
 static void table_grow(void);
@@ -162,7 +164,7 @@ static void canonical(V *s, int *tag, int *n, uint16_t *act, B *z, uint8_t *legm
     int cp[NC]; for (int c = 0; c < NC; c++) cp[c] = c;
     int moved = 0;
     for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
-    V copy[W]; memcpy(copy, s, W);
+    V copy[W]; memcpy(copy, s, sizeof(V) * W);
     for (int f = 0; f < NFRAMES; f++) {
         int k = FRAME_K[f], order[16];
         for (int i = 0; i < k; i++) order[i] = i;
@@ -224,7 +226,7 @@ static void canonical(V *s, int *tag, int *n, uint16_t *act, B *z, uint8_t *legm
 static size_t add_node(const V *s, int tag, int na_total, const uint16_t *act, int nclocks, const B *z,
                        int32_t par, int cmd, int32_t dep, const uint8_t *legmap) {
     size_t id = nodes++;
-    GROW(st, st_cap, nodes * W, V); memcpy(st + id * W, s, W);
+    GROW(st, st_cap, nodes * W, V); memcpy(st + id * W, s, sizeof(V) * W);
     GROW(tagv, tag_cap, nodes, int8_t); tagv[id] = (int8_t)tag;
     GROW(nact, nact_cap, nodes, uint8_t); nact[id] = (uint8_t)nclocks;
     GROW(act_off, act_off_cap, nodes, uint64_t); act_off[id] = acts_len;
@@ -291,7 +293,8 @@ int main(int argc, char **argv) {
     for (int i = 0; i < W; i++) s[i] = INIT[i];
     guards(s, en);
     int na = 0, anyurg = 0;
-    for (int c = 0; c < NC; c++) if (en[c]) { if (CLK[c]) act[na++] = (uint16_t)c; if (URG[c]) anyurg = 1; }
+    for (int c = 0; c < NC; c++) if (en[c]) { if (CLK[c] && na < MAXACT) act[na++] = (uint16_t)c; else if (CLK[c]) na = MAXACT + 1; if (URG[c]) anyurg = 1; }
+    if (na > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
     for (int i = 0; i < (na + 1) * (na + 1); i++) z[i] = 0;
     if (!anyurg) { B bnd[64]; for (int i = 0; i < na; i++) bnd[i] = HI[act[i]]; up(z, na); upper_bounds(z, na, bnd); }
     int tag = 0, nn = na;
@@ -325,7 +328,7 @@ int main(int argc, char **argv) {
         size_t id = (size_t)queue[head++];
         queued[id] = 0;
         if (!alive[id] && (mode == 0 || mode == 4)) continue;
-        memcpy(s, st + id * W, W);
+        memcpy(s, st + id * W, sizeof(V) * W);
         tag = tagv[id];
         na = nact[id];
         memcpy(act, acts + act_off[id], sizeof(uint16_t) * na);
@@ -345,7 +348,8 @@ int main(int argc, char **argv) {
             if (budget_floor >= 0 && BUDGET >= 0 && (int)t[BUDGET] < budget_floor) continue;
             guards(t, ent);
             int tna = 0, turg = 0;
-            for (int d = 0; d < NC; d++) if (ent[d]) { if (CLK[d]) tact[tna++] = (uint16_t)d; if (URG[d]) turg = 1; }
+            for (int d = 0; d < NC; d++) if (ent[d]) { if (CLK[d] && tna < MAXACT) tact[tna++] = (uint16_t)d; else if (CLK[d]) tna = MAXACT + 1; if (URG[d]) turg = 1; }
+            if (tna > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
             int tags[NOBS_TAGS + 2], ntags = 0;
             int cur = tag;
             if (OBS_ON) {
@@ -372,7 +376,7 @@ int main(int argc, char **argv) {
                     if (empty(z3)) continue;
                 }
                 transitions++;
-                V cs[W]; memcpy(cs, t, W);
+                V cs[W]; memcpy(cs, t, sizeof(V) * W);
                 uint16_t cact[64]; memcpy(cact, tact, sizeof(uint16_t) * tna);
                 int ctag = ntag, cn = tn;
                 for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;

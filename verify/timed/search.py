@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 from . import dbm
-from ..budget import interrupt_reason, interruptible
+from ..budget import STOPPED, interrupt_reason, poll
 from .zone_graph import TimedView
 
 
@@ -96,61 +96,63 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
     successors = view.successors
     canon = symmetry.canonical if symmetry is not None else None
     try:
-        with interruptible():
-            while head < len(frontier):
-                if stop_when_found and watches and len(found) == watches and (not deadlock or result.deadlock is not None):
-                    result.complete, result.reason = False, "every watched property failed; search stopped"
+        poll()
+        while head < len(frontier):
+            if stop_when_found and watches and len(found) == watches and (not deadlock or result.deadlock is not None):
+                result.complete, result.reason = False, "every watched property failed; search stopped"
+                break
+            index = frontier[head]
+            head += 1
+            if head & 255 == 0:
+                poll()                  # Ctrl-C and the command's deadline
+            node = nodes[index]
+            if not node.alive:
+                continue
+            succ = successors(node.state, node.tag, node.active, node.zone)
+            result.transitions += len(succ)
+            if not succ and deadlock and result.deadlock is None and not view.enabled(node.state):
+                result.deadlock = index
+            for command, t, tag, active, zone, _ in succ:
+                if canon is not None:
+                    t, tag, active, zone = canon(t, tag, active, zone)
+                key = (t, tag)
+                bucket = passed.get(key)
+                if bucket is not None:
+                    covered = False
+                    for other in bucket:
+                        if dbm.includes(nodes[other].zone, zone):
+                            covered = True
+                            break
+                    if covered:
+                        continue
+                    keep = []
+                    for other in bucket:
+                        if dbm.includes(zone, nodes[other].zone):
+                            nodes[other].alive = False
+                        else:
+                            keep.append(other)
+                    bucket[:] = keep
+                else:
+                    bucket = passed[key] = []
+                nodes.append(Node(t, tag, active, zone, index, command, node.depth + 1))
+                new = len(nodes) - 1
+                bucket.append(new)
+                frontier.append(new)
+                look(new)
+            count = len(nodes)
+            if count & 1023 == 0:
+                if progress is not None:
+                    progress.update(count, node.depth)
+                if max_states is not None and count >= max_states:
+                    result.complete, result.reason = False, f"state limit ({max_states:,}) reached"
                     break
-                index = frontier[head]
-                head += 1
-                node = nodes[index]
-                if not node.alive:
-                    continue
-                succ = successors(node.state, node.tag, node.active, node.zone)
-                result.transitions += len(succ)
-                if not succ and deadlock and result.deadlock is None and not view.enabled(node.state):
-                    result.deadlock = index
-                for command, t, tag, active, zone, _ in succ:
-                    if canon is not None:
-                        t, tag, active, zone = canon(t, tag, active, zone)
-                    key = (t, tag)
-                    bucket = passed.get(key)
-                    if bucket is not None:
-                        covered = False
-                        for other in bucket:
-                            if dbm.includes(nodes[other].zone, zone):
-                                covered = True
-                                break
-                        if covered:
-                            continue
-                        keep = []
-                        for other in bucket:
-                            if dbm.includes(zone, nodes[other].zone):
-                                nodes[other].alive = False
-                            else:
-                                keep.append(other)
-                        bucket[:] = keep
-                    else:
-                        bucket = passed[key] = []
-                    nodes.append(Node(t, tag, active, zone, index, command, node.depth + 1))
-                    new = len(nodes) - 1
-                    bucket.append(new)
-                    frontier.append(new)
-                    look(new)
-                count = len(nodes)
-                if count & 1023 == 0:
-                    if progress is not None:
-                        progress.update(count, node.depth)
-                    if max_states is not None and count >= max_states:
-                        result.complete, result.reason = False, f"state limit ({max_states:,}) reached"
-                        break
-                    if timeout is not None and time.perf_counter() - start > timeout:
-                        result.complete, result.reason = False, f"time limit ({timeout:g} s) reached"
-                        break
-                    if max_memory_mb is not None and _rss_mb() > max_memory_mb:
-                        result.complete, result.reason = False, f"memory limit ({max_memory_mb} MB) reached"
-                        break
-    except KeyboardInterrupt as stop:
+                if timeout is not None and time.perf_counter() - start > timeout:
+                    result.complete, result.reason = False, f"time limit ({timeout:g} s) reached"
+                    break
+                if max_memory_mb is not None and _rss_mb() > max_memory_mb:
+                    result.complete, result.reason = False, f"memory limit ({max_memory_mb} MB) reached"
+                    break
+    except STOPPED as stop:
         result.complete, result.reason = False, interrupt_reason(stop)
     if progress is not None:
         progress.update(len(nodes), nodes[-1].depth, force=True)

@@ -35,7 +35,7 @@ types:
     - {signal: pressing, when: not loaded}
     actions:
     - {actuator: leg_servo, command: down, when: not loaded}
-- name: 'up"]; injected [shape=box image="/tmp/owned.png"]; z["'
+- name: up_plain
   kind: behavior
   layer: step
   per_leg: true
@@ -174,12 +174,12 @@ behaviors:
 - {name: 'leg_down[3]', type: leg_down, leg: 3}
 - {name: 'leg_down[4]', type: leg_down, leg: 4}
 - {name: 'leg_down[5]', type: leg_down, leg: 5}
-- {name: 'up_leg[0]', type: 'up"]; injected [shape=box image="/tmp/owned.png"]; z["', leg: 0}
-- {name: 'up_leg[1]', type: 'up"]; injected [shape=box image="/tmp/owned.png"]; z["', leg: 1}
-- {name: 'up_leg[2]', type: 'up"]; injected [shape=box image="/tmp/owned.png"]; z["', leg: 2}
-- {name: 'up_leg[3]', type: 'up"]; injected [shape=box image="/tmp/owned.png"]; z["', leg: 3}
-- {name: 'up_leg[4]', type: 'up"]; injected [shape=box image="/tmp/owned.png"]; z["', leg: 4}
-- {name: 'up_leg[5]', type: 'up"]; injected [shape=box image="/tmp/owned.png"]; z["', leg: 5}
+- {name: 'up_leg[0]', type: up_plain, leg: 0}
+- {name: 'up_leg[1]', type: up_plain, leg: 1}
+- {name: 'up_leg[2]', type: up_plain, leg: 2}
+- {name: 'up_leg[3]', type: up_plain, leg: 3}
+- {name: 'up_leg[4]', type: up_plain, leg: 4}
+- {name: 'up_leg[5]', type: up_plain, leg: 5}
 - {name: 'swing_leg[0]', type: swing_leg, leg: 0}
 - {name: 'swing_leg[1]', type: swing_leg, leg: 1}
 - {name: 'swing_leg[2]', type: swing_leg, leg: 2}

@@ -1,4 +1,4 @@
-# expect: render
+# expect: 2 not a plain identifier
 # A second robot, to show that the file format and the type system are not Dante-specific.
 # Check it with:  gaitnet validate examples/hexapod.yaml   Draw it:  gaitnet render examples/hexapod.yaml -o hexapod.svg
 gaitnet: 1

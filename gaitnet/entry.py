@@ -1,0 +1,42 @@
+"""The ``gaitnet`` console command's entry: Ctrl-C is a mark from the first moment.
+
+Python raises ``KeyboardInterrupt`` wherever it is when Ctrl-C arrives, and the
+first half second of a command is spent importing (networkx, matplotlib, the
+layers). This module is tiny and installs its handler before importing anything
+else of gaitnet's, so a Ctrl-C during the imports is remembered, handed to
+``verify.budget`` once it is loaded, and the command exits 3 with one line (or
+one JSON document) like any other interrupted command.
+"""
+
+import signal
+import sys
+
+_EARLY = [False]
+
+
+def _early(signum, frame) -> None:
+    _EARLY[0] = True
+
+
+def _install() -> None:
+    try:
+        signal.signal(signal.SIGINT, _early)
+    except (ValueError, OSError):       # not the main thread, or no signals here
+        pass
+
+
+_install()
+
+
+def main() -> int:
+    """Run the command line; a Ctrl-C during the imports counts as one pressed at the start."""
+    try:
+        from .cli import main as cli_main
+    except KeyboardInterrupt:           # pragma: no cover - the handler above turns it into a mark
+        _EARLY[0] = True
+        from .cli import main as cli_main
+    return cli_main(early_mark=_EARLY)
+
+
+def run() -> None:
+    sys.exit(main())

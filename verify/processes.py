@@ -1,0 +1,174 @@
+"""Child processes that a limit or Ctrl-C stops by process id, and that never outlive gaitnet.
+
+The C compiler, the compiled cores, SPIN and its ``pan``, and TChecker all run
+through ``run``. Each child starts in a process group of its own, so the
+terminal's Ctrl-C reaches only gaitnet (which decides what to do) and the whole
+group (``gcc`` with its ``cc1`` and ``as``) can be signalled at once. ``run``
+waits in short slices and polls the open deadlines (``verify.budget``) between
+them: when one passes, the child is sent ``stop_signal`` (the cores and pan
+print their partial result on SIGINT), given ``grace`` seconds, then killed
+with its group. Every live child is registered, and ``kill_all`` (called by the
+command line on every exit, and at interpreter exit) kills what is left.
+
+Output is read by two reader threads that only append lines; nothing here
+raises into the main thread from a thread or a signal handler.
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+import queue
+import signal
+import subprocess
+import threading
+import time
+from dataclasses import dataclass
+from typing import Callable, Mapping, Sequence
+
+from .budget import limit_passed
+
+SLICE = 0.02            # seconds between polls while a child runs
+GRACE = 3.0             # seconds a child has to print its partial result after stop_signal
+
+
+@dataclass
+class Finished:
+    """What a child left: its output, its exit status, and the limit that stopped it (or None)."""
+
+    stdout: str
+    stderr: str
+    returncode: int | None
+    stopped: str | None
+
+
+_LIVE: dict[int, subprocess.Popen] = {}
+_LOCK = threading.Lock()
+
+
+def _signal_group(proc: subprocess.Popen, sig: int) -> None:
+    try:
+        os.killpg(proc.pid, sig)        # the child leads its own group (start_new_session)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def kill_all() -> None:
+    """Kill every child gaitnet started that is still running, with its process group."""
+    with _LOCK:
+        procs = list(_LIVE.values())
+        _LIVE.clear()
+    for proc in procs:
+        _signal_group(proc, signal.SIGKILL)
+        try:
+            proc.wait(timeout=5)
+        except (subprocess.TimeoutExpired, OSError):
+            pass
+
+
+atexit.register(kill_all)
+
+
+def live_pids() -> list[int]:
+    """The process ids of the children still registered (tests check that none is left)."""
+    with _LOCK:
+        return sorted(_LIVE)
+
+
+def _reader(stream, sink: "queue.Queue[tuple[str, str | None]]", name: str) -> None:
+    try:
+        for line in stream:
+            sink.put((name, line))
+    except (OSError, ValueError):
+        pass
+    finally:
+        sink.put((name, None))
+
+
+def run(args: Sequence[str], *, cwd: str | os.PathLike | None = None, env: Mapping[str, str] | None = None,
+        timeout: float | None = None, on_stderr_line: Callable[[str], bool] | None = None,
+        stop_signal: int = signal.SIGINT, grace: float = GRACE, merge_stderr: bool = False,
+        watch_limits: bool = True) -> Finished:
+    """Run ``args`` to its end, or until ``timeout`` seconds or an open deadline pass.
+
+    ``on_stderr_line`` sees each stderr line as it comes, in the main thread; returning True
+    keeps the line out of ``Finished.stderr`` (progress records). With ``watch_limits`` False
+    only ``timeout`` stops the child (a short helper such as ``spin -V``). A second Ctrl-C
+    (``KeyboardInterrupt``) kills the child and propagates.
+    """
+    proc = subprocess.Popen(list(args), cwd=cwd, env=None if env is None else dict(env),
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT if merge_stderr else subprocess.PIPE,
+                            text=True, errors="replace", start_new_session=True)
+    with _LOCK:
+        _LIVE[proc.pid] = proc
+    lines: "queue.Queue[tuple[str, str | None]]" = queue.Queue()
+    readers = [threading.Thread(target=_reader, args=(proc.stdout, lines, "out"), daemon=True)]
+    if not merge_stderr:
+        readers.append(threading.Thread(target=_reader, args=(proc.stderr, lines, "err"), daemon=True))
+    for reader in readers:
+        reader.start()
+    out: list[str] = []
+    err: list[str] = []
+    open_streams = len(readers)
+    start = time.monotonic()
+    stopped: str | None = None
+    signalled_at: float | None = None
+
+    def drain(wait: float) -> None:
+        nonlocal open_streams
+        try:
+            name, line = lines.get(timeout=wait)
+        except queue.Empty:
+            return
+        while True:
+            if line is None:
+                open_streams -= 1
+            elif name == "out":
+                out.append(line)
+            elif on_stderr_line is None or not on_stderr_line(line):
+                err.append(line)
+            try:
+                name, line = lines.get_nowait()
+            except queue.Empty:
+                return
+
+    exited_at: float | None = None
+    try:
+        while open_streams > 0 or proc.poll() is None:
+            drain(SLICE)
+            now = time.monotonic()
+            if stopped is None:
+                if timeout is not None and now - start >= timeout:
+                    stopped = f"time limit ({timeout:g} s) reached"
+                elif watch_limits:
+                    stopped = limit_passed()
+                if stopped is not None:
+                    signalled_at = now
+                    _signal_group(proc, stop_signal)
+            elif signalled_at is not None and now - signalled_at >= grace and proc.poll() is None:
+                _signal_group(proc, signal.SIGKILL)
+                signalled_at = None
+            if proc.poll() is not None:
+                exited_at = exited_at or now
+                if open_streams > 0 and now - exited_at >= grace:
+                    break               # a grandchild holds the pipes open: the group is killed below
+        proc.wait()
+    except BaseException:
+        _signal_group(proc, signal.SIGKILL)
+        proc.wait()
+        raise
+    finally:
+        _signal_group(proc, signal.SIGKILL)      # whatever the child left in its group goes with it
+        with _LOCK:
+            _LIVE.pop(proc.pid, None)
+        for reader in readers:
+            reader.join(timeout=1)
+    while True:
+        try:
+            name, line = lines.get_nowait()
+        except queue.Empty:
+            break
+        if line is not None:
+            (out if name == "out" else err).append(line)
+    return Finished("".join(out), "".join(err), proc.returncode, stopped)
