@@ -13,6 +13,7 @@ from semantics.engine import step_commands
 from semantics.errors import SemanticsError
 from semantics.trace import path_trace
 from verify.budget import STOPPED, interrupt_reason
+from verify.evidence import Claim
 from verify.checker import CheckReport, Limits, Progress, check, stopped_report
 from verify.symmetry import leg_symmetry
 from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
@@ -102,13 +103,8 @@ def _options(args: argparse.Namespace) -> CompileOptions:
 
 
 def claim_for(name: str, invariants: list[str], found_by: str, loop_start: int | None = None) -> dict:
-    """What a counterexample trace claims, so that replay can confirm it (verify.evidence)."""
-    claim: dict = {"violates": name, "found_by": found_by}
-    if name in invariants:
-        claim["invariant"] = name
-    if loop_start is not None:
-        claim["loop_starts_after_step"] = loop_start
-    return claim
+    """What a counterexample trace claims, so that replay can confirm it (verify.evidence.Claim)."""
+    return Claim(name, found_by, name in invariants and name not in LIBRARY, loop_start).as_dict()
 
 
 def describe_step(ts, command, before, after) -> str:

@@ -193,12 +193,18 @@ def main(argv: Sequence[str] | None = None, early_mark: list[bool] | None = None
     """Parse, run, and answer on every exit: one line on stderr (one JSON document on stdout with
     ``--json``) and a documented status. Every child process is gone when this returns."""
     with CtrlCMarks(pressed_already=bool(early_mark and early_mark[0])):
+        words = list(sys.argv[1:] if argv is None else argv)
         try:
             parser = build_parser()
-            args = parser.parse_args(argv)
+            args = parser.parse_args(words)
         except KeyboardInterrupt:
             _say("gaitnet: interrupted")
+            _usage_json(words, CUT_SHORT, "interrupted")
             return CUT_SHORT
+        except SystemExit as done:      # --help, --version, or a usage error already said in one line
+            if done.code not in (0, None):
+                _usage_json(words, BAD_INPUT, "bad usage (see the message on stderr)")
+            raise
         try:
             if not getattr(args, "run", None):
                 parser.print_help(sys.stderr)
@@ -265,6 +271,14 @@ def _classify(args: argparse.Namespace, err: BaseException) -> tuple[int, str, s
             None
     return INTERNAL, (f"{command}: internal error: {type(err).__name__}: {err} (fix: this is a defect in gaitnet "
                       f"{__version__}; please report it with the command line and the input file)"), None
+
+
+def _usage_json(words: list[str], status: int, error: str) -> None:
+    """With --json on the command line, a usage error still answers with one JSON document."""
+    if "--json" in words:
+        command = next((w for w in words if not w.startswith("-")), None)
+        print(json.dumps({"command": command, "complete": False, "exit": status, "error": error,
+                          "stopped": None}, indent=2))
 
 
 def planned_properties(args: argparse.Namespace) -> list[str]:

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections import Counter
 from pathlib import Path
 
-from network import LinkKind, NodeKind, dumps, printable, render, slug, write_atomic
+from network import LinkKind, NetworkError, NodeKind, dumps, printable, render, slug, write_atomic
 
 from .exitcodes import BAD_INPUT, HOLDS
 from .loading import network_from_arguments
@@ -75,14 +76,14 @@ def run_render(args: argparse.Namespace) -> int:
 
 def run_export(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
+    queries = None
+    for target in filter(None, (args.output, args.output and args.format == "uppaal" and args.output + ".q")):
+        if os.path.isdir(target):           # refused before anything is written, so nothing says "wrote"
+            raise NetworkError(f"{target} is a folder", entry="-o", fix="name a file to write, e.g. -o model.xml")
     if args.format == "promela":
         text = promela_text(network, args)
     elif args.format in ("tchecker", "uppaal"):
         text, queries = timed_text(network, args)
-        if queries is not None:
-            target = (args.output or "gaitnet-uppaal.xml") + ".q"
-            write_atomic(target, queries)
-            print(f"wrote {target} (the queries)", file=sys.stderr)
     else:
         text = dumps(network, args.format)
     if args.output:
@@ -90,6 +91,10 @@ def run_export(args: argparse.Namespace) -> int:
         print(f"wrote {args.output}", file=sys.stderr)
     else:
         sys.stdout.write(text)
+    if queries is not None:
+        target = (args.output or "gaitnet-uppaal.xml") + ".q"
+        write_atomic(target, queries)
+        print(f"wrote {target} (the queries)", file=sys.stderr)
     return HOLDS
 
 

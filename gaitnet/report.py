@@ -18,13 +18,13 @@ import sys
 import time
 from pathlib import Path
 
-from network import render, write_atomic
+from network import NetworkError, printable, render, write_atomic
 from plant import AbstractFramewalker
 from semantics.compile import CompileOptions
 from semantics.policy import FIFO
 from semantics.schedule import ScheduledFault
 from semantics.trace import run_traced
-from verify.budget import ctrl_c_pending
+from verify.budget import STOPPED, ctrl_c_pending, stop_check
 
 from . import __version__
 from .exitcodes import HOLDS
@@ -144,10 +144,13 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
     def simulation() -> None:
         plant = AbstractFramewalker(network)
         legs = network.robot.legs
-        faults = [ScheduledFault(30.0, "slip", legs[-3]), ScheduledFault(100.0, "bump", legs[-2])]
+        # a slip on a leg of the first frame's far end and a bump on another leg, on robots of any size
+        slip_leg, bump_leg = legs[-3 % len(legs)], legs[-2 % len(legs)] if len(legs) > 1 else legs[0]
+        faults = [ScheduledFault(30.0, "slip", slip_leg), ScheduledFault(100.0, "bump", bump_leg)]
         samples: list = []
         run = run_traced(network, plant, CompileOptions(faults=2), FIFO(), faults, until=600 * 600,
-                         tool_version=__version__, on_event=lambda e, s: samples.append((e.time, s)))
+                         tool_version=__version__, on_event=lambda e, s: samples.append((e.time, s)),
+                         stop=stop_check())
         samples.insert(0, (0, run.system.initial))
         plot_run(network, run.system, samples, run.result.time, out / "simulation.png",
                  plant.timings()["lift_height"], f"{network.name}: ten minutes, a slip at 30 s and a bump at 100 s")
@@ -230,9 +233,14 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
             progress(i, len(stages), words)
         try:
             stage()
-        except KeyboardInterrupt:
+        except STOPPED:
             interrupted = words
             break
+        except NetworkError as err:     # the network cannot run this stage (a Zeno loop, say): a finding, shown
+            summary.setdefault("stages_failed", {})[words] = printable(str(err))
+            sections.append(f"<h2>{html.escape(words.capitalize())}</h2><p class='note'>This stage could not "
+                            f"run on this network: {html.escape(printable(str(err)))}</p>")
+            log(f"  {words}: could not run: {printable(str(err))}")
         if ctrl_c_pending():            # its KeyboardInterrupt was lost in a callback: stop here all the same
             interrupted = words
             break

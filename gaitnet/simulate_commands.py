@@ -125,7 +125,8 @@ def run_replay(args: argparse.Namespace) -> int:
         confirmed = None
         if claim:
             network = run_network(lines)
-            confirmed = confirm(network, run, claim, set(step_commands(run.system, network)))
+            policy = lines[0].get("policy", {}).get("name") if isinstance(lines[0].get("policy"), dict) else None
+            confirmed = confirm(network, run, claim, set(step_commands(run.system, network)), policy=policy)
     except ReplayMismatch as err:
         err.with_source(args.trace)
         if args.json:

@@ -26,6 +26,9 @@ from . import processes
 from .budget import LimitReached
 
 
+OPTIMIZE = "-O2"        # the cores' optimisation; tests that build hundreds of tiny models use -O0
+
+
 def compiler() -> str | None:
     """The C compiler gaitnet uses: ``$CC``, else the first of cc, gcc, clang on the PATH."""
     for name in (os.environ.get("CC"), "cc", "gcc", "clang"):
@@ -175,7 +178,7 @@ def build(core: Path, source: str, kind: str) -> Path:
     """Compile ``core`` with ``source`` as its model.h; cached under the cache root by both hashes.
     A cached binary that fails ``trusted`` is built again."""
     text = core.read_text()
-    digest = hashlib.sha256((text + "\0" + source).encode()).hexdigest()[:24]
+    digest = hashlib.sha256((text + "\0" + source + "\0" + OPTIMIZE).encode()).hexdigest()[:24]
     root = private_dir(private_dir(cache_root()) / kind)
     binary = root / f"core-{digest}"
     if trusted(binary):
@@ -187,7 +190,7 @@ def build(core: Path, source: str, kind: str) -> Path:
         Path(work, "model.h").write_text(source)
         Path(work, core.name).write_text(text)
         out = Path(work, "core")
-        compile_c([cc, "-O2", "-std=c99", "-o", str(out), str(Path(work, core.name))], f"the {kind} core")
+        compile_c([cc, OPTIMIZE, "-std=c99", "-o", str(out), str(Path(work, core.name))], f"the {kind} core")
         install(out, binary)
     return binary
 

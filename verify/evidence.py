@@ -12,36 +12,96 @@ step. A claim that does not hold is a ``ReplayMismatch``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from semantics.errors import ReplayMismatch
 from semantics.expr import evaluate
-from semantics.trace import Run
+from semantics.trace import FOUND_BY, Run
 
 from .properties import LIBRARY, invariant, library_property
 
+# which kind of run each finder records, as the trace's policy names it
+POLICY_OF = {"check": "path", "check --timed": "scripted", "fuzz": "external"}
+CLAIM_KEYS = ("violates", "found_by", "invariant", "loop_starts_after_step")
 
-def confirm(network, run: Run, claim: dict, step_commands: set[int]) -> str:
-    """Check ``claim`` against the replayed ``run``; return one line saying what was confirmed."""
+
+def _edited(why: str) -> ReplayMismatch:
+    return ReplayMismatch(f"the claim {why}", entry="line 1: claim", fix="the trace was edited; re-record it")
+
+
+@dataclass(frozen=True)
+class Claim:
+    """What a counterexample trace claims: which property it violates and who found it.
+
+    ``violates`` is a library property's name or, with ``invariant`` True, the text of the
+    user's invariant (one or the other, never both: the header then repeats the text under
+    ``invariant``, so a reader sees which). ``loop_starts_after_step`` is where a liveness
+    counterexample's cycle starts. Nothing else may stand in a claim: every field is either
+    recomputed by ``confirm`` or refused when a trace is read.
+    """
+
+    violates: str
+    found_by: str
+    invariant: bool = False
+    loop_starts_after_step: int | None = None
+
+    def as_dict(self) -> dict:
+        out: dict = {"violates": self.violates, "found_by": self.found_by}
+        if self.invariant:
+            out["invariant"] = self.violates
+        if self.loop_starts_after_step is not None:
+            out["loop_starts_after_step"] = self.loop_starts_after_step
+        return out
+
+    @classmethod
+    def parse(cls, raw: object) -> "Claim":
+        """The claim of a trace header, checked field by field (``ReplayMismatch`` if edited)."""
+        if not isinstance(raw, dict):
+            raise _edited("is not a mapping")
+        unknown = sorted(str(k) for k in raw if k not in CLAIM_KEYS)
+        if unknown:
+            raise _edited(f"has fields gaitnet never writes ({', '.join(unknown)[:80]})")
+        violates, found_by = raw.get("violates"), raw.get("found_by")
+        if not isinstance(violates, str) or not violates:
+            raise _edited("names no property")
+        if found_by not in FOUND_BY:
+            raise _edited(f"says it was found by {str(found_by)[:40]!r}, which is not one of gaitnet's finders")
+        text = raw.get("invariant")
+        if text is not None and (not isinstance(text, str) or text != violates):
+            raise _edited("names one property under 'violates' and another under 'invariant'")
+        if text is None and violates not in LIBRARY:
+            raise _edited(f"names {violates[:60]!r}, which is no property gaitnet knows")
+        loop = raw.get("loop_starts_after_step")
+        if loop is not None and (isinstance(loop, bool) or not isinstance(loop, int)):
+            raise _edited("gives a cycle start that is not a whole step number")
+        return cls(violates, found_by, text is not None, loop)
+
+
+def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], policy: str | None = None) -> str:
+    """Check ``claim`` against the replayed ``run``; return one line saying what was confirmed.
+
+    The property is rebuilt from the network (the library's, or the invariant's text), never
+    taken from the trace; ``policy`` (the header's policy name) must be the kind of run the
+    claimed finder records."""
+    claim = claim if isinstance(claim, Claim) else Claim.parse(claim)
     ts = run.system
-    name = claim.get("violates")
-    if isinstance(claim.get("invariant"), str):
-        prop = invariant(claim["invariant"], network, ts, name=name)
-    elif name in LIBRARY:
-        prop = library_property(name, network, ts)
-    else:
-        raise ReplayMismatch(f"the trace claims to violate '{name}', which is no property gaitnet knows",
-                             entry="line 1: claim", fix="the trace was edited; re-record it")
+    name = claim.violates
+    prop = invariant(name, network, ts, name=name) if claim.invariant else library_property(name, network, ts)
+    if policy is not None and POLICY_OF.get(claim.found_by) != policy:
+        raise _edited(f"says it was found by {claim.found_by}, whose runs are not {policy} runs")
     final = run.result.state
     wrong = lambda why: ReplayMismatch(f"the trace claims a counterexample to {name}, but {why}",
                                        entry="line 1: claim", fix="the trace was edited; re-record it")
+    if (claim.loop_starts_after_step is not None) != (prop.kind == "liveness"):
+        raise wrong("a cycle start belongs to a liveness counterexample only")
     if prop.kind == "deadlock":
         if ts.successors(final):
             raise wrong("its last state has successors (it is not a deadlock)")
         return f"its last state has no successor: {name} fails"
     if prop.kind == "liveness":
-        start = claim.get("loop_starts_after_step")
+        start = claim.loop_starts_after_step
         states = run.states
-        if states is None or isinstance(start, bool) or not isinstance(start, int) \
-                or not 0 <= start < len(states) - 1:
+        if states is None or not 0 <= start < len(states) - 1:
             raise wrong("it does not say where its cycle starts")
         if states[start] != states[-1]:
             raise wrong(f"the state after step {start} is not its last state (no cycle)")
@@ -51,7 +111,7 @@ def confirm(network, run: Run, claim: dict, step_commands: set[int]) -> str:
         return (f"steps {start + 1}..{len(states) - 1} form a cycle that completes no step: {name} fails "
                 "(the cycle's weak fairness is the checker's verdict, not re-checked here)")
     if prop.expr is None:
-        return f"{name} is not re-checked (it has no expression)"
+        raise wrong("it has no expression to re-check")
     if evaluate(prop.expr, final):
         raise wrong("the property holds in its last state")
     return f"its last state violates {name}"

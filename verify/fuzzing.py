@@ -180,6 +180,11 @@ def _stop_on_ctrl_c() -> None:
         raise KeyboardInterrupt
 
 
+class _TimeUp(KeyboardInterrupt):
+    """Raised (synchronously) inside an example once the campaign's seconds are spent: hypothesis
+    lets a KeyboardInterrupt through at once, without shrinking it as a failure."""
+
+
 def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, start: float,
             seconds: float | None, examples: int | None, seed: int,
             progress: Callable[[CampaignReport], None] | None) -> None:
@@ -205,6 +210,8 @@ def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, 
         @given(strategy)
         def probe(schedule: Schedule) -> None:
             _stop_on_ctrl_c()
+            if seconds is not None and time.perf_counter() - start >= seconds:
+                raise _TimeUp          # --seconds bounds the campaign whatever --examples says
             report.runs += 1
             outcome = target.run(schedule, report.visited)
             if outcome.violated is not None:
@@ -214,6 +221,8 @@ def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, 
             probe = hypothesis_seed(seed * 100_003 + batch)(probe)
         try:
             probe()
+        except _TimeUp:
+            break
         except _Found as found:
             report.violated, report.schedule = found.outcome.violated, found.schedule
             report.outcome = target.run(found.schedule)   # the shrunk run, re-run for its report

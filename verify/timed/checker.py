@@ -37,7 +37,7 @@ from verify.checker import vacuity, verdict
 from verify.properties import Property
 from verify.value_sets import can_hold, possible_values
 
-from ..budget import limit_passed
+from ..budget import STOPPED, interrupt_reason, limit_passed
 from . import ccore
 from .concrete import Timed, concretize, longest
 from .observers import Episode, episodes
@@ -120,6 +120,7 @@ class _Runner:
         # a model the compiled core cannot represent exactly is searched by the Python reference
         self.backend = "compiled" if ccore.available() and ccore.fits(ts, exprs) else "python"
         self.searches: list[dict] = []
+        self.stopped: str | None = None     # the limit or Ctrl-C that cut a search, once one did
 
     def remaining(self, start: float) -> float | None:
         if self.limits.timeout is None:
@@ -134,7 +135,15 @@ class _Runner:
         cap = 3_600 * self.ts.ticks_per_second
         sym = self.zsym if use_sym else None
         source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps)
-        binary = ccore.build(source)
+        try:
+            binary = ccore.build(source)
+        except STOPPED as stop:     # stopped while compiling: this search and every later one report it
+            self.stopped = self.stopped or interrupt_reason(stop)
+            result = ccore.CoreResult(0, 0, 0, 0.0, False, interrupt_reason(stop))
+            self.searches.append({"search": "compiling the model", "for": episode.name if episode else
+                                  "properties", "zones": 0, "discrete_states": 0, "seconds": 0.0,
+                                  "complete": False, "stopped": result.reason, "sup_ticks": None})
+            return result
         timeout, memory = self.remaining(start), self.limits.max_memory_mb
         if fallback:
             timeout = min(timeout, FALLBACK_S) if timeout is not None else FALLBACK_S
@@ -145,6 +154,9 @@ class _Runner:
         else:
             result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
                                sym is not None, threshold, stop, self.progress, budget_floor)
+        passed = limit_passed()
+        if passed is not None and not result.complete and self.stopped is None:
+            self.stopped = passed   # the command's limit or Ctrl-C: the whole report says so
         what = {0: "exact zone graph (inclusion)", 1: "exact zone graph (equality)",
                 2: "convex-hull zone graph", 3: "convex-hull zone graph with edges",
                 4: "zone graph exact during the episode, convex hull before it"}[mode]
@@ -315,6 +327,8 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     unsafe = next((b for b in bound_results if b.name == "unsafe-motion"), None)
     if unsafe is not None and "frame-safety" in [p.name for p in properties]:
         ordered.append(_timed_frame_safety(ts, unsafe, frame))
+    if run.stopped is not None:
+        complete, reason = False, run.stopped if complete or reason == "every search ended" else reason
     report = TimedReport(ordered + bound_results, zones, discrete, transitions, time.perf_counter() - start,
                          complete, reason, run.backend,
                          run.searches, [run.zsym.describe()] if run.zsym else [], frame, ts.ticks_per_second)

@@ -1,0 +1,184 @@
+"""Every fast back end against the Python reference, on models hypothesis makes up.
+
+The suite's own networks exercise the back ends on what Dante II and the
+hexapod look like; a user brings other things: machines with hundreds of
+locations, literals past 2^31 or 2^64, sums that overflow a C ``int``. Here
+hypothesis builds transition systems directly (variables with domains from 2 to
+70,000 values, guarded commands with delay windows, invariants with literals
+near every limit) and each back end must give the reference's verdicts or
+refuse the model (``Unrepresentable``) for a reason ``verify.representable``
+names. A back end that answers a model it cannot represent fails here.
+"""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from semantics.expr import Arith, Cmp, Const, Var, and_, guard_function, not_, or_
+from semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
+from verify import cbuild, native, representable
+from verify.checker import check
+from verify.properties import Property
+from verify.representable import Unrepresentable
+from verify.timed import ccore
+from verify.timed.search import search
+from verify.timed.zone_graph import TimedView
+
+needs_cc = pytest.mark.skipif(not cbuild.available(), reason="no C compiler for the compiled cores")
+EDGES = [0, 1, 2**31 - 1, 2**31, -(2**31), -(2**31) - 1, 2**32, 2**63 - 1, 2**63, 2**64 + 5, -(2**64)]
+
+
+@st.composite
+def models(draw):
+    """A small transition system: big variables take a few constants, small ones count."""
+    variables, commands = [], []
+    n_big, n_small = draw(st.integers(0, 2)), draw(st.integers(1, 3))
+    for i in range(n_big):
+        domain = draw(st.sampled_from([257, 300, 1000, 3000, 65536, 65537, 70000]))
+        variables.append(Variable(f"big{i}", domain, 0, "p"))
+    for i in range(n_small):
+        variables.append(Variable(f"small{i}", draw(st.integers(2, 5)), 0, "p"))
+    width = len(variables)
+    for i, v in enumerate(variables):
+        x = Var(i, v.name)
+        if v.name.startswith("big"):
+            for k, value in enumerate(draw(st.lists(st.integers(1, v.domain - 1), min_size=1, max_size=3))):
+                other = draw(st.integers(0, width - 1))
+                guard = Cmp("==", Var(other, variables[other].name), Const(draw(st.integers(0, 2))))
+                commands.append(_command(f"set{i}_{k}", guard, ((i, Const(value)),), draw))
+            commands.append(_command(f"top{i}", Cmp("==", x, Const(v.domain - 1)), ((i, Const(0)),), draw))
+        else:
+            commands.append(_command(f"inc{i}", Cmp("<", x, Const(v.domain - 1)),
+                                     ((i, Arith("+", x, Const(1))),), draw))
+            if draw(st.booleans()):
+                commands.append(_command(f"dec{i}", Cmp(">", x, Const(0)), ((i, Arith("-", x, Const(1))),), draw))
+    return TransitionSystem(tuple(variables), tuple(commands), {}, {}, "differential", "none", 10)
+
+
+def _command(name: str, guard, assign, draw) -> Command:
+    lo = draw(st.integers(0, 2))
+    hi = draw(st.one_of(st.none(), st.integers(lo, lo + 2)))
+    return Command(name, "p", BEHAVIOR, guard, assign, lo, None, None if hi == lo or (lo == 0 and not hi) else hi)
+
+
+@st.composite
+def invariants(draw, ts: TransitionSystem):
+    """A random condition over the variables with literals near the limits of every back end."""
+    def leaf():
+        i = draw(st.integers(0, len(ts.variables) - 1))
+        v = ts.variables[i]
+        literal = draw(st.one_of(st.sampled_from(EDGES), st.integers(0, v.domain), st.just(v.domain - 1)))
+        left = Var(i, v.name)
+        if draw(st.integers(0, 4)) == 0:            # a sum: an intermediate value the back end must hold
+            j = draw(st.integers(0, len(ts.variables) - 1))
+            left = Arith(draw(st.sampled_from("+-")), left, Var(j, ts.variables[j].name))
+            if draw(st.booleans()):
+                left = Arith("+", left, Const(draw(st.sampled_from(EDGES))))
+        return Cmp(draw(st.sampled_from(["==", "!=", "<", "<=", ">", ">="])), left, Const(literal))
+
+    e = leaf()
+    for _ in range(draw(st.integers(0, 2))):
+        e = draw(st.sampled_from([and_, or_]))(e, leaf())
+    return not_(e) if draw(st.booleans()) else e
+
+
+def _props(exprs):
+    return [Property(f"inv{k}", "", e) for k, e in enumerate(exprs)] + \
+        [Property("no-deadlock", "", None, kind="deadlock", level="structural")]
+
+
+def _verdicts(report):
+    return [(r.name, r.holds) for r in report.results]
+
+
+@pytest.fixture(autouse=True)
+def quick_builds(monkeypatch, tmp_path_factory):
+    monkeypatch.setattr(cbuild, "OPTIMIZE", "-O0")        # hundreds of tiny models: build fast
+    monkeypatch.setenv("GAITNET_CACHE", str(tmp_path_factory.getbasetemp() / "differential-cache"))
+
+
+@needs_cc
+@pytest.mark.slow
+@settings(max_examples=300, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
+    ts = data.draw(models())
+    exprs = data.draw(st.lists(invariants(ts), min_size=1, max_size=3))
+    props = _props(exprs)
+    reference = check(ts, props, core="python")
+    why = representable.problem(ts, exprs, "compiled")
+    try:
+        got = check(ts, props, core="compiled")
+    except Unrepresentable:
+        assert why is not None, "the compiled core refused a model it can represent"
+    else:
+        assert why is None, f"the compiled core answered a model it cannot represent: {why}"
+        assert _verdicts(got) == _verdicts(reference)
+        assert (got.states, got.complete) == (reference.states, reference.complete)
+    # the timed core against the Python zone search (exact, with inclusion)
+    why = representable.problem(ts, exprs, "timed")
+    reference = search(TimedView(ts), [guard_function(e) for e in exprs], deadlock=True)
+    assert reference.complete
+    try:
+        got = ccore.run(ccore.build(ccore.model_source(ts, exprs, None, 0, None)), 0, None, None, None, False)
+    except Unrepresentable:
+        assert why is not None, "the timed core refused a model it can represent"
+    else:
+        assert why is None, f"the timed core answered a model it cannot represent: {why}"
+        assert sorted(got.found) == sorted(reference.found)
+        assert (got.deadlock is None) == (reference.deadlock is None)
+        assert (got.nodes, got.discrete) == (len(reference.nodes), reference.discrete)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(shutil.which("spin") is None or not cbuild.available(), reason="SPIN and a C compiler needed")
+@settings(max_examples=100, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_spin_agrees_with_the_python_reference_or_refuses(data):
+    from verify.spin_backend import SpinOptions, check_spin
+    ts = data.draw(models())
+    exprs = data.draw(st.lists(invariants(ts), min_size=1, max_size=3))
+    props = _props(exprs)
+    reference = check(ts, props, core="python")
+    why = representable.problem(ts, exprs, "spin")
+    try:
+        got = check_spin(ts, props, options=SpinOptions(optimize="-O0"))
+    except Unrepresentable:
+        assert why is not None, "SPIN's back end refused a model it can represent"
+    else:
+        assert why is None, f"SPIN's back end answered a model it cannot represent: {why}"
+        assert got.complete or not reference.complete
+        assert _verdicts(got) == _verdicts(reference)
+
+
+def test_a_literal_past_64_bits_is_refused_by_every_fast_back_end():
+    ts = TransitionSystem((Variable("x", 3, 0, "p"),),
+                          (Command("inc", "p", BEHAVIOR, Cmp("<", Var(0, "x"), Const(2)),
+                                   ((0, Arith("+", Var(0, "x"), Const(1))),), 1),), {}, {}, "t", "none", 10)
+    huge = Cmp("!=", Var(0, "x"), Const(2**64 + 2))      # truncated to 64 bits it would read x != 2
+    assert check(ts, _props([huge]), core="python").results[0].holds is True
+    for backend in ("compiled", "timed", "spin"):
+        assert representable.problem(ts, [huge], backend) is not None
+    if cbuild.available():
+        with pytest.raises(Unrepresentable):
+            check(ts, _props([huge]), core="compiled")
+        with pytest.raises(Unrepresentable):
+            ccore.model_source(ts, [huge], None, 0, None)
+    assert native.fits(ts, []) and not native.fits(ts, [huge])
+
+
+@needs_cc
+def test_a_machine_of_300_locations_is_stored_wide_enough_by_the_timed_core():
+    """One byte per variable held 256 values: location 299 read as 43 and a failing invariant held."""
+    ts = TransitionSystem((Variable("loc", 300, 0, "p"),),
+                          (Command("next", "p", BEHAVIOR, Cmp("<", Var(0, "loc"), Const(299)),
+                                   ((0, Arith("+", Var(0, "loc"), Const(1))),), 1),), {}, {}, "t", "none", 10)
+    never_299 = Cmp("!=", Var(0, "loc"), Const(299))
+    got = ccore.run(ccore.build(ccore.model_source(ts, [never_299], None, 0, None)), 0, None, None, None, False)
+    assert 0 in got.found
+    assert "typedef uint16_t V;" in ccore.model_source(ts, [never_299], None, 0, None)
