@@ -8,6 +8,8 @@ where to look and what to do, and tests can assert on the parts.
 
 from __future__ import annotations
 
+from .safe_text import printable
+
 
 class NetworkError(Exception):
     """A network, or the file it came from, is not acceptable."""
@@ -36,7 +38,7 @@ class NetworkError(Exception):
         text = f"{head}: {self.message}" if head else self.message
         if self.fix:
             text += f" (fix: {self.fix})"
-        return text
+        return printable(text)          # a name from the file cannot break the line or reach the terminal raw
 
 
 class FileFormatError(NetworkError):

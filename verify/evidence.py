@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from semantics.errors import ReplayMismatch
-from semantics.expr import evaluate
+from semantics.expr import Const, evaluate
 from semantics.trace import FOUND_BY, Run
 
 from .properties import LIBRARY, invariant, library_property
@@ -112,6 +112,8 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
                 "(the cycle's weak fairness is the checker's verdict, not re-checked here)")
     if prop.expr is None:
         raise wrong("it has no expression to re-check")
+    if isinstance(prop.expr, Const):
+        raise wrong("its property is a constant, which no run is a counterexample to")
     if evaluate(prop.expr, final):
         raise wrong("the property holds in its last state")
     return f"its last state violates {name}"

@@ -57,6 +57,18 @@ def test_hostile_network_is_refused_in_one_line(path):
     assert line.isprintable()
 
 
+@pytest.mark.parametrize("path", [p for p in NETWORKS if p.name.startswith("location_")], ids=lambda p: p.name)
+def test_a_location_name_reaches_no_back_end(path, tmp_path):
+    """A location that closed a Promela comment ran C inside pan, or defined assert away and forged
+    "holds": now no command gets past reading the file."""
+    for args in (("check", str(path), "--backend", "spin", "--faults", "0"), ("check", str(path), "--timed"),
+                 ("export", str(path), "--format", "promela", "-o", str(tmp_path / "m.pml"))):
+        result = run_gaitnet(*args, cwd=tmp_path)
+        assert result.returncode == 2, result.stdout + result.stderr
+        assert "not a plain identifier" in one_clean_line(result)
+    assert not Path("/tmp/gaitnet-owned").exists() and not (tmp_path / "m.pml").exists()
+
+
 @pytest.mark.parametrize("path", [p for p in NETWORKS if expectation(p).startswith("warning")], ids=lambda p: p.name)
 def test_suspicious_machine_is_a_warning_and_strict_makes_it_an_error(path):
     words = expectation(path).removeprefix("warning ")

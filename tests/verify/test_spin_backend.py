@@ -130,3 +130,25 @@ def test_same_verdicts_as_the_native_checker(name, net, options):
     spin = check_spin(ts, props, options=SpinOptions(optimize="-O0"))
     assert ours.complete and spin.complete
     assert [(r.name, r.holds) for r in spin.results] == [(r.name, r.holds) for r in ours.results]
+
+
+def test_pan_out_of_memory_is_undecided_never_holds():
+    """pan stops at its -DMEMLIM bound, prints "Search not completed" and 0 states: no verdict."""
+    net, ts, _ = _model(1, "delayed")
+    props = [library_property("frame-safety", net, ts)]
+    report = check_spin(ts, props, Limits(max_memory_mb=30))
+    assert not report.complete and "memory limit" in report.reason
+    assert report.results[0].holds is None and report.results[0].verdict == "undecided"
+
+
+def test_vacuity_is_decided_as_the_built_in_search_decides_it():
+    """At fault budget 0 no leg is ever bumped: bump-response is vacuous whichever back end searched."""
+    net, ts, _ = _model(0)
+    props = [library_property(n, net, ts) for n in ("bump-response", "gait-order", "frame-safety")]
+    ours, spin = check(ts, props), check_spin(ts, props)
+    assert [r.verdict for r in spin.results] == [r.verdict for r in ours.results]
+    assert spin.results[0].verdict == "vacuous"
+    # with a fault the antecedent is reached, and SPIN's run to it is what says so
+    net, ts, _ = _model(1)
+    props = [library_property("bump-response", net, ts)]
+    assert check_spin(ts, props).results[0].verdict == check(ts, props).results[0].verdict == "holds"
