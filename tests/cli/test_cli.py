@@ -52,3 +52,23 @@ def test_usage_errors_exit_2():
 def test_example_network_validates():
     result = run_gaitnet("validate", str(ROOT / "examples" / "hexapod.yaml"))
     assert result.returncode == 0 and "hexapod: valid" in result.stdout
+
+
+def test_a_counterexample_that_cannot_be_written_still_prints_the_verdict(tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    target = blocker / "cex.jsonl"                     # its folder is a file: the write must fail, even as root
+    guide = ROOT / "examples" / "guide" / "shuffler.yaml"
+    result = run_gaitnet("check", str(guide), "--faults", "0", "--property", "static-stability",
+                         "--counterexample", str(target))
+    assert result.returncode == 2 and "FAILS" in result.stdout, result.stdout + result.stderr
+    assert "cannot write the counterexample" in result.stderr and "Traceback" not in result.stderr
+    data = json.loads(run_gaitnet("check", str(guide), "--faults", "0", "--property", "static-stability",
+                                  "--counterexample", str(target), "--json").stdout)
+    assert data["properties"][0]["verdict"] == "fails" and data["errors"]
+
+
+def test_exporting_uppaal_into_a_folder_writes_nothing(tmp_path):
+    result = run_gaitnet("export", "--format", "uppaal", "-o", str(tmp_path))
+    assert result.returncode == 2 and "is a folder" in result.stderr
+    assert "wrote" not in result.stderr and list(tmp_path.iterdir()) == []

@@ -81,6 +81,9 @@ def test_fuzz_interrupted_exits_3(tmp_path):
 
 @pytest.mark.parametrize("core,faults", [("python", "5"), ("auto", "7")])   # auto: the liveness graph in C
 def test_every_limit_bounds_the_liveness_phase_too(core, faults):
+    start = time.perf_counter()             # a baseline in the same run: start-up and a trivial answer
+    subprocess.run([sys.executable, "-m", "gaitnet", "validate"], cwd=ROOT, capture_output=True, timeout=300)
+    baseline = time.perf_counter() - start
     start = time.perf_counter()
     result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", faults, "--timeout", "6",
                              "--core", core, "--property", "walk-liveness", "--json"], cwd=ROOT,
@@ -90,4 +93,4 @@ def test_every_limit_bounds_the_liveness_phase_too(core, faults):
     info = json.loads(result.stdout)
     assert not info["complete"] and "time limit (6 s) reached in the liveness phase" in info["stopped"]
     assert info["properties"][0]["verdict"] == "undecided"
-    assert elapsed < 6 * 1.1 + 4          # the limit plus start-up (imports, compiling the model)
+    assert elapsed < 6 + 3 * baseline + 3   # the limit (compiling included) plus start-up and stopping

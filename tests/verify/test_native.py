@@ -115,9 +115,10 @@ def test_a_time_limit_stops_the_compiled_core():
     net = dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(links="delayed", faults=2))
     props = [library_property("no-deadlock", net, ts)]
+    check(ts, props, Limits(max_states=10), core="compiled")         # the same binary, built outside the limit
     report = check(ts, props, Limits(timeout=1.0), core="compiled")
     assert not report.complete and report.reason == "time limit (1 s) reached"
-    assert report.results[0].holds is None and report.seconds < 5
+    assert report.results[0].holds is None and report.seconds < 3 * 1.0     # stopped near its limit
 
 
 def test_a_path_that_is_not_a_run_is_refused():

@@ -55,13 +55,13 @@ def test_the_verifier_is_built_once_per_model(monkeypatch):
     _, ts, props = _model(4)
     check_spin(ts, props)
     calls: list[list[str]] = []
-    real = backend.subprocess.run
+    real = backend.processes.run
 
     def spy(args, *rest, **kw):
         calls.append([str(a) for a in args])
         return real(args, *rest, **kw)
 
-    monkeypatch.setattr(backend.subprocess, "run", spy)
+    monkeypatch.setattr(backend.processes, "run", spy)
     again = check_spin(ts, props)
     assert [r.verdict for r in again.results] == ["holds", "fails", "fails"]
     assert not any(c[1:2] == ["-a"] for c in calls)                    # spin -a not run again

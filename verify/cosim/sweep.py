@@ -14,11 +14,14 @@ from __future__ import annotations
 
 import os
 from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable
 
 from network import Network
 from network.document import network_from_document, network_to_document
+
+from ..budget import ctrl_c_pending
 
 
 class SweepInterrupted(KeyboardInterrupt):
@@ -55,12 +58,13 @@ def sweep(network: Network, runs: list[SweepRun], workers: int | None = None, ex
     if own:
         workers = workers or max(1, min(len(runs), os.cpu_count() or 1))
         executor = ProcessPoolExecutor(max_workers=workers)
+    finished = False
     try:
         futures = [executor.submit(run_one, document, run) for run in runs]
         results: list[dict] = []
         try:
             for future in futures:          # in submission order: any future with result() will do
-                result = future.result()
+                result = _wait(future)
                 if result.get("interrupted"):   # the worker saw the Ctrl-C too: its run is partial
                     raise KeyboardInterrupt
                 results.append(result)
@@ -70,7 +74,24 @@ def sweep(network: Network, runs: list[SweepRun], workers: int | None = None, ex
             for future in futures:          # a cluster's queued runs are withdrawn, as the pool's are
                 future.cancel()
             raise SweepInterrupted(results) from None
+        finished = True
         return results
     finally:
         if own:
-            executor.shutdown(cancel_futures=True)
+            workers_left = list(getattr(executor, "_processes", {}).values())
+            if not finished:                # cut short: the pool's workers go now, by pid, not after their runs
+                for process in workers_left:
+                    process.kill()
+            executor.shutdown(wait=True, cancel_futures=True)
+            for process in workers_left:
+                process.join(timeout=5)
+
+
+def _wait(future) -> dict:
+    """A future's result, looking at Ctrl-C's mark while it is not ready."""
+    while True:
+        try:
+            return future.result(timeout=0.2)
+        except FutureTimeout:
+            if ctrl_c_pending():
+                raise KeyboardInterrupt from None

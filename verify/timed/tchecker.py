@@ -10,7 +10,7 @@ made simultaneous through ``local`` temporaries.
 from __future__ import annotations
 
 import shutil
-import subprocess
+import signal
 import tempfile
 from pathlib import Path
 from typing import Sequence
@@ -18,6 +18,7 @@ from typing import Sequence
 from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
 from semantics.system import TransitionSystem
 
+from .. import processes
 from .automata import Automata, Edge, automata, ident
 
 
@@ -122,19 +123,32 @@ def accepting_cycle(model: str, labels: Sequence[str] = ("nostep", "tick"), time
     return _run([binary, "-a", "couvscc", "-l", ",".join(labels)], model, timeout, "CYCLE")
 
 
+class TCheckerIncomplete(RuntimeError):
+    """TChecker did not report a verdict (stopped by a limit, or its output lacks one): no answer."""
+
+
 def _run(command: list[str], model: str, timeout: float, key: str) -> tuple[bool, dict]:
+    """Run a TChecker tool; its verdict is read from its own statistics, never assumed.
+
+    A run stopped by ``timeout`` or a command's limit, a non-zero exit, or statistics without
+    the ``key`` line (``REACHABLE``, ``CYCLE``) decide nothing: ``TCheckerIncomplete``."""
     with tempfile.TemporaryDirectory() as work:
         path = Path(work, "model.tck")
         path.write_text(model)
-        done = subprocess.run(command + [str(path)], capture_output=True, text=True, timeout=timeout)
+        done = processes.run(command + [str(path)], timeout=timeout, stop_signal=signal.SIGKILL, grace=0.5)
+    if done.stopped is not None:
+        raise TCheckerIncomplete(f"{Path(command[0]).name}: {done.stopped}")
     if done.returncode != 0:
-        raise RuntimeError(f"{Path(command[0]).name} failed: {done.stderr[-2000:]}")
+        raise TCheckerIncomplete(f"{Path(command[0]).name} failed (exit {done.returncode}): {done.stderr[-2000:]}")
     stats = {}
     for line in done.stdout.splitlines():
         if " " in line:
             k, _, value = line.partition(" ")
             stats[k.strip()] = value.strip()
-    return stats.get(key, "").lower() == "true", stats
+    verdict = stats.get(key, "").lower()
+    if verdict not in ("true", "false"):
+        raise TCheckerIncomplete(f"{Path(command[0]).name} reported no {key} verdict: {done.stdout[-500:]}")
+    return verdict == "true", stats
 
 
 def reach(model: str, labels: Sequence[str], algorithm: str = "covreach", timeout: float = 600) -> tuple[bool, dict]:
