@@ -182,6 +182,8 @@ def _parse(out: str, status: int | None, limits, cut: str | None) -> NativeResul
     if result is None:
         if cut is not None:
             raise LimitReached(cut)
+        if status == -9:                # killed from outside with no word: the kernel's out-of-memory killer
+            raise MemoryError("the compiled core was killed (signal 9), most likely out of memory")
         raise RuntimeError(f"the compiled core gave no result (exit {status})")
     return result
 

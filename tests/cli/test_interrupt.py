@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -59,6 +60,26 @@ def test_regress_interrupted_reports_the_scenarios_that_finished():
     result = _interrupt("regress", "--scenario", "flat", "--scenario", "slag-heap", "--jobs", "1", after=12)
     assert result.returncode == 3, result.stdout + result.stderr
     assert "interrupted: the" in result.stdout and "Traceback" not in result.stderr
+    time.sleep(0.5)
+    assert not _running_with("gaitnet regress --scenario flat --scenario slag-heap")   # its workers went too
+
+
+def _running_with(words: str) -> list[int]:
+    """Live processes (not zombies) whose command line holds ``words``."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as handle:
+                cmdline = handle.read().replace(b"\0", b" ").decode(errors="replace")
+            with open(f"/proc/{entry}/stat") as handle:
+                state = handle.read().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if words in cmdline and state not in ("Z", "X") and int(entry) != os.getpid():
+            found.append(int(entry))
+    return found
 
 
 def test_simulate_interrupted_writes_the_trace_and_json_of_what_ran(tmp_path):
@@ -94,3 +115,27 @@ def test_every_limit_bounds_the_liveness_phase_too(core, faults):
     assert not info["complete"] and "time limit (6 s) reached in the liveness phase" in info["stopped"]
     assert info["properties"][0]["verdict"] == "undecided"
     assert elapsed < 6 + 3 * baseline + 3   # the limit (compiling included) plus start-up and stopping
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("phase,args", [
+    ("compiling", ["check", "--core", "compiled", "--faults", "3", "--timeout", "0.05"]),
+    ("search", ["check", "--core", "python", "--faults", "4", "--timeout", "0.5"]),
+    ("liveness", ["check", "--core", "python", "--faults", "4", "--property", "walk-liveness", "--timeout", "3"]),
+    ("timed", ["check", "--timed", "--links", "delayed", "--faults", "1", "--timeout", "4"]),
+    ("spin", ["check", "--backend", "spin", "--faults", "3", "--timeout", "0.2"]),
+])
+def test_a_limit_in_every_phase_still_answers_in_json(phase, args, tmp_path):
+    """Each phase a limit can land in (compiling a core, the search, the liveness graph, the timed
+    searches and bounds, SPIN's build) ends with exit 3 or 1 and one JSON document saying where."""
+    env = dict(os.environ, GAITNET_CACHE=str(tmp_path / "cache"))       # cold: compiling is a phase
+    result = subprocess.run([sys.executable, "-m", "gaitnet", *args, "--json"], cwd=ROOT, env=env,
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode in (1, 3) and "Traceback" not in result.stderr, result.stderr
+    info = json.loads(result.stdout)
+    assert info["complete"] is False and info["stopped"]
+    assert all(p["verdict"] in ("undecided", "fails", "holds", "vacuous") for p in info["properties"])
+    if phase == "compiling":
+        assert "while compiling the model" in info["stopped"]
+    if phase == "liveness":
+        assert "liveness phase" in info["stopped"]

@@ -20,7 +20,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from semantics.expr import Arith, Cmp, Const, Var, and_, guard_function, not_, or_
 from semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
 from verify import cbuild, native, representable
-from verify.checker import check
+from verify.checker import Limits, check
 from verify.properties import Property
 from verify.representable import Unrepresentable
 from verify.timed import ccore
@@ -182,3 +182,21 @@ def test_a_machine_of_300_locations_is_stored_wide_enough_by_the_timed_core():
     got = ccore.run(ccore.build(ccore.model_source(ts, [never_299], None, 0, None)), 0, None, None, None, False)
     assert 0 in got.found
     assert "typedef uint16_t V;" in ccore.model_source(ts, [never_299], None, 0, None)
+
+
+def test_vacuity_is_the_same_whichever_checker_searched():
+    """An antecedent the value-set analysis cannot rule out (y can be set, but only when x is 1, and
+    nothing sets x) is unreachable: the untimed, the timed and SPIN's searches all say vacuous."""
+    from verify.timed.checker import check_timed
+    x, y = Var(0, "x"), Var(1, "y")
+    ts = TransitionSystem((Variable("x", 2, 0, "p"), Variable("y", 2, 0, "p")),
+                          (Command("set_y", "p", BEHAVIOR, Cmp("==", x, Const(1)), ((1, Const(1)),), 1, None, 2),
+                           Command("idle", "p", BEHAVIOR, Cmp("==", y, Const(0)), ((1, Const(0)),), 1, None, 2)),
+                          {}, {}, "t", "none", 10)
+    prop = Property("y-stays", "", Cmp("!=", y, Const(2)), antecedent=Cmp("==", y, Const(1)))
+    assert check(ts, [prop], core="python").results[0].verdict == "vacuous"
+    timed = check_timed(None, ts, [prop], Limits(), bounds=())
+    assert [r.verdict for r in timed.results if r.kind == "property"] == ["vacuous"]
+    if shutil.which("spin") and cbuild.available():
+        from verify.spin_backend import SpinOptions, check_spin
+        assert check_spin(ts, [prop], options=SpinOptions(optimize="-O0")).results[0].verdict == "vacuous"

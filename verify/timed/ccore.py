@@ -220,6 +220,8 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
     if result is None:
         if cut is not None:
             raise LimitReached(cut)
+        if status == -9:                # killed from outside with no word: the kernel's out-of-memory killer
+            raise MemoryError("the timed core was killed (signal 9), most likely out of memory")
         raise RuntimeError(f"the timed core gave no result (exit {status}): {err[-500:]}")
     if cut is not None and not result.complete:
         result.reason = cut

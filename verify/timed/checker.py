@@ -31,7 +31,7 @@ from typing import Sequence
 
 from network import Network
 from semantics.compile import BUDGET_VARIABLE
-from semantics.expr import Expr, guard_function
+from semantics.expr import Expr, guard_function, not_
 from semantics.system import TransitionSystem
 from verify.checker import vacuity, verdict
 from verify.properties import Property
@@ -186,6 +186,9 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     start = time.perf_counter()
     run = _Runner(ts, properties, symmetry, limits, progress, step_commands)
     invariants = [p for p in properties if p.expr is not None]
+    # antecedents are watched by the first search, so vacuity is decided as the untimed checker decides it
+    watched = [p for p in properties if p.antecedent is not None and p.constant_reason() is None]
+    antecedent: dict[str, bool] = {}
     want_deadlock = any(p.kind == "deadlock" for p in properties)
     results: dict[str, TimedResult] = {}
     how_sym = f", {run.zsym.describe()}" if run.zsym is not None else ""
@@ -193,7 +196,13 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     zones = discrete = transitions = 0
 
     if run.backend == "compiled":
-        first = run.core(2, [p.expr for p in invariants], None, start)
+        first = run.core(2, [p.expr for p in invariants] + [not_(p.antecedent) for p in watched], None, start)
+        for w, p in enumerate(watched):          # an antecedent watched as the invariant "not antecedent"
+            path = first.found.get(len(invariants) + w)
+            if path is not None and concretize(ts, _real_path(ts, run.zsym, path)) is not None:
+                antecedent[p.name] = True        # reached by a real timed run
+            elif path is None and first.complete:
+                antecedent[p.name] = False       # not even the over-approximation reaches it
         zones, discrete, transitions = first.nodes, first.discrete, first.transitions
         if not first.complete:
             complete, reason = False, first.reason
@@ -243,6 +252,7 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     else:
         view = TimedView(ts)
         guards = [guard_function(p.expr, p.name) for p in invariants]
+        guards += [guard_function(not_(p.antecedent), p.name) for p in watched]
         res = search(view, guards, deadlock=want_deadlock, symmetry=run.zsym, max_states=limits.max_states,
                      timeout=limits.timeout, max_memory_mb=limits.max_memory_mb, progress=progress)
         run.searches.append({"search": "exact zone graph (inclusion), Python", "for": "properties",
@@ -251,6 +261,11 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         zones, discrete, transitions = len(res.nodes), res.discrete, res.transitions
         if not res.complete:
             complete, reason = False, res.reason
+        for w, p in enumerate(watched):          # the exact zone graph: found is reached, absent is unreachable
+            if len(invariants) + w in res.found:
+                antecedent[p.name] = True
+            elif res.complete:
+                antecedent[p.name] = False
 
         def real(index: int) -> list[int]:
             return _python_real_path(ts, run.zsym, res, index)
@@ -307,7 +322,7 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
             complete, reason = False, exact.reason
 
     # bounds
-    found_bounds = episodes(network, ts)
+    found_bounds = episodes(network, ts) if bounds is None or bounds else {}     # bounds=(): none asked for
     names = list(found_bounds) if bounds is None else list(bounds)
     bound_results = []
     frame = frame_bound if frame_bound is not None else latency_bound(ts)
@@ -319,10 +334,11 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
             continue
         bound_results.append(_bound(run, ts, episode, start))
     ordered = [results[p.name] for p in properties if p.name in results]
-    sets = possible_values(ts)      # the zone search has no per-state hook: a sound over-approximation
+    sets = possible_values(ts)      # where the search could not tell: a sound over-approximation
     for p in properties:
         if p.name in results and results[p.name].holds is not False:
-            reachable = p.antecedent is None or can_hold(p.antecedent, sets)
+            seen = antecedent.get(p.name)
+            reachable = p.antecedent is None or (seen if seen is not None else can_hold(p.antecedent, sets))
             results[p.name].vacuous = vacuity(p, reachable, exhausted=True)
     unsafe = next((b for b in bound_results if b.name == "unsafe-motion"), None)
     if unsafe is not None and "frame-safety" in [p.name for p in properties]:
