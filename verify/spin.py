@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import re
 import shutil
-import subprocess
 import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
+
+from . import processes
+from .budget import LimitReached
 
 
 @dataclass
@@ -36,6 +38,16 @@ class SpinUnavailable(RuntimeError):
     pass
 
 
+def _step(args: list[str], cwd: str, check: bool = True) -> processes.Finished:
+    """One tool of the cross-check, in its own process group, under the command's deadlines."""
+    done = processes.run(args, cwd=cwd)
+    if done.stopped is not None:
+        raise LimitReached(done.stopped)
+    if check and done.returncode != 0:
+        raise RuntimeError(f"{args[0]} failed (exit {done.returncode}): {(done.stdout + done.stderr)[-1500:]}")
+    return done
+
+
 def run_spin(model: str, depth: int = 1_000_000, workdir: str | Path | None = None,
              deadlock: bool = True, reduce: bool = False, safety: bool = False) -> SpinResult:
     """``safety``: compile pan with -DSAFETY (no acceptance-cycle machinery), as for a pure safety run."""
@@ -46,14 +58,16 @@ def run_spin(model: str, depth: int = 1_000_000, workdir: str | Path | None = No
         path = Path(tmp) / "model.pml"
         path.write_text(model)
         start = time.perf_counter()
-        subprocess.run([spin, "-a", "model.pml"], cwd=tmp, check=True, capture_output=True, text=True)
+        _step([spin, "-a", "model.pml"], tmp)
         flags = ["-O2"] + ([] if reduce else ["-DNOREDUCE"]) + (["-DSAFETY"] if safety else []) + ["-DVECTORSZ=4096"]
-        subprocess.run([cc, *flags, "-o", "pan", "pan.c"], cwd=tmp, check=True, capture_output=True, text=True)
+        _step([cc, *flags, "-o", "pan", "pan.c"], tmp)
         args = ["./pan", f"-m{depth}", "-n"] + ([] if deadlock else ["-E"])
         search_start = time.perf_counter()
-        done = subprocess.run(args, cwd=tmp, capture_output=True, text=True)
+        done = _step(args, tmp, check=False)
         end = time.perf_counter()
     out = done.stdout
+    if "Search not completed" in out and "errors: 0" in out:
+        raise RuntimeError(f"pan did not complete its search: {out[-1000:]}")
     stored = int(re.search(r"(\d+) states, stored", out).group(1))
     transitions = re.search(r"(\d+) transitions", out)
     errors = int(re.search(r"errors: (\d+)", out).group(1))
