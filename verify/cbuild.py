@@ -107,17 +107,23 @@ def cache_root() -> Path:
 
 
 def private_dir(path: Path) -> Path:
-    """``path`` as a folder only this user can write, created 0700 if missing; refused otherwise."""
-    path.mkdir(mode=0o700, parents=True, exist_ok=True)
+    """``path`` as a folder only this user can write: created 0700 if missing, refused otherwise.
+
+    An existing folder is never loosened or tightened (``GAITNET_CACHE=/tmp`` must not change
+    /tmp): one that is a link, belongs to someone else or is writable by others is refused,
+    since whatever it holds would be executed."""
+    try:
+        path.mkdir(mode=0o700, parents=True)
+    except FileExistsError:
+        pass
     info = os.lstat(path)
+    fix = f"point GAITNET_CACHE at a folder of your own, or make this one yours alone (chmod 700 {path})"
     if stat.S_ISLNK(info.st_mode) or not stat.S_ISDIR(info.st_mode):
-        raise ToolchainError(f"the cache folder {path} is not a plain folder", entry="GAITNET_CACHE",
-                             fix="remove it or point GAITNET_CACHE at a folder of your own")
+        raise ToolchainError(f"the cache folder {path} is not a plain folder", entry="GAITNET_CACHE", fix=fix)
     if info.st_uid != os.getuid():
-        raise ToolchainError(f"the cache folder {path} belongs to another user", entry="GAITNET_CACHE",
-                             fix="point GAITNET_CACHE at a folder of your own")
+        raise ToolchainError(f"the cache folder {path} belongs to another user", entry="GAITNET_CACHE", fix=fix)
     if info.st_mode & 0o022:
-        os.chmod(path, info.st_mode & ~0o077)
+        raise ToolchainError(f"the cache folder {path} is writable by others", entry="GAITNET_CACHE", fix=fix)
     return path
 
 

@@ -99,3 +99,18 @@ def test_a_plot_never_writes_through_a_planted_link(tmp_path):
     assert result.returncode == 0, result.stderr
     assert victim.read_text() == "precious"
     assert not (tmp_path / "slip.png").is_symlink() and (tmp_path / "slip.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_shared_folder_as_cache_is_refused_and_left_as_it_was(tmp_path, monkeypatch):
+    shared = tmp_path / "shared"
+    shared.mkdir()
+    shared.chmod(0o1777)                                  # like /tmp
+    monkeypatch.setenv("GAITNET_CACHE", str(shared))
+    with pytest.raises(ToolchainError, match="writable by others"):
+        cbuild.private_dir(cache_root())
+    assert stat.S_IMODE(os.stat(shared).st_mode) == 0o1777
+    link = tmp_path / "link"
+    link.symlink_to(tmp_path / "elsewhere", target_is_directory=True)
+    (tmp_path / "elsewhere").mkdir(mode=0o700)
+    with pytest.raises(ToolchainError, match="not a plain folder"):
+        cbuild.private_dir(link)
