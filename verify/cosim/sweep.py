@@ -57,7 +57,9 @@ def sweep(network: Network, runs: list[SweepRun], workers: int | None = None, ex
     own = executor is None
     if own:
         workers = workers or max(1, min(len(runs), os.cpu_count() or 1))
-        executor = ProcessPoolExecutor(max_workers=workers)
+        # each worker in a process group of its own: the terminal's Ctrl-C reaches only the command,
+        # which decides (its mark is polled below) and kills the workers by pid when cut short
+        executor = ProcessPoolExecutor(max_workers=workers, initializer=os.setpgrp)
     finished = False
     try:
         futures = [executor.submit(run_one, document, run) for run in runs]
