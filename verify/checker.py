@@ -408,7 +408,8 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
     for i, prop in enumerate(properties):
         if i in plan.liveness:
             try:
-                poll()
+                if exhausted:               # a cut search leaves liveness undecided for the search's reason
+                    poll()
                 result = _liveness(ts, prop, step_commands or set(), limits, exhausted, plan.core)
             except STOPPED as stop:
                 complete, reason = False, f"{interrupt_reason(stop)} in the liveness phase"

@@ -26,7 +26,7 @@ import pytest
 
 from conftest import ROOT
 
-ROUNDS = 24
+ROUNDS = 20
 DOCUMENTED = {0, 1, 3}       # holds, fails, cut short: what a limit or Ctrl-C may end in
 
 

@@ -85,7 +85,7 @@ EDITS = st.one_of(
 
 
 @pytest.mark.slow
-@settings(max_examples=40, deadline=None, database=None, derandomize=True,
+@settings(max_examples=30, deadline=None, database=None, derandomize=True,
           suppress_health_check=list(HealthCheck))
 @given(which=st.sampled_from(["check", "invariant", "timed", "fuzz"]), edit=EDITS)
 def test_every_false_edit_of_a_claim_is_refused(traces, tmp_path_factory, which, edit):

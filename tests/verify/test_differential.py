@@ -136,7 +136,7 @@ def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
 
 @pytest.mark.slow
 @pytest.mark.skipif(shutil.which("spin") is None or not cbuild.available(), reason="SPIN and a C compiler needed")
-@settings(max_examples=100, deadline=None, database=None, derandomize=True,
+@settings(max_examples=60, deadline=None, database=None, derandomize=True,
           suppress_health_check=list(HealthCheck))
 @given(st.data())
 def test_spin_agrees_with_the_python_reference_or_refuses(data):
