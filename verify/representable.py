@@ -23,8 +23,10 @@ from semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
 from semantics.system import TransitionSystem
 
 INT32 = (-(2**31), 2**31 - 1)
+# SPIN reads "-2147483648" as minus the literal 2147483648, which its int cannot hold: one less
+SPIN_INT = (-(2**31 - 1), 2**31 - 1)
 # the values every expression (and every variable's domain) must stay within, per back end
-RANGES: dict[str, tuple[int, int] | None] = {"python": None, "compiled": INT32, "timed": INT32, "spin": INT32}
+RANGES: dict[str, tuple[int, int] | None] = {"python": None, "compiled": INT32, "timed": INT32, "spin": SPIN_INT}
 NAMES = {"compiled": "the compiled core (--core compiled)", "timed": "the compiled timed core",
          "spin": "SPIN (--backend spin)", "python": "the Python reference"}
 WHO_CAN = {"compiled": "--core python decides it", "timed": "the Python timed search decides it",

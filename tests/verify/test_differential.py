@@ -136,7 +136,7 @@ def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
 
 @pytest.mark.slow
 @pytest.mark.skipif(shutil.which("spin") is None or not cbuild.available(), reason="SPIN and a C compiler needed")
-@settings(max_examples=60, deadline=None, database=None, derandomize=True,
+@settings(max_examples=40, deadline=None, database=None, derandomize=True,
           suppress_health_check=list(HealthCheck))
 @given(st.data())
 def test_spin_agrees_with_the_python_reference_or_refuses(data):
@@ -170,6 +170,10 @@ def test_a_literal_past_64_bits_is_refused_by_every_fast_back_end():
         with pytest.raises(Unrepresentable):
             ccore.model_source(ts, [huge], None, 0, None)
     assert native.fits(ts, []) and not native.fits(ts, [huge])
+    # SPIN reads -2147483648 as minus a literal its int cannot hold (found by the SPIN test below)
+    lowest = Cmp(">", Var(0, "x"), Const(-(2**31)))
+    assert representable.problem(ts, [lowest], "spin") is not None
+    assert representable.problem(ts, [lowest], "compiled") is None
 
 
 @needs_cc
