@@ -251,8 +251,8 @@ def _classify(args: argparse.Namespace, err: BaseException) -> tuple[int, str, s
         _silence_stdout()            # the reader (head, less) has gone: nothing more to say to it
         return CUT_SHORT, f"{command}: the output was closed", "output closed"
     if isinstance(err, LimitReached):
-        return CUT_SHORT, f"{command}: {err.reason} before any verdict could be reported (fix: raise the limit)", \
-            err.reason
+        fix = "" if err.reason == INTERRUPTED else " (fix: raise the limit)"
+        return CUT_SHORT, f"{command}: {err.reason} before any verdict could be reported{fix}", err.reason
     if isinstance(err, KeyboardInterrupt):
         return CUT_SHORT, f"{command}: interrupted", INTERRUPTED
     if isinstance(err, NetworkError):

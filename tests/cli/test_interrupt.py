@@ -100,28 +100,38 @@ def test_fuzz_interrupted_exits_3(tmp_path):
     assert "interrupted" in result.stdout
 
 
+def _search_seconds(*args: str) -> float:
+    """How long the same check's state search takes here and now (frame-safety, no liveness graph):
+    limits below are set from it, so the phase they land in does not depend on the machine's load."""
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "gaitnet", "check", *args, "--property", "frame-safety", "--json"],
+                   cwd=ROOT, capture_output=True, timeout=600)
+    return time.perf_counter() - start
+
+
 @pytest.mark.parametrize("core,faults", [("python", "5"), ("auto", "7")])   # auto: the liveness graph in C
 def test_every_limit_bounds_the_liveness_phase_too(core, faults):
     start = time.perf_counter()             # a baseline in the same run: start-up and a trivial answer
     subprocess.run([sys.executable, "-m", "gaitnet", "validate"], cwd=ROOT, capture_output=True, timeout=300)
     baseline = time.perf_counter() - start
+    limit = max(6.0, round(2 * _search_seconds("--faults", faults, "--core", core) + 1, 1))
     start = time.perf_counter()
-    result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", faults, "--timeout", "6",
+    result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", faults, "--timeout", f"{limit:g}",
                              "--core", core, "--property", "walk-liveness", "--json"], cwd=ROOT,
-                            capture_output=True, text=True, timeout=300)
+                            capture_output=True, text=True, timeout=600)
     elapsed = time.perf_counter() - start
     assert result.returncode == 3, result.stderr
     info = json.loads(result.stdout)
-    assert not info["complete"] and "time limit (6 s) reached in the liveness phase" in info["stopped"]
+    assert not info["complete"] and f"time limit ({limit:g} s) reached in the liveness phase" in info["stopped"]
     assert info["properties"][0]["verdict"] == "undecided"
-    assert elapsed < 6 + 3 * baseline + 3   # the limit (compiling included) plus start-up and stopping
+    assert elapsed < limit + 3 * baseline + 3   # the limit (compiling included) plus start-up and stopping
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("phase,args", [
     ("compiling", ["check", "--core", "compiled", "--faults", "3", "--timeout", "0.05"]),
     ("search", ["check", "--core", "python", "--faults", "4", "--timeout", "0.5"]),
-    ("liveness", ["check", "--core", "python", "--faults", "4", "--property", "walk-liveness", "--timeout", "3"]),
+    ("liveness", ["check", "--core", "python", "--faults", "4", "--property", "walk-liveness"]),
     ("timed", ["check", "--timed", "--links", "delayed", "--faults", "1", "--timeout", "4"]),
     ("spin", ["check", "--backend", "spin", "--faults", "3", "--timeout", "0.2"]),
 ])
@@ -129,6 +139,8 @@ def test_a_limit_in_every_phase_still_answers_in_json(phase, args, tmp_path):
     """Each phase a limit can land in (compiling a core, the search, the liveness graph, the timed
     searches and bounds, SPIN's build) ends with exit 3 or 1 and one JSON document saying where."""
     env = dict(os.environ, GAITNET_CACHE=str(tmp_path / "cache"))       # cold: compiling is a phase
+    if phase == "liveness":                 # past the search, whatever the machine's load
+        args = args + ["--timeout", f"{max(3.0, round(2 * _search_seconds('--faults', '4', '--core', 'python') + 1, 1)):g}"]
     result = subprocess.run([sys.executable, "-m", "gaitnet", *args, "--json"], cwd=ROOT, env=env,
                             capture_output=True, text=True, timeout=600)
     assert result.returncode in (1, 3) and "Traceback" not in result.stderr, result.stderr
