@@ -93,17 +93,27 @@ class Machine:
     initially_engaged: bool = False
 
 
-def _names(value: Any, entry: str) -> tuple[str, ...]:
+def _words(value: Any, entry: str, what: str, fix: str) -> tuple[str, ...]:
+    """One non-empty string or a list of them, as a tuple."""
     if value is None:
         return ()
     if isinstance(value, str):
         value = [value]
     if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
-        raise MachineError("expected a location name or a list of them", entry=entry,
-                           fix="write in: moving or in: [ready, moving]")
-    for v in value:
-        _identifier(v, entry, "name")
+        raise MachineError(f"expected a {what} or a list of them", entry=entry, fix=fix)
     return tuple(value)
+
+
+def _names(value: Any, entry: str) -> tuple[str, ...]:
+    names = _words(value, entry, "location name", "write in: moving or in: [ready, moving]")
+    for v in names:
+        _identifier(v, entry, "name")
+    return names
+
+
+def _emits(value: Any, entry: str) -> tuple[str, ...]:
+    """Signals a transition emits, each ``SIGNAL`` or ``SIGNAL@FRAME`` (the parts are checked by the caller)."""
+    return _words(value, entry, "signal name", "write emit: go or emit: [go, go@front]")
 
 
 def _identifier(value: Any, entry: str, what: str) -> str:
@@ -112,17 +122,6 @@ def _identifier(value: Any, entry: str, what: str) -> str:
         raise MachineError(f"the {what} {printable(str(value))[:40]!r} is not a plain identifier", entry=entry,
                            fix=IDENTIFIER_FIX)
     return value
-
-
-def _emits(value: Any, entry: str) -> tuple[str, ...]:
-    if value is None:
-        return ()
-    if isinstance(value, str):
-        value = [value]
-    if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
-        raise MachineError("expected a signal name or a list of them", entry=entry,
-                           fix="write emit: go or emit: [go, go@front]")
-    return tuple(value)
 
 
 def _table(value: Any, entry: str, keys: tuple[str, ...]) -> Mapping:

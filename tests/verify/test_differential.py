@@ -90,6 +90,27 @@ def _props(exprs):
         [Property("no-deadlock", "", None, kind="deadlock", level="structural")]
 
 
+def _drawn(data):
+    """A model, its invariants (and no-deadlock) and the Python reference's report on them."""
+    ts = data.draw(models())
+    exprs = data.draw(st.lists(invariants(ts), min_size=1, max_size=3))
+    props = _props(exprs)
+    return ts, exprs, props, check(ts, props, core="python")
+
+
+def _answered(ts, exprs, backend: str, run):
+    """The back end's answer, or None where it refused: refusing is right exactly when
+    ``verify.representable`` names a reason."""
+    why = representable.problem(ts, exprs, backend)
+    try:
+        got = run()
+    except Unrepresentable:
+        assert why is not None, f"{backend} refused a model it can represent"
+        return None
+    assert why is None, f"{backend} answered a model it cannot represent: {why}"
+    return got
+
+
 def _verdicts(report):
     return [(r.name, r.holds) for r in report.results]
 
@@ -106,29 +127,17 @@ def quick_builds(monkeypatch, tmp_path_factory):
           suppress_health_check=list(HealthCheck))
 @given(st.data())
 def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
-    ts = data.draw(models())
-    exprs = data.draw(st.lists(invariants(ts), min_size=1, max_size=3))
-    props = _props(exprs)
-    reference = check(ts, props, core="python")
-    why = representable.problem(ts, exprs, "compiled")
-    try:
-        got = check(ts, props, core="compiled")
-    except Unrepresentable:
-        assert why is not None, "the compiled core refused a model it can represent"
-    else:
-        assert why is None, f"the compiled core answered a model it cannot represent: {why}"
+    ts, exprs, props, reference = _drawn(data)
+    got = _answered(ts, exprs, "compiled", lambda: check(ts, props, core="compiled"))
+    if got is not None:
         assert _verdicts(got) == _verdicts(reference)
         assert (got.states, got.complete) == (reference.states, reference.complete)
     # the timed core against the Python zone search (exact, with inclusion)
-    why = representable.problem(ts, exprs, "timed")
     reference = search(TimedView(ts), [guard_function(e) for e in exprs], deadlock=True)
     assert reference.complete
-    try:
-        got = ccore.run(ccore.build(ccore.model_source(ts, exprs, None, 0, None)), 0, None, None, None, False)
-    except Unrepresentable:
-        assert why is not None, "the timed core refused a model it can represent"
-    else:
-        assert why is None, f"the timed core answered a model it cannot represent: {why}"
+    got = _answered(ts, exprs, "timed", lambda: ccore.run(ccore.build(ccore.model_source(ts, exprs, None, 0, None)),
+                                                          0, None, None, None, False))
+    if got is not None:
         assert sorted(got.found) == sorted(reference.found)
         assert (got.deadlock is None) == (reference.deadlock is None)
         assert (got.nodes, got.discrete) == (len(reference.nodes), reference.discrete)
@@ -141,17 +150,9 @@ def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
 @given(st.data())
 def test_spin_agrees_with_the_python_reference_or_refuses(data):
     from verify.spin_backend import SpinOptions, check_spin
-    ts = data.draw(models())
-    exprs = data.draw(st.lists(invariants(ts), min_size=1, max_size=3))
-    props = _props(exprs)
-    reference = check(ts, props, core="python")
-    why = representable.problem(ts, exprs, "spin")
-    try:
-        got = check_spin(ts, props, options=SpinOptions(optimize="-O0"))
-    except Unrepresentable:
-        assert why is not None, "SPIN's back end refused a model it can represent"
-    else:
-        assert why is None, f"SPIN's back end answered a model it cannot represent: {why}"
+    ts, exprs, props, reference = _drawn(data)
+    got = _answered(ts, exprs, "spin", lambda: check_spin(ts, props, options=SpinOptions(optimize="-O0")))
+    if got is not None:
         assert got.complete or not reference.complete
         assert _verdicts(got) == _verdicts(reference)
 
