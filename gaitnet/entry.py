@@ -39,4 +39,9 @@ def main() -> int:
 
 
 def run() -> None:
-    sys.exit(main())
+    code = main()
+    try:        # the interpreter's shutdown restores Python's default SIGINT, which would kill with -2:
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})    # a press now stays pending, unread
+    except (AttributeError, ValueError, OSError):
+        pass
+    sys.exit(code)
