@@ -43,7 +43,7 @@ class Limits:
             return f"state limit ({self.max_states:,}) reached"
         if self.timeout is not None and time.perf_counter() - start > self.timeout:
             return f"time limit ({self.timeout:g} s) reached"
-        if self.max_memory_mb is not None and _rss_mb() > self.max_memory_mb:
+        if self.max_memory_mb is not None and resident_mb() > self.max_memory_mb:
             return f"memory limit ({self.max_memory_mb} MB) reached"
         return None
 
@@ -115,10 +115,6 @@ def stopped_report(properties: Sequence[Property], reason: str, core: str = "pyt
     (say, while the compiled core was being compiled): every verdict undecided, with the reason."""
     results = [PropertyResult(p.name, p.doc, None, note=f"undecided: {reason}", level=p.level) for p in properties]
     return CheckReport(results, 0, 0, 0.0, 0, False, reason, [], core)
-
-
-def _rss_mb() -> float:
-    return resident_mb()
 
 
 class Progress:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 from . import dbm
-from ..budget import STOPPED, interrupt_reason, poll
+from ..budget import STOPPED, interrupt_reason, poll, resident_mb
 from .zone_graph import TimedView
 
 
@@ -67,7 +67,6 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
     ``sup_threshold`` the first state where it can exceed the threshold is a violation
     (reported under index ``len(invariants)``).
     """
-    from verify.checker import _rss_mb
     start = time.perf_counter()
     s0, tag0, active0, zone0 = view.initial()
     if symmetry is not None:
@@ -149,7 +148,7 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
                 if timeout is not None and time.perf_counter() - start > timeout:
                     result.complete, result.reason = False, f"time limit ({timeout:g} s) reached"
                     break
-                if max_memory_mb is not None and _rss_mb() > max_memory_mb:
+                if max_memory_mb is not None and resident_mb() > max_memory_mb:
                     result.complete, result.reason = False, f"memory limit ({max_memory_mb} MB) reached"
                     break
     except STOPPED as stop:
