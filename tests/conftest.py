@@ -46,3 +46,22 @@ def run_gaitnet(*args: str, env: dict | None = None, cwd: Path | None = None) ->
     """The real command line in a separate process, as a user runs it."""
     return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True,
                           env=env, cwd=cwd or ROOT, timeout=120)
+
+
+def processes_with(words: str) -> list[tuple[int, str]]:
+    """(pid, command line) of every live process (not a zombie) but this one whose command line holds
+    ``words``: what tests use to show that no child outlived the command that started it."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit() or int(entry) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as handle:
+                cmdline = handle.read().replace(b"\0", b" ").decode(errors="replace")
+            with open(f"/proc/{entry}/stat") as handle:
+                state = handle.read().rsplit(")", 1)[1].split()[0]
+        except (OSError, IndexError):
+            continue
+        if words in cmdline and state not in ("Z", "X"):
+            found.append((int(entry), cmdline))
+    return found

@@ -11,7 +11,7 @@ import time
 
 import pytest
 
-from conftest import ROOT, need_pybullet
+from conftest import ROOT, need_pybullet, processes_with
 
 
 def _interrupt(*args: str, after: float) -> subprocess.CompletedProcess:
@@ -65,21 +65,7 @@ def test_regress_interrupted_reports_the_scenarios_that_finished():
 
 
 def _running_with(words: str) -> list[int]:
-    """Live processes (not zombies) whose command line holds ``words``."""
-    found = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/cmdline", "rb") as handle:
-                cmdline = handle.read().replace(b"\0", b" ").decode(errors="replace")
-            with open(f"/proc/{entry}/stat") as handle:
-                state = handle.read().rsplit(")", 1)[1].split()[0]
-        except OSError:
-            continue
-        if words in cmdline and state not in ("Z", "X") and int(entry) != os.getpid():
-            found.append(int(entry))
-    return found
+    return [pid for pid, _ in processes_with(words)]
 
 
 def test_simulate_interrupted_writes_the_trace_and_json_of_what_ran(tmp_path):

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, processes_with
 
 ROUNDS = 20
 DOCUMENTED = {0, 1, 3}       # holds, fails, cut short: what a limit or Ctrl-C may end in
@@ -60,18 +60,7 @@ def load():
 
 
 def _leftovers(marker: str) -> list[str]:
-    found = []
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit() or int(entry.name) == os.getpid():
-            continue
-        try:
-            cmdline = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
-            state = (entry / "stat").read_text().rsplit(")", 1)[1].split()[0]
-        except OSError:
-            continue
-        if marker in cmdline and state not in ("Z", "X"):
-            found.append(f"{entry.name}: {cmdline[:120]}")
-    return found
+    return [f"{pid}: {cmdline[:120]}" for pid, cmdline in processes_with(marker)]
 
 
 def _run(args: list[str], env: dict, ctrl_c_at: float | None, timeout: float) -> tuple[subprocess.CompletedProcess, float]:
