@@ -40,8 +40,13 @@ def main() -> int:
 
 def run() -> None:
     code = main()
-    try:        # the interpreter's shutdown restores Python's default SIGINT, which would kill with -2:
-        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})    # a press now stays pending, unread
-    except (AttributeError, ValueError, OSError):
+    # The exit status is known and printed. The interpreter's shutdown puts Python's default
+    # SIGINT back, and a press then would kill the process with -2 after its answer. Blocking
+    # the signal in this thread is not enough: a press sent to the process may be delivered to
+    # any other thread (a BLAS pool, a pipe reader). Ignoring it is process-wide, and the
+    # shutdown leaves an ignored signal ignored.
+    try:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except (ValueError, OSError):
         pass
     sys.exit(code)

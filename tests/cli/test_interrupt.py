@@ -137,3 +137,43 @@ def test_a_limit_in_every_phase_still_answers_in_json(phase, args, tmp_path):
         assert "while compiling the model" in info["stopped"]
     if phase == "liveness":
         assert "liveness phase" in info["stopped"]
+
+
+
+AFTER_THE_ANSWER = """
+import sys, threading, time
+sys.argv = ["gaitnet", "validate", "--json"]
+import gaitnet.entry as entry
+command = entry.main
+
+def answered() -> int:
+    code = command()
+    threading.Thread(target=time.sleep, args=(1000,), daemon=True).start()  # a thread a press can land in
+    sys.stderr.write("answered\\n")
+    sys.stderr.flush()
+    time.sleep(0.05)
+    return code
+
+entry.main = answered
+entry.run()
+"""
+
+
+def test_ctrl_c_after_the_answer_does_not_change_the_exit_status():
+    """Presses sent to the process after it answered, through the interpreter's shutdown and
+    whichever thread the kernel hands them to, leave the exit status as answered: no -2, no
+    traceback."""
+    for _ in range(5):
+        process = subprocess.Popen([sys.executable, "-c", AFTER_THE_ANSWER], cwd=ROOT, stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE, text=True)
+        assert process.stderr.readline() == "answered\n"
+        while process.poll() is None:
+            try:
+                os.kill(process.pid, signal.SIGINT)
+            except ProcessLookupError:
+                break
+            time.sleep(0.0002)
+        out, err = process.communicate(timeout=120)
+        assert process.returncode == 0, (process.returncode, err[-400:])
+        assert "Traceback" not in err and "KeyboardInterrupt" not in err
+        assert json.loads(out)["valid"] is True
