@@ -39,16 +39,16 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from network import dante2  # noqa: E402
-from plant import AbstractFramewalker  # noqa: E402
-from semantics.compile import CompileOptions, compile_network  # noqa: E402
-from verify.checker import check  # noqa: E402
-from verify.promela import to_promela  # noqa: E402
-from verify.properties import library_property  # noqa: E402
+from gaitnet.network import dante2  # noqa: E402
+from gaitnet.plant import AbstractFramewalker  # noqa: E402
+from gaitnet.semantics.compile import CompileOptions, compile_network  # noqa: E402
+from gaitnet.verify.explicit.bfs import check  # noqa: E402
+from gaitnet.verify.spin.promela import to_promela  # noqa: E402
+from gaitnet.verify.properties.library import library_property  # noqa: E402
 
 # the safety properties both tools decide (SPIN gets them as assertions; liveness is gaitnet's alone)
 SAFETY = ("frame-safety", "leg-exclusion", "static-stability", "no-deadlock", "bump-response")
-from verify.spin import SpinUnavailable, run_spin  # noqa: E402
+from gaitnet.verify.spin.runner import SpinUnavailable, run_spin  # noqa: E402
 
 
 def measure(faults: int) -> dict:
@@ -103,8 +103,8 @@ def measure_core(faults: int, python: bool) -> dict:
 
 def measure_deadlock(faults: int) -> dict:
     """Time to the first delayed-link deadlock: gaitnet depth-first against SPIN."""
-    from verify.dfs import check_dfs
-    from verify.symmetry import leg_symmetry
+    from gaitnet.verify.explicit.dfs import check_dfs
+    from gaitnet.verify.explicit.symmetry import leg_symmetry
     net = dante2()
     start = time.perf_counter()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(links="delayed", faults=faults))

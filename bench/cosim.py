@@ -26,9 +26,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from network import dante2  # noqa: E402
-from plant.physical import PhysicalFramewalker, replay_open_loop  # noqa: E402
-from verify.cosim import SCENARIOS, CoSimulation  # noqa: E402
+from gaitnet.network import dante2  # noqa: E402
+from gaitnet.plant.physical import PhysicalFramewalker, replay_open_loop  # noqa: E402
+from gaitnet.verify.cosim import SCENARIOS, CoSimulation  # noqa: E402
 
 
 def measure(scenario: str, seconds: float, hz: int) -> str:

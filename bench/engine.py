@@ -26,11 +26,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from network import dante2  # noqa: E402
-from plant import AbstractFramewalker, FramewalkerParameters  # noqa: E402
-from semantics.compile import CompileOptions, compile_network  # noqa: E402
-from semantics.engine import Engine, step_commands  # noqa: E402
-from semantics.schedule import ScheduledFault  # noqa: E402
+from gaitnet.network import dante2  # noqa: E402
+from gaitnet.plant import AbstractFramewalker, FramewalkerParameters  # noqa: E402
+from gaitnet.semantics.compile import CompileOptions, compile_network  # noqa: E402
+from gaitnet.semantics.engine import Engine, step_commands  # noqa: E402
+from gaitnet.semantics.schedule import ScheduledFault  # noqa: E402
 
 
 def workload(hours: float):

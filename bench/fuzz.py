@@ -19,12 +19,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from network import dante2  # noqa: E402
-from plant import AbstractFramewalker  # noqa: E402
-from semantics.compile import CompileOptions, compile_network  # noqa: E402
-from semantics.engine import Engine  # noqa: E402
-from verify.fuzzing import FuzzTarget, campaign  # noqa: E402
-from verify.properties import library_property  # noqa: E402
+from gaitnet.network import dante2  # noqa: E402
+from gaitnet.plant import AbstractFramewalker  # noqa: E402
+from gaitnet.semantics.compile import CompileOptions, compile_network  # noqa: E402
+from gaitnet.semantics.engine import Engine  # noqa: E402
+from gaitnet.verify.fuzz.campaign import FuzzTarget, campaign  # noqa: E402
+from gaitnet.verify.properties.library import library_property  # noqa: E402
 
 
 def main() -> int:

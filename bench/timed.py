@@ -25,10 +25,10 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "verify"))
 
-from semantics.engine import step_commands  # noqa: E402
-from verify.properties import library_property  # noqa: E402
-from verify.timed import ccore  # noqa: E402
-from verify.timed.tchecker import reach, to_tchecker  # noqa: E402
+from gaitnet.semantics.engine import step_commands  # noqa: E402
+from gaitnet.verify.properties.library import library_property  # noqa: E402
+from gaitnet.verify.timed import ccore  # noqa: E402
+from gaitnet.verify.timed.tchecker import reach, to_tchecker  # noqa: E402
 from timed_models import compiled, dante, quick  # noqa: E402
 
 

@@ -1,5 +1,5 @@
 """``python -m gaitnet`` is the ``gaitnet`` command."""
 
-from .entry import run
+from gaitnet.entry import run
 
 run()

@@ -60,7 +60,7 @@ class OneLineParser(argparse.ArgumentParser):
     """Usage errors in the same one-line form as every other error: what, where, the fix."""
 
     def error(self, message: str):
-        from network import printable
+        from gaitnet.network import printable
         self.exit(2, printable(f"{self.prog}: {message} (fix: see {self.prog} --help)") + "\n")
 
     def exit(self, status: int = 0, message: str | None = None):

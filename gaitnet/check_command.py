@@ -6,23 +6,27 @@ import argparse
 import json
 import sys
 
-from network import printable, write_atomic
-from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
-from semantics.compile import CompileOptions, compile_network
-from semantics.engine import step_commands
-from semantics.errors import SemanticsError
-from semantics.trace import path_trace
-from verify.budget import STOPPED, interrupt_reason
-from verify.evidence import Claim
-from verify.checker import CheckReport, Limits, Progress, check, stopped_report
-from verify.symmetry import leg_symmetry
-from verify.properties import DEFAULT, LIBRARY, invariant, library_property, names_for_invariants
+from gaitnet.network import printable, write_atomic
+from gaitnet.plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import step_commands
+from gaitnet.semantics.errors import SemanticsError
+from gaitnet.semantics.trace import path_trace
+from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason
+from gaitnet.verify.properties.evidence import Claim
+from gaitnet.verify.results import CheckReport, Limits, stopped_report
+from gaitnet.verify.runtime.progress import Progress
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.symmetry import leg_symmetry
+from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
+from gaitnet.verify.properties.invariants import invariant, names_for_invariants
 
-from . import __version__
-from .arguments import DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, SPIN_BITS, SPIN_CORES, STROKE_STEPS, TIMEOUT
-from .exitcodes import BAD_INPUT, CUT_SHORT, FAILS, HOLDS
-from .loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
-                      network_from_arguments, timing_fields)
+from gaitnet import __version__
+from gaitnet.arguments import (DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, SPIN_BITS, SPIN_CORES,
+                               STROKE_STEPS, TIMEOUT)
+from gaitnet.exitcodes import BAD_INPUT, CUT_SHORT, FAILS, HOLDS
+from gaitnet.loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
+                             network_from_arguments, timing_fields)
 
 LONG_PATH = 60    # a counterexample longer than this prints its first and last 30 steps
 
@@ -130,14 +134,14 @@ def run_check(args: argparse.Namespace) -> int:
     properties = [library_property(n, network, ts) for n in dict.fromkeys(names)]
     properties += [invariant(text, network, ts) for text in args.invariant]
     if args.promela:
-        from verify.promela import to_promela
+        from gaitnet.verify.spin.promela import to_promela
         write_atomic(args.promela, to_promela(ts, properties))
     symmetry = None if (args.no_reduce or args.por) else leg_symmetry(network, ts, properties)
     if args.por and (args.timed or args.backend == "spin" or args.search == "dfs" or args.core == "compiled"):
         raise SemanticsError("--por is a reduction of the breadth-first search in the Python core", entry="--por",
                              fix="leave out --timed, --backend spin, --search dfs and --core compiled")
     if args.timed:
-        from .timed_check import run_timed
+        from gaitnet.timed_check import run_timed
         return run_timed(args, network, plant, ts, options, properties, symmetry)
     if args.sup:
         raise SemanticsError("--sup needs --timed", entry="--sup", fix="add --timed")
@@ -155,7 +159,7 @@ def run_check(args: argparse.Namespace) -> int:
     failing = [r for r in report.results if r.holds is False]
     first = min(failing, key=lambda r: r.depth or 0) if failing else None
     if args.plot and first is not None:
-        from .plots import plot_path
+        from gaitnet.plots import plot_path
         plot_path(network, ts, first.path, args.plot, f"{network.name}: counterexample to {first.name}",
                   first.loop_start)
     unwritten: list[str] = []
@@ -192,10 +196,10 @@ def _search(args: argparse.Namespace, network, ts, properties, limits: Limits, s
             raise SemanticsError("--backend spin runs SPIN's own search", entry="--backend",
                                  fix="leave out --search, --core and --max-states (use --spin-bitstate for "
                                      "models too large to store)")
-        from verify.spin_backend import SpinOptions, check_spin
+        from gaitnet.verify.spin.backend import SpinOptions, check_spin
         return check_spin(ts, properties, limits, SpinOptions(bitstate=args.spin_bitstate, cores=args.spin_cores))
     elif args.search == "dfs":
-        from verify.dfs import check_dfs
+        from gaitnet.verify.explicit.dfs import check_dfs
         return check_dfs(ts, properties, limits, Progress(None if not args.json else False), symmetry,
                            args.depth, args.shorten)
     else:

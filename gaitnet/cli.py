@@ -14,22 +14,22 @@ import json
 import sys
 from typing import Callable, Sequence
 
-from network import NetworkError, printable
-from verify.budget import INTERRUPTED, CtrlCMarks, LimitReached, ctrl_c_pending
-from verify.processes import kill_all
+from gaitnet.network import NetworkError, printable
+from gaitnet.verify.runtime.budget import INTERRUPTED, CtrlCMarks, LimitReached, ctrl_c_pending
+from gaitnet.verify.runtime.processes import kill_all
 
-from . import __version__
-from .arguments import OneLineParser
-from .exitcodes import BAD_INPUT, CUT_SHORT, INTERNAL
-from .loading import add_network_arguments
-from .network_commands import run_export, run_render, run_validate
-from .check_command import add_check_arguments, run_check
-from .cosim_command import add_cosim_arguments, run_cosim
-from .fuzz_command import add_fuzz_arguments, run_fuzz
-from .regress_command import add_regress_arguments, run_regress
-from .sweep_command import add_sweep_arguments, run_sweep
-from .report import add_report_arguments, run_report
-from .simulate_commands import add_simulate_arguments, run_replay, run_simulate
+from gaitnet import __version__
+from gaitnet.arguments import OneLineParser
+from gaitnet.exitcodes import BAD_INPUT, CUT_SHORT, INTERNAL
+from gaitnet.loading import add_network_arguments
+from gaitnet.network_commands import run_export, run_render, run_validate
+from gaitnet.check_command import add_check_arguments, run_check
+from gaitnet.cosim_command import add_cosim_arguments, run_cosim
+from gaitnet.fuzz_command import add_fuzz_arguments, run_fuzz
+from gaitnet.regress_command import add_regress_arguments, run_regress
+from gaitnet.sweep_command import add_sweep_arguments, run_sweep
+from gaitnet.report import add_report_arguments, run_report
+from gaitnet.simulate_commands import add_simulate_arguments, run_replay, run_simulate
 
 DESCRIPTION = """\
 gaitnet models behavior-based robot controllers (networks of processes wired by
@@ -156,7 +156,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=["yaml", "json", "node-link", "promela", "tchecker", "uppaal"],
                    default="yaml", help="output format (default yaml); promela: the compiled model for SPIN; "
                    "tchecker, uppaal: the timed model (labels bad_K per property, dead for deadlock)")
-    from .loading import TIMED_JITTER, TIMED_LATENCY, add_timing_arguments
+    from gaitnet.loading import TIMED_JITTER, TIMED_LATENCY, add_timing_arguments
     add_timing_arguments(p, TIMED_LATENCY, TIMED_JITTER)
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="promela: link mode")
     p.add_argument("--faults", type=int, default=1, help="promela: fault budget (default 1)")
@@ -285,7 +285,7 @@ def planned_properties(args: argparse.Namespace) -> list[str]:
     """The properties a ``check`` was asked for, as names (for the JSON of a check stopped early)."""
     if args.command != "check" or getattr(args, "list_names", False):
         return []
-    from verify.properties import DEFAULT
+    from gaitnet.verify.properties.library import DEFAULT
     names = list(getattr(args, "property", []) or [])
     if getattr(args, "all", False) or (not names and not getattr(args, "invariant", [])):
         names = [n for n in DEFAULT if n not in names] + names

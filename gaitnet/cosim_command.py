@@ -6,19 +6,19 @@ import argparse
 import json
 import os
 
-from network import printable, write_atomic
-from semantics.errors import SemanticsError
+from gaitnet.network import printable, write_atomic
+from gaitnet.semantics.errors import SemanticsError
 
-from .arguments import MINUTES, SEED
-from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments, require_pybullet
-from .progress import ProgressBar
+from gaitnet.arguments import MINUTES, SEED
+from gaitnet.exitcodes import FAILS, HOLDS
+from gaitnet.loading import network_from_arguments, require_pybullet
+from gaitnet.progress import ProgressBar
 
 CUT_SHORT = 3   # as for check: the run was interrupted, the metrics cover what ran
 
 
 def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
-    from verify.cosim import SCENARIOS
+    from gaitnet.verify.cosim import SCENARIOS
     p.add_argument("--scenario", choices=list(SCENARIOS), default="flat",
                    help="; ".join(f"{k}: {v.doc}" for k, v in SCENARIOS.items()))
     p.add_argument("--minutes", type=MINUTES, default=5.0, help="simulated minutes (default 5)")
@@ -42,14 +42,14 @@ def run_cosim(args: argparse.Namespace) -> int:
         raise SemanticsError("--gui needs a display and none is set (DISPLAY is empty)", entry="--gui",
                              fix="run without --gui and use --plot, or run on a desktop session")
     network = network_from_arguments(args)    # bad input is reported before pybullet prints its banner
-    from verify.cosim import SCENARIOS, CoSimulation, trace_text
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation, trace_text
     bar = ProgressBar(f"cosim {args.scenario}", args.minutes, "simulated min", enabled=None if not args.json else False)
     result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui, noise=args.noise).run(
         args.minutes * 60, lambda done, total: bar.update(round(done / 60, 1)))
     bar.close()
     info = result.as_dict()
     if args.plot:
-        from .plots import plot_cosim, save_figure
+        from gaitnet.plots import plot_cosim, save_figure
         save_figure(plot_cosim(network, result, f"{network.name} on {args.scenario} (seed {args.seed}): "
                                                 f"leg extensions, inner frame dotted, events marked"), args.plot)
         info["plot"] = args.plot

@@ -31,10 +31,10 @@ _install()
 def main() -> int:
     """Run the command line; a Ctrl-C during the imports counts as one pressed at the start."""
     try:
-        from .cli import main as cli_main
+        from gaitnet.cli import main as cli_main
     except KeyboardInterrupt:           # pragma: no cover - the handler above turns it into a mark
         _EARLY[0] = True
-        from .cli import main as cli_main
+        from gaitnet.cli import main as cli_main
     return cli_main(early_mark=_EARLY)
 
 

@@ -7,19 +7,20 @@ import json
 import sys
 from pathlib import Path
 
-from network import printable, slug, write_atomic
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions
-from semantics.errors import SemanticsError
-from verify.checker import Limits, check
-from verify.fuzzing import PROFILES, FuzzTarget, campaign
-from verify.properties import DEFAULT
+from gaitnet.network import printable, slug, write_atomic
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions
+from gaitnet.semantics.errors import SemanticsError
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.fuzz.campaign import PROFILES, FuzzTarget, campaign
+from gaitnet.verify.properties.library import DEFAULT
 
-from . import __version__
-from .progress import ProgressBar
-from .arguments import COUNT, FAULT_BUDGET, HORIZON, SEED, TIMEOUT
-from .exitcodes import CUT_SHORT, FAILS, HOLDS
-from .loading import fault_kinds_from, network_from_arguments
+from gaitnet import __version__
+from gaitnet.progress import ProgressBar
+from gaitnet.arguments import COUNT, FAULT_BUDGET, HORIZON, SEED, TIMEOUT
+from gaitnet.exitcodes import CUT_SHORT, FAILS, HOLDS
+from gaitnet.loading import fault_kinds_from, network_from_arguments
 
 FUZZABLE = tuple(n for n in DEFAULT if n != "walk-liveness")
 

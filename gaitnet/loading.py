@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from network import DEFAULT_VARIANT, VARIANTS, Network, NetworkError, dante2, load_network
+from gaitnet.network import DEFAULT_VARIANT, VARIANTS, Network, NetworkError, dante2, load_network
 
 
 def add_network_arguments(parser: argparse.ArgumentParser) -> None:
@@ -27,8 +27,8 @@ def network_from_arguments(args: argparse.Namespace) -> Network:
 
 def fault_kinds_from(text: str) -> tuple[str, ...]:
     """``--fault-kinds slip,bump``: known kinds only, in the order given."""
-    from plant import FAULT_KINDS
-    from semantics.errors import SemanticsError
+    from gaitnet.plant import FAULT_KINDS
+    from gaitnet.semantics.errors import SemanticsError
     if text.strip() == "all":
         return tuple(FAULT_KINDS)
     kinds = tuple(k.strip() for k in text.split(",") if k.strip())
@@ -47,7 +47,7 @@ def has_pybullet() -> bool:
 def require_pybullet(what: str) -> None:
     """Co-simulation needs pybullet; without it, say how to get it (exit 2, no traceback)."""
     if not has_pybullet():
-        from semantics.errors import SemanticsError
+        from gaitnet.semantics.errors import SemanticsError
         raise SemanticsError(f"{what} needs pybullet", entry=what,
                              fix="pip install pybullet (make test and make demo install it)")
 
@@ -62,7 +62,7 @@ def add_timing_arguments(parser: argparse.ArgumentParser, latency_default: str, 
                         help=("latency window of delayed links: seconds, or ticks with t (600 a second); "
                               f"one value for an exact latency (default {shown or latency_default}; "
                               "a file's timing: section gives its own)"))
-    from .arguments import JITTER
+    from gaitnet.arguments import JITTER
     parser.add_argument("--jitter", type=JITTER, default=None, metavar="F",
                         help=f"tolerance of plant motion times, a fraction (default {jitter_default:g})")
     parser.set_defaults(latency_default=latency_default, jitter_default=jitter_default)
@@ -70,7 +70,7 @@ def add_timing_arguments(parser: argparse.ArgumentParser, latency_default: str, 
 
 def timing_fields(args: argparse.Namespace) -> dict:
     """CompileOptions fields from --latency and --jitter (with the command's defaults)."""
-    from semantics.timing import parse_window
+    from gaitnet.semantics.timing import parse_window
     import math
     given = args.latency is not None
     text = args.latency if given else args.latency_default
@@ -79,7 +79,7 @@ def timing_fields(args: argparse.Namespace) -> dict:
     window = parse_window(text, "--latency")
     jitter = args.jitter if args.jitter is not None else args.jitter_default
     if not (isinstance(jitter, float) and math.isfinite(jitter) and 0 <= jitter < 1):
-        from semantics.errors import SemanticsError
+        from gaitnet.semantics.errors import SemanticsError
         raise SemanticsError(f"--jitter {jitter} is outside 0..1", entry="--jitter",
                              fix="give a fraction of the nominal time, e.g. 0.1 for +-10 %")
     lo, hi = window.ticks(600)

@@ -9,10 +9,10 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-from network import LinkKind, NetworkError, NodeKind, dumps, printable, render, slug, write_atomic
+from gaitnet.network import LinkKind, NetworkError, NodeKind, dumps, printable, render, slug, write_atomic
 
-from .exitcodes import BAD_INPUT, HOLDS
-from .loading import network_from_arguments
+from gaitnet.exitcodes import BAD_INPUT, HOLDS
+from gaitnet.loading import network_from_arguments
 
 
 def summary(network) -> dict:
@@ -32,8 +32,8 @@ def summary(network) -> dict:
 def compile_warnings(network) -> list[str]:
     """Compile the network as ``check`` does, so whatever ``check`` would refuse, ``validate``
     refuses first; what compiles but looks unintended comes back as warnings."""
-    from plant import AbstractFramewalker, FramewalkerParameters
-    from semantics.compile import machine_warnings
+    from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+    from gaitnet.semantics.compile import machine_warnings
     return machine_warnings(network, AbstractFramewalker(network, FramewalkerParameters()))
 
 
@@ -100,14 +100,14 @@ def run_export(args: argparse.Namespace) -> int:
 
 def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
     """The timed model (every delay a window) for TChecker, or UPPAAL with its queries."""
-    from plant import AbstractFramewalker, FramewalkerParameters
-    from semantics.compile import CompileOptions, compile_network
-    from semantics.errors import SemanticsError
-    from verify.properties import DEFAULT, library_property
-    from verify.timed.tchecker import to_tchecker
-    from verify.timed.uppaal import to_uppaal
+    from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+    from gaitnet.semantics.compile import CompileOptions, compile_network
+    from gaitnet.semantics.errors import SemanticsError
+    from gaitnet.verify.properties.library import DEFAULT, library_property
+    from gaitnet.verify.timed.tchecker import to_tchecker
+    from gaitnet.verify.timed.uppaal import to_uppaal
 
-    from .loading import fault_kinds_from, timing_fields
+    from gaitnet.loading import fault_kinds_from, timing_fields
     kinds = fault_kinds_from(args.fault_kinds)
     options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args))
     ts = compile_network(network, AbstractFramewalker(network, FramewalkerParameters()), options)
@@ -118,7 +118,7 @@ def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
                                  entry="--property walk-liveness",
                                  fix="export it alone with --format tchecker (the other properties "
                                      "in a second export)")
-        from semantics.engine import step_commands
+        from gaitnet.semantics.engine import step_commands
         head = ("# walk-liveness fails if an accepting cycle exists: "
                 "tck-liveness -a couvscc -l nostep,tick FILE\n")
         return head + to_tchecker(ts, name=network.name, steps=step_commands(ts, network)), None
@@ -133,12 +133,12 @@ def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
 def promela_text(network, args: argparse.Namespace) -> str:
     """The compiled system (network + abstract framewalker) as Promela, with the safety
     properties asserted after every step."""
-    from plant import AbstractFramewalker, FramewalkerParameters
-    from semantics.compile import CompileOptions, compile_network
-    from verify.promela import to_promela
-    from verify.properties import DEFAULT, library_property
+    from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+    from gaitnet.semantics.compile import CompileOptions, compile_network
+    from gaitnet.verify.spin.promela import to_promela
+    from gaitnet.verify.properties.library import DEFAULT, library_property
 
-    from .loading import fault_kinds_from
+    from gaitnet.loading import fault_kinds_from
     kinds = fault_kinds_from(args.fault_kinds)
     options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds)
     ts = compile_network(network, AbstractFramewalker(network, FramewalkerParameters()), options)

@@ -13,8 +13,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Sequence
 
-from network import Network, printable, write_atomic
-from semantics.system import TransitionSystem
+from gaitnet.network import Network, printable, write_atomic
+from gaitnet.semantics.system import TransitionSystem
 
 
 def save_figure(fig, out: str | Path) -> Path:

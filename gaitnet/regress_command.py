@@ -5,16 +5,16 @@ from __future__ import annotations
 import argparse
 import json
 
-from network import write_atomic
+from gaitnet.network import write_atomic
 
-from .arguments import JOBS
-from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments, require_pybullet
-from .progress import ProgressBar
+from gaitnet.arguments import JOBS
+from gaitnet.exitcodes import FAILS, HOLDS
+from gaitnet.loading import network_from_arguments, require_pybullet
+from gaitnet.progress import ProgressBar
 
 
 def add_regress_arguments(p: argparse.ArgumentParser) -> None:
-    from verify.cosim.scenarios import SCENARIOS
+    from gaitnet.verify.cosim.scenarios import SCENARIOS
     p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
                    help="a scenario to run (repeatable; default all)")
     p.add_argument("--jobs", type=JOBS, default=0, help="parallel processes (default: one per core)")
@@ -24,8 +24,8 @@ def add_regress_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_regress(args: argparse.Namespace) -> int:
     require_pybullet("regress")
-    from verify.cosim.regression import GOLDEN_PATH, VOLATILE, compare, load_goldens, runs
-    from verify.cosim.sweep import SweepInterrupted, SweepRun, sweep
+    from gaitnet.verify.cosim.regression import GOLDEN_PATH, VOLATILE, compare, load_goldens, runs
+    from gaitnet.verify.cosim.sweep import SweepInterrupted, SweepRun, sweep
     network = network_from_arguments(args)
     goldens = load_goldens()
     minutes = runs()

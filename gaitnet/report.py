@@ -18,20 +18,20 @@ import sys
 import time
 from pathlib import Path
 
-from network import NetworkError, printable, render, write_atomic
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions
-from semantics.policy import FIFO
-from semantics.schedule import ScheduledFault
-from semantics.trace import run_traced
-from verify.budget import STOPPED, ctrl_c_pending, stop_check
+from gaitnet.network import NetworkError, printable, render, write_atomic
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions
+from gaitnet.semantics.policy import FIFO
+from gaitnet.semantics.schedule import ScheduledFault
+from gaitnet.semantics.trace import run_traced
+from gaitnet.verify.runtime.budget import STOPPED, ctrl_c_pending, stop_check
 
-from . import __version__
-from .exitcodes import HOLDS
-from .loading import has_pybullet, network_from_arguments
-from .plots import plot_path, plot_run
-from .progress import ProgressBar
-from .verification_doc import MEANING, deadlock_grid, timed_grid, verdict_grid
+from gaitnet import __version__
+from gaitnet.exitcodes import HOLDS
+from gaitnet.loading import has_pybullet, network_from_arguments
+from gaitnet.plots import plot_path, plot_run
+from gaitnet.progress import ProgressBar
+from gaitnet.verification_doc import MEANING, deadlock_grid, timed_grid, verdict_grid
 
 STYLE = """
 body { font-family: Helvetica, Arial, sans-serif; margin: 2em auto; max-width: 1150px; color: #222; }
@@ -164,7 +164,7 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                         "</code> re-executes it.</p><img src='simulation.png' alt='simulation'>")
 
     def fuzzing() -> None:
-        from verify.fuzzing import FuzzTarget, campaign
+        from gaitnet.verify.fuzz.campaign import FuzzTarget, campaign
         plant = AbstractFramewalker(network)
         names = ("frame-safety", "leg-exclusion", "static-stability", "bump-response")
         target = FuzzTarget.for_names(network, plant, CompileOptions(faults=2), names, 150.0)
@@ -178,7 +178,7 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                         f"<td>{len(fz.visited):,}</td><td>{found}</td></tr></table>")
 
     def cosimulation() -> None:
-        from verify.cosim import SCENARIOS, CoSimulation
+        from gaitnet.verify.cosim import SCENARIOS, CoSimulation
         runs = ([("flat", 1.5), ("leg-bump", 0.9), ("slag-heap", 1.5)] if quick else
                 [("flat", 3.0), ("leg-bump", 0.9), ("pitch-raise", 3.0), ("slag-heap", 5.0),
                  ("spurr-tipover", 1.5)])
@@ -260,7 +260,7 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
 
 
 def _cosim_plot(network, result, path: Path, name: str) -> Path:
-    from .plots import plot_cosim, save_figure
+    from gaitnet.plots import plot_cosim, save_figure
     return save_figure(plot_cosim(network, result, f"{name}: leg extensions (inner frame dotted), events marked"),
                        path)
 

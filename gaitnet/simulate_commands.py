@@ -7,21 +7,21 @@ import argparse
 import json
 import sys
 
-from network import printable, write_atomic
-from plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
-from semantics.engine import INTERRUPTED
-from semantics.timing import Drawn
-from semantics.compile import CompileOptions
-from semantics.errors import ReplayMismatch, ScheduleError, SemanticsError
-from semantics.policy import POLICIES, make_policy
-from semantics.schedule import load_schedule, parse_fault
-from semantics.trace import read_trace_file, replay, run_traced
-from verify.budget import stop_check
+from gaitnet.network import printable, write_atomic
+from gaitnet.plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
+from gaitnet.semantics.engine import INTERRUPTED
+from gaitnet.semantics.timing import Drawn
+from gaitnet.semantics.compile import CompileOptions
+from gaitnet.semantics.errors import ReplayMismatch, ScheduleError, SemanticsError
+from gaitnet.semantics.policy import POLICIES, make_policy
+from gaitnet.semantics.schedule import load_schedule, parse_fault
+from gaitnet.semantics.trace import read_trace_file, replay, run_traced
+from gaitnet.verify.runtime.budget import stop_check
 
-from . import __version__
-from .arguments import EVENTS, SEED, SIM_SECONDS, STEPS, STROKE_STEPS
-from .exitcodes import CUT_SHORT, FAILS, HOLDS
-from .loading import add_timing_arguments, network_from_arguments, timing_fields
+from gaitnet import __version__
+from gaitnet.arguments import EVENTS, SEED, SIM_SECONDS, STEPS, STROKE_STEPS
+from gaitnet.exitcodes import CUT_SHORT, FAILS, HOLDS
+from gaitnet.loading import add_timing_arguments, network_from_arguments, timing_fields
 
 PER_LEG_FAULTS = ("slip", "bump", "crumble")
 
@@ -88,7 +88,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         "trace": args.output, "trace_sha256": run.sha256,
     }
     if args.plot:
-        from .plots import plot_run
+        from gaitnet.plots import plot_run
         samples.insert(0, (0, run.system.initial))
         first, second = (list(network.robot.frames) + ["", ""])[:2]
         title = f"{network.name}: feet ({first} dotted, {second} solid) and behaviors, {args.links} links"
@@ -115,8 +115,8 @@ def run_simulate(args: argparse.Namespace) -> int:
 
 def run_replay(args: argparse.Namespace) -> int:
     """Re-execute the trace, compare the whole file byte for byte, and confirm its claim."""
-    from semantics.engine import step_commands
-    from verify.evidence import confirm
+    from gaitnet.semantics.engine import step_commands
+    from gaitnet.verify.properties.evidence import confirm
     text, lines = None, None
     try:
         text, lines = read_trace_file(args.trace)
@@ -150,5 +150,5 @@ def run_replay(args: argparse.Namespace) -> int:
 
 def run_network(lines: list[dict]):
     """The network a (replayed, hence well-formed) trace header holds."""
-    from network.document import network_from_document
+    from gaitnet.network.document import network_from_document
     return network_from_document(lines[0]["network"]["document"])

@@ -5,16 +5,16 @@ from __future__ import annotations
 import argparse
 import json
 
-from semantics.errors import SemanticsError
+from gaitnet.semantics.errors import SemanticsError
 
-from .arguments import JOBS, MINUTES, SEEDS
-from .exitcodes import FAILS, HOLDS
-from .loading import network_from_arguments, require_pybullet
-from .progress import ProgressBar
+from gaitnet.arguments import JOBS, MINUTES, SEEDS
+from gaitnet.exitcodes import FAILS, HOLDS
+from gaitnet.loading import network_from_arguments, require_pybullet
+from gaitnet.progress import ProgressBar
 
 
 def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
-    from verify.cosim.scenarios import SCENARIOS
+    from gaitnet.verify.cosim.scenarios import SCENARIOS
     p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
                    help="a scenario to sweep (repeatable; default slag-heap)")
     p.add_argument("--seeds", type=SEEDS, default=4, help="seeds 0..N-1 per scenario (default 4)")
@@ -28,7 +28,7 @@ def add_sweep_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_sweep(args: argparse.Namespace) -> int:
     require_pybullet("sweep")
-    from verify.cosim.sweep import SweepInterrupted, plan, sweep
+    from gaitnet.verify.cosim.sweep import SweepInterrupted, plan, sweep
     if not 1 <= args.seeds <= 1000 or not 0 < args.minutes <= 600:
         raise SemanticsError("--seeds must be 1..1000 and --minutes 0..600", entry="--seeds/--minutes",
                              fix="e.g. --seeds 8 --minutes 3")

@@ -5,20 +5,21 @@ from __future__ import annotations
 import argparse
 import json
 
-from network import Network, printable, write_atomic
-from semantics.compile import CompileOptions
-from semantics.engine import step_commands
-from semantics.errors import SemanticsError
-from semantics.system import TransitionSystem
-from semantics.trace import timed_trace
-from verify.checker import Limits, Progress
-from verify.properties import Property
-from verify.timed.checker import TimedReport, TimedResult, check_timed
-from verify.timed.observers import BOUND_NAMES
+from gaitnet.network import Network, printable, write_atomic
+from gaitnet.semantics.compile import CompileOptions
+from gaitnet.semantics.engine import step_commands
+from gaitnet.semantics.errors import SemanticsError
+from gaitnet.semantics.system import TransitionSystem
+from gaitnet.semantics.trace import timed_trace
+from gaitnet.verify.results import Limits
+from gaitnet.verify.runtime.progress import Progress
+from gaitnet.verify.properties.property import Property
+from gaitnet.verify.timed.checker import TimedReport, TimedResult, check_timed
+from gaitnet.verify.timed.observers import BOUND_NAMES
 
-from . import __version__
-from .check_command import claim_for
-from .exitcodes import FAILS, HOLDS
+from gaitnet import __version__
+from gaitnet.check_command import claim_for
+from gaitnet.exitcodes import FAILS, HOLDS
 
 INCONCLUSIVE = 3
 
@@ -59,7 +60,7 @@ def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionS
             write_atomic(args.counterexample, run.text)
             trace_path = args.counterexample
         if args.plot:
-            from .plots import plot_run
+            from gaitnet.plots import plot_run
             plot_run(network, ts, samples, max(first.run.end, 1), args.plot,
                      plant.timings()["lift_height"], f"{network.name}: timed counterexample to {first.name}")
     if args.json:

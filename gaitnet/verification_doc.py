@@ -17,16 +17,17 @@ import sys
 import time
 from pathlib import Path
 
-from network import dante2, write_atomic
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.engine import step_commands
-from verify.checker import Limits, check
-from verify.mutation import mutants
-from verify.properties import DEFAULT, LIBRARY, library_property
-from verify.symmetry import leg_symmetry
+from gaitnet.network import dante2, write_atomic
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import step_commands
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.mutation import mutants
+from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
+from gaitnet.verify.explicit.symmetry import leg_symmetry
 
-from .plots import plot_path
+from gaitnet.plots import plot_path
 
 KINDS = ("slip", "bump", "crumble")
 MEANING = {
@@ -134,7 +135,7 @@ BOUNDS = ("bump-clear", "unsafe-motion", "slip-stop")
 def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
     """The timed model (latency 1 tick to one sensing period, motions +-10 %) per fault budget:
     column titles, one text per property cell, one per bound cell."""
-    from verify.timed.checker import check_timed
+    from gaitnet.verify.timed.checker import check_timed
     columns = [f"timed, {links}, {f} fault{'s' if f != 1 else ''}" for f in budgets]
     cells: dict[str, list[str]] = {n: [] for n in TIMED_NAMES}
     wanted = list(bounds)
@@ -210,7 +211,7 @@ def deadlock_grid(network, log, atomic=range(5), delayed=range(3)) -> list[dict]
     where it holds), delayed links depth-first (the deadlocks lie far beyond breadth-first reach).
     One entry per cell: links, faults, how it was decided, the verdict in words, the system and
     the counterexample path (None where it holds or is undecided)."""
-    from verify.dfs import check_dfs
+    from gaitnet.verify.explicit.dfs import check_dfs
     cells = []
     for links, faults in [("atomic", f) for f in atomic] + [("delayed", f) for f in delayed]:
         ts = system(network, links, faults)
@@ -261,7 +262,7 @@ DEEP_SECONDS = 60.0
 def _deep(network, ts, r, symmetry, faults, out: Path, image_dir: str, drawn: set, figures: list) -> str:
     """A cell breadth-first search left undecided, tried by depth-first search (which finds deep
     counterexamples, or decides the property if it exhausts the space within its limits)."""
-    from verify.dfs import check_dfs
+    from gaitnet.verify.explicit.dfs import check_dfs
     prop = library_property(r.name, network, ts)
     report = check_dfs(ts, [prop], Limits(timeout=DEEP_SECONDS), None, symmetry)
     found = report.results[0]

@@ -13,14 +13,14 @@ import difflib
 import math
 from typing import Any, Iterable, Mapping
 
-from .catalog import BUILTIN_TYPES
-from .errors import SchemaError
-from .graph import Link, Network, Node, Robot
-from .kinds import LinkKind, NodeKind, SignalMode, choices
-from .names import IDENTIFIER_FIX, is_identifier
-from .safe_text import printable
-from .types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
-from .validate import validate
+from gaitnet.network.catalog import BUILTIN_TYPES
+from gaitnet.network.errors import SchemaError
+from gaitnet.network.graph import Link, Network, Node, Robot
+from gaitnet.network.kinds import LinkKind, NodeKind, SignalMode, choices
+from gaitnet.network.names import IDENTIFIER_FIX, is_identifier
+from gaitnet.network.safe_text import printable
+from gaitnet.network.types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
+from gaitnet.network.validate import validate
 
 FORMAT_VERSION = 1
 
@@ -353,7 +353,7 @@ def _parse_timing(raw: Any, links: list[Link]) -> dict:
     """
     if raw is None:
         return {}
-    from .timing import parse_window
+    from gaitnet.network.timing import parse_window
     raw = _mapping(raw, "timing", "the timing section")
     _keys(raw, TIMING_KEYS, "timing")
     out: dict[str, Any] = {}

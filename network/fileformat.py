@@ -21,9 +21,9 @@ from typing import Any
 import networkx as nx
 import yaml
 
-from .document import network_from_document, network_to_document
-from .errors import FileFormatError, NetworkError
-from .graph import Network
+from gaitnet.network.document import network_from_document, network_to_document
+from gaitnet.network.errors import FileFormatError, NetworkError
+from gaitnet.network.graph import Network
 
 MAX_BYTES = 8 * 1024 * 1024
 MAX_DEPTH = 64

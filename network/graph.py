@@ -17,9 +17,9 @@ from typing import Iterator, Mapping
 
 import networkx as nx
 
-from .errors import ValidationError
-from .kinds import LinkKind, NodeKind
-from .types import NodeType
+from gaitnet.network.errors import ValidationError
+from gaitnet.network.kinds import LinkKind, NodeKind
+from gaitnet.network.types import NodeType
 
 
 @dataclass(frozen=True)
@@ -159,7 +159,7 @@ class Network:
     # --- identity ----------------------------------------------------------------
     def canonical(self) -> dict:
         """An order-independent document of the network, the basis of equality and hashing."""
-        from .document import network_to_document  # the document form lives with the file format
+        from gaitnet.network.document import network_to_document  # the document form lives with the file format
         doc = network_to_document(self)
         for key in ("behaviors", "sensors", "actuators", "supervisors"):
             doc[key] = sorted(doc.get(key, []), key=lambda e: e["name"])
@@ -190,5 +190,5 @@ class Network:
     # --- pictures ----------------------------------------------------------------
     def _repr_svg_(self) -> str | None:
         """Notebooks show the wiring diagram; None (text repr) when Graphviz is missing."""
-        from .render import svg_text
+        from gaitnet.network.render import svg_text
         return svg_text(self)

@@ -13,10 +13,10 @@ carries.
 from __future__ import annotations
 
 
-from .errors import ValidationError
-from .graph import Link, Network, Node
-from .kinds import LinkKind, NodeKind
-from .names import NODE_NAME_FIX, is_node_name
+from gaitnet.network.errors import ValidationError
+from gaitnet.network.graph import Link, Network, Node
+from gaitnet.network.kinds import LinkKind, NodeKind
+from gaitnet.network.names import NODE_NAME_FIX, is_node_name
 
 SIGNAL_SOURCES = (NodeKind.BEHAVIOR, NodeKind.SUPERVISOR)
 
@@ -29,7 +29,7 @@ def _node_problems(network: Network, node: Node) -> list[ValidationError]:
     node_type = network.types.get(node.type)
     if node_type is None:
         known = sorted(t.name for t in network.types.values() if t.kind == node.kind)
-        from .document import _suggest
+        from gaitnet.network.document import _suggest
         hint = _suggest(node.type, known)
         found.append(ValidationError(
             f"unknown {node.kind.value} type '{node.type}'", entry=entry,
@@ -70,7 +70,7 @@ def _link_problems(network: Network, link: Link) -> tuple[list[ValidationError],
     found: list[ValidationError] = []
     for end, name in (("from", link.source), ("to", link.target)):
         if name not in network:
-            from .document import _suggest
+            from gaitnet.network.document import _suggest
             hint = _suggest(name, [n.name for n in network.nodes()])
             found.append(ValidationError(f"'{end}' names '{name}', which is not a node", entry=entry,
                                          fix=hint or "declare the node or correct the name"))

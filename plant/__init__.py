@@ -5,6 +5,6 @@ sensors and actuators used for co-simulation.
 Imports ``network`` and ``semantics`` only.
 """
 
-from .framewalker import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
+from gaitnet.plant.framewalker import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
 
 __all__ = ["AbstractFramewalker", "FAULT_KINDS", "FramewalkerParameters", "make_plant"]

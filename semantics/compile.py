@@ -25,16 +25,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Mapping
 
-from network import Link, LinkKind, Network, Node, NodeKind, SignalMode
+from gaitnet.network import Link, LinkKind, Network, Node, NodeKind, SignalMode
 
-from .condition import parse_condition
-from .errors import SemanticsError
-from .expr import FALSE, TRUE, Const, Expr, Var, and_, any_of, arith, cmp, eq, evaluate, not_, or_
-from .library import builtin_machine
-from .machine import Machine, parse_machine
-from .plant_interface import PlantModel
-from .system import BEHAVIOR, FAULT, LINK, Command, TransitionSystem, Variable
-from .timing import jittered, parse_window
+from gaitnet.semantics.condition import parse_condition
+from gaitnet.semantics.errors import SemanticsError
+from gaitnet.semantics.expr import (FALSE, TRUE, Const, Expr, Var, and_, any_of, arith, cmp, eq, evaluate,
+                                    not_, or_)
+from gaitnet.semantics.library import builtin_machine
+from gaitnet.semantics.machine import Machine, parse_machine
+from gaitnet.semantics.plant_interface import PlantModel
+from gaitnet.semantics.system import BEHAVIOR, FAULT, LINK, Command, TransitionSystem, Variable
+from gaitnet.semantics.timing import jittered, parse_window
 
 TICKS_PER_SECOND = 600          # the least common multiple of 120 Hz sensing and 150 Hz servo loops
 SENSING_HZ, SERVO_HZ = 120, 150
@@ -476,7 +477,7 @@ def machine_warnings(network: Network, plant: PlantModel, options: CompileOption
 
     Each type is reported once, by its first behavior.
     """
-    from .expr import evaluate, reads
+    from gaitnet.semantics.expr import evaluate, reads
     compiler = _Compiler(network, plant, options or CompileOptions())
     compiler.run()
     variables = compiler.ctx.variables

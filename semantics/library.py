@@ -18,9 +18,9 @@ from __future__ import annotations
 
 from typing import Callable
 
-from network import Network
+from gaitnet.network import Network
 
-from .machine import Machine, parse_machine
+from gaitnet.semantics.machine import Machine, parse_machine
 
 
 def contact_foot(network: Network) -> dict:

@@ -15,12 +15,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Mapping, Protocol
 
-from network import Node
+from gaitnet.network import Node
 
-from .expr import Expr
+from gaitnet.semantics.expr import Expr
 
 if TYPE_CHECKING:
-    from .compile import CompileContext
+    from gaitnet.semantics.compile import CompileContext
 
 
 class FaultSpec:

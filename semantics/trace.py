@@ -35,18 +35,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, TextIO
 
-from network import Network, NetworkError
-from network.fileformat import read_user_file
-from network.document import network_from_document, network_to_document
+from gaitnet.network import Network, NetworkError
+from gaitnet.network.fileformat import read_user_file
+from gaitnet.network.document import network_from_document, network_to_document
 
-from .compile import CompileOptions, compile_network
-from .engine import INTERRUPTED, Engine, Event, RunResult, step_commands
-from .errors import ReplayMismatch, SemanticsError
-from .plant_interface import PlantModel
-from .policy import Recorded, TieBreak, make_policy
-from .schedule import ScheduledFault
-from .system import TransitionSystem
-from .timing import DelaySource, Drawn
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import INTERRUPTED, Engine, Event, RunResult, step_commands
+from gaitnet.semantics.errors import ReplayMismatch, SemanticsError
+from gaitnet.semantics.plant_interface import PlantModel
+from gaitnet.semantics.policy import Recorded, TieBreak, make_policy
+from gaitnet.semantics.schedule import ScheduledFault
+from gaitnet.semantics.system import TransitionSystem
+from gaitnet.semantics.timing import DelaySource, Drawn
 
 SCHEMA, VERSION = "gaitnet.trace", 2
 FOUND_BY = {"check": "counterexample", "check --timed": "timed counterexample", "fuzz": "fuzzing counterexample"}
@@ -311,7 +311,7 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
             _compare(lines, run.lines, text)
             return run
         if policy_doc["name"] == "scripted":
-            from .scripted import Scripted
+            from gaitnet.semantics.scripted import Scripted
             system = compile_network(network, plant, options)
             script = Scripted.from_lines(lines)
             script.resolve(system.command_index)
@@ -428,7 +428,7 @@ def timed_trace(network: Network, plant: PlantModel, system: TransitionSystem, o
                 firings: list[tuple[int, int]], end: int, tool_version: str = "0", claim: dict | None = None,
                 on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None) -> Run:
     """A run of the timed model with the given (command, tick) firings, executed by the engine."""
-    from .scripted import Scripted
+    from gaitnet.semantics.scripted import Scripted
     script = Scripted(firings)
     run = run_traced(network, plant, options, script, (), until=end, tool_version=tool_version,
                      system=system, claim=claim, delays=script, on_event=on_event)

@@ -19,11 +19,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from conftest import ROOT, run_gaitnet
-from network.document import network_from_document
-from semantics.expr import evaluate
-from semantics.trace import FOUND_BY, claim_note, content_sha256, replay
-from plant import make_plant
-from verify.properties import LIBRARY, library_property
+from gaitnet.network.document import network_from_document
+from gaitnet.semantics.expr import evaluate
+from gaitnet.semantics.trace import FOUND_BY, claim_note, content_sha256, replay
+from gaitnet.plant import make_plant
+from gaitnet.verify.properties.library import LIBRARY, library_property
 
 GUIDE = ROOT / "examples" / "guide" / "shuffler.yaml"
 

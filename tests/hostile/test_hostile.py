@@ -27,7 +27,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from conftest import ROOT, need_binary, run_gaitnet
-from network import NodeKind, load_network, printable, slug
+from gaitnet.network import NodeKind, load_network, printable, slug
 
 HERE = Path(__file__).parent
 NETWORKS = sorted((HERE / "networks").iterdir())

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from conftest import run_gaitnet
-from network import NetworkError, loads
+from gaitnet.network import NetworkError, loads
 
 CORPUS = sorted((Path(__file__).parent / "corpus").glob("*.yaml"))
 

@@ -6,7 +6,7 @@ from collections import Counter
 
 import pytest
 
-from network import LinkKind, NetworkError, NodeKind, VARIANTS, dante2
+from gaitnet.network import LinkKind, NetworkError, NodeKind, VARIANTS, dante2
 
 EX, IN = LinkKind.EXHIBIT, LinkKind.INHIBIT
 

@@ -8,9 +8,9 @@ import networkx as nx
 from hypothesis import given, settings, strategies as st
 
 from conftest import ROOT, run_gaitnet
-from network import (BUILTIN_TYPES, LinkKind, NetworkBuilder, NodeKind, NodeType, OutputPort,
-                     Parameter, SignalMode, dante2, dumps, load_network, loads, node_link,
-                     save_network)
+from gaitnet.network import (BUILTIN_TYPES, LinkKind, NetworkBuilder, NodeKind, NodeType, OutputPort,
+                             Parameter, SignalMode, dante2, dumps, load_network, loads, node_link,
+                             save_network)
 
 BEHAVIOR_TYPES = sorted(t.name for t in BUILTIN_TYPES.values() if t.kind == NodeKind.BEHAVIOR)
 

@@ -18,17 +18,17 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from network import NetworkError
-from network.document import network_from_document
-from network.names import is_identifier, is_label, is_node_name
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.expr import Cmp, Const, Var
-from semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
-from verify.promela import to_promela
-from verify.properties import Property
-from verify.timed.tchecker import to_tchecker
-from verify.timed.uppaal import to_uppaal
+from gaitnet.network import NetworkError
+from gaitnet.network.document import network_from_document
+from gaitnet.network.names import is_identifier, is_label, is_node_name
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.expr import Cmp, Const, Var
+from gaitnet.semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
+from gaitnet.verify.spin.promela import to_promela
+from gaitnet.verify.properties.property import Property
+from gaitnet.verify.timed.tchecker import to_tchecker
+from gaitnet.verify.timed.uppaal import to_uppaal
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = yaml.safe_load((ROOT / "examples" / "hexapod.yaml").read_text())

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from conftest import need_binary, run_gaitnet
-from network import LinkKind, NetworkError, dante2, diagram, render
+from gaitnet.network import LinkKind, NetworkError, dante2, diagram, render
 
 SVG = "{http://www.w3.org/2000/svg}"
 

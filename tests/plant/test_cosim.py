@@ -18,7 +18,7 @@ def _pybullet():
 
 
 def test_the_robot_stands_on_eight_determinate_loads():
-    from plant.physical import PhysicalFramewalker
+    from gaitnet.plant.physical import PhysicalFramewalker
     world = PhysicalFramewalker()
     try:
         assert {f"leg_joint_{i}" for i in range(8)} | {"stroke", "turn"} == set(world.joints)
@@ -36,8 +36,8 @@ def test_the_robot_stands_on_eight_determinate_loads():
 
 
 def test_a_heightfield_terrain_is_where_its_height_function_says():
-    from plant.physical import PhysicalFramewalker
-    from verify.cosim.scenarios import SCENARIOS
+    from gaitnet.plant.physical import PhysicalFramewalker
+    from gaitnet.verify.cosim.scenarios import SCENARIOS
     terrain = SCENARIOS["gravel-pit"].terrain
     world = PhysicalFramewalker(terrain)
     try:
@@ -51,10 +51,10 @@ def test_a_heightfield_terrain_is_where_its_height_function_says():
 
 def test_cross_slope_the_roll_behavior_levels_the_body():
     """On a 20° slope with 5° of cross-slope, roll starts at 5° and is held within ±2° while walking."""
-    from network import dante2
-    from plant.terrain import Terrain
-    from verify.cosim import CoSimulation
-    from verify.cosim.scenarios import Scenario
+    from gaitnet.network import dante2
+    from gaitnet.plant.terrain import Terrain
+    from gaitnet.verify.cosim import CoSimulation
+    from gaitnet.verify.cosim.scenarios import Scenario
     scenario = Scenario("cross", Terrain("cross", slope_deg=20.0, cross_slope_deg=5.0), "cross-slope",
                         start="parallel")
     result = CoSimulation(dante2(), scenario).run(150)
@@ -71,8 +71,8 @@ def test_pitch_raise_known_limit_the_feet_bump_over_the_transition_and_posture_l
     still on the slope, so no pitch correction starts in 160 s, and the physics shows the body more
     than 2° off the terrain. (Figure 6's pitch-then-raise came, before the sensing map was made
     faithful, from feet dragged through the ground unnoticed.)"""
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     result = CoSimulation(dante2(), SCENARIOS["pitch-raise"]).run(160)
     info = result.as_dict()
     assert result.tipped is None and result.violations == [] and result.truth_violations == []
@@ -84,8 +84,8 @@ def test_pitch_raise_known_limit_the_feet_bump_over_the_transition_and_posture_l
 def test_a_loose_rock_on_the_snow_chute_is_cleared_when_bumped():
     """Leg 1 meets the loose rock in its path, the reflex lifts it over, and the walk goes on; the rock
     is a free body (it shifts when touched) yet stays on the 25° chute instead of sliding away."""
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     cosim = CoSimulation(dante2(), SCENARIOS["snow-chute"])
     before = cosim.world.loose_rock_positions()[0]
     world = cosim.world
@@ -101,8 +101,8 @@ def test_a_loose_rock_on_the_snow_chute_is_cleared_when_bumped():
 
 
 def test_walks_on_level_ground_at_the_papers_pace():
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     result = CoSimulation(dante2(), SCENARIOS["flat"]).run(180)
     assert result.tipped is None and result.violations == []
     assert result.steps >= 2
@@ -110,8 +110,8 @@ def test_walks_on_level_ground_at_the_papers_pace():
 
 
 def test_walks_down_a_slope_on_the_tether():
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     result = CoSimulation(dante2(), SCENARIOS["slope"]).run(150)
     assert result.tipped is None and result.violations == []
     assert result.steps >= 1 and result.distance_m > 0.5
@@ -147,8 +147,8 @@ def test_same_scenario_and_seed_give_the_same_trace_hash_in_two_processes(tmp_pa
 
 
 def test_a_sweep_runs_seeds_in_parallel_processes_in_order():
-    from network import dante2
-    from verify.cosim.sweep import plan, sweep
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim.sweep import plan, sweep
     runs = plan(["flat", "leg-bump"], [0, 1], 0.2)
     results = sweep(dante2(), runs, workers=2)
     assert [(r["scenario"], r["seed"]) for r in results] == [("flat", 0), ("flat", 1), ("leg-bump", 0), ("leg-bump", 1)]
@@ -166,8 +166,8 @@ def test_regress_passes_on_the_built_in_network_and_fails_when_a_parameter_chang
     result = run_gaitnet("regress", "--scenario", "flat", "--scenario", "leg-bump", "--json")
     assert result.returncode == 0, result.stdout + result.stderr
     assert json.loads(result.stdout)["passed"]
-    from network import dante2, dumps
-    from verify.mutation import with_params
+    from gaitnet.network import dante2, dumps
+    from gaitnet.verify.explicit.mutation import with_params
     slower = tmp_path / "slower.yaml"
     slower.write_text(dumps(with_params(dante2(), "move_frame", speed=0.015)))   # a 20 % slower drive
     result = run_gaitnet("regress", str(slower), "--scenario", "flat")
@@ -188,9 +188,9 @@ def test_sensor_noise_is_optional_and_seeded():
 
 
 def test_a_network_that_turns_changes_heading_by_its_turn_each_step():
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
-    from verify.mutation import with_params
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.verify.explicit.mutation import with_params
     result = CoSimulation(with_params(dante2(), "turn_frame", turn=5.0), SCENARIOS["flat"]).run(150)
     assert result.tipped is None and result.violations == [] and result.steps >= 2
     assert abs(result.heading_change_deg - 5.0 * result.steps) < 1.5
@@ -200,8 +200,8 @@ def test_a_sweep_takes_any_executor_with_submit_as_a_cluster_client_would():
     """The shape Dask's client and the Ray adapter in docs/cosim.md have: submit(fn, *args) -> future."""
     from concurrent.futures import Future
 
-    from network import dante2
-    from verify.cosim.sweep import plan, sweep
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim.sweep import plan, sweep
 
     class Inline:
         submitted = 0
@@ -230,8 +230,8 @@ def test_a_bump_sensor_that_reads_nothing_is_caught_by_the_physics_monitors():
     """With the strain gauges' threshold out of reach and vertical touches ignored, the controller
     never senses the rock; the physics sees the frame driven while the recovering foot pushes on it."""
     from dataclasses import replace
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     cosim = CoSimulation(dante2(), SCENARIOS["leg-bump"])
     cosim.sensing.t = replace(cosim.sensing.t, bump_force=1e9, touch_force=1e9)
     info = cosim.run(40).as_dict()
@@ -243,8 +243,8 @@ def test_a_bump_sensor_that_reads_nothing_is_caught_by_the_physics_monitors():
 
 
 def test_the_gravel_pit_is_climbed_with_the_tether_anchored_above():
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     info = CoSimulation(dante2(), SCENARIOS["gravel-pit-ascent"]).run(150).as_dict()
     assert info["tipped"] is None and info["stalled"] is None
     assert 0.4 < info["speed_m_per_min"] < 0.8 and abs(info["slide_m"]) < 0.1   # walked uphill, not slid
@@ -252,16 +252,16 @@ def test_the_gravel_pit_is_climbed_with_the_tether_anchored_above():
 
 
 def test_steeper_descents_load_the_tether_more():
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     tension = [CoSimulation(dante2(), SCENARIOS[f"descent-{s}"]).run(20).as_dict()["truth"]["max_tether_tension_n"]
                for s in (30, 40)]
     assert tension[0] < tension[1]
 
 
 def test_a_stall_is_reported_with_the_legs_at_their_limits():
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     info = CoSimulation(dante2(), SCENARIOS["cross-30"]).run(240).as_dict()
     assert info["stalled"] and ("retracted" in info["stalled"] or "extension" in info["stalled"])
 
@@ -269,8 +269,8 @@ def test_a_stall_is_reported_with_the_legs_at_their_limits():
 def test_a_dask_cluster_gives_the_same_runs_as_the_process_pool():
     pytest.importorskip("distributed", reason="Dask's distributed is not installed (pip install 'gaitnet[cluster]')")
     from distributed import Client, LocalCluster
-    from network import dante2
-    from verify.cosim.sweep import plan, sweep
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim.sweep import plan, sweep
     runs = plan(["flat", "leg-bump"], [0, 1], 0.15)
     local = sweep(dante2(), runs, workers=2)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
@@ -288,8 +288,8 @@ def test_a_dask_cluster_gives_the_same_runs_as_the_process_pool():
 
 def test_a_compound_plane_is_exactly_the_surface_its_height_function_describes():
     """Slope and cross-slope together: the simulated plane and the ground truth are one surface."""
-    from plant.physical import PhysicalFramewalker
-    from plant.terrain import Terrain
+    from gaitnet.plant.physical import PhysicalFramewalker
+    from gaitnet.plant.terrain import Terrain
     terrain = Terrain("compound", slope_deg=20.0, cross_slope_deg=7.5)
     world = PhysicalFramewalker(terrain)
     try:
@@ -306,8 +306,8 @@ def test_posture_known_limit_pitch_holds_against_the_supporting_feet_but_not_the
     when a frame lands across a change of slope and the correction runs, while the pitch against
     the plane under all eight feet leaves it for tens of seconds as the recovering frame passes
     over the rut edges and the bench, which no supporting foot stands on yet."""
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     info = CoSimulation(dante2(), SCENARIOS["gravel-pit"]).run(300).as_dict()
     truth = info["truth"]
     assert info["tipped"] is None and info["truth_violations"] == [] and info["disagreements"] == []
@@ -321,8 +321,8 @@ def test_posture_at_rest_costs_posture_not_step_time_because_nothing_waits_for_a
     behavior waits for a posture correction (raise_legs starts whatever posture is doing), so
     holding posture at rest only cuts corrections short: the same steps in the same time, and no
     better posture than correcting in translation."""
-    from network import dante2
-    from verify.cosim import SCENARIOS, CoSimulation
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
     runs = {v: CoSimulation(dante2(v), SCENARIOS["slag-heap"]).run(300)
             for v in ("posture-in-translation", "posture-at-rest")}
     moving, resting = runs["posture-in-translation"], runs["posture-at-rest"]

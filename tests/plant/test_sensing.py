@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import math
 
-from plant.sensing import SensingMap, SensingThresholds, stroke_position
-from plant.tether import Tether, TetherParameters
-from verify.cosim.truth import Episodes, tip_margin
+from gaitnet.plant.sensing import SensingMap, SensingThresholds, stroke_position
+from gaitnet.plant.tether import Tether, TetherParameters
+from gaitnet.verify.cosim.truth import Episodes, tip_margin
 
 T = SensingThresholds(contact_force=200.0, bump_force=4.4, lift=0.15, raised_clearance=0.05)
 

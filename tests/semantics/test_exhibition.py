@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from network import NetworkBuilder, NodeKind, NodeType, OutputPort, LinkKind, SignalMode
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.errors import SemanticsError
+from gaitnet.network import NetworkBuilder, NodeKind, NodeType, OutputPort, LinkKind, SignalMode
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.errors import SemanticsError
 
 FRAMES = {"inner": [0], "outer": [1]}
 

@@ -7,10 +7,10 @@ import json
 import pytest
 
 from conftest import run_gaitnet
-from network import loads
-from plant import AbstractFramewalker
-from semantics.compile import compile_network
-from semantics.engine import Engine
+from gaitnet.network import loads
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import compile_network
+from gaitnet.semantics.engine import Engine
 
 # A "cautious" contact behavior of the user's own: it lowers an unloaded foot like
 # contact_foot, but also pauses the body while the foot is anywhere but down.
@@ -51,7 +51,7 @@ links:
 
 def test_declared_machine_compiles_and_runs():
     net = loads(CAUTIOUS)
-    from semantics.compile import CompileOptions
+    from gaitnet.semantics.compile import CompileOptions
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=1, fault_kinds=("slip",)))
     assert ts.variables[ts.index["loc.careful[0]"]].labels == ("calm", "seeking")
     slipped = ts.fire(ts.command_index["fault slip[0]"], ts.initial)

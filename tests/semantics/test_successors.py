@@ -6,9 +6,9 @@ from collections import deque
 
 import pytest
 
-from network import dante2
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
+from gaitnet.network import dante2
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
 
 
 @pytest.mark.parametrize("links,faults,limit", [("atomic", 2, None), ("delayed", 1, 20_000)])

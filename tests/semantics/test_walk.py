@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import pytest
 
-from network import dante2
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.engine import Engine, step_commands
-from semantics.policy import Shuffle
-from semantics.schedule import ScheduledFault
+from gaitnet.network import dante2
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import Engine, step_commands
+from gaitnet.semantics.policy import Shuffle
+from gaitnet.semantics.schedule import ScheduledFault
 
 TPS = 600
 

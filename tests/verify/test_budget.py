@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from verify import budget, processes
-from verify.budget import STOPPED, CtrlCMarks, Deadline, LimitReached, limit_passed, poll
+from gaitnet.verify.runtime import budget, processes
+from gaitnet.verify.runtime.budget import STOPPED, CtrlCMarks, Deadline, LimitReached, limit_passed, poll
 
 ROOT = Path(__file__).resolve().parents[2]
 

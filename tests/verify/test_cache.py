@@ -9,11 +9,12 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, run_gaitnet
-from network import load_network
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from verify import cbuild, native
-from verify.cbuild import ToolchainError, cache_root, trusted
+from gaitnet.network import load_network
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.runtime import cbuild
+from gaitnet.verify.explicit import native
+from gaitnet.verify.runtime.cbuild import ToolchainError, cache_root, trusted
 
 needs_cc = pytest.mark.skipif(not cbuild.available(), reason="no C compiler for the compiled cores")
 GUIDE = ROOT / "examples" / "guide" / "shuffler.yaml"

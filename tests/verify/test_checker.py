@@ -7,12 +7,15 @@ import json
 import pytest
 
 from conftest import run_gaitnet
-from network import LinkKind, dante2, dumps, loads
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from verify.checker import Limits, check
-from semantics.engine import step_commands
-from verify.properties import DEFAULT, PropertyError, invariant, library_property
+from gaitnet.network import LinkKind, dante2, dumps, loads
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.semantics.engine import step_commands
+from gaitnet.verify.properties.library import DEFAULT, library_property
+from gaitnet.verify.properties.property import PropertyError
+from gaitnet.verify.properties.invariants import invariant
 
 HOLD = ("physical-frame-safety", "physical-leg-exclusion", "frame-safety", "leg-exclusion", "static-stability",
         "no-deadlock", "walk-liveness", "bump-response")
@@ -95,7 +98,7 @@ def test_counterexamples_are_shortest():
     depth = r["frame-safety"].depth
     # no shorter path exists: every state at a smaller depth satisfies the invariant
     inv = library_property("frame-safety", broken, ts).expr
-    from semantics.expr import evaluate
+    from gaitnet.semantics.expr import evaluate
     frontier, seen = [ts.initial], {ts.initial}
     for _ in range(depth - 1):
         nxt = []

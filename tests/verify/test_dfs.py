@@ -8,13 +8,14 @@ import json
 import pytest
 
 from conftest import run_gaitnet
-from network import dante2, load_network
-from plant import AbstractFramewalker, FramewalkerParameters
-from semantics.compile import CompileOptions, compile_network
-from verify.checker import Limits, check
-from verify.dfs import check_dfs
-from verify.properties import DEFAULT, library_property
-from verify.symmetry import leg_symmetry
+from gaitnet.network import dante2, load_network
+from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.dfs import check_dfs
+from gaitnet.verify.properties.library import DEFAULT, library_property
+from gaitnet.verify.explicit.symmetry import leg_symmetry
 
 from test_checker import without
 

@@ -17,15 +17,17 @@ import shutil
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from semantics.expr import Arith, Cmp, Const, Var, and_, guard_function, not_, or_
-from semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
-from verify import cbuild, native, representable
-from verify.checker import Limits, check
-from verify.properties import Property
-from verify.representable import Unrepresentable
-from verify.timed import ccore
-from verify.timed.search import search
-from verify.timed.zone_graph import TimedView
+from gaitnet.semantics.expr import Arith, Cmp, Const, Var, and_, guard_function, not_, or_
+from gaitnet.semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
+from gaitnet.verify.runtime import cbuild, representable
+from gaitnet.verify.explicit import native
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.properties.property import Property
+from gaitnet.verify.runtime.representable import Unrepresentable
+from gaitnet.verify.timed import ccore
+from gaitnet.verify.timed.search import search
+from gaitnet.verify.timed.zone_graph import TimedView
 
 needs_cc = pytest.mark.skipif(not cbuild.available(), reason="no C compiler for the compiled cores")
 EDGES = [0, 1, 2**31 - 1, 2**31, -(2**31), -(2**31) - 1, 2**32, 2**63 - 1, 2**63, 2**64 + 5, -(2**64)]
@@ -149,7 +151,7 @@ def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
           suppress_health_check=list(HealthCheck))
 @given(st.data())
 def test_spin_agrees_with_the_python_reference_or_refuses(data):
-    from verify.spin_backend import SpinOptions, check_spin
+    from gaitnet.verify.spin.backend import SpinOptions, check_spin
     ts, exprs, props, reference = _drawn(data)
     got = _answered(ts, exprs, "spin", lambda: check_spin(ts, props, options=SpinOptions(optimize="-O0")))
     if got is not None:
@@ -192,7 +194,7 @@ def test_a_machine_of_300_locations_is_stored_wide_enough_by_the_timed_core():
 def test_vacuity_is_the_same_whichever_checker_searched():
     """An antecedent the value-set analysis cannot rule out (y can be set, but only when x is 1, and
     nothing sets x) is unreachable: the untimed, the timed and SPIN's searches all say vacuous."""
-    from verify.timed.checker import check_timed
+    from gaitnet.verify.timed.checker import check_timed
     x, y = Var(0, "x"), Var(1, "y")
     ts = TransitionSystem((Variable("x", 2, 0, "p"), Variable("y", 2, 0, "p")),
                           (Command("set_y", "p", BEHAVIOR, Cmp("==", x, Const(1)), ((1, Const(1)),), 1, None, 2),
@@ -203,5 +205,5 @@ def test_vacuity_is_the_same_whichever_checker_searched():
     timed = check_timed(None, ts, [prop], Limits(), bounds=())
     assert [r.verdict for r in timed.results if r.kind == "property"] == ["vacuous"]
     if shutil.which("spin") and cbuild.available():
-        from verify.spin_backend import SpinOptions, check_spin
+        from gaitnet.verify.spin.backend import SpinOptions, check_spin
         assert check_spin(ts, [prop], options=SpinOptions(optimize="-O0")).results[0].verdict == "vacuous"

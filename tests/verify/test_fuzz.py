@@ -10,18 +10,18 @@ from hypothesis import given, settings, strategies as st
 from hypothesis.stateful import RuleBasedStateMachine, initialize, invariant, rule
 
 from conftest import run_gaitnet
-from network import LinkKind, dante2, dumps
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.engine import Engine, step_commands
-from semantics.expr import guard_function
-from semantics.policy import External
-from semantics.schedule import ScheduledFault
-from verify.checker import check
-from verify.fuzzing import FuzzTarget, campaign
-from verify.mutation import without_link
-from verify.properties import library_property
-from verify.strategies import Schedule, schedules
+from gaitnet.network import LinkKind, dante2, dumps
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import Engine, step_commands
+from gaitnet.semantics.expr import guard_function
+from gaitnet.semantics.policy import External
+from gaitnet.semantics.schedule import ScheduledFault
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.fuzz.campaign import FuzzTarget, campaign
+from gaitnet.verify.explicit.mutation import without_link
+from gaitnet.verify.properties.library import library_property
+from gaitnet.verify.fuzz.strategies import Schedule, schedules
 
 SAFE = ["frame-safety", "leg-exclusion", "static-stability", "bump-response", "no-deadlock"]
 OPTIONS = CompileOptions(faults=2, fault_kinds=("slip", "bump", "crumble"))
@@ -86,8 +86,8 @@ def test_saved_trace_replays_to_the_violation(tmp_path):
     assert replay.returncode == 0, replay.stderr
     # the trace ends in the violating state
     lines = [json.loads(l) for l in open(info["trace"]).read().splitlines()]
-    from semantics.trace import replay as replay_trace
-    from plant import make_plant
+    from gaitnet.semantics.trace import replay as replay_trace
+    from gaitnet.plant import make_plant
     run = replay_trace(lines, make_plant)
     net = mutant("contact_foot[2]", "move_frame")
     prop = library_property("frame-safety", net, run.system)

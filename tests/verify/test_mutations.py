@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import pytest
 
-from network import LinkKind, dante2
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.engine import step_commands
-from verify.mutation import mutants, with_params
+from gaitnet.network import LinkKind, dante2
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import step_commands
+from gaitnet.verify.explicit.mutation import mutants, with_params
 
 # with a turn of 5 degrees a step, turn_frame drives the turn and its inhibitions matter
 TURNING = with_params(dante2(), "turn_frame", turn=5.0)
@@ -20,8 +20,8 @@ def compile_with_faults(network):
 
 
 def test_the_turning_network_is_frame_safe():
-    from verify.checker import check
-    from verify.properties import library_property
+    from gaitnet.verify.explicit.bfs import check
+    from gaitnet.verify.properties.library import library_property
     ts = compile_with_faults(TURNING)
     assert "turn_drive: advance inner" in ts.command_index
     assert check(ts, [library_property("frame-safety", TURNING, ts)]).results[0].holds is True

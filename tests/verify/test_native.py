@@ -14,17 +14,18 @@ from pathlib import Path
 
 import pytest
 
-from network import dante2, load_network
-from network.dante2 import VARIANTS
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.engine import step_commands
-from verify import native
-from verify.checker import Limits, check
-from verify.mutation import without_link
-from verify.runs import rerun
-from verify.properties import DEFAULT, library_property
-from verify.symmetry import leg_symmetry
+from gaitnet.network import dante2, load_network
+from gaitnet.network.dante2 import VARIANTS
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import step_commands
+from gaitnet.verify.explicit import native
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.mutation import without_link
+from gaitnet.verify.explicit.runs import rerun
+from gaitnet.verify.properties.library import DEFAULT, library_property
+from gaitnet.verify.explicit.symmetry import leg_symmetry
 
 from conftest import need_binary, run_gaitnet
 
@@ -145,8 +146,8 @@ def test_cli_reports_the_core_and_its_store(tmp_path):
 @pytest.mark.parametrize("faults", [0, 1, 2])
 @pytest.mark.parametrize("broken", [False, True], ids=["dante", "livelock"])
 def test_walk_liveness_same_verdict_and_lasso(faults, broken):
-    from semantics.engine import step_commands as steps_of
-    from verify.liveness import check_walk_liveness
+    from gaitnet.semantics.engine import step_commands as steps_of
+    from gaitnet.verify.explicit.liveness import check_walk_liveness
     from test_checker import without
     net = without(dante2(), "free_foot[2]", "contact_foot[2]") if broken else dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))

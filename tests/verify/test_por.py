@@ -13,13 +13,15 @@ from pathlib import Path
 import pytest
 
 from conftest import run_gaitnet
-from network import LinkKind, dante2, load_network
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.expr import reads
-from verify.checker import Limits, check
-from verify.por import StubbornSets, visible_variables
-from verify.properties import DEFAULT, invariant, library_property
+from gaitnet.network import LinkKind, dante2, load_network
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.expr import reads
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.por import StubbornSets, visible_variables
+from gaitnet.verify.properties.library import DEFAULT, library_property
+from gaitnet.verify.properties.invariants import invariant
 
 from test_checker import without
 

@@ -9,16 +9,17 @@ import json
 import pytest
 
 from conftest import run_gaitnet
-from network import LinkKind, dante2, dumps, loads
-from network.catalog import BUILTIN_TYPES
-from network.document import _type_to_document
-from plant import AbstractFramewalker
-from semantics import library
-from semantics.compile import CompileOptions, compile_network
-from verify.checker import check
-from verify.mutation import without_link
-from verify.properties import LIBRARY, invariant, library_property, names_for_invariants
-from verify.symmetry import leg_symmetry
+from gaitnet.network import LinkKind, dante2, dumps, loads
+from gaitnet.network.catalog import BUILTIN_TYPES
+from gaitnet.network.document import _type_to_document
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics import library
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.mutation import without_link
+from gaitnet.verify.properties.library import LIBRARY, library_property
+from gaitnet.verify.properties.invariants import invariant, names_for_invariants
+from gaitnet.verify.explicit.symmetry import leg_symmetry
 
 FOOT_TYPES = {"contact_foot": "stance_keeper", "free_foot": "step_keeper"}
 
@@ -156,7 +157,7 @@ def test_a_bad_role_is_bad_input(tmp_path, role, fix):
 
 
 def test_value_sets_see_that_without_faults_no_leg_is_ever_bumped():
-    from verify.value_sets import can_hold, possible_values
+    from gaitnet.verify.properties.value_sets import can_hold, possible_values
     for faults, bumped in ((0, False), (1, True)):
         network = dante2()
         ts = compile_network(network, AbstractFramewalker(network), CompileOptions(faults=faults))

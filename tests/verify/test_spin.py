@@ -9,13 +9,13 @@ from __future__ import annotations
 import pytest
 
 from conftest import need_binary
-from network import dante2
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from verify.checker import check
-from verify.promela import to_promela
-from verify.properties import DEFAULT, library_property
-from verify.spin import run_spin
+from gaitnet.network import dante2
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.spin.promela import to_promela
+from gaitnet.verify.properties.library import DEFAULT, library_property
+from gaitnet.verify.spin.runner import run_spin
 
 from test_checker import HOLD, without
 
@@ -62,7 +62,7 @@ def test_spin_finds_a_deadlock_when_the_cycle_is_cut():
 
 def test_same_states_on_the_example_network():
     from conftest import ROOT
-    from network import load_network
+    from gaitnet.network import load_network
     hexapod = load_network(ROOT / "examples" / "hexapod.yaml")
     ours, spin = both(hexapod, 0, names=("static-stability",))
     assert ours.complete and ours.all_hold
@@ -73,7 +73,7 @@ def test_same_states_on_the_example_network():
 def test_spin_agrees_on_the_physical_frame_safety_of_mutants(mutant):
     """The physical property's verdicts on the wiring mistakes it exists for: SPIN finds each too."""
     import json as _json
-    from network import dumps, loads
+    from gaitnet.network import dumps, loads
     if mutant == "added-exhibit":
         doc = _json.loads(dumps(dante2(), "json"))
         doc["links"].append({"from": "sit_still", "to": "free_foot[4]", "kind": "exhibit", "signal": "done"})

@@ -13,13 +13,14 @@ from pathlib import Path
 import pytest
 
 from conftest import need_binary, run_gaitnet
-from network import dante2
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from semantics.expr import guard_function
-from verify.checker import Limits, check
-from verify.properties import library_property
-from verify.spin_backend import SpinOptions, check_spin, coverage_estimate
+from gaitnet.network import dante2
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.expr import guard_function
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.properties.library import library_property
+from gaitnet.verify.spin.backend import SpinOptions, check_spin, coverage_estimate
 
 pytestmark = pytest.mark.slow
 NAMES = ("frame-safety", "static-stability", "no-deadlock")      # the same model as the CLI test below
@@ -51,7 +52,7 @@ def test_verdicts_states_and_runs_agree_with_gaitnet():
 
 
 def test_the_verifier_is_built_once_per_model(monkeypatch):
-    import verify.spin_backend as backend
+    import gaitnet.verify.spin.backend as backend
     _, ts, props = _model(4)
     check_spin(ts, props)
     calls: list[list[str]] = []
@@ -104,9 +105,9 @@ def test_cli_counterexample_from_spin_replays(tmp_path):
 
 def _families():
     from pathlib import Path
-    from network import load_network
-    from network.dante2 import VARIANTS
-    from verify.mutation import without_link
+    from gaitnet.network import load_network
+    from gaitnet.network.dante2 import VARIANTS
+    from gaitnet.verify.explicit.mutation import without_link
     examples = Path(__file__).resolve().parents[2] / "examples"
     out = [(f"dante-atomic-{f}", dante2(), CompileOptions(faults=f)) for f in (0, 1, 2, 3)]
     out += [(f"variant-{v}", dante2(v), CompileOptions(faults=1)) for v in sorted(VARIANTS)]
@@ -123,7 +124,7 @@ def _families():
 def test_same_verdicts_as_the_native_checker(name, net, options):
     """--backend spin against gaitnet's own search, on every model family of the suite."""
     need_binary("spin", "spin")
-    from verify.properties import DEFAULT
+    from gaitnet.verify.properties.library import DEFAULT
     ts = compile_network(net, AbstractFramewalker(net), options)
     props = [library_property(n, net, ts) for n in DEFAULT if n != "walk-liveness"]
     ours = check(ts, props)

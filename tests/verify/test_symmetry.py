@@ -7,12 +7,14 @@ import json
 import pytest
 
 from conftest import run_gaitnet
-from network import LinkKind, dante2
-from plant import AbstractFramewalker
-from semantics.compile import CompileOptions, compile_network
-from verify.checker import Limits, check
-from verify.properties import DEFAULT, invariant, library_property
-from verify.symmetry import leg_symmetry
+from gaitnet.network import LinkKind, dante2
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.properties.library import DEFAULT, library_property
+from gaitnet.verify.properties.invariants import invariant
+from gaitnet.verify.explicit.symmetry import leg_symmetry
 
 from test_checker import without
 

@@ -11,25 +11,25 @@ from pathlib import Path
 
 import pytest
 
-from network import dante2, loads
-from network.document import network_from_document, network_to_document
-from network.errors import NetworkError
-from plant import AbstractFramewalker, FramewalkerParameters
-from semantics.compile import CompileOptions, compile_network
-from semantics.engine import step_commands
-from semantics.expr import guard_function
-from semantics.policy import FIFO
-from semantics.timing import Drawn
-from semantics.trace import read_trace, replay, run_traced, timed_trace
-from verify.checker import Limits
-from verify.properties import library_property
-from verify.symmetry import leg_symmetry
-from verify.timed import ccore
-from verify.timed.checker import check_timed
-from verify.timed.concrete import concretize
-from verify.timed.digital import explore
-from verify.timed.search import search
-from verify.timed.zone_graph import TimedView
+from gaitnet.network import dante2, loads
+from gaitnet.network.document import network_from_document, network_to_document
+from gaitnet.network.errors import NetworkError
+from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.engine import step_commands
+from gaitnet.semantics.expr import guard_function
+from gaitnet.semantics.policy import FIFO
+from gaitnet.semantics.timing import Drawn
+from gaitnet.semantics.trace import read_trace, replay, run_traced, timed_trace
+from gaitnet.verify.results import Limits
+from gaitnet.verify.properties.library import library_property
+from gaitnet.verify.explicit.symmetry import leg_symmetry
+from gaitnet.verify.timed import ccore
+from gaitnet.verify.timed.checker import check_timed
+from gaitnet.verify.timed.concrete import concretize
+from gaitnet.verify.timed.digital import explore
+from gaitnet.verify.timed.search import search
+from gaitnet.verify.timed.zone_graph import TimedView
 
 sys.path.insert(0, str(Path(__file__).parent))
 from timed_models import compiled, dante, hexapod, quick  # noqa: E402
@@ -155,7 +155,7 @@ def test_timed_counterexample_replays_in_the_engine_and_shows_the_violation(tmp_
     edited = run.text.replace('"t":3001', '"t":3000', 1)
     assert edited != run.text
     path.write_text(edited)
-    from semantics.errors import ReplayMismatch
+    from gaitnet.semantics.errors import ReplayMismatch
     with pytest.raises(ReplayMismatch):
         replay(read_trace(path), lambda name, n, cfg: AbstractFramewalker(n, FramewalkerParameters(**cfg)))
 
@@ -218,7 +218,7 @@ def test_a_budget_floor_leaves_the_sub_model_of_fewer_faults():
 @pytest.mark.slow
 def test_bound_searches_bracket_the_exact_bound():
     """hull >= episode-exact >= exact for every bound (the exact search is the reference)."""
-    from verify.timed.observers import episodes
+    from gaitnet.verify.timed.observers import episodes
     net = quick(hexapod())
     _, _, ts = compiled(net, links="delayed", faults=1)
     for name, episode in episodes(net, ts).items():
@@ -360,7 +360,7 @@ def _network_shape_uppaal(doc) -> dict:
 
 def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fault_kinds=("slip", "bump", "crumble"),
               deadlock=True):
-    from verify.timed.tchecker import reach, to_tchecker
+    from gaitnet.verify.timed.tchecker import reach, to_tchecker
     _, _, ts = compiled(net, links=links, faults=faults, latency=latency, jitter=jitter, fault_kinds=fault_kinds)
     props = _props(net, ts, names)
     source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
@@ -416,7 +416,7 @@ def test_tchecker_agrees_on_the_hexapod_with_delayed_links_at_the_default_timing
     """Latency 1 tick to one sensing period on every link, the robot's motion times +-10 %.
     Every safety property and deadlock freedom hold for both checkers: one tck-reach search
     for the label ``bad``, which every violation location carries, decides them all."""
-    from verify.timed.tchecker import reach, to_tchecker
+    from gaitnet.verify.timed.tchecker import reach, to_tchecker
     net = hexapod()
     _, _, ts = compiled(net, links="delayed", faults=0, latency=(1, 5), jitter=0.1)
     props = _props(net, ts)
@@ -445,7 +445,7 @@ def test_tchecker_agrees_on_a_latency_longer_than_a_leg_motion():
 
 
 def _tck_liveness_case(net, links, faults):
-    from verify.timed.tchecker import accepting_cycle, to_tchecker
+    from gaitnet.verify.timed.tchecker import accepting_cycle, to_tchecker
     _, _, ts = compiled(net, links=links, faults=faults)
     steps = step_commands(ts, net)
     props = [library_property("walk-liveness", net, ts)]

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from network import dante2, load_network
-from network.document import network_from_document, network_to_document
-from plant import AbstractFramewalker, FramewalkerParameters
-from semantics.compile import CompileOptions, compile_network
+from gaitnet.network import dante2, load_network
+from gaitnet.network.document import network_from_document, network_to_document
+from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+from gaitnet.semantics.compile import CompileOptions, compile_network
 
 ROOT = Path(__file__).resolve().parents[2]
 FAST = {"free_foot": {"lift_height": 0.01, "raise_speed": 0.5}, "contact_foot": {"lower_speed": 0.5},

@@ -18,16 +18,16 @@ from itertools import permutations
 from pathlib import Path
 from typing import Sequence
 
-from semantics.compile import BUDGET_VARIABLE
-from semantics.expr import Expr
-from semantics.system import FAULT, TransitionSystem
+from gaitnet.semantics.compile import BUDGET_VARIABLE
+from gaitnet.semantics.expr import Expr
+from gaitnet.semantics.system import FAULT, TransitionSystem
 
-from .. import cbuild
-from ..representable import Unrepresentable, require
-from ..budget import LimitReached
-from ..cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
-from .observers import Episode
-from .symmetry import LEG
+from gaitnet.verify.runtime import cbuild
+from gaitnet.verify.runtime.representable import Unrepresentable, require
+from gaitnet.verify.runtime.budget import LimitReached
+from gaitnet.verify.runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
+from gaitnet.verify.timed.observers import Episode
+from gaitnet.verify.timed.symmetry import LEG
 
 CORE = Path(__file__).with_name("core.c")
 

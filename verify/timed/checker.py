@@ -29,21 +29,21 @@ import time
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from network import Network
-from semantics.compile import BUDGET_VARIABLE
-from semantics.expr import Expr, guard_function, not_
-from semantics.system import TransitionSystem
-from verify.checker import vacuity, verdict
-from verify.properties import Property
-from verify.value_sets import can_hold, possible_values
+from gaitnet.network import Network
+from gaitnet.semantics.compile import BUDGET_VARIABLE
+from gaitnet.semantics.expr import Expr, guard_function, not_
+from gaitnet.semantics.system import TransitionSystem
+from gaitnet.verify.results import vacuity, verdict
+from gaitnet.verify.properties.property import Property
+from gaitnet.verify.properties.value_sets import can_hold, possible_values
 
-from ..budget import STOPPED, interrupt_reason, limit_passed
-from . import ccore
-from .concrete import Timed, concretize, longest
-from .observers import Episode, episodes
-from .search import search
-from .symmetry import ZoneSymmetry
-from .zone_graph import TimedView
+from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason, limit_passed
+from gaitnet.verify.timed import ccore
+from gaitnet.verify.timed.concrete import Timed, concretize, longest
+from gaitnet.verify.timed.observers import Episode, episodes
+from gaitnet.verify.timed.search import search
+from gaitnet.verify.timed.symmetry import ZoneSymmetry
+from gaitnet.verify.timed.zone_graph import TimedView
 
 
 @dataclass
@@ -174,7 +174,7 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
                 bounds: Sequence[str] | None = None, frame_bound: int | None = None) -> TimedReport:
     """Decide every property on the zone graph; the time and memory limits bound every phase
     (each core search stops itself with a partial result; the watchdog is the backstop)."""
-    from ..budget import Deadline
+    from gaitnet.verify.runtime.budget import Deadline
     with Deadline(limits.timeout, limits.max_memory_mb):
         return _check_timed(network, ts, properties, limits, symmetry, step_commands, progress, bounds,
                             frame_bound)

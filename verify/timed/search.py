@@ -18,9 +18,9 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-from . import dbm
-from ..budget import STOPPED, interrupt_reason, poll, resident_mb
-from .zone_graph import TimedView
+from gaitnet.verify.timed import dbm
+from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason, poll, resident_mb
+from gaitnet.verify.timed.zone_graph import TimedView
 
 
 @dataclass

@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import re
 
-from semantics.system import TransitionSystem
-from verify.symmetry import LegSymmetry
+from gaitnet.semantics.system import TransitionSystem
+from gaitnet.verify.explicit.symmetry import LegSymmetry
 
-from . import dbm
+from gaitnet.verify.timed import dbm
 
 LEG = re.compile(r"\[(\d+)\]")
 

@@ -25,11 +25,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
-from semantics.expr import Expr
-from semantics.system import TransitionSystem
+from gaitnet.semantics.expr import Expr
+from gaitnet.semantics.system import TransitionSystem
 
-from . import cbuild, representable
-from .budget import LimitReached
+from gaitnet.verify.runtime import cbuild, representable
+from gaitnet.verify.runtime.budget import LimitReached
 
 CORE = Path(__file__).with_name("native.c")
 WHY = {"exhausted": "state space exhausted", "failed": "every property failed; search stopped",

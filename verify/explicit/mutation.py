@@ -13,11 +13,12 @@ import json
 from dataclasses import dataclass
 from typing import Callable, Iterable, Sequence
 
-from network import Link, Network, dumps, loads
+from gaitnet.network import Link, Network, dumps, loads
 
-from .checker import Limits, check
-from .properties import library_property
-from .symmetry import leg_symmetry
+from gaitnet.verify.results import Limits
+from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.properties.library import library_property
+from gaitnet.verify.explicit.symmetry import leg_symmetry
 
 
 def without_link(network: Network, link: Link) -> Network:

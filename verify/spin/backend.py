@@ -40,19 +40,20 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
-from semantics.expr import guard_function, not_
-from semantics.system import TransitionSystem
+from gaitnet.semantics.expr import guard_function, not_
+from gaitnet.semantics.system import TransitionSystem
 
-from network import printable
+from gaitnet.network import printable
 
-from . import processes, representable
-from .budget import STOPPED, LimitReached, interrupt_reason, poll
-from .cbuild import CompileStopped, ToolchainError, cache_root, compile_c, compiler, install, private_dir, trusted
-from .checker import CheckReport, Limits, PropertyResult, vacuity
-from .promela import to_promela
-from .properties import Property
-from .runs import rerun
-from .spin import SpinUnavailable
+from gaitnet.verify.runtime import processes, representable
+from gaitnet.verify.runtime.budget import STOPPED, LimitReached, interrupt_reason, poll
+from gaitnet.verify.runtime.cbuild import (CompileStopped, ToolchainError, cache_root, compile_c, compiler,
+                                           install, private_dir, trusted)
+from gaitnet.verify.results import CheckReport, Limits, PropertyResult, vacuity
+from gaitnet.verify.spin.promela import to_promela
+from gaitnet.verify.properties.property import Property
+from gaitnet.verify.explicit.runs import rerun
+from gaitnet.verify.spin.runner import SpinUnavailable
 
 STEP = re.compile(r"^\s*(\d+):\s+proc\s+\d+\s+\(\w+:\d+\)\s+\S+?:(\d+)\s+\(state (\d+)\)\s+\[")
 BITS_PER_STATE = 3          # pan's default -k

@@ -1,16 +1,14 @@
-"""Named properties and the user's own invariants.
+"""The property library: the named properties, built for any network from its roles.
 
 A property here is a state invariant written in the IR of ``semantics.expr``
 over the compiled system's variables and observables, so the checker, the
 fuzzer, the co-simulation's monitors and the Promela export all evaluate the
 same expression. ``no-deadlock`` is structural (every reachable state has a
-successor) and is decided by the checker itself.
-
-Users write invariants in the condition language of docs/semantics.md; names
-are the system's variables (``leg.h[3]``, ``engaged.raise_legs``) and
-observables (``exhibits.move_frame``, ``loaded[3]``, ``commands.drive.advance_inner``),
-and ``at(BEHAVIOR, LOCATION)`` tests a behavior's location. Text is parsed,
-never evaluated. docs/properties.md defines every property exactly.
+successor) and is decided by the checker itself. Each entry finds what it speaks
+of by the roles the network's behaviors play, never by Dante II's names, so a
+network without a role makes the property vacuous rather than wrong.
+docs/properties.md defines every property exactly; the user's own invariants
+are in ``invariants``.
 """
 
 from __future__ import annotations
@@ -19,47 +17,11 @@ import difflib
 from dataclasses import dataclass
 from typing import Callable
 
-from network import Network
-from semantics.condition import is_name, parse_condition
-from semantics.errors import SemanticsError
-from network.kinds import NodeKind
-from semantics.expr import FALSE, Const, Expr, Var, and_, any_of, cmp, eq, not_, or_
-from semantics.system import TransitionSystem
-
-
-@dataclass(frozen=True)
-class Property:
-    """An invariant (``expr`` must hold in every reachable state), or a structural check.
-
-    ``antecedent`` is the situation the property is about (the frame commanded to move, a
-    leg bumped, a leg raised): a property whose antecedent is never reached, or whose
-    expression folds to a constant, is *vacuous*, a verdict of its own, never "holds".
-    ``level`` says what it speaks of: ``physical`` properties read only the plant's
-    variables and the actuator commands; ``controller`` ones also read the behaviors'
-    states and signals, so they state what the controller believes.
-    """
-
-    name: str
-    doc: str
-    expr: Expr | None = None       # None for structural properties (no-deadlock, walk-liveness)
-    symmetric: bool = True         # invariant under swapping legs within a frame and the frames
-    kind: str = "invariant"        # invariant, deadlock, liveness or response
-    antecedent: Expr | None = None
-    level: str = "controller"      # physical, controller or structural
-    needs: str = ""                # what the network must have for the property to say anything
-    about: str = ""                # the antecedent in words ("a frame commanded to move")
-
-    def constant_reason(self) -> str | None:
-        """Why the property is vacuous before any search, or None: its expression is a constant."""
-        if self.expr is None or not isinstance(self.expr, Const):
-            return None
-        if self.expr.value:
-            return "its expression is the constant true" + (f": {self.needs}" if self.needs else "")
-        return None
-
-
-class PropertyError(SemanticsError):
-    """An unknown property name or an invariant that does not parse."""
+from gaitnet.network import Network
+from gaitnet.network.kinds import NodeKind
+from gaitnet.semantics.expr import FALSE, Const, Expr, Var, and_, any_of, cmp, eq, not_, or_
+from gaitnet.semantics.system import TransitionSystem
+from gaitnet.verify.properties.property import Property, PropertyError
 
 
 def _obs(ts: TransitionSystem, name: str) -> Expr:
@@ -282,31 +244,3 @@ def library_property(name: str, network: Network, ts: TransitionSystem) -> Prope
                     level=entry.level, needs=entry.needs, about=entry.about)
 
 
-def invariant(text: str, network: Network, ts: TransitionSystem, name: str | None = None) -> Property:
-    """A user invariant in the condition language over variables and observables."""
-    locations = {v.name[4:]: v for v in ts.variables if v.name.startswith("loc.")}
-
-    def resolve(ident: str, args: tuple[str, ...]) -> Expr:
-        if ident == "at" and len(args) == 2:
-            var = locations.get(args[0])
-            if var is None or args[1] not in var.labels:
-                raise KeyError("at(B, L) needs a behavior with locations and one of its locations")
-            return eq(Var(ts.index[var.name], var.name), var.labels.index(args[1]))
-        if args:
-            raise KeyError("only at(BEHAVIOR, LOCATION) takes arguments")
-        if ident in ts.index:
-            return Var(ts.index[ident], ident)
-        if ident in ts.observables:
-            return ts.observables[ident]
-        close = difflib.get_close_matches(ident, list(ts.index) + list(ts.observables), n=1)
-        raise KeyError(f"did you mean '{close[0]}'?" if close else "see gaitnet check --list-names")
-
-    expr = parse_condition(text, resolve, entry="--invariant")
-    return Property(name or text, f"user invariant: {text}", expr, symmetric=False)
-
-
-def names_for_invariants(ts: TransitionSystem) -> list[str]:
-    """Every variable and observable an invariant can name (a name the condition language cannot
-    spell, from a behavior named outside it, is left out rather than listed and then refused)."""
-    names = list(ts.index) + [n for n in ts.observables if n not in ts.index]
-    return [n for n in names if is_name(n)]

@@ -14,129 +14,18 @@ a property then *holds so far* (``holds`` is None) unless it already failed.
 
 from __future__ import annotations
 
-import sys
 import time
 from collections import deque
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
-from semantics.system import TransitionSystem
+from gaitnet.semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
+from gaitnet.semantics.system import TransitionSystem
 
-from .budget import STOPPED, Deadline, interrupt_reason, limit_passed, poll, resident_mb
-from .properties import Property
-
-
-@dataclass
-class Limits:
-    max_states: int | None = None
-    max_memory_mb: int | None = None
-    timeout: float | None = None
-
-    def passed(self, states: int, start: float) -> str | None:
-        """Which limit a search that began at ``start`` (perf_counter) and holds ``states`` has
-        passed, in words, or None."""
-        passed = limit_passed()         # Ctrl-C's mark, or an open deadline (the whole command's)
-        if passed is not None:
-            return passed
-        if self.max_states is not None and states >= self.max_states:
-            return f"state limit ({self.max_states:,}) reached"
-        if self.timeout is not None and time.perf_counter() - start > self.timeout:
-            return f"time limit ({self.timeout:g} s) reached"
-        if self.max_memory_mb is not None and resident_mb() > self.max_memory_mb:
-            return f"memory limit ({self.max_memory_mb} MB) reached"
-        return None
-
-
-def verdict(holds: bool | None, vacuous: str | None) -> str:
-    """fails, vacuous, holds or undecided: a vacuous property is never reported as holding."""
-    if holds is False:
-        return "fails"
-    if vacuous is not None:
-        return "vacuous"
-    return "holds" if holds else "undecided"
-
-
-@dataclass
-class PropertyResult:
-    name: str
-    doc: str
-    holds: bool | None                       # None: not violated, but the search was cut short
-    path: list[tuple[int | None, tuple[int, ...]]] | None = None  # (command, state) from the initial state
-    loop_start: int | None = None            # liveness: the path from this index on repeats forever
-    worst_seconds: float | None = None       # response: the worst-case time (as UPPAAL's sup)
-    witness: list[tuple[int | None, tuple[int, ...]]] | None = None  # response: a run attaining it
-    note: str = ""                           # why a verdict is missing, where it is
-    vacuous: str | None = None               # why the property says nothing about this network
-    antecedent_depth: int | None = None      # the first depth at which its antecedent held
-    level: str = ""                          # physical, controller or structural
-
-    @property
-    def depth(self) -> int | None:
-        return None if self.path is None else len(self.path) - 1
-
-    @property
-    def verdict(self) -> str:
-        return verdict(self.holds, self.vacuous)
-
-
-@dataclass
-class CheckReport:
-    results: list[PropertyResult]
-    states: int
-    transitions: int
-    seconds: float
-    depth: int
-    complete: bool
-    reason: str
-    reductions: list[str] = field(default_factory=list)
-    core: str = "python"                     # which state search ran: python or compiled
-    store_bytes: int | None = None           # the compiled core: bytes its state store allocated
-
-    @property
-    def all_hold(self) -> bool:
-        return all(r.holds is True for r in self.results)
-
-    @property
-    def any_fails(self) -> bool:
-        return any(r.holds is False for r in self.results)
-
-    @property
-    def all_fail(self) -> bool:
-        return all(r.holds is False for r in self.results)
-
-    @property
-    def vacuous(self) -> list[PropertyResult]:
-        return [r for r in self.results if r.verdict == "vacuous"]
-
-
-def stopped_report(properties: Sequence[Property], reason: str, core: str = "python") -> CheckReport:
-    """The report of a check that a limit or Ctrl-C stopped before its search reported anything
-    (say, while the compiled core was being compiled): every verdict undecided, with the reason."""
-    results = [PropertyResult(p.name, p.doc, None, note=f"undecided: {reason}", level=p.level) for p in properties]
-    return CheckReport(results, 0, 0, 0.0, 0, False, reason, [], core)
-
-
-class Progress:
-    """A one-line progress display on stderr, only on a terminal."""
-
-    def __init__(self, enabled: bool | None = None, every: float = 0.5) -> None:
-        self.enabled = sys.stderr.isatty() if enabled is None else enabled
-        self.every, self.last, self.start = every, 0.0, time.perf_counter()
-
-    def update(self, states: int, depth: int, force: bool = False) -> None:
-        if not self.enabled:
-            return
-        now = time.perf_counter()
-        if force or now - self.last >= self.every:
-            rate = states / max(now - self.start, 1e-9)
-            sys.stderr.write(f"\r  {states:,} states  {rate:,.0f} states/s  depth {depth}   ")
-            sys.stderr.flush()
-            self.last = now
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
+from gaitnet.verify.runtime.budget import STOPPED, Deadline, interrupt_reason, poll
+from gaitnet.verify.properties.property import Property
+from gaitnet.verify.results import CheckReport, Limits, PropertyResult, vacuity
+from gaitnet.verify.runtime.progress import Progress
 
 
 AUTO_HANDOFF = 50_000     # core="auto": the Python search hands a model this large to the compiled core
@@ -162,7 +51,7 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     ``por``: partial-order reduction (``verify/por.py``), searched by the Python core; it
     cannot be combined with ``symmetry``.
     """
-    from . import native
+    from gaitnet.verify.explicit import native
     if core not in CORES:
         raise ValueError(f"unknown core {core!r}: one of {', '.join(CORES)}")
     if core == "compiled" and not native.available():
@@ -180,7 +69,7 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
         start = time.perf_counter()
         outcome = None
         if core == "compiled":
-            from .representable import require
+            from gaitnet.verify.runtime.representable import require
             require(ts, plan.native_exprs(), "compiled")
         if core != "compiled":
             handoff = AUTO_HANDOFF if core == "auto" and native.available() and not por and \
@@ -216,7 +105,7 @@ class _Plan:
             self.wanted == len(self.invariants) + len(self.deadlock)
         self.por = None
         if por:
-            from .por import StubbornSets, visible_variables
+            from gaitnet.verify.explicit.por import StubbornSets, visible_variables
             seen = [p.expr for p in properties] + [p.antecedent for p in properties]
             self.por = StubbornSets(ts, visible_variables(ts, seen, self.bump_vars if self.response else ()))
 
@@ -366,8 +255,8 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
 
 def _search_native(plan: _Plan, limits: Limits, progress: Progress, start: float) -> _Outcome:
     """The same search by the compiled core (the limits count from ``start``, the whole check's)."""
-    from . import native
-    from .runs import rerun
+    from gaitnet.verify.explicit import native
+    from gaitnet.verify.explicit.runs import rerun
     ts, props = plan.ts, plan.properties
     watches = [props[i].antecedent for i in plan.antecedents]
     bump = plan.bump_watch()
@@ -432,23 +321,12 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
                        complete, reason, reductions, outcome.core, outcome.store_bytes)
 
 
-def vacuity(prop: Property, antecedent_reached: bool, exhausted: bool) -> str | None:
-    """Why ``prop`` says nothing about this network, or None: its expression is a constant, or
-    (after an exhaustive search) no reachable state meets the situation it is about."""
-    reason = prop.constant_reason()
-    if reason is not None:
-        return reason
-    if prop.antecedent is not None and exhausted and not antecedent_reached:
-        return f"its antecedent{f' ({prop.about})' if prop.about else ''} holds in no reachable state"
-    return None
-
-
 def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], limits: Limits,
               exhausted: bool, core: str = "python") -> PropertyResult:
     """walk-liveness on the full graph; with core auto a graph past AUTO_HANDOFF states (or any,
     with core compiled) is built by the compiled core, which gives the same verdict."""
-    from . import native
-    from .liveness import check_walk_liveness
+    from gaitnet.verify.explicit import native
+    from gaitnet.verify.explicit.liveness import check_walk_liveness
     if not exhausted:
         return PropertyResult(prop.name, prop.doc, None)
     use_native = native.fits(ts) and (core == "compiled" or (core == "auto" and native.available()))
@@ -462,7 +340,7 @@ def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], lim
         if found is None:
             got = native.walk_liveness(ts, sorted(step_commands), limits)
             if got.holds is False:
-                from .runs import rerun
+                from gaitnet.verify.explicit.runs import rerun
                 path = rerun(ts, got.stem + got.cycle)
                 return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(got.stem))
             return PropertyResult(prop.name, prop.doc, got.holds, note=got.reason)

@@ -20,9 +20,9 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 
-from semantics.system import TransitionSystem
+from gaitnet.semantics.system import TransitionSystem
 
-from .budget import poll
+from gaitnet.verify.runtime.budget import poll
 
 
 @dataclass

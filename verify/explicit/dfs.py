@@ -19,12 +19,13 @@ from __future__ import annotations
 import time
 from typing import Sequence
 
-from semantics.expr import guard_function
-from semantics.system import TransitionSystem
+from gaitnet.semantics.expr import guard_function
+from gaitnet.semantics.system import TransitionSystem
 
-from .budget import STOPPED, Deadline, interrupt_reason, poll
-from .checker import CheckReport, Limits, Progress, PropertyResult, vacuity
-from .properties import Property
+from gaitnet.verify.runtime.budget import STOPPED, Deadline, interrupt_reason, poll
+from gaitnet.verify.results import CheckReport, Limits, PropertyResult, vacuity
+from gaitnet.verify.runtime.progress import Progress
+from gaitnet.verify.properties.property import Property
 
 DEFAULT_DEPTH = 100_000
 

@@ -1,0 +1,44 @@
+"""A property: an expression every reachable state must satisfy, or a structural check,
+with the situation it is about (so that "never arises" is reported as vacuous)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gaitnet.semantics.errors import SemanticsError
+from gaitnet.semantics.expr import Const, Expr
+
+
+@dataclass(frozen=True)
+class Property:
+    """An invariant (``expr`` must hold in every reachable state), or a structural check.
+
+    ``antecedent`` is the situation the property is about (the frame commanded to move, a
+    leg bumped, a leg raised): a property whose antecedent is never reached, or whose
+    expression folds to a constant, is *vacuous*, a verdict of its own, never "holds".
+    ``level`` says what it speaks of: ``physical`` properties read only the plant's
+    variables and the actuator commands; ``controller`` ones also read the behaviors'
+    states and signals, so they state what the controller believes.
+    """
+
+    name: str
+    doc: str
+    expr: Expr | None = None       # None for structural properties (no-deadlock, walk-liveness)
+    symmetric: bool = True         # invariant under swapping legs within a frame and the frames
+    kind: str = "invariant"        # invariant, deadlock, liveness or response
+    antecedent: Expr | None = None
+    level: str = "controller"      # physical, controller or structural
+    needs: str = ""                # what the network must have for the property to say anything
+    about: str = ""                # the antecedent in words ("a frame commanded to move")
+
+    def constant_reason(self) -> str | None:
+        """Why the property is vacuous before any search, or None: its expression is a constant."""
+        if self.expr is None or not isinstance(self.expr, Const):
+            return None
+        if self.expr.value:
+            return "its expression is the constant true" + (f": {self.needs}" if self.needs else "")
+        return None
+
+
+class PropertyError(SemanticsError):
+    """An unknown property name or an invariant that does not parse."""
