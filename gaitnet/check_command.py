@@ -106,11 +106,6 @@ def _options(args: argparse.Namespace) -> CompileOptions:
     return CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args))
 
 
-def claim_for(name: str, invariants: list[str], found_by: str, loop_start: int | None = None) -> dict:
-    """What a counterexample trace claims, so that replay can confirm it (verify.evidence.Claim)."""
-    return Claim(name, found_by, name in invariants and name not in LIBRARY, loop_start).as_dict()
-
-
 def describe_step(ts, command, before, after) -> str:
     name = ts.commands[command].name
     changed = [f"{ts.variables[i].name}={ts.variables[i].show(after[i])}"
@@ -165,7 +160,7 @@ def run_check(args: argparse.Namespace) -> int:
     unwritten: list[str] = []
     if args.counterexample and failing:
         run = path_trace(network, plant, ts, options, first.path, __version__,
-                         claim=claim_for(first.name, args.invariant, "check", first.loop_start))
+                         claim=Claim.of_counterexample(first.name, args.invariant, "check", first.loop_start).as_dict())
         try:
             write_atomic(args.counterexample, run.text)
             counterexample_path = args.counterexample

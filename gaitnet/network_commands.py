@@ -10,6 +10,7 @@ from collections import Counter
 from pathlib import Path
 
 from gaitnet.network import LinkKind, NetworkError, NodeKind, dumps, printable, render, slug, write_atomic
+from gaitnet.network import fingerprint
 
 from gaitnet.exitcodes import BAD_INPUT, HOLDS
 from gaitnet.loading import network_from_arguments
@@ -22,7 +23,7 @@ def summary(network) -> dict:
         "name": network.name,
         "variant": network.variant,
         "valid": True,
-        "fingerprint": network.fingerprint(),
+        "fingerprint": fingerprint(network),
         "nodes": {k.value: kinds.get(k.value, 0) for k in NodeKind},
         "links": {k.value: links.get(k.value, 0) for k in LinkKind},
         "behavior_types": sorted({n.type for n in network.behaviors()}),

@@ -18,7 +18,7 @@ import sys
 import time
 from pathlib import Path
 
-from gaitnet.network import NetworkError, printable, render, write_atomic
+from gaitnet.network import NetworkError, fingerprint, printable, render, write_atomic
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions
 from gaitnet.semantics.policy import FIFO
@@ -65,7 +65,7 @@ PAPER = {"speed_m_per_min": "0.51 m/min on the slag heap (§4.1)", "step_period_
 def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
     """Write the report; Ctrl-C stops after the stage that is running and writes what is done."""
     out.mkdir(parents=True, exist_ok=True)
-    summary: dict = {"network": network.name, "variant": network.variant, "fingerprint": network.fingerprint(),
+    summary: dict = {"network": network.name, "variant": network.variant, "fingerprint": fingerprint(network),
                      "gaitnet": __version__}
     sections: list[str] = []
 
@@ -252,7 +252,7 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
     title = f"gaitnet report: {network.name}" + (f" ({network.variant})" if network.variant else "")
     page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
             f"<style>{STYLE}</style></head><body><h1>{html.escape(title)}</h1>"
-            f"<p class='note'>network fingerprint {network.fingerprint()[:16]}, gaitnet {__version__}</p>"
+            f"<p class='note'>network fingerprint {fingerprint(network)[:16]}, gaitnet {__version__}</p>"
             + banner + "".join(sections) + LOADED_SCRIPT + "</body></html>\n")
     write_atomic(out / "index.html", page)
     write_atomic(out / "summary.json", json.dumps(summary, indent=2, default=str) + "\n")

@@ -13,12 +13,12 @@ from gaitnet.semantics.system import TransitionSystem
 from gaitnet.semantics.trace import timed_trace
 from gaitnet.verify.results import Limits
 from gaitnet.verify.runtime.progress import Progress
+from gaitnet.verify.properties.evidence import Claim
 from gaitnet.verify.properties.property import Property
 from gaitnet.verify.timed.checker import TimedReport, TimedResult, check_timed
 from gaitnet.verify.timed.observers import BOUND_NAMES
 
 from gaitnet import __version__
-from gaitnet.check_command import claim_for
 from gaitnet.exitcodes import FAILS, HOLDS
 
 INCONCLUSIVE = 3
@@ -52,7 +52,7 @@ def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionS
         firings = list(zip(first.run.commands, first.run.times))
         samples = [(0, ts.initial)]
         run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__,
-                          claim=claim_for(first.name, args.invariant, "check --timed"),
+                          claim=Claim.of_counterexample(first.name, args.invariant, "check --timed").as_dict(),
                           on_event=lambda e, s: samples.append((e.time, s)) and None)
         if run.result.state != first.run.states[-1]:
             raise RuntimeError("the engine's re-execution of the timed counterexample ends elsewhere")

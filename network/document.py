@@ -9,16 +9,17 @@ names the entry by its path in the document (``links[12]``, ``behaviors[3]
 
 from __future__ import annotations
 
-import difflib
+import hashlib
+import json
 import math
-from typing import Any, Iterable, Mapping
+from typing import Any, Mapping
 
 from gaitnet.network.catalog import BUILTIN_TYPES
 from gaitnet.network.errors import SchemaError
 from gaitnet.network.graph import Link, Network, Node, Robot
 from gaitnet.network.kinds import LinkKind, NodeKind, SignalMode, choices
 from gaitnet.network.names import IDENTIFIER_FIX, is_identifier
-from gaitnet.network.safe_text import printable
+from gaitnet.network.safe_text import printable, suggest
 from gaitnet.network.types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
 from gaitnet.network.validate import validate
 
@@ -47,11 +48,6 @@ MAX_TYPES = 256
 
 
 # --- small shape checks ----------------------------------------------------------------
-def _suggest(word: str, known: Iterable[str]) -> str:
-    close = difflib.get_close_matches(word, list(known), n=1)
-    return f"did you mean '{close[0]}'?" if close else ""
-
-
 def _mapping(value: Any, entry: str, what: str) -> Mapping:
     if not isinstance(value, Mapping):
         raise SchemaError(f"expected a mapping ({what}), found {_shape(value)}", entry=entry,
@@ -76,7 +72,7 @@ def _shape(value: Any) -> str:
 def _keys(entry_map: Mapping, allowed: tuple[str, ...], entry: str) -> None:
     for key in entry_map:
         if not isinstance(key, str) or key not in allowed:
-            hint = _suggest(str(key), allowed) if isinstance(key, str) else ""
+            hint = suggest(str(key), allowed) if isinstance(key, str) else ""
             raise SchemaError(f"unknown field '{key}'", entry=entry,
                               fix=hint or f"the fields here are: {', '.join(allowed)}")
 
@@ -118,7 +114,7 @@ def _enum(value: Any, enum: type, entry: str, field: str):
     try:
         return enum(value)
     except ValueError:
-        hint = _suggest(str(value), [m.value for m in enum])
+        hint = suggest(str(value), [m.value for m in enum])
         raise SchemaError(f"unknown {field} '{value}'", entry=entry,
                           fix=hint or f"use one of: {choices(enum)}") from None
 
@@ -190,7 +186,7 @@ def _role(raw: Any, kind: NodeKind, per_leg: bool, outputs: list[OutputPort], en
     if raw in ("", None):
         return ""
     if not isinstance(raw, str) or raw not in ROLES:
-        hint = _suggest(str(raw), tuple(ROLES))
+        hint = suggest(str(raw), tuple(ROLES))
         raise SchemaError(f"unknown role '{raw}'", entry=f"{entry}.role",
                           fix=hint or f"use one of: {', '.join(ROLES)} (or leave the role out)")
     if kind != NodeKind.BEHAVIOR:
@@ -419,3 +415,20 @@ def network_to_document(network: Network) -> dict:
     if network.timing:
         doc["timing"] = network.timing
     return doc
+
+
+def canonical(network: Network) -> dict:
+    """An order-independent document of the network: what its fingerprint hashes."""
+    doc = network_to_document(network)
+    for key in ("behaviors", "sensors", "actuators", "supervisors"):
+        doc[key] = sorted(doc.get(key, []), key=lambda e: e["name"])
+    doc["links"] = sorted(doc["links"], key=lambda e: (e["from"], e["to"], e["kind"], e.get("signal", "")))
+    doc["types"] = sorted(doc.get("types", []), key=lambda e: e["name"])
+    doc.pop("description", None)
+    return doc
+
+
+def fingerprint(network: Network) -> str:
+    """SHA-256 of the canonical document: names a network in traces, reports and caches."""
+    text = json.dumps(canonical(network), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()

@@ -14,13 +14,13 @@ from __future__ import annotations
 import json
 import os
 import stat
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import networkx as nx
 import yaml
 
+from gaitnet.network.atomic import write_atomic
 from gaitnet.network.document import network_from_document, network_to_document
 from gaitnet.network.errors import FileFormatError, NetworkError
 from gaitnet.network.graph import Network
@@ -300,28 +300,6 @@ def node_link(network: Network) -> dict:
         plain.add_edge(link.source, link.target, key="/".join(link.key[2:]).rstrip("/"),
                        kind=link.kind.value, **({"signal": link.port} if link.port else {}))
     return nx.node_link_data(plain, edges="links")
-
-
-def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
-    """Write a file so that readers see the old content or the new, never a part."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the file the usual mode
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data.encode("utf-8") if isinstance(data, str) else data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def _umask() -> int:
-    current = os.umask(0)
-    os.umask(current)
-    return current
 
 
 def save_network(network: Network, path: str | os.PathLike, format: str | None = None) -> None:

@@ -2,15 +2,14 @@
 
 ``Network`` is the one object every later layer reads. It keeps insertion order
 (networkx does) and never exposes a set, so anything built from it iterates in
-the same order on every machine. Two networks are equal when their canonical
-documents are equal: the same types, robot, nodes, parameters and links, in any
-order of declaration.
+the same order on every machine. Two networks are equal when they have the same
+types, robot, nodes, parameters and links, in any order of declaration. The
+model knows nothing of its file format or its pictures: ``document`` writes it
+(and fingerprints it), ``render`` draws it.
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Iterator, Mapping
@@ -157,28 +156,18 @@ class Network:
         return [n.name for n in self.nodes() if n.name in near]
 
     # --- identity ----------------------------------------------------------------
-    def canonical(self) -> dict:
-        """An order-independent document of the network, the basis of equality and hashing."""
-        from gaitnet.network.document import network_to_document  # the document form lives with the file format
-        doc = network_to_document(self)
-        for key in ("behaviors", "sensors", "actuators", "supervisors"):
-            doc[key] = sorted(doc.get(key, []), key=lambda e: e["name"])
-        doc["links"] = sorted(doc["links"], key=lambda e: (e["from"], e["to"], e["kind"],
-                                                           e.get("signal", "")))
-        doc["types"] = sorted(doc.get("types", []), key=lambda e: e["name"])
-        doc.pop("description", None)
-        return doc
-
-    def fingerprint(self) -> str:
-        """SHA-256 of the canonical document: names a network in traces and reports."""
-        text = json.dumps(self.canonical(), sort_keys=True, separators=(",", ":"))
-        return hashlib.sha256(text.encode("utf-8")).hexdigest()
+    def _identity(self) -> tuple:
+        """What makes two networks the same, from the model's own fields: the same types, robot,
+        nodes, parameters and links, in any order of declaration (the description is prose)."""
+        return (self.name, self.variant, self.robot, sorted(self.types.items()),
+                sorted((n.name, n) for n in self.nodes()), sorted((l.key, l.source, l.target, l) for l in self._links),
+                sorted(self.timing.items()))
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, Network) and self.canonical() == other.canonical()
+        return isinstance(other, Network) and self._identity() == other._identity()
 
     def __hash__(self) -> int:
-        return hash(self.fingerprint())
+        return hash((self.name, self.variant, tuple(sorted(n.name for n in self.nodes())), len(self._links)))
 
     def __repr__(self) -> str:
         return (f"Network({self.name!r}, {len(self.behaviors())} behaviors, "
@@ -186,9 +175,3 @@ class Network:
 
     def __iter__(self) -> Iterator[Node]:
         return iter(self.nodes())
-
-    # --- pictures ----------------------------------------------------------------
-    def _repr_svg_(self) -> str | None:
-        """Notebooks show the wiring diagram; None (text repr) when Graphviz is missing."""
-        from gaitnet.network.render import svg_text
-        return svg_text(self)

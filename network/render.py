@@ -25,8 +25,10 @@ from pathlib import Path
 
 import graphviz
 
+from gaitnet.network.atomic import write_atomic
 from gaitnet.network.errors import ValidationError
 from gaitnet.network.graph import Network
+from gaitnet.network.safe_text import suggest
 from gaitnet.network.kinds import LinkKind, NodeKind
 
 LAYER_COLOURS = {"stand": "#dbe9f6", "step": "#dcefd9", "walk": "#f6ead2", "posture": "#e7e0f3"}
@@ -61,8 +63,7 @@ def _colour(layer: str, index: int) -> str:
 def diagram(network: Network, focus: str | None = None, io: bool = False) -> graphviz.Digraph:
     """The wiring diagram as a ``graphviz.Digraph`` (whole network, or ``focus`` and neighbours)."""
     if focus is not None and focus not in network:
-        from gaitnet.network.document import _suggest
-        hint = _suggest(focus, [n.name for n in network.nodes()])
+        hint = suggest(focus, [n.name for n in network.nodes()])
         raise ValidationError(f"no node named '{focus}' to focus on", entry="--focus",
                               fix=hint or "give the name of a behavior, e.g. free_foot[0]")
     if focus is not None:
@@ -160,7 +161,6 @@ def render(network: Network, out: str | Path, format: str | None = None,
     missing, the DOT text is written beside ``out`` (suffix ``.dot``) and the
     warning says how to install Graphviz.
     """
-    from gaitnet.network.fileformat import write_atomic
     out = Path(out)
     format = format or (out.suffix.lstrip(".").lower() or "svg")
     if format not in FORMATS:

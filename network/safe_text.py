@@ -1,4 +1,4 @@
-"""Text from a network file, made safe for the places it ends up: file names and terminals.
+"""Text from a network file, made safe for the places it ends up, and the suggestions errors offer.
 
 A network file is untrusted data, and its free text (the network's name, a
 description, a type's doc) reaches three places where characters have power:
@@ -10,8 +10,10 @@ that decides how such text looks in the first two.
 
 from __future__ import annotations
 
+import difflib
 import re
 import unicodedata
+from typing import Iterable
 
 SLUG_MAX = 64
 _SLUG_DROP = re.compile(r"[^A-Za-z0-9._-]+")
@@ -49,3 +51,10 @@ def printable(text: object) -> str:
         else:
             out.append(f"\\U{ord(ch):08x}")
     return "".join(out)
+
+
+def suggest(word: str, known: Iterable[str]) -> str:
+    """"did you mean 'X'?" for the closest known name, or "" when nothing is close: the hint
+    every one-line error offers for a misspelt name."""
+    close = difflib.get_close_matches(word, list(known), n=1)
+    return f"did you mean '{close[0]}'?" if close else ""

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from gaitnet.network.errors import ValidationError
 from gaitnet.network.graph import Link, Network, Node
+from gaitnet.network.safe_text import suggest
 from gaitnet.network.kinds import LinkKind, NodeKind
 from gaitnet.network.names import NODE_NAME_FIX, is_node_name
 
@@ -29,8 +30,7 @@ def _node_problems(network: Network, node: Node) -> list[ValidationError]:
     node_type = network.types.get(node.type)
     if node_type is None:
         known = sorted(t.name for t in network.types.values() if t.kind == node.kind)
-        from gaitnet.network.document import _suggest
-        hint = _suggest(node.type, known)
+        hint = suggest(node.type, known)
         found.append(ValidationError(
             f"unknown {node.kind.value} type '{node.type}'", entry=entry,
             fix=hint or f"use one of {', '.join(known) or '(none)'} or declare it under 'types:'"))
@@ -70,8 +70,7 @@ def _link_problems(network: Network, link: Link) -> tuple[list[ValidationError],
     found: list[ValidationError] = []
     for end, name in (("from", link.source), ("to", link.target)):
         if name not in network:
-            from gaitnet.network.document import _suggest
-            hint = _suggest(name, [n.name for n in network.nodes()])
+            hint = suggest(name, [n.name for n in network.nodes()])
             found.append(ValidationError(f"'{end}' names '{name}', which is not a node", entry=entry,
                                          fix=hint or "declare the node or correct the name"))
     if found:

@@ -27,7 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from gaitnet.network import Network, Node
-from gaitnet.semantics.compile import CompileContext
+from gaitnet.semantics.context import CompileContext
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.expr import Const, Expr, Var, all_of, and_, any_of, arith, cmp, eq, ite, not_, or_
 from gaitnet.semantics.plant_interface import FaultSpec

@@ -13,14 +13,11 @@ plant without importing one.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Mapping, Protocol
+from typing import Mapping, Protocol
 
 from gaitnet.network import Node
-
+from gaitnet.semantics.context import CompileContext
 from gaitnet.semantics.expr import Expr
-
-if TYPE_CHECKING:
-    from gaitnet.semantics.compile import CompileContext
 
 
 class FaultSpec:
@@ -39,19 +36,19 @@ class PlantModel(Protocol):
     def command_words(self, actuator_type: str) -> tuple[str, ...] | None:
         """The commands an actuator type understands, or None if the plant does not model it."""
 
-    def declare(self, ctx: "CompileContext") -> None:
+    def declare(self, ctx: CompileContext) -> None:
         """Declare the plant's state variables."""
 
-    def predicate(self, ctx: "CompileContext", node: Node, name: str, args: tuple[str, ...]) -> Expr:
+    def predicate(self, ctx: CompileContext, node: Node, name: str, args: tuple[str, ...]) -> Expr:
         """A sensed predicate as seen by behavior ``node``; raise KeyError(hint) if unknown."""
 
-    def commands(self, ctx: "CompileContext") -> None:
+    def commands(self, ctx: CompileContext) -> None:
         """Add the plant's processes (ctx.add_command) reading ctx.commanded(...)."""
 
-    def faults(self, ctx: "CompileContext", kinds: tuple[str, ...]) -> list[FaultSpec]:
+    def faults(self, ctx: CompileContext, kinds: tuple[str, ...]) -> list[FaultSpec]:
         """The faults of the given kinds, for every place they can strike."""
 
-    def observables(self, ctx: "CompileContext") -> dict[str, Expr]:
+    def observables(self, ctx: CompileContext) -> dict[str, Expr]:
         """Named plant quantities for traces and plots (e.g. foot heights)."""
 
     def config(self) -> dict[str, object]:

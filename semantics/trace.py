@@ -35,7 +35,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, TextIO
 
-from gaitnet.network import Network, NetworkError
+from gaitnet.network import Network, NetworkError, fingerprint
 from gaitnet.network.fileformat import read_user_file
 from gaitnet.network.document import network_from_document, network_to_document
 
@@ -100,7 +100,7 @@ def _header(network: Network, plant: PlantModel, system: TransitionSystem, optio
             policy: TieBreak, schedule: list[ScheduledFault], limits: dict, tool_version: str) -> dict:
     return {
         "schema": SCHEMA, "version": VERSION, "gaitnet": tool_version,
-        "network": {"name": network.name, "variant": network.variant, "sha256": network.fingerprint(),
+        "network": {"name": network.name, "variant": network.variant, "sha256": fingerprint(network),
                     "document": network_to_document(network)},
         "plant": {"name": plant.name, "config": plant.config(), "parameters": plant.parameters()},
         "options": options.as_dict(),
@@ -287,7 +287,7 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
                              fix="replay with the gaitnet version named in the header, or re-record the trace")
     try:
         network = network_from_document(head["network"]["document"])
-        if network.fingerprint() != head["network"]["sha256"]:
+        if fingerprint(network) != head["network"]["sha256"]:
             raise ReplayMismatch("the network in the header does not match its fingerprint",
                                  entry="line 1: network", fix="the trace was edited; re-record it")
         plant = make_plant(head["plant"]["name"], network, head["plant"]["config"])

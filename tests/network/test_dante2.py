@@ -6,7 +6,7 @@ from collections import Counter
 
 import pytest
 
-from gaitnet.network import LinkKind, NetworkError, NodeKind, VARIANTS, dante2
+from gaitnet.network import LinkKind, NetworkError, NodeKind, VARIANTS, dante2, fingerprint
 
 EX, IN = LinkKind.EXHIBIT, LinkKind.INHIBIT
 
@@ -68,7 +68,7 @@ def test_posture_at_rest_holds_posture_while_any_leg_is_free():
     at_rest, final = dante2("posture-at-rest"), dante2()
     extra = signals(at_rest, IN) - signals(final, IN)
     assert extra == {(f"free_foot[{i}]", p) for i in range(8) for p in ("roll", "pitch", "clearance")}
-    assert at_rest != final and at_rest.fingerprint() != final.fingerprint()
+    assert at_rest != final and fingerprint(at_rest) != fingerprint(final)
 
 
 def test_variants_all_build():

@@ -8,6 +8,7 @@ import networkx as nx
 from hypothesis import given, settings, strategies as st
 
 from conftest import ROOT, run_gaitnet
+from gaitnet.network import fingerprint
 from gaitnet.network import (BUILTIN_TYPES, LinkKind, NetworkBuilder, NodeKind, NodeType, OutputPort,
                              Parameter, SignalMode, dante2, dumps, load_network, loads, node_link,
                              save_network)
@@ -21,7 +22,7 @@ def test_dante2_round_trips_through_yaml_and_json(tmp_path):
         path = tmp_path / f"d.{suffix}"
         save_network(net, path)
         again = load_network(path)
-        assert again == net and again.fingerprint() == net.fingerprint()
+        assert again == net and fingerprint(again) == fingerprint(net)
         assert dumps(again) == dumps(net)
 
 

@@ -93,7 +93,8 @@ def test_unknown_focus_is_bad_input():
 
 def test_repr_svg_for_notebooks():
     need_binary("dot", "graphviz")
-    assert dante2()._repr_svg_().lstrip().startswith(("<?xml", "<svg"))
+    bundle = diagram(dante2())._repr_mimebundle_()     # notebooks show the diagram, not the model
+    assert bundle["image/svg+xml"].lstrip().startswith(("<?xml", "<svg"))
 
 
 def test_without_graphviz_the_dot_is_written_with_a_hint(tmp_path):

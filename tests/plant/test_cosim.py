@@ -167,7 +167,7 @@ def test_regress_passes_on_the_built_in_network_and_fails_when_a_parameter_chang
     assert result.returncode == 0, result.stdout + result.stderr
     assert json.loads(result.stdout)["passed"]
     from gaitnet.network import dante2, dumps
-    from gaitnet.verify.explicit.mutation import with_params
+    from gaitnet.network.edits import with_params
     slower = tmp_path / "slower.yaml"
     slower.write_text(dumps(with_params(dante2(), "move_frame", speed=0.015)))   # a 20 % slower drive
     result = run_gaitnet("regress", str(slower), "--scenario", "flat")
@@ -190,7 +190,7 @@ def test_sensor_noise_is_optional_and_seeded():
 def test_a_network_that_turns_changes_heading_by_its_turn_each_step():
     from gaitnet.network import dante2
     from gaitnet.verify.cosim import SCENARIOS, CoSimulation
-    from gaitnet.verify.explicit.mutation import with_params
+    from gaitnet.network.edits import with_params
     result = CoSimulation(with_params(dante2(), "turn_frame", turn=5.0), SCENARIOS["flat"]).run(150)
     assert result.tipped is None and result.violations == [] and result.steps >= 2
     assert abs(result.heading_change_deg - 5.0 * result.steps) < 1.5

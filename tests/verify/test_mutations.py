@@ -8,7 +8,8 @@ from gaitnet.network import LinkKind, dante2
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.engine import step_commands
-from gaitnet.verify.explicit.mutation import mutants, with_params
+from gaitnet.network.edits import with_params
+from gaitnet.verify.explicit.mutation import mutants
 
 # with a turn of 5 degrees a step, turn_frame drives the turn and its inhibitions matter
 TURNING = with_params(dante2(), "turn_frame", turn=5.0)

@@ -32,7 +32,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from gaitnet.network import Network
+from gaitnet.network import Network, fingerprint
 from gaitnet.plant.framewalker import AbstractFramewalker
 from gaitnet.plant.physical import PHYSICS_HZ, PhysicalFramewalker
 from gaitnet.plant.posture import PostureSensing, PostureSettings
@@ -44,7 +44,7 @@ from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.expr import FALSE, bits_function, guard_function
 
 from gaitnet.verify.runtime.budget import ctrl_c_pending
-from gaitnet.verify.explicit.mutation import with_params
+from gaitnet.network.edits import with_params
 from gaitnet.verify.properties.library import library_property
 from gaitnet.verify.cosim.record import POSTURE, RunRecord
 from gaitnet.verify.cosim.scenarios import NOISY, SCENARIOS, Scenario
@@ -504,7 +504,7 @@ def trace_text(network: Network, result: CosimResult) -> str:
     fields of the metrics (``real_time_factor``, ``controller_share``, ``monitor_share``).
     """
     lines = [json.dumps({"schema": TRACE_SCHEMA, "version": 1, "scenario": result.scenario, "seed": result.seed,
-                         "network": network.name, "fingerprint": network.fingerprint(),
+                         "network": network.name, "fingerprint": fingerprint(network),
                          "sensing_hz": SENSING_HZ, "physics_hz": result.physics_hz}, sort_keys=True)]
     lines += [json.dumps({"sample": row}, sort_keys=True) for row in result.samples]
     lines += [json.dumps({"event": {"t": t, "kind": kind, "words": words}}, sort_keys=True)

@@ -9,33 +9,16 @@ must be caught.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from typing import Callable, Iterable, Sequence
 
-from gaitnet.network import Link, Network, dumps, loads
+from gaitnet.network import Link, Network
+from gaitnet.network.edits import without_link
 
 from gaitnet.verify.results import Limits
 from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.properties.library import library_property
 from gaitnet.verify.explicit.symmetry import leg_symmetry
-
-
-def without_link(network: Network, link: Link) -> Network:
-    """The network with ``link`` removed, rebuilt through its document so it is validated again."""
-    doc = json.loads(dumps(network, "json"))
-    doc["links"] = [l for l in doc["links"]
-                    if not (l["from"] == link.source and l["to"] == link.target and l["kind"] == link.kind.value
-                            and l.get("signal") == link.port)]
-    return loads(json.dumps(doc))
-
-
-def with_params(network: Network, node: str, **params: float) -> Network:
-    doc = json.loads(dumps(network, "json"))
-    for entry in doc["behaviors"]:
-        if entry["name"] == node:
-            entry.setdefault("params", {}).update(params)
-    return loads(json.dumps(doc))
 
 
 @dataclass

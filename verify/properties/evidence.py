@@ -55,6 +55,13 @@ class Claim:
         return out
 
     @classmethod
+    def of_counterexample(cls, name: str, user_invariants: list[str], found_by: str,
+                          loop_start: int | None = None) -> "Claim":
+        """The claim a counterexample to ``name`` makes: the user's invariant when ``name`` is one of
+        theirs (and no library property of that name), a library property otherwise."""
+        return cls(name, found_by, name in user_invariants and name not in LIBRARY, loop_start)
+
+    @classmethod
     def parse(cls, raw: object) -> "Claim":
         """The claim of a trace header, checked field by field (``ReplayMismatch`` if edited)."""
         if not isinstance(raw, dict):
