@@ -29,7 +29,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from gaitnet.network import dante2  # noqa: E402
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters  # noqa: E402
 from gaitnet.semantics.compile import CompileOptions, compile_network  # noqa: E402
-from gaitnet.semantics.engine import Engine, step_commands  # noqa: E402
+from gaitnet.semantics.engine import Engine  # noqa: E402
 from gaitnet.semantics.schedule import ScheduledFault  # noqa: E402
 
 
@@ -49,7 +49,7 @@ def workload(hours: float):
 
 def run_gaitnet(net, ts, faults, until, log=None):
     on_event = (lambda e, s: log.append(e)) if log is not None else None
-    engine = Engine(ts, None, faults, on_event, step_commands(ts, net))
+    engine = Engine(ts, None, faults, on_event, list(ts.facts.steps))
     start = time.perf_counter()
     result = engine.run(until=until)
     return result.events, time.perf_counter() - start, result.steps

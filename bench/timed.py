@@ -25,7 +25,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "verify"))
 
-from gaitnet.semantics.engine import step_commands  # noqa: E402
 from gaitnet.verify.properties.library import library_property  # noqa: E402
 from gaitnet.verify.timed import ccore  # noqa: E402
 from gaitnet.verify.timed.tchecker import reach, to_tchecker  # noqa: E402
@@ -42,7 +41,7 @@ def measure() -> list[dict]:
         _, _, ts = compiled(net, links=links, faults=faults, jitter=jitter)
         prop = library_property("frame-safety", net, ts)
         start = time.perf_counter()
-        binary = ccore.build(ccore.model_source(ts, [prop.expr], None, 0, None, step_commands(ts, net)))
+        binary = ccore.build(ccore.model_source(ts, [prop.expr], None, 0, None, list(ts.facts.steps)))
         ours = ccore.run(binary, 0, None, None, None, False)
         ours_s = time.perf_counter() - start
         model = to_tchecker(ts, [prop.expr])

@@ -9,7 +9,6 @@ import sys
 from gaitnet.network import printable, write_atomic
 from gaitnet.plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import step_commands
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.trace import path_trace
 from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason
@@ -202,7 +201,7 @@ def _search(args: argparse.Namespace, network, ts, properties, limits: Limits, s
             raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
                                  fix="add --search dfs (breadth-first counterexamples are already shortest)")
         return check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                       set(step_commands(ts, network)), core=args.core, por=args.por)
+                       set(ts.facts.steps), core=args.core, por=args.por)
 
 
 def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str | None) -> dict:

@@ -119,10 +119,9 @@ def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
                                  entry="--property walk-liveness",
                                  fix="export it alone with --format tchecker (the other properties "
                                      "in a second export)")
-        from gaitnet.semantics.engine import step_commands
         head = ("# walk-liveness fails if an accepting cycle exists: "
                 "tck-liveness -a couvscc -l nostep,tick FILE\n")
-        return head + to_tchecker(ts, name=network.name, steps=step_commands(ts, network)), None
+        return head + to_tchecker(ts, name=network.name, steps=list(ts.facts.steps)), None
     chosen = [p for p in (library_property(n, network, ts) for n in names) if p.expr is not None]
     exprs, titles = [p.expr for p in chosen], [p.name for p in chosen]
     if args.format == "tchecker":

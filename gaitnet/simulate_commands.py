@@ -115,7 +115,6 @@ def run_simulate(args: argparse.Namespace) -> int:
 
 def run_replay(args: argparse.Namespace) -> int:
     """Re-execute the trace, compare the whole file byte for byte, and confirm its claim."""
-    from gaitnet.semantics.engine import step_commands
     from gaitnet.verify.properties.evidence import confirm
     text, lines = None, None
     try:
@@ -126,7 +125,7 @@ def run_replay(args: argparse.Namespace) -> int:
         if claim:
             network = run_network(lines)
             policy = lines[0].get("policy", {}).get("name") if isinstance(lines[0].get("policy"), dict) else None
-            confirmed = confirm(network, run, claim, set(step_commands(run.system, network)), policy=policy)
+            confirmed = confirm(network, run, claim, set(run.system.facts.steps), policy=policy)
     except ReplayMismatch as err:
         err.with_source(args.trace)
         if args.json:

@@ -7,7 +7,6 @@ import json
 
 from gaitnet.network import Network, printable, write_atomic
 from gaitnet.semantics.compile import CompileOptions
-from gaitnet.semantics.engine import step_commands
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.system import TransitionSystem
 from gaitnet.semantics.trace import timed_trace
@@ -43,7 +42,7 @@ def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionS
         if name not in BOUND_NAMES:
             raise SemanticsError(f"unknown bound {name!r}", entry="--sup",
                                  fix=f"use one of {', '.join(BOUND_NAMES)} (comma-separated or --sup repeated)")
-    report = check_timed(network, ts, properties, limits, symmetry, step_commands(ts, network),
+    report = check_timed(network, ts, properties, limits, symmetry, list(ts.facts.steps),
                          Progress(None if not args.json else False), bounds)
     failing = [r for r in report.results if r.kind == "property" and r.holds is False and r.run is not None]
     first = min(failing, key=lambda r: len(r.run.commands)) if failing else None

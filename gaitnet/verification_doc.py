@@ -20,7 +20,6 @@ from pathlib import Path
 from gaitnet.network import dante2, write_atomic
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import step_commands
 from gaitnet.verify.results import Limits
 from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.explicit.mutation import mutants
@@ -100,7 +99,7 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
             props = [library_property(n, network, ts) for n in DEFAULT]
             limit = None if links == "atomic" else delayed_states
             symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
-            report = check(ts, props, Limits(max_states=limit), None, symmetry, set(step_commands(ts, network)))
+            report = check(ts, props, Limits(max_states=limit), None, symmetry, set(ts.facts.steps))
             if report.reason.startswith("interrupted"):
                 raise KeyboardInterrupt   # the checker kept its partial search; the grid stops here
             log(f"  {links} links, {faults} faults: {report.states:,} states, {time.perf_counter() - start:.1f} s")
@@ -145,7 +144,7 @@ def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
         ts = system(network, links, faults, timed=True)
         props = [library_property(n, network, ts) for n in DEFAULT]
         symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
-        report = check_timed(network, ts, props, Limits(), symmetry, step_commands(ts, network), bounds=wanted)
+        report = check_timed(network, ts, props, Limits(), symmetry, list(ts.facts.steps), bounds=wanted)
         log(f"  timed, {links} links, {faults} faults: {report.zones:,} symbolic states, "
             f"{time.perf_counter() - start:.1f} s")
         tps = ts.ticks_per_second
@@ -297,7 +296,7 @@ def mutation_table(log) -> list[str]:
     base = dante2("turning")
     names = [n for n in DEFAULT]
     start = time.perf_counter()
-    results = mutants(base, lambda n: system(n, "atomic", 1), names, step_commands)
+    results = mutants(base, lambda n: system(n, "atomic", 1), names)
     log(f"  {len(results)} mutants, {time.perf_counter() - start:.1f} s")
     rows = ["| removed link | properties that fail |", "|---|---|"]
     for r in results:

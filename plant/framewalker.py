@@ -191,10 +191,11 @@ class AbstractFramewalker:
             servo = ctx.actuators("leg_servo", leg)
             up = any_of(ctx.commanded(a.name, "up") for a in servo)
             down = any_of(ctx.commanded(a.name, "down") for a in servo)
-            ctx.add_command(f"leg[{leg}]: raise", f"leg[{leg}]", PLANT,
+            raised = ctx.add_command(f"leg[{leg}]: raise", f"leg[{leg}]", PLANT,
                             and_(up, not_(down), cmp("<", h, Const(2))),
                             {h.index: arith("+", h, Const(1)), gap.index: ite(eq(h, 0), Const(0), gap),
                              bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(t["raise"]))
+            ctx.note_bump_sensor(leg, bump, raised)
             ctx.add_command(f"leg[{leg}]: lower", f"leg[{leg}]", PLANT,
                             and_(down, not_(up), not_(self.loaded(leg))),
                             {h.index: ite(cmp(">", h, Const(0)), arith("-", h, Const(1)), h),

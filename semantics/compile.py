@@ -31,7 +31,7 @@ from gaitnet.semantics.expr import (FALSE, TRUE, Const, Expr, Var, and_, any_of,
 from gaitnet.semantics.library import builtin_machine
 from gaitnet.semantics.machine import Machine, parse_machine
 from gaitnet.semantics.plant_interface import PlantModel
-from gaitnet.semantics.system import BEHAVIOR, FAULT, LINK, TransitionSystem, Variable
+from gaitnet.semantics.system import BEHAVIOR, FAULT, LINK, Facts, TransitionSystem, Variable
 from gaitnet.semantics.timing import parse_window
 
 
@@ -314,7 +314,28 @@ class _Compiler:
         variables = self.initial_views(self.ctx.variables)
         options = {**self.opt.as_dict(), "plant": self.plant.parameters()}
         return TransitionSystem(tuple(variables), tuple(self.ctx.commands), observables, options,
-                                fingerprint(self.net), self.plant.name, self.opt.ticks_per_second)
+                                fingerprint(self.net), self.plant.name, self.opt.ticks_per_second,
+                                facts=self.facts())
+
+    def facts(self) -> Facts:
+        """What later layers must know about the commands made here (``system.Facts``)."""
+        commands, index = self.ctx.commands, {v.name: i for i, v in enumerate(self.ctx.variables)}
+        return Facts(steps=tuple(self.step_commands()),
+                     deliveries=tuple(i for i, c in enumerate(commands) if c.klass == LINK),
+                     faults=tuple(i for i, c in enumerate(commands) if c.klass == FAULT),
+                     bumps=tuple(self.ctx.bump_sensors), budget=index.get(BUDGET_VARIABLE))
+
+    def step_commands(self) -> list[int]:
+        """Commands that complete a step: a ``lower_legs`` behavior finishing (all feet down again),
+        which is the command of that behavior that clears its engagement latch."""
+        owners = {n.name for n in self.net.behaviors() if n.type == "lower_legs"}
+        found = []
+        for i, c in enumerate(self.ctx.commands):
+            if c.owner in owners and c.klass == BEHAVIOR:
+                engaged = self.engaged.get(c.owner)
+                if engaged is not None and any(vi == engaged.index for vi, _ in c.assign):
+                    found.append(i)
+        return found
 
 
 def compile_network(network: Network, plant: PlantModel, options: CompileOptions | None = None) -> TransitionSystem:

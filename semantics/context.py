@@ -100,6 +100,7 @@ class CompileContext:
     commands: list[Command] = field(default_factory=list)
     _by_name: dict[str, int] = field(default_factory=dict)
     _actuation: dict[tuple[str, str], Expr] = field(default_factory=dict)
+    bump_sensors: list[tuple[int, int, int | None]] = field(default_factory=list)
 
     def ticks(self, seconds: float) -> int:
         return max(0, round(seconds * self.options.ticks_per_second))
@@ -144,8 +145,8 @@ class CompileContext:
 
     def add_command(self, name: str, owner: str, klass: str, guard: Expr,
                     assign: Mapping[int, Expr] | list[tuple[int, Expr]], delay: int | tuple[int, int] = 0,
-                    fault: tuple[str, int | None] | None = None) -> None:
-        """``delay`` is ticks, or a window (lo, hi) of ticks."""
+                    fault: tuple[str, int | None] | None = None) -> int:
+        """``delay`` is ticks, or a window (lo, hi) of ticks; returns the command's index."""
         lo, hi = (delay, None) if isinstance(delay, int) else (delay[0], delay[1] if delay[1] != delay[0] else None)
         items = list(assign.items()) if isinstance(assign, Mapping) else list(assign)
         taken = {c.name for c in self.commands}
@@ -153,3 +154,9 @@ class CompileContext:
         while unique in taken:
             unique, k = f"{name} #{k}", k + 1
         self.commands.append(Command(unique, owner, klass, guard, tuple(items), lo, fault, hi))
+        return len(self.commands) - 1
+
+    def note_bump_sensor(self, leg: int, sensor: Var, raise_command: int | None) -> None:
+        """The plant tells the compiler which variable is ``leg``'s bump sensor and which of its
+        commands raises that leg, so that a response to a bump is found without reading names."""
+        self.bump_sensors.append((leg, sensor.index, raise_command))

@@ -304,15 +304,3 @@ class Engine:
         for entry in group:
             heapq.heappush(heap, entry)
         return chosen, pick, len(group) + 1
-
-
-def step_commands(system: TransitionSystem, network) -> list[int]:
-    """Commands that complete a step: a ``lower_legs`` behavior finishing (all feet down again)."""
-    owners = {n.name for n in network.behaviors() if n.type == "lower_legs"}
-    found = []
-    for i, c in enumerate(system.commands):
-        if c.owner in owners and c.klass == "behavior":
-            engaged = system.index.get(f"engaged.{c.owner}")
-            if engaged is not None and any(vi == engaged for vi, _ in c.assign):
-                found.append(i)
-    return found

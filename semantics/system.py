@@ -62,6 +62,24 @@ class Command:
         return self.delay == 0 and not self.hi
 
 
+@dataclass(frozen=True)
+class Facts:
+    """What the compiler knows about the commands and variables it made, so that nothing later
+    has to recognise them by name: which commands complete a walking step, deliver a delayed
+    link, or inject a fault; which variable is each leg's bump sensor (with the plant command
+    that raises that leg); which variable counts the faults the environment may still inject.
+
+    Indices into ``TransitionSystem.commands`` and ``variables``. A system built by hand (a test's
+    model) has none of them unless it says so.
+    """
+
+    steps: tuple[int, ...] = ()                          # commands that complete a step
+    deliveries: tuple[int, ...] = ()                     # delayed links' delivery commands
+    faults: tuple[int, ...] = ()                         # environment faults
+    bumps: tuple[tuple[int, int, int | None], ...] = ()  # (leg, bump variable, the leg's raise command)
+    budget: int | None = None                            # the fault budget's variable
+
+
 @dataclass
 class TransitionSystem:
     """Variables, initial state, commands and named observables; see the module docstring."""
@@ -74,6 +92,7 @@ class TransitionSystem:
     plant: str
     ticks_per_second: int
     _compiled: dict = field(default_factory=dict, repr=False)
+    facts: Facts = field(default_factory=Facts)
 
     def __post_init__(self) -> None:
         self.index = {v.name: i for i, v in enumerate(self.variables)}

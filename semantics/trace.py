@@ -40,7 +40,7 @@ from gaitnet.network.fileformat import read_user_file
 from gaitnet.network.document import network_from_document, network_to_document
 
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import INTERRUPTED, Engine, Event, RunResult, step_commands
+from gaitnet.semantics.engine import INTERRUPTED, Engine, Event, RunResult
 from gaitnet.semantics.errors import ReplayMismatch, SemanticsError
 from gaitnet.semantics.plant_interface import PlantModel
 from gaitnet.semantics.policy import Recorded, TieBreak, make_policy
@@ -159,7 +159,7 @@ def run_traced(network: Network, plant: PlantModel, options: CompileOptions, pol
         return on_event(event, state) if on_event is not None else None
 
     by_index = {system.command_index[n]: t for n, t in extra.items() if n in system.command_index}
-    engine = Engine(system, policy, schedule, record, step_commands(system, network),
+    engine = Engine(system, policy, schedule, record, list(system.facts.steps),
                     (lambda ci: by_index.get(ci, 0)) if by_index else None, delays=delays)
     if stop is not None and stop():
         engine.interrupted = True

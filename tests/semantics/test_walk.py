@@ -7,7 +7,7 @@ import pytest
 from gaitnet.network import dante2
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import Engine, step_commands
+from gaitnet.semantics.engine import Engine
 from gaitnet.semantics.policy import Shuffle
 from gaitnet.semantics.schedule import ScheduledFault
 
@@ -20,7 +20,7 @@ def walk(seconds, faults=(), links="atomic", policy=None, variant="posture-in-tr
     ts = compile_network(net, AbstractFramewalker(net),
                          CompileOptions(links=links, faults=len(faults), fault_kinds=kinds))
     log = []
-    engine = Engine(ts, policy, faults, lambda e, s: log.append((e, s)), step_commands(ts, net))
+    engine = Engine(ts, policy, faults, lambda e, s: log.append((e, s)), list(ts.facts.steps))
     result = engine.run(until=round(seconds * TPS))
     return ts, result, log
 
@@ -103,7 +103,7 @@ def test_posture_at_rest_holds_posture_during_translation():
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=1, fault_kinds=("tilt",)))
     log = []
     Engine(ts, None, [ScheduledFault(20.0, "tilt", None)], lambda e, s: log.append((e, s)),
-           step_commands(ts, net)).run(until=200 * TPS)
+           list(ts.facts.steps)).run(until=200 * TPS)
     fixed = next(e for e, _ in log if ts.commands[e.command].name == "posture: correct roll")
     assert fixed.time / TPS > 70       # only once all eight feet support again
     ts2, _, log2 = walk(200, [ScheduledFault(20.0, "tilt", None)])

@@ -12,7 +12,6 @@ from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.verify.results import Limits
 from gaitnet.verify.explicit.bfs import check
-from gaitnet.semantics.engine import step_commands
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.properties.property import PropertyError
 from gaitnet.verify.properties.invariants import invariant
@@ -35,7 +34,7 @@ def verdicts(network, faults=1, kinds=("slip", "bump", "crumble"), links="atomic
     ts = compile_network(network, AbstractFramewalker(network), CompileOptions(links=links, faults=faults,
                                                                                fault_kinds=kinds))
     report = check(ts, [library_property(n, network, ts) for n in names], limits,
-                   step_commands=set(step_commands(ts, network)))
+                   step_commands=set(ts.facts.steps))
     return ts, report, {r.name: r for r in report.results}
 
 

@@ -13,7 +13,7 @@ from conftest import run_gaitnet
 from gaitnet.network import LinkKind, dante2, dumps
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import Engine, step_commands
+from gaitnet.semantics.engine import Engine
 from gaitnet.semantics.expr import guard_function
 from gaitnet.semantics.policy import External
 from gaitnet.semantics.schedule import ScheduledFault
@@ -130,7 +130,7 @@ class EngineUnderFire(RuleBasedStateMachine):
             assert FRAME_SAFETY(state), f"frame-safety fails after {TS.commands[event.command].name}"
 
         self.engine = Engine(TS, External(lambda names: self.picks.pop() % len(names) if self.picks else 0),
-                             (), every_step, step_commands(TS, NET))
+                             (), every_step, list(TS.facts.steps))
 
     @rule(pick=st.integers(0, 7))
     def step(self, pick):

@@ -7,7 +7,6 @@ import pytest
 from gaitnet.network import LinkKind, dante2
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import step_commands
 from gaitnet.network.edits import with_params
 from gaitnet.verify.explicit.mutation import mutants
 
@@ -33,12 +32,12 @@ def test_the_turning_network_is_frame_safe():
 def test_every_inhibit_into_the_body_motion_is_caught_by_frame_safety(target):
     links = [l for l in TURNING.links(LinkKind.INHIBIT) if l.target == target]
     assert len(links) == 16
-    results = mutants(TURNING, compile_with_faults, ["frame-safety"], step_commands, links=links)
+    results = mutants(TURNING, compile_with_faults, ["frame-safety"], links=links)
     missed = [r.link.describe() for r in results if "frame-safety" not in r.broken]
     assert missed == []
 
 
 def test_removing_free_foot_inhibition_of_contact_foot_is_caught():
     links = [l for l in TURNING.links(LinkKind.INHIBIT) if l.source == "free_foot[1]" and l.target == "contact_foot[1]"]
-    [result] = mutants(TURNING, compile_with_faults, ["leg-exclusion", "walk-liveness"], step_commands, links=links)
+    [result] = mutants(TURNING, compile_with_faults, ["leg-exclusion", "walk-liveness"], links=links)
     assert set(result.broken) == {"leg-exclusion", "walk-liveness"}

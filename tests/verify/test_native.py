@@ -18,7 +18,6 @@ from gaitnet.network import dante2, load_network
 from gaitnet.network.dante2 import VARIANTS
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import step_commands
 from gaitnet.verify.explicit import native
 from gaitnet.verify.results import Limits
 from gaitnet.verify.explicit.bfs import check
@@ -49,8 +48,8 @@ def _both(net, options: CompileOptions, reduce: bool, max_states: int | None = N
     ts = compile_network(net, AbstractFramewalker(net), options)
     props = [library_property(n, net, ts) for n in names]
     symmetry = leg_symmetry(net, ts, props) if reduce else None
-    python = check(ts, props, Limits(max_states=max_states), None, symmetry, set(step_commands(ts, net)), core="python")
-    compiled = check(ts, props, Limits(max_states=max_states), None, symmetry, set(step_commands(ts, net)),
+    python = check(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps), core="python")
+    compiled = check(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps),
                      core="compiled")
     assert compiled.core == "compiled" and python.core == "python"
     assert _signature(compiled) == _signature(python)
@@ -146,12 +145,11 @@ def test_cli_reports_the_core_and_its_store(tmp_path):
 @pytest.mark.parametrize("faults", [0, 1, 2])
 @pytest.mark.parametrize("broken", [False, True], ids=["dante", "livelock"])
 def test_walk_liveness_same_verdict_and_lasso(faults, broken):
-    from gaitnet.semantics.engine import step_commands as steps_of
     from gaitnet.verify.explicit.liveness import check_walk_liveness
     from test_checker import without
     net = without(dante2(), "free_foot[2]", "contact_foot[2]") if broken else dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
-    steps = set(steps_of(ts, net))
+    steps = set(ts.facts.steps)
     ours, reference = native.walk_liveness(ts, sorted(steps)), check_walk_liveness(ts, steps)
     assert (ours.holds, ours.states) == (reference.holds, reference.states) == (not broken, reference.states)
     if broken:
@@ -164,7 +162,7 @@ def test_check_hands_a_large_liveness_graph_to_the_compiled_core():
     net = dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=3))
     props = [library_property("walk-liveness", net, ts)]
-    steps = set(step_commands(ts, net))
+    steps = set(ts.facts.steps)
     auto = check(ts, props, step_commands=steps, symmetry=leg_symmetry(net, ts, props))
     python = check(ts, props, step_commands=steps, core="python")
     assert auto.results[0].verdict == python.results[0].verdict == "holds"

@@ -16,7 +16,6 @@ from gaitnet.network.document import network_from_document, network_to_document
 from gaitnet.network.errors import NetworkError
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import step_commands
 from gaitnet.semantics.expr import guard_function
 from gaitnet.semantics.policy import FIFO
 from gaitnet.semantics.timing import Drawn
@@ -82,7 +81,7 @@ def test_compiled_core_equals_the_python_search():
         _, _, ts = compiled(net, links=links, faults=faults)
         props = _props(net, ts)
         ref = search(TimedView(ts), [guard_function(p.expr) for p in props], deadlock=True)
-        source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+        source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, list(ts.facts.steps))
         got = ccore.run(ccore.build(source), 0, None, None, None, False)
         assert (got.nodes, got.discrete) == (len(ref.nodes), ref.discrete)
         assert sorted(got.found) == sorted(ref.found)
@@ -112,7 +111,7 @@ def test_digital_clocks_and_the_compiled_core_agree_with_delayed_links():
     _, _, ts = compiled(net, links="delayed", faults=0)
     props = _props(net, ts)
     digital = explore(ts, [guard_function(p.expr) for p in props])
-    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, list(ts.facts.steps))
     for mode in (0, 2):                       # exact zones, and the convex hull
         got = ccore.run(ccore.build(source), mode, None, None, None, False)
         assert got.discrete == len(digital.discrete)
@@ -143,7 +142,7 @@ def test_timed_counterexample_replays_in_the_engine_and_shows_the_violation(tmp_
     options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=0)
     ts = compile_network(net, plant, options)
     props = _props(net, ts, ("leg-exclusion",))
-    report = check_timed(net, ts, props, Limits(), None, step_commands(ts, net), bounds=[])
+    report = check_timed(net, ts, props, Limits(), None, list(ts.facts.steps), bounds=[])
     result = report.results[0]
     assert result.holds is False and result.run is not None
     run = timed_trace(net, plant, ts, options, list(zip(result.run.commands, result.run.times)), result.run.end)
@@ -167,7 +166,7 @@ def test_built_in_network_timed_verdicts_and_bounds_at_fault_budget_one():
     ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), options)
     names = SAFETY + ("no-deadlock", "walk-liveness")
     props = [library_property(n, net, ts) for n in names]
-    report = check_timed(net, ts, props, Limits(), leg_symmetry(net, ts, props), step_commands(ts, net),
+    report = check_timed(net, ts, props, Limits(), leg_symmetry(net, ts, props), list(ts.facts.steps),
                          bounds=["unsafe-motion", "slip-stop"])
     verdicts = {r.name: r.holds for r in report.results}
     # with latency the frame moves for up to one latency after a slip: the invariant fails,
@@ -189,7 +188,7 @@ def test_a_bound_the_hull_overestimates_is_made_exact_by_the_episode_exact_searc
     options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=2, fault_kinds=("slip",))
     ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), options)
     props = [library_property("frame-safety", net, ts)]
-    report = check_timed(net, ts, props, Limits(), leg_symmetry(net, ts, props), step_commands(ts, net),
+    report = check_timed(net, ts, props, Limits(), leg_symmetry(net, ts, props), list(ts.facts.steps),
                          bounds=["unsafe-motion"])
     unsafe = next(r for r in report.results if r.name == "unsafe-motion")
     hull, hybrid = [s for s in report.searches if s["for"] == "unsafe-motion"]
@@ -209,7 +208,7 @@ def test_a_budget_floor_leaves_the_sub_model_of_fewer_faults():
     _, _, one = compiled(net, links="delayed", faults=1)
     sizes = []
     for ts, floor in ((none, None), (one, 1), (one, None)):
-        binary = ccore.build(ccore.model_source(ts, [], None, 0, None, step_commands(ts, net)))
+        binary = ccore.build(ccore.model_source(ts, [], None, 0, None, list(ts.facts.steps)))
         sizes.append(ccore.run(binary, 2, None, None, None, False, budget_floor=floor).nodes)
     assert sizes[0] == sizes[1] < sizes[2]
 
@@ -222,7 +221,7 @@ def test_bound_searches_bracket_the_exact_bound():
     net = quick(hexapod())
     _, _, ts = compiled(net, links="delayed", faults=1)
     for name, episode in episodes(net, ts).items():
-        binary = ccore.build(ccore.model_source(ts, [], episode, 3600 * 600, None, step_commands(ts, net)))
+        binary = ccore.build(ccore.model_source(ts, [], episode, 3600 * 600, None, list(ts.facts.steps)))
         hull, hybrid, exact = (ccore.run(binary, mode, None, None, None, False).sup for mode in (2, 4, 0))
         if exact is not None:
             assert hull >= hybrid >= exact, name
@@ -241,7 +240,7 @@ def test_planted_violations_fail_the_timed_check():
     options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=1, fault_kinds=("slip",))
     ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), options)
     props = [library_property("frame-safety", net, ts)]
-    report = check_timed(net, ts, props, Limits(), None, step_commands(ts, net), bounds=["unsafe-motion"])
+    report = check_timed(net, ts, props, Limits(), None, list(ts.facts.steps), bounds=["unsafe-motion"])
     timed_fs = next(r for r in report.results if r.name == "timed-frame-safety")
     assert timed_fs.holds is False
     assert next(r for r in report.results if r.name == "unsafe-motion").value_ticks > 5
@@ -363,7 +362,7 @@ def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fau
     from gaitnet.verify.timed.tchecker import reach, to_tchecker
     _, _, ts = compiled(net, links=links, faults=faults, latency=latency, jitter=jitter, fault_kinds=fault_kinds)
     props = _props(net, ts, names)
-    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, list(ts.facts.steps))
     ours = ccore.run(ccore.build(source), 0, None, None, None, False)
     model = to_tchecker(ts, [p.expr for p in props])
     for k, p in enumerate(props):
@@ -420,7 +419,7 @@ def test_tchecker_agrees_on_the_hexapod_with_delayed_links_at_the_default_timing
     net = hexapod()
     _, _, ts = compiled(net, links="delayed", faults=0, latency=(1, 5), jitter=0.1)
     props = _props(net, ts)
-    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, step_commands(ts, net))
+    source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, list(ts.facts.steps))
     ours = ccore.run(ccore.build(source), 0, None, None, None, False)
     assert ours.complete and not ours.found and ours.deadlock is None
     theirs, stats = reach(to_tchecker(ts, [p.expr for p in props]), ["bad"], timeout=900)
@@ -447,7 +446,7 @@ def test_tchecker_agrees_on_a_latency_longer_than_a_leg_motion():
 def _tck_liveness_case(net, links, faults):
     from gaitnet.verify.timed.tchecker import accepting_cycle, to_tchecker
     _, _, ts = compiled(net, links=links, faults=faults)
-    steps = step_commands(ts, net)
+    steps = list(ts.facts.steps)
     props = [library_property("walk-liveness", net, ts)]
     ours = check_timed(net, ts, props, Limits(), None, steps).results[0]
     assert ours.holds is not None, ours.how

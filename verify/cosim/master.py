@@ -39,7 +39,7 @@ from gaitnet.plant.posture import PostureSensing, PostureSettings
 from gaitnet.plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension
 from gaitnet.plant.sensing import SensingMap, SensingThresholds, stroke_position
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import Engine, step_commands
+from gaitnet.semantics.engine import Engine
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.expr import FALSE, bits_function, guard_function
 
@@ -170,7 +170,7 @@ class CoSimulation:
                     "framewalker (gaitnet check / fuzz), which takes any two frames")
         self.model = AbstractFramewalker(network)
         self.ts = compile_network(network, self.model, CompileOptions())
-        self.engine = Engine(self.ts, None, (), None, step_commands(self.ts, network), controller_only=True)
+        self.engine = Engine(self.ts, None, (), None, list(self.ts.facts.steps), controller_only=True)
         terrain = replace(scenario.terrain, seed=scenario.terrain.seed + seed)
         self.robot = robot
         roll_target = self.model._param("roll", "target", default=0.0)

@@ -98,7 +98,7 @@ class _Plan:
         # each property's antecedent, watched until some state satisfies it (then its depth is kept)
         self.antecedents = [i for i, p in enumerate(properties)
                             if p.antecedent is not None and p.constant_reason() is None]
-        self.bump_vars = [i for i, v in enumerate(ts.variables) if v.name.startswith("leg.bump[")]
+        self.bump_vars = [var for _, var, _ in ts.facts.bumps]     # the compiler says which they are
         self.wanted = len(properties) - len(self.liveness)
         # the search may stop early once every property it decides has failed
         self.stop_all = bool(self.wanted) and not self.liveness and \
@@ -366,10 +366,8 @@ def _worst_bump_response(ts: TransitionSystem, result: PropertyResult,
         result.worst_seconds = None
         return
     bumped = to_bump[-1][1]
-    leg = next(v.name[len("leg.bump["):-1] for i, v in enumerate(ts.variables)
-               if v.name.startswith("leg.bump[") and bumped[i])
-    raise_cmd = ts.command_index.get(f"leg[{leg}]: raise")
-    delays = [c.delay for c in ts.commands if c.name.startswith("leg[") and c.name.endswith(": raise")]
+    raise_cmd = next(raised for _, var, raised in ts.facts.bumps if bumped[var])
+    delays = [ts.commands[raised].delay for _, _, raised in ts.facts.bumps if raised is not None]
     if raise_cmd is None or not delays:
         return
     result.worst_seconds = max(delays) / ts.ticks_per_second

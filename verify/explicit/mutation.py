@@ -29,7 +29,7 @@ class MutantResult:
     states: int
 
 
-def mutants(network: Network, compile_system: Callable, names: Sequence[str], step_commands: Callable,
+def mutants(network: Network, compile_system: Callable, names: Sequence[str],
             links: Iterable[Link] | None = None, max_states: int | None = 500_000) -> list[MutantResult]:
     results = []
     for link in (links if links is not None else [l for l in network.links() if l.kind.is_signal]):
@@ -37,7 +37,7 @@ def mutants(network: Network, compile_system: Callable, names: Sequence[str], st
         ts = compile_system(mutant)
         props = [library_property(n, mutant, ts) for n in names]
         symmetry = leg_symmetry(mutant, ts, [p for p in props if p.kind != "liveness"])
-        report = check(ts, props, Limits(max_states=max_states), None, symmetry, set(step_commands(ts, mutant)))
+        report = check(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps))
         results.append(MutantResult(link, [r.name for r in report.results if r.holds is False],
                                     [r.name for r in report.results if r.holds is None], report.states))
     return results

@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, Phase, given, seed as hypothesis_seed, setti
 
 from gaitnet.network import Network
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import Engine, step_commands
+from gaitnet.semantics.engine import Engine
 from gaitnet.semantics.expr import guard_function
 from gaitnet.semantics.plant_interface import PlantModel
 from gaitnet.semantics.policy import External
@@ -72,7 +72,7 @@ class FuzzTarget:
         self.monitors = [(p.name, guard_function(p.expr, p.name)) for p in self.properties]
         self.horizon = horizon
         self.until = round(horizon * self.ts.ticks_per_second)
-        self.steps = step_commands(self.ts, network)
+        self.steps = list(self.ts.facts.steps)
 
     @classmethod
     def for_names(cls, network: Network, plant: PlantModel, options: CompileOptions, names: Sequence[str],

@@ -24,7 +24,7 @@ from gaitnet.semantics.system import TransitionSystem
 from gaitnet.verify.properties.property import Property, PropertyError
 
 
-def _obs(ts: TransitionSystem, name: str) -> Expr:
+def observed(ts: TransitionSystem, name: str) -> Expr:
     """An observable or variable as an expression (FALSE where the network lacks it)."""
     if name in ts.index:
         return Var(ts.index[name], name)
@@ -33,7 +33,7 @@ def _obs(ts: TransitionSystem, name: str) -> Expr:
     return FALSE
 
 
-def _behaviors(network: Network, role: str) -> list:
+def behaviors_playing(network: Network, role: str) -> list:
     """The behaviors whose type plays ``role`` (``network.types.ROLES``), in the network's order."""
     return [b for b in network.behaviors() if network.type_of(b.name).role == role]
 
@@ -47,7 +47,7 @@ def _actuators(network: Network, *types: str, leg: int | None = None) -> list:
 def frame_motion(network: Network, ts: TransitionSystem, frame: str) -> Expr:
     """``frame`` really moves: a drive or turn drive is commanded to advance it and is not held at
     the end of its travel (the plant's own ``moves[F]``, the guard of its drive motions)."""
-    return _obs(ts, f"moves[{frame}]")
+    return observed(ts, f"moves[{frame}]")
 
 
 def body_motion(network: Network, ts: TransitionSystem) -> Expr:
@@ -56,7 +56,7 @@ def body_motion(network: Network, ts: TransitionSystem) -> Expr:
 
 
 def _servo(network: Network, ts: TransitionSystem, leg: int, word: str) -> Expr:
-    return any_of(_obs(ts, f"commands.{a.name}.{word}") for a in _actuators(network, "leg_servo", leg=leg))
+    return any_of(observed(ts, f"commands.{a.name}.{word}") for a in _actuators(network, "leg_servo", leg=leg))
 
 
 def physical_frame_safety(network: Network, ts: TransitionSystem) -> Expr:
@@ -66,8 +66,8 @@ def physical_frame_safety(network: Network, ts: TransitionSystem) -> Expr:
     hazards = []
     for frame, legs in frames.items():
         support = [leg for other, ls in frames.items() if other != frame for leg in ls]
-        bad = or_(*(not_(_obs(ts, f"loaded[{leg}]")) for leg in support),
-                  *(_obs(ts, f"contact[{leg}]") for leg in legs))
+        bad = or_(*(not_(observed(ts, f"loaded[{leg}]")) for leg in support),
+                  *(observed(ts, f"contact[{leg}]") for leg in legs))
         hazards.append(and_(frame_motion(network, ts, frame), bad))
     return not_(any_of(hazards))
 
@@ -83,38 +83,38 @@ def _any_servo(network: Network, ts: TransitionSystem, word: str) -> Expr:
 
 
 def _any_raised(network: Network, ts: TransitionSystem) -> Expr:
-    return any_of(cmp(">", _obs(ts, f"leg.h[{leg}]"), Const(0)) for leg in network.robot.legs)
+    return any_of(cmp(">", observed(ts, f"leg.h[{leg}]"), Const(0)) for leg in network.robot.legs)
 
 
 # --- the controller's vocabulary: behaviors found by their role ------------------------------------
 def frame_safety(network: Network, ts: TransitionSystem) -> Expr:
     motion = body_motion(network, ts)
     hazards = []
-    for ff in _behaviors(network, "step-reflex"):
+    for ff in behaviors_playing(network, "step-reflex"):
         leg = ff.leg
-        supporting_unloaded = and_(not_(_obs(ts, f"exhibits.{ff.name}")), not_(_obs(ts, f"loaded[{leg}]")))
-        hazards.append(or_(supporting_unloaded, _obs(ts, f"asserts.{ff.name}.freeing")))
+        supporting_unloaded = and_(not_(observed(ts, f"exhibits.{ff.name}")), not_(observed(ts, f"loaded[{leg}]")))
+        hazards.append(or_(supporting_unloaded, observed(ts, f"asserts.{ff.name}.freeing")))
     return not_(and_(motion, any_of(hazards)))
 
 
 def leg_exclusion(network: Network, ts: TransitionSystem) -> Expr:
     clauses = []
-    for ff in _behaviors(network, "step-reflex"):
-        for cf in _behaviors(network, "stance-reflex"):
+    for ff in behaviors_playing(network, "step-reflex"):
+        for cf in behaviors_playing(network, "stance-reflex"):
             if cf.leg == ff.leg:
-                clauses.append(not_(and_(_obs(ts, f"exhibits.{cf.name}"), _obs(ts, f"exhibits.{ff.name}"))))
+                clauses.append(not_(and_(observed(ts, f"exhibits.{cf.name}"), observed(ts, f"exhibits.{ff.name}"))))
     return and_(*clauses)
 
 
 def static_stability(network: Network, ts: TransitionSystem) -> Expr:
     planted = []
     for legs in network.robot.frames.values():
-        planted.append(and_(*(eq(_obs(ts, f"leg.h[{leg}]"), 0) for leg in legs)))
+        planted.append(and_(*(eq(observed(ts, f"leg.h[{leg}]"), 0) for leg in legs)))
     return any_of(planted)
 
 
 def _engaged(ts: TransitionSystem, name: str) -> Expr:
-    return _obs(ts, f"engaged.{name}")
+    return observed(ts, f"engaged.{name}")
 
 
 def _at(ts: TransitionSystem, behavior: str, location: str) -> Expr:
@@ -129,9 +129,9 @@ def gait_order(network: Network, ts: TransitionSystem) -> Expr:
     """The walk cycle's phase token is unique and the recovering frame is the one raise_legs took."""
     phases = []
     for role in ("sit", "raise"):
-        phases += [_engaged(ts, b.name) for b in _behaviors(network, role)]
-    moving = any_of(_engaged(ts, b.name) for role in ("frame-drive", "turn-drive") for b in _behaviors(network, role))
-    lowering = any_of(_at(ts, b.name, "lowering") for b in _behaviors(network, "lower"))
+        phases += [_engaged(ts, b.name) for b in behaviors_playing(network, role)]
+    moving = any_of(_engaged(ts, b.name) for role in ("frame-drive", "turn-drive") for b in behaviors_playing(network, role))
+    lowering = any_of(_at(ts, b.name, "lowering") for b in behaviors_playing(network, "lower"))
     phases += [or_(moving, lowering)]
     at_most_one = and_(*(not_(and_(a, b)) for k, a in enumerate(phases) for b in phases[k + 1:]))
     # lower_legs acts on the sensed end of the stroke, so it may start in the instant move_frame
@@ -144,12 +144,12 @@ def gait_order(network: Network, ts: TransitionSystem) -> Expr:
         at_most_one = and_(at_most_one, or_(not_(and_(moving, lowering)), at_end))
     frames = list(network.robot.frames)
     alternation = []
-    for rl in _behaviors(network, "raise"):
+    for rl in behaviors_playing(network, "raise"):
         for k, frame in enumerate(frames):
             following = frames[(k + 1) % len(frames)]
             took = or_(_at(ts, rl.name, f"raising_{frame}"), _at(ts, rl.name, f"idle_{following}"))
             legs = network.robot.frames[frame]
-            engaged = any_of(_engaged(ts, ff.name) for ff in _behaviors(network, "step-reflex") if ff.leg in legs)
+            engaged = any_of(_engaged(ts, ff.name) for ff in behaviors_playing(network, "step-reflex") if ff.leg in legs)
             alternation.append(or_(not_(engaged), took))
     return and_(at_most_one, *alternation)
 
@@ -159,27 +159,27 @@ def bump_response(network: Network, ts: TransitionSystem) -> Expr:
     and the body is not commanded to move: the reaction starts at once."""
     motion = body_motion(network, ts)
     clauses = []
-    for ff in _behaviors(network, "step-reflex"):
+    for ff in behaviors_playing(network, "step-reflex"):
         up = _servo(network, ts, ff.leg, "up")
-        clauses.append(or_(not_(_bumped(ts, ff)), and_(_obs(ts, f"asserts.{ff.name}.freeing"), up, not_(motion))))
+        clauses.append(or_(not_(_bumped(ts, ff)), and_(observed(ts, f"asserts.{ff.name}.freeing"), up, not_(motion))))
     return and_(*clauses)
 
 
 def _bumped(ts: TransitionSystem, ff) -> Expr:
     """Step reflex ``ff``'s leg is bumped while it exhibits."""
-    return and_(eq(_obs(ts, f"leg.bump[{ff.leg}]"), 1), _obs(ts, f"exhibits.{ff.name}"))
+    return and_(eq(observed(ts, f"leg.bump[{ff.leg}]"), 1), observed(ts, f"exhibits.{ff.name}"))
 
 
 def _bumped_while_stepping(network: Network, ts: TransitionSystem) -> Expr:
-    return any_of(_bumped(ts, ff) for ff in _behaviors(network, "step-reflex"))
+    return any_of(_bumped(ts, ff) for ff in behaviors_playing(network, "step-reflex"))
 
 
 def _stepping(network: Network, ts: TransitionSystem) -> Expr:
-    return any_of(_obs(ts, f"exhibits.{ff.name}") for ff in _behaviors(network, "step-reflex"))
+    return any_of(observed(ts, f"exhibits.{ff.name}") for ff in behaviors_playing(network, "step-reflex"))
 
 
 def _raising(network: Network, ts: TransitionSystem) -> Expr:
-    return any_of(_engaged(ts, b.name) for b in _behaviors(network, "raise"))
+    return any_of(_engaged(ts, b.name) for b in behaviors_playing(network, "raise"))
 
 
 Builder = Callable[[Network, TransitionSystem], Expr]

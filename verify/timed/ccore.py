@@ -18,7 +18,6 @@ from itertools import permutations
 from pathlib import Path
 from typing import Sequence
 
-from gaitnet.semantics.compile import BUDGET_VARIABLE
 from gaitnet.semantics.expr import Expr
 from gaitnet.semantics.system import FAULT, TransitionSystem
 
@@ -41,7 +40,7 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     storage = "uint8_t" if widest <= 1 << 8 else "uint16_t" if widest <= 1 << 16 else "uint32_t"
     out = [f"typedef {storage} V;", f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}"]
     out.append(c_array("int", "INIT", ts.initial))
-    out.append(f"#define BUDGET {ts.index.get(BUDGET_VARIABLE, -1)}")
+    out.append(f"#define BUDGET {-1 if ts.facts.budget is None else ts.facts.budget}")
     out.append(c_array("int", "LO", [c.window[0] for c in ts.commands]))
     out.append(c_array("int", "HI", [c.window[1] for c in ts.commands]))
     urgent = list(ts.urgent)

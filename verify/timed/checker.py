@@ -30,7 +30,6 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 from gaitnet.network import Network
-from gaitnet.semantics.compile import BUDGET_VARIABLE
 from gaitnet.semantics.expr import Expr, guard_function, not_
 from gaitnet.semantics.system import TransitionSystem
 from gaitnet.verify.results import vacuity, verdict
@@ -461,7 +460,7 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
             timed, lower = attempt, got
     # a witness among the runs that use fewer faults (each a run of this model): the same search
     # on the sub-model where the budget never falls below a floor, largest sub-model first
-    budget = ts.index.get(BUDGET_VARIABLE)
+    budget = ts.facts.budget
     for floor in range(1, ts.initial[budget] + 1) if budget is not None else ():
         sub = run.core(4, [], episode, start, fallback=True, budget_floor=floor)
         if not sub.complete or sub.sup is None:

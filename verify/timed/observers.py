@@ -16,9 +16,9 @@ from dataclasses import dataclass
 from typing import Mapping
 
 from gaitnet.network import Network
-from gaitnet.semantics.expr import Expr, eq, not_
+from gaitnet.semantics.expr import Expr, Var, eq, not_
 from gaitnet.semantics.system import TransitionSystem
-from gaitnet.verify.properties.library import _behaviors, _obs, body_motion, frame_safety
+from gaitnet.verify.properties.library import behaviors_playing, body_motion, frame_safety
 
 from gaitnet.verify.timed.zone_graph import Observer
 
@@ -66,12 +66,12 @@ def episodes(network: Network, ts: TransitionSystem) -> dict[str, Episode]:
     """The built-in bounds for a network whose plant is the abstract framewalker."""
     out: dict[str, Episode] = {}
     legs = network.robot.legs
-    bumps = {leg + 1: eq(_obs(ts, f"leg.bump[{leg}]"), 1) for leg in legs if f"leg.bump[{leg}]" in ts.index}
+    bumps = {leg + 1: eq(Var(var, ts.variables[var].name), 1) for leg, var, _ in sorted(ts.facts.bumps) if leg in legs}
     if bumps and any(c.fault and c.fault[0] == "bump" for c in ts.commands):
         out["bump-clear"] = Episode("bump-clear", "worst time from a bump to the leg clearing it", bumps,
                                     branch=True)
     speed = None
-    for mf in _behaviors(network, "frame-drive"):
+    for mf in behaviors_playing(network, "frame-drive"):
         speed = float(network.params_of(mf.name).get("speed", 0.019))
     out["unsafe-motion"] = Episode(
         "unsafe-motion", "longest time the body is commanded to move while a supporting foot is unloaded "
