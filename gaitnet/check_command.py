@@ -11,14 +11,12 @@ from gaitnet.plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameter
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.trace import path_trace
-from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason
+from gaitnet.verify.front_door import CheckOptions, Engine, check, require_checkable_budget
 from gaitnet.verify.properties.evidence import Claim
-from gaitnet.verify.results import CheckReport, Limits, stopped_report
-from gaitnet.verify.runtime.progress import Progress
-from gaitnet.verify.explicit.bfs import check
-from gaitnet.verify.explicit.symmetry import leg_symmetry
-from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
 from gaitnet.verify.properties.invariants import invariant, names_for_invariants
+from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
+from gaitnet.verify.results import Limits, Report
+from gaitnet.verify.runtime.progress import Progress
 
 from gaitnet import __version__
 from gaitnet.arguments import (DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, SPIN_BITS, SPIN_CORES,
@@ -95,14 +93,20 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
 
 def _options(args: argparse.Namespace) -> CompileOptions:
     kinds = fault_kinds_from(args.fault_kinds)
-    if args.timed:
-        args.latency_default, args.jitter_default = TIMED_LATENCY, TIMED_JITTER
-    else:
-        args.latency_default = "0.008333"
-    if not 0 <= args.faults <= 16:
-        raise SemanticsError("--faults must be between 0 and 16 for exhaustive checking", entry="--faults",
-                             fix="the state space grows quickly with the budget; try 1 or 2")
-    return CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args))
+    defaults = {"latency_default": TIMED_LATENCY, "jitter_default": TIMED_JITTER} if args.timed else \
+        {"latency_default": "0.008333"}
+    require_checkable_budget(args.faults)
+    return CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds, **timing_fields(args, **defaults))
+
+
+def check_options(args: argparse.Namespace) -> CheckOptions:
+    """The command line's choices as the library's options (the library decides what combines)."""
+    engine = Engine.TIMED if args.timed else Engine.SPIN if args.backend == "spin" else \
+        Engine.DFS if args.search == "dfs" else Engine.BFS
+    bounds = tuple(name.strip() for given in args.sup for name in given.split(",") if name.strip()) or None
+    return CheckOptions(engine=engine, core=args.core, por=args.por, reduce=not args.no_reduce, depth=args.depth,
+                        shorten=args.shorten, spin_bitstate=args.spin_bitstate, spin_cores=args.spin_cores,
+                        bounds=bounds, search=args.search)
 
 
 def describe_step(ts, command, before, after) -> str:
@@ -130,51 +134,39 @@ def run_check(args: argparse.Namespace) -> int:
     if args.promela:
         from gaitnet.verify.spin.promela import to_promela
         write_atomic(args.promela, to_promela(ts, properties))
-    symmetry = None if (args.no_reduce or args.por) else leg_symmetry(network, ts, properties)
-    if args.por and (args.timed or args.backend == "spin" or args.search == "dfs" or args.core == "compiled"):
-        raise SemanticsError("--por is a reduction of the breadth-first search in the Python core", entry="--por",
-                             fix="leave out --timed, --backend spin, --search dfs and --core compiled")
-    if args.timed:
-        from gaitnet.timed_check import run_timed
-        return run_timed(args, network, plant, ts, options, properties, symmetry)
-    if args.sup:
-        raise SemanticsError("--sup needs --timed", entry="--sup", fix="add --timed")
+    how = check_options(args)
     limits = Limits(args.max_states, args.max_memory, args.timeout)
-    if args.backend != "spin" and (args.spin_bitstate is not None or args.spin_cores != 1):
-        raise SemanticsError("--spin-bitstate and --spin-cores need --backend spin", entry="--spin-bitstate",
-                             fix="add --backend spin")
-    try:
-        report = _search(args, network, ts, properties, limits, symmetry)
-    except STOPPED as stop:         # a limit or Ctrl-C before the search could report: every verdict open
-        report = stopped_report(properties, interrupt_reason(stop))
-    if symmetry is not None and args.backend != "spin" and any(p.kind == "liveness" for p in properties):
-        report.reductions.append("walk-liveness searched on the full graph")
-    counterexample_path = None
+    progress = Progress(None if not args.json else False)
+    if args.timed:
+        from gaitnet.timed_check import report_timed
+        return report_timed(args, network, plant, ts, options, check(network, ts, properties, limits, how, progress))
+    report = check(network, ts, properties, limits, how, progress)
     failing = [r for r in report.results if r.holds is False]
     first = min(failing, key=lambda r: r.depth or 0) if failing else None
-    if args.plot and first is not None:
+    plot = args.plot if (args.plot and first is not None) else None
+    if plot:
         from gaitnet.plots import plot_path
         plot_path(network, ts, first.path, args.plot, f"{network.name}: counterexample to {first.name}",
                   first.loop_start)
+    counterexample_path = None
     unwritten: list[str] = []
     if args.counterexample and failing:
-        run = path_trace(network, plant, ts, options, first.path, __version__,
-                         claim=Claim.of_counterexample(first.name, args.invariant, "check", first.loop_start).as_dict())
+        claim = Claim.of_counterexample(first.name, args.invariant, "check", first.loop_start)
+        run = path_trace(network, plant, ts, options, first.path, __version__, claim=claim.as_dict())
         try:
             write_atomic(args.counterexample, run.text)
             counterexample_path = args.counterexample
         except OSError as err:      # the verdict is still printed; the missing file is reported after it
             unwritten.append(f"cannot write the counterexample {args.counterexample}: {err.strerror or err} "
                              "(fix: check the path and its permissions)")
-    _print.plot = args.plot if (args.plot and first is not None) else None
     if args.json:
         info = _json(report, ts, options, counterexample_path)
-        info["plot"] = _print.plot
+        info["plot"] = plot
         if unwritten:
             info["errors"] = unwritten
         print(json.dumps(info, indent=2))
     else:
-        _print(report, ts, network, options, counterexample_path)
+        _print(report, ts, network, options, counterexample_path, plot)
     if unwritten:
         print(f"gaitnet check: {printable(unwritten[0])}", file=sys.stderr)
         return BAD_INPUT
@@ -183,28 +175,7 @@ def run_check(args: argparse.Namespace) -> int:
     return HOLDS if report.complete else CUT_SHORT
 
 
-def _search(args: argparse.Namespace, network, ts, properties, limits: Limits, symmetry) -> CheckReport:
-    """The untimed search the options ask for (the option rules are checked before)."""
-    if args.backend == "spin":
-        if args.search != "bfs" or args.core != "auto" or args.max_states is not None:
-            raise SemanticsError("--backend spin runs SPIN's own search", entry="--backend",
-                                 fix="leave out --search, --core and --max-states (use --spin-bitstate for "
-                                     "models too large to store)")
-        from gaitnet.verify.spin.backend import SpinOptions, check_spin
-        return check_spin(ts, properties, limits, SpinOptions(bitstate=args.spin_bitstate, cores=args.spin_cores))
-    elif args.search == "dfs":
-        from gaitnet.verify.explicit.dfs import check_dfs
-        return check_dfs(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                           args.depth, args.shorten)
-    else:
-        if args.shorten:
-            raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
-                                 fix="add --search dfs (breadth-first counterexamples are already shortest)")
-        return check(ts, properties, limits, Progress(None if not args.json else False), symmetry,
-                       set(ts.facts.steps), core=args.core, por=args.por)
-
-
-def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str | None) -> dict:
+def _json(report: Report, ts, options: CompileOptions, counterexample: str | None) -> dict:
     results = []
     for r in report.results:
         entry = {"name": r.name, "verdict": r.verdict, "holds": None if r.vacuous else r.holds, "level": r.level,
@@ -234,7 +205,8 @@ def _json(report: CheckReport, ts, options: CompileOptions, counterexample: str 
             "warnings": [f"{r.name} is vacuous: {r.vacuous}" for r in report.vacuous]}
 
 
-def _print(report: CheckReport, ts, network, options: CompileOptions, counterexample: str | None) -> None:
+def _print(report: Report, ts, network, options: CompileOptions, counterexample: str | None,
+           plot: str | None) -> None:
     name = printable(network.name + (f" ({network.variant})" if network.variant else ""))
     print(f"{name}: {options.links} links, fault budget {options.faults} "
           f"({', '.join(options.fault_kinds) if options.faults else 'no faults'})")
@@ -249,7 +221,7 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
     if not report.complete:
         print(f"  search incomplete: {report.reason}")
     for r in report.results:
-        searched = not r.note.startswith("not decided")        # a search that was cut short, not one never run
+        searched = r.not_decided_by is None        # a search that was cut short, not one never run
         verdict = {"holds": "holds", "fails": "FAILS", "undecided": "not violated so far" if searched else "UNDECIDED",
                    "vacuous": f"VACUOUS: {r.vacuous}"}[r.verdict]
         print(f"  {r.name:<18} {verdict}" + (f" ({r.note})" if r.note else ""))
@@ -260,7 +232,7 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
                   f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")
         if r.path is not None:
             what = ("a fair cycle that completes no step" if r.loop_start is not None
-                    else "counterexample (depth-first)" if "depth-first" in r.note else "shortest counterexample")
+                    else "shortest counterexample" if r.shortest else "counterexample (depth-first)")
             print(f"    {what}, {r.depth} steps:")
             steps = list(enumerate(zip(r.path[1:], r.path), 1))
             for k, ((command, state), (_, before)) in steps:
@@ -277,5 +249,5 @@ def _print(report: CheckReport, ts, network, options: CompileOptions, counterexa
         names = ", ".join(r.name for r in report.vacuous)
         print(f"  warning: {names} {'is' if len(report.vacuous) == 1 else 'are'} vacuous on this network: "
               f"{'it says' if len(report.vacuous) == 1 else 'they say'} nothing about it (--strict makes this exit 1)")
-    if getattr(_print, "plot", None):
-        print(f"  timeline {_print.plot}")
+    if plot:
+        print(f"  timeline {plot}")

@@ -68,16 +68,19 @@ def add_timing_arguments(parser: argparse.ArgumentParser, latency_default: str, 
     parser.set_defaults(latency_default=latency_default, jitter_default=jitter_default)
 
 
-def timing_fields(args: argparse.Namespace) -> dict:
-    """CompileOptions fields from --latency and --jitter (with the command's defaults)."""
+def timing_fields(args: argparse.Namespace, latency_default: str | None = None,
+                  jitter_default: float | None = None) -> dict:
+    """CompileOptions fields from --latency and --jitter (with the command's defaults, or the ones
+    given here: ``check --timed`` has its own)."""
     from gaitnet.semantics.timing import parse_window
     import math
     given = args.latency is not None
-    text = args.latency if given else args.latency_default
+    text = args.latency if given else (latency_default if latency_default is not None else args.latency_default)
     if isinstance(text, float):
         text = repr(text)
     window = parse_window(text, "--latency")
-    jitter = args.jitter if args.jitter is not None else args.jitter_default
+    jitter = args.jitter if args.jitter is not None else \
+        (jitter_default if jitter_default is not None else args.jitter_default)
     if not (isinstance(jitter, float) and math.isfinite(jitter) and 0 <= jitter < 1):
         from gaitnet.semantics.errors import SemanticsError
         raise SemanticsError(f"--jitter {jitter} is outside 0..1", entry="--jitter",

@@ -5,53 +5,38 @@ from __future__ import annotations
 import argparse
 import json
 
+from gaitnet import __version__
+from gaitnet.exitcodes import CUT_SHORT, FAILS, HOLDS
 from gaitnet.network import Network, printable, write_atomic
 from gaitnet.semantics.compile import CompileOptions
-from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.system import TransitionSystem
 from gaitnet.semantics.trace import timed_trace
-from gaitnet.verify.results import Limits
-from gaitnet.verify.runtime.progress import Progress
 from gaitnet.verify.properties.evidence import Claim
-from gaitnet.verify.properties.property import Property
-from gaitnet.verify.timed.checker import TimedReport, TimedResult, check_timed
-from gaitnet.verify.timed.observers import BOUND_NAMES
-
-from gaitnet import __version__
-from gaitnet.exitcodes import FAILS, HOLDS
-
-INCONCLUSIVE = 3
+from gaitnet.verify.results import PropertyResult, Report
 
 
 def _seconds(ticks: int | None, tps: int) -> float | None:
     return None if ticks is None else round(ticks / tps, 6)
 
 
-def _commands(ts: TransitionSystem, r: TimedResult) -> list[dict] | None:
+def _commands(ts: TransitionSystem, r: PropertyResult) -> list[dict] | None:
     if r.run is None:
         return None
     return [{"t": t, "seconds": round(t / ts.ticks_per_second, 6), "transition": ts.commands[c].name}
             for c, t in zip(r.run.commands, r.run.times)]
 
 
-def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionSystem, options: CompileOptions,
-              properties: list[Property], symmetry) -> int:
-    limits = Limits(args.max_states, args.max_memory, args.timeout)
-    bounds = [name.strip() for given in args.sup for name in given.split(",") if name.strip()] or None
-    for name in bounds or ():
-        if name not in BOUND_NAMES:
-            raise SemanticsError(f"unknown bound {name!r}", entry="--sup",
-                                 fix=f"use one of {', '.join(BOUND_NAMES)} (comma-separated or --sup repeated)")
-    report = check_timed(network, ts, properties, limits, symmetry, list(ts.facts.steps),
-                         Progress(None if not args.json else False), bounds)
-    failing = [r for r in report.results if r.kind == "property" and r.holds is False and r.run is not None]
+def report_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionSystem, options: CompileOptions,
+                 report: Report) -> int:
+    """Print a timed check's report (and write its counterexample and timeline); the exit status."""
+    failing = [r for r in report.properties if r.holds is False and r.run is not None]
     first = min(failing, key=lambda r: len(r.run.commands)) if failing else None
     trace_path = None
     if first is not None and (args.counterexample or args.plot):
         firings = list(zip(first.run.commands, first.run.times))
         samples = [(0, ts.initial)]
-        run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__,
-                          claim=Claim.of_counterexample(first.name, args.invariant, "check --timed").as_dict(),
+        claim = Claim.of_counterexample(first.name, args.invariant, "check --timed")
+        run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__, claim=claim.as_dict(),
                           on_event=lambda e, s: samples.append((e.time, s)) and None)
         if run.result.state != first.run.states[-1]:
             raise RuntimeError("the engine's re-execution of the timed counterexample ends elsewhere")
@@ -68,10 +53,10 @@ def run_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionS
         _print(report, ts, network, options, trace_path, args.plot if first else None)
     if report.any_fails:
         return FAILS
-    return HOLDS if report.complete else INCONCLUSIVE
+    return HOLDS if report.complete else CUT_SHORT
 
 
-def _json(report: TimedReport, ts, options: CompileOptions, trace: str | None, plot: str | None) -> dict:
+def _json(report: Report, ts, options: CompileOptions, trace: str | None, plot: str | None) -> dict:
     tps = report.ticks_per_second
     props, sups = [], []
     for r in report.results:
@@ -108,7 +93,7 @@ def _json(report: TimedReport, ts, options: CompileOptions, trace: str | None, p
             "options": options.as_dict(), "counterexample_trace": trace, "plot": plot}
 
 
-def _print(report: TimedReport, ts, network: Network, options: CompileOptions, trace: str | None,
+def _print(report: Report, ts, network: Network, options: CompileOptions, trace: str | None,
            plot: str | None) -> None:
     tps = report.ticks_per_second
     name = printable(network.name + (f" ({network.variant})" if network.variant else ""))

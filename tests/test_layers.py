@@ -20,9 +20,9 @@ FOLDERS = {"network": "gaitnet.network", "semantics": "gaitnet.semantics", "plan
            "verify": "gaitnet.verify", "gaitnet": "gaitnet"}
 ORDER = ["network", "semantics", "plant", "verify", "gaitnet"]
 # inside verify: a sub-package may import only from its own rank and below
-VERIFY_RANKS = {"results": 1, "runtime": 0, "properties": 2, "explicit": 3, "spin": 4, "timed": 4, "fuzz": 4,
-                "cosim": 4, "check": 5}
-VERIFY_TOP = {"__init__.py", "results.py", "check.py"}
+VERIFY_RANKS = {"results": 0, "runtime": 1, "properties": 2, "explicit": 3, "spin": 4, "timed": 4, "fuzz": 4,
+                "cosim": 4, "front_door": 5}
+VERIFY_TOP = {"__init__.py", "results.py", "front_door.py"}
 
 
 def modules(root: Path) -> dict[str, Path]:

@@ -1,20 +1,92 @@
-"""What every engine answers with: limits in, verdicts out.
+"""What every engine answers with: limits in, verdicts out, and why a search stopped.
 
-A check is asked with ``Limits`` and answers a ``CheckReport`` of one
-``PropertyResult`` per property, whichever engine searched (the breadth-first
-or depth-first search, the compiled core, SPIN); the timed checker's results
-carry the same verdict vocabulary. A verdict is one of fails, vacuous, holds or
+A check is asked with ``Limits`` and answers one ``Report`` of one
+``PropertyResult`` per property (and per bound, for the timed engine), whichever
+engine searched: the breadth-first or depth-first search, the compiled core,
+SPIN, or the zone search. A verdict is one of fails, vacuous, holds or
 undecided, and it is decided here, once: a property whose situation never
 arises is vacuous, never "holds", and a search cut short leaves "undecided".
+
+Why a search stopped is a ``StopReason``; the sentence a user reads travels with
+it as a ``Stop`` (a ``str`` that also carries its reason), so code branches on
+the reason and prints the sentence, and never compares sentences.
+
+This module is the bottom of verify: it imports nothing of gaitnet's.
 """
 
 from __future__ import annotations
 
-import time
+import enum
 from dataclasses import dataclass, field
 from typing import Protocol, Sequence
 
-from gaitnet.verify.runtime.budget import limit_passed, resident_mb
+
+class StopReason(enum.Enum):
+    """Why a search ended."""
+
+    EXHAUSTED = "exhausted"             # every reachable state (or zone) was visited
+    ALL_FAILED = "all-failed"           # every property it decides had failed: nothing left to look for
+    DEPTH_BOUND = "depth-bound"         # a depth bound cut it (depth-first search, pan's -m)
+    PARTIAL = "partial"                 # a partial search by design (SPIN's bitstate hashing)
+    STATE_LIMIT = "state-limit"
+    TIME_LIMIT = "time-limit"
+    MEMORY_LIMIT = "memory-limit"
+    INTERRUPTED = "interrupted"         # Ctrl-C
+    OTHER = "other"                     # a back end's own reason, in its words
+
+    @property
+    def is_limit(self) -> bool:
+        """A limit the user set (or Ctrl-C) stopped it: raising the limit would go further."""
+        return self in (StopReason.STATE_LIMIT, StopReason.TIME_LIMIT, StopReason.MEMORY_LIMIT,
+                        StopReason.INTERRUPTED)
+
+
+class Stop(str):
+    """The sentence saying why a search stopped, carrying its ``StopReason`` as ``reason``.
+
+    It is a ``str`` so that every place that prints or serialises a stop reason prints the
+    same words as before; code that decides reads ``.reason``.
+    """
+
+    reason: StopReason
+
+    def __new__(cls, text: str, reason: StopReason) -> "Stop":
+        made = super().__new__(cls, text)
+        made.reason = reason
+        return made
+
+    def __reduce__(self):                       # keeps the reason through pickling (sweep workers)
+        return (Stop, (str(self), self.reason))
+
+    def then(self, text: str) -> "Stop":
+        """The same reason with more words (``"time limit (6 s) reached in the liveness phase"``)."""
+        return Stop(text, self.reason)
+
+
+def reason_of(text: str | None) -> StopReason | None:
+    """The ``StopReason`` of a stop sentence (``OTHER`` for one a back end worded itself)."""
+    if text is None:
+        return None
+    return text.reason if isinstance(text, Stop) else StopReason.OTHER
+
+
+EXHAUSTED = Stop("state space exhausted", StopReason.EXHAUSTED)
+ALL_FAILED = Stop("every property failed; search stopped", StopReason.ALL_FAILED)
+INTERRUPTED = Stop("interrupted (Ctrl-C)", StopReason.INTERRUPTED)
+
+
+def time_limit(seconds: float) -> Stop:
+    return Stop(f"time limit ({seconds:g} s) reached", StopReason.TIME_LIMIT)
+
+
+def memory_limit(megabytes: float, exact: bool = False) -> Stop:
+    """``exact``: the limit as the user wrote it (the search's own check), else in ``:g`` form."""
+    return Stop(f"memory limit ({megabytes if exact else format(megabytes, 'g')} MB) reached",
+                StopReason.MEMORY_LIMIT)
+
+
+def state_limit(states: int) -> Stop:
+    return Stop(f"state limit ({states:,}) reached", StopReason.STATE_LIMIT)
 
 
 class Asked(Protocol):
@@ -32,23 +104,11 @@ class Asked(Protocol):
 
 @dataclass
 class Limits:
+    """The limits a check runs under (None: no limit); ``runtime.budget.passed`` reads them."""
+
     max_states: int | None = None
     max_memory_mb: int | None = None
     timeout: float | None = None
-
-    def passed(self, states: int, start: float) -> str | None:
-        """Which limit a search that began at ``start`` (perf_counter) and holds ``states`` has
-        passed, in words, or None."""
-        passed = limit_passed()         # Ctrl-C's mark, or an open deadline (the whole command's)
-        if passed is not None:
-            return passed
-        if self.max_states is not None and states >= self.max_states:
-            return f"state limit ({self.max_states:,}) reached"
-        if self.timeout is not None and time.perf_counter() - start > self.timeout:
-            return f"time limit ({self.timeout:g} s) reached"
-        if self.max_memory_mb is not None and resident_mb() > self.max_memory_mb:
-            return f"memory limit ({self.max_memory_mb} MB) reached"
-        return None
 
 
 def verdict(holds: bool | None, vacuous: str | None) -> str:
@@ -60,19 +120,34 @@ def verdict(holds: bool | None, vacuous: str | None) -> str:
     return "holds" if holds else "undecided"
 
 
+Path = list[tuple[int | None, tuple[int, ...]]]     # (command, state) from the initial state
+
+
 @dataclass
 class PropertyResult:
+    """One property's (or, from the timed engine, one bound's) answer, with its evidence."""
+
     name: str
     doc: str
     holds: bool | None                       # None: not violated, but the search was cut short
-    path: list[tuple[int | None, tuple[int, ...]]] | None = None  # (command, state) from the initial state
+    path: Path | None = None                 # a counterexample, from the initial state
     loop_start: int | None = None            # liveness: the path from this index on repeats forever
     worst_seconds: float | None = None       # response: the worst-case time (as UPPAAL's sup)
-    witness: list[tuple[int | None, tuple[int, ...]]] | None = None  # response: a run attaining it
+    witness: Path | None = None              # response: a run attaining it
     note: str = ""                           # why a verdict is missing, where it is
     vacuous: str | None = None               # why the property says nothing about this network
     antecedent_depth: int | None = None      # the first depth at which its antecedent held
     level: str = ""                          # physical, controller or structural
+    not_decided_by: str | None = None        # the engine that does not decide this kind of property
+    shortest: bool = True                    # the counterexample is a shortest one (breadth-first)
+    # the timed engine's
+    how: str = ""                            # how the verdict or bound was reached, in words
+    run: object | None = None                # a timed counterexample or witness (timed.concrete.Timed)
+    kind: str = "property"                   # property, or bound (a sup)
+    value_ticks: int | None = None           # a bound's value
+    lower_ticks: int | None = None           # a bound known only within [lower, value]
+    speed: float | None = None               # the drive's speed, to express a bound as a distance
+    never_happens: bool = False              # a bound whose episode occurs in no run (exhaustively)
 
     @property
     def depth(self) -> int | None:
@@ -84,40 +159,69 @@ class PropertyResult:
 
 
 @dataclass
-class CheckReport:
+class Report:
+    """A check's answer: every result, what was searched, and whether the search was complete."""
+
     results: list[PropertyResult]
-    states: int
+    states: int                              # states stored (the timed engine: symbolic states, zones)
     transitions: int
     seconds: float
     depth: int
     complete: bool
-    reason: str
+    reason: str                              # why the search stopped, in words (a ``Stop``)
     reductions: list[str] = field(default_factory=list)
-    core: str = "python"                     # which state search ran: python or compiled
+    core: str = "python"                     # which search ran: python, compiled or spin
     store_bytes: int | None = None           # the compiled core: bytes its state store allocated
+    # the timed engine's
+    timed: bool = False
+    discrete: int = 0                        # discrete states under the zones
+    searches: list[dict] = field(default_factory=list)
+    bound_ticks: int | None = None
+    ticks_per_second: int = 600
+
+    @property
+    def stop(self) -> StopReason | None:
+        return reason_of(self.reason)
+
+    @property
+    def properties(self) -> list[PropertyResult]:
+        return [r for r in self.results if r.kind == "property"]
+
+    @property
+    def bounds(self) -> list[PropertyResult]:
+        return [r for r in self.results if r.kind == "bound"]
 
     @property
     def all_hold(self) -> bool:
-        return all(r.holds is True for r in self.results)
+        return all(r.holds is True for r in self.properties)
 
     @property
     def any_fails(self) -> bool:
-        return any(r.holds is False for r in self.results)
+        return any(r.holds is False for r in self.properties)
 
     @property
     def all_fail(self) -> bool:
-        return all(r.holds is False for r in self.results)
+        return all(r.holds is False for r in self.properties)
 
     @property
     def vacuous(self) -> list[PropertyResult]:
-        return [r for r in self.results if r.verdict == "vacuous"]
+        return [r for r in self.properties if r.verdict == "vacuous"]
+
+    # the timed engine's words for the same fields
+    @property
+    def zones(self) -> int:
+        return self.states
+
+    @property
+    def backend(self) -> str:
+        return self.core
 
 
-def stopped_report(properties: Sequence[Asked], reason: str, core: str = "python") -> CheckReport:
+def stopped_report(properties: Sequence[Asked], reason: str, core: str = "python") -> Report:
     """The report of a check that a limit or Ctrl-C stopped before its search reported anything
     (say, while the compiled core was being compiled): every verdict undecided, with the reason."""
     results = [PropertyResult(p.name, p.doc, None, note=f"undecided: {reason}", level=p.level) for p in properties]
-    return CheckReport(results, 0, 0, 0.0, 0, False, reason, [], core)
+    return Report(results, 0, 0, 0.0, 0, False, reason, [], core)
 
 
 def vacuity(prop: Asked, antecedent_reached: bool, exhausted: bool) -> str | None:

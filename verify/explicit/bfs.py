@@ -23,8 +23,10 @@ from gaitnet.semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
 from gaitnet.semantics.system import TransitionSystem
 
 from gaitnet.verify.runtime.budget import STOPPED, Deadline, interrupt_reason, poll
+from gaitnet.verify.runtime.budget import passed as limit_check
 from gaitnet.verify.properties.property import Property
-from gaitnet.verify.results import CheckReport, Limits, PropertyResult, vacuity
+from gaitnet.verify.results import (ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, StopReason, reason_of,
+                                    time_limit, vacuity)
 from gaitnet.verify.runtime.progress import Progress
 
 
@@ -34,7 +36,7 @@ CORES = ("auto", "python", "compiled")
 
 def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
           progress: Progress | None = None, symmetry=None, step_commands: set[int] | None = None,
-          core: str = "auto", por: bool = False) -> CheckReport:
+          core: str = "auto", por: bool = False) -> Report:
     """Explore every reachable state of ``ts`` and decide each property.
 
     With ``symmetry`` (a ``verify.symmetry.LegSymmetry``) only one state per orbit is stored;
@@ -167,7 +169,7 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
     parents: dict[tuple[int, ...], tuple[tuple[int, ...] | None, int | None, int]] = {initial: (None, None, 0)}
     frontier: deque[tuple[int, ...]] = deque([initial])
     transitions, depth, popped = 0, 0, 0
-    complete, reason = True, "state space exhausted"
+    complete, reason = True, EXHAUSTED
     successors = ts.successors
     wanted = plan.wanted
     por = plan.por
@@ -189,7 +191,7 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
         poll()
         while frontier:
             if plan.stop_all and len(failed) == wanted:
-                complete, reason = False, "every property failed; search stopped"
+                complete, reason = False, ALL_FAILED
                 break
             state = frontier.popleft()
             d = parents[state][2]
@@ -222,13 +224,13 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
                 if handoff is not None and n >= handoff:
                     return None
                 progress.update(n, depth)
-                passed = limits.passed(n, start)
+                passed = limit_check(limits, n, start)
                 if passed:
                     complete, reason = False, passed
                     break
             popped += 1
             if popped & 255 == 0:       # time, memory and Ctrl-C even while no new state is stored
-                passed = limits.passed(0, start)
+                passed = limit_check(limits, 0, start)
                 if passed:
                     complete, reason = False, passed
                     break
@@ -266,8 +268,8 @@ def _search_native(plan: _Plan, limits: Limits, progress: Progress, start: float
                   None if limits.timeout is None else max(0.001, limits.timeout - (time.perf_counter() - start)))
     got = native.search(ts, [props[i].expr for i in plan.invariants], watches, bool(plan.deadlock),
                         plan.symmetry, left, plan.stop_all, progress)
-    if got.reason.startswith("time limit"):
-        got.reason = f"time limit ({limits.timeout:g} s) reached"
+    if reason_of(got.reason) is StopReason.TIME_LIMIT:   # the user's limit, not what was left of it
+        got.reason = time_limit(limits.timeout)
     progress.update(got.states, got.depth, force=True)
 
     def orbit(commands: list[int]):
@@ -285,7 +287,7 @@ def _search_native(plan: _Plan, limits: Limits, progress: Progress, start: float
                     failed, reached, first_bump, "compiled", got.store_bytes)
 
 
-def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set[int] | None) -> CheckReport:
+def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set[int] | None) -> Report:
     ts, properties = plan.ts, plan.properties
     exhausted = outcome.exhausted
     complete, reason = outcome.exhausted, outcome.reason
@@ -297,7 +299,8 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
                     poll()
                 result = _liveness(ts, prop, step_commands or set(), limits, exhausted, plan.core)
             except STOPPED as stop:
-                complete, reason = False, f"{interrupt_reason(stop)} in the liveness phase"
+                stopped = interrupt_reason(stop)
+                complete, reason = False, stopped.then(f"{stopped} in the liveness phase")
                 result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")
         elif i in outcome.failed:
             result = PropertyResult(prop.name, prop.doc, False, plan.real_path(outcome.failed[i]()))
@@ -317,7 +320,7 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
     if plan.por is not None:
         reductions.append(f"partial-order reduction (stubborn sets; {plan.por.reduced:,} of "
                           f"{outcome.states:,} states expanded in part)")
-    return CheckReport(results, outcome.states, outcome.transitions, outcome.seconds, outcome.depth,
+    return Report(results, outcome.states, outcome.transitions, outcome.seconds, outcome.depth,
                        complete, reason, reductions, outcome.core, outcome.store_bytes)
 
 

@@ -23,7 +23,8 @@ from gaitnet.semantics.expr import guard_function
 from gaitnet.semantics.system import TransitionSystem
 
 from gaitnet.verify.runtime.budget import STOPPED, Deadline, interrupt_reason, poll
-from gaitnet.verify.results import CheckReport, Limits, PropertyResult, vacuity
+from gaitnet.verify.runtime.budget import passed as limit_check
+from gaitnet.verify.results import ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, Stop, StopReason, vacuity
 from gaitnet.verify.runtime.progress import Progress
 from gaitnet.verify.properties.property import Property
 
@@ -32,14 +33,14 @@ DEFAULT_DEPTH = 100_000
 
 def check_dfs(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
               progress: Progress | None = None, symmetry=None, depth_bound: int = DEFAULT_DEPTH,
-              shorten: bool = False) -> CheckReport:
+              shorten: bool = False) -> Report:
     """Decide invariants and deadlock freedom by depth-first search (liveness: see ``check``)."""
     limits = limits or Limits()
     with Deadline(limits.timeout, limits.max_memory_mb):
         return _dfs(ts, properties, limits, progress or Progress(False), symmetry, depth_bound, shorten)
 
 
-def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckReport:
+def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> Report:
     canon = symmetry.canonical if symmetry is not None else (lambda s: s)
     invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties) if p.expr is not None]
     deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
@@ -57,7 +58,7 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
     pending: list[list[tuple[int, tuple[int, ...]]]] = []
     cut = False                 # some state's successors were not explored because of the bound
     transitions, deepest = 0, 0
-    complete, reason = True, "state space exhausted"
+    complete, reason = True, EXHAUSTED
     wanted = len(invariants) + len(deadlock)
 
     def record(i: int, depth: int) -> None:
@@ -97,7 +98,7 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
         count = steps = 0
         while pending:
             if not shorten and wanted and len(found) == wanted:
-                complete, reason = False, "every property failed; search stopped"
+                complete, reason = False, ALL_FAILED
                 break
             steps += 1
             if steps & 1023 == 0:
@@ -125,7 +126,7 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
             count += 1
             if count & 1023 == 0:
                 progress.update(len(visited), depth)
-                passed = limits.passed(len(visited), start)
+                passed = limit_check(limits, len(visited), start)
                 if passed:
                     complete, reason = False, passed
                     break
@@ -134,17 +135,18 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
     progress.update(len(visited), deepest, force=True)
     progress.close()
     if complete and cut:
-        complete, reason = False, f"depth bound ({bound:,}) cut the search"
+        complete, reason = False, Stop(f"depth bound ({bound:,}) cut the search", StopReason.DEPTH_BOUND)
     exhausted = complete
     results = []
     for i, prop in enumerate(properties):
         if i in found:
-            result = PropertyResult(prop.name, prop.doc, False, found[i])
+            result = PropertyResult(prop.name, prop.doc, False, found[i], shortest=False)
             result.note = (f"depth-first, first found after {first_found[i]:.2f} s"
                            + (", then shortened" if shorten else "") + "; not necessarily the shortest")
         elif i in undecidable:
             result = PropertyResult(prop.name, prop.doc, None,
-                                    note="not decided by depth-first search (use --search bfs)")
+                                    note="not decided by depth-first search (use --search bfs)",
+                                    not_decided_by="depth-first search")
         else:
             result = PropertyResult(prop.name, prop.doc, True if exhausted else None)
         result.level = prop.level
@@ -154,5 +156,5 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> CheckRep
         results.append(result)
     how = f"depth-first (bound {bound:,}" + (f", {shortened} shortenings)" if shorten else ", no shortening)")
     reductions = [how] + ([symmetry.describe()] if symmetry is not None else [])
-    return CheckReport(results, len(visited), transitions, time.perf_counter() - start, deepest,
+    return Report(results, len(visited), transitions, time.perf_counter() - start, deepest,
                        exhausted and not undecidable, reason, reductions)

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 from gaitnet.semantics.system import TransitionSystem
 
+from gaitnet.verify.results import state_limit
 from gaitnet.verify.runtime.budget import poll
 
 
@@ -55,7 +56,7 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
                 parent.append((k, command))
                 queue.append(j)
                 if max_states is not None and len(states) > max_states:
-                    return LivenessResult(None, len(states), reason=f"state limit ({max_states:,}) reached")
+                    return LivenessResult(None, len(states), reason=state_limit(max_states))
             out.append((command, j))
         edges.append(out)
     n = len(states)

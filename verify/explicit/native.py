@@ -28,12 +28,12 @@ from typing import Sequence
 from gaitnet.semantics.expr import Expr
 from gaitnet.semantics.system import TransitionSystem
 
+from gaitnet.verify.results import ALL_FAILED, EXHAUSTED, Stop, StopReason, memory_limit, state_limit, time_limit
 from gaitnet.verify.runtime import cbuild, representable
 from gaitnet.verify.runtime.budget import LimitReached
 
 CORE = Path(__file__).with_name("native.c")
-WHY = {"exhausted": "state space exhausted", "failed": "every property failed; search stopped",
-       "interrupted": "interrupted"}
+WHY = {"exhausted": EXHAUSTED, "failed": ALL_FAILED, "interrupted": Stop("interrupted", StopReason.INTERRUPTED)}
 
 
 def available() -> bool:
@@ -166,13 +166,13 @@ def _parse(out: str, status: int | None, limits, cut: str | None) -> NativeResul
             why = parts[6]
             reason = WHY.get(why)
             if why in ("states", "time", "memory"):
-                reason = {"states": f"state limit ({getattr(limits, 'max_states', 0) or 0:,}) reached",
-                          "time": f"time limit ({getattr(limits, 'timeout', 0) or 0:g} s) reached",
-                          "memory": f"memory limit ({getattr(limits, 'max_memory_mb', 0)} MB) reached"}[why]
+                reason = {"states": lambda: state_limit(getattr(limits, 'max_states', 0) or 0),
+                          "time": lambda: time_limit(getattr(limits, 'timeout', 0) or 0),
+                          "memory": lambda: memory_limit(getattr(limits, 'max_memory_mb', 0), exact=True)}[why]()
             if why == "interrupted" and cut is not None:
                 reason = cut
             result = NativeResult(int(parts[1]), int(parts[2]), float(parts[3]), int(parts[4]),
-                                  parts[5] == "1", reason or why, int(parts[7]), int(parts[8]))
+                                  parts[5] == "1", reason or Stop(why, StopReason.OTHER), int(parts[7]), int(parts[8]))
         elif parts[0] == "found":
             result.found[int(parts[1])] = [int(x) for x in parts[3:]]
         elif parts[0] == "deadlock":
@@ -215,9 +215,9 @@ def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=Non
             result.holds = {"0": False, "1": True}.get(parts[1])
             if parts[1] == "2":
                 result.states = int(parts[3])
-                result.reason = {"states": f"state limit ({max_states or 0:,}) reached",
-                                 "time": f"time limit ({timeout or 0:g} s) reached",
-                                 "memory": f"memory limit ({memory} MB) reached"}.get(parts[2], parts[2])
+                made = {"states": lambda: state_limit(max_states or 0), "time": lambda: time_limit(timeout or 0),
+                        "memory": lambda: memory_limit(memory, exact=True)}.get(parts[2])
+                result.reason = made() if made else Stop(parts[2], StopReason.OTHER)
         elif parts[0] == "stem":
             result.stem = [int(x) for x in parts[2:]]
         elif parts[0] == "cycle":

@@ -33,6 +33,8 @@ import threading
 import time
 from typing import Callable
 
+from gaitnet.verify.results import INTERRUPTED, Limits, Stop, StopReason, memory_limit, state_limit, time_limit
+
 MEMORY_EVERY = 0.05        # seconds between looks at the resident memory (reading it costs ~10 µs)
 
 
@@ -41,15 +43,14 @@ class LimitReached(Exception):
 
     def __init__(self, reason: str) -> None:
         super().__init__(reason)
-        self.reason = reason
+        self.reason = reason if isinstance(reason, Stop) else Stop(reason, StopReason.OTHER)
 
 
 # What a phase catches to keep its partial work: a polled limit, or a second Ctrl-C.
 STOPPED = (LimitReached, KeyboardInterrupt)
-INTERRUPTED = "interrupted (Ctrl-C)"
 
 
-def interrupt_reason(err: BaseException) -> str:
+def interrupt_reason(err: BaseException) -> Stop:
     """How a cut-short phase describes why it stopped."""
     return err.reason if isinstance(err, LimitReached) else INTERRUPTED
 
@@ -75,7 +76,7 @@ class Deadline:
     def __init__(self, timeout: float | None = None, max_memory_mb: float | None = None) -> None:
         self.timeout, self.max_memory_mb = timeout, max_memory_mb
         self.start = time.monotonic()
-        self.reason: str | None = None
+        self.reason: Stop | None = None
         self._memory_at = 0.0
 
     def remaining(self) -> float | None:
@@ -84,16 +85,16 @@ class Deadline:
             return None
         return max(0.0, self.timeout - (time.monotonic() - self.start))
 
-    def passed(self) -> str | None:
+    def passed(self) -> Stop | None:
         """Which limit has passed, in words, or None; once passed it stays passed."""
         if self.reason is None:
             now = time.monotonic()
             if self.timeout is not None and now - self.start >= self.timeout:
-                self.reason = f"time limit ({self.timeout:g} s) reached"
+                self.reason = time_limit(self.timeout)
             elif self.max_memory_mb is not None and now - self._memory_at >= MEMORY_EVERY:
                 self._memory_at = now
                 if resident_mb() > self.max_memory_mb:
-                    self.reason = f"memory limit ({self.max_memory_mb:g} MB) reached"
+                    self.reason = memory_limit(self.max_memory_mb)
         return self.reason
 
     def __enter__(self) -> "Deadline":
@@ -114,7 +115,7 @@ def remaining() -> float | None:
     return min(left) if left else None
 
 
-def limit_passed() -> str | None:
+def limit_passed() -> Stop | None:
     """Ctrl-C's mark or the reason of the first open deadline that has passed, or None."""
     if _CTRL_C[0]:
         return INTERRUPTED
@@ -174,3 +175,19 @@ def ctrl_c_pending() -> bool:
 def stop_check() -> Callable[[], bool]:
     """A callable for layers below verify (the engine's run loop): True once the work should stop."""
     return lambda: limit_passed() is not None
+
+
+def passed(limits: Limits, states: int, start: float) -> Stop | None:
+    """Which limit a search that began at ``start`` (perf_counter) and holds ``states`` has
+    passed, or None: Ctrl-C's mark or an open deadline (the whole command's) first, then the
+    search's own ``limits``."""
+    stopped = limit_passed()
+    if stopped is not None:
+        return stopped
+    if limits.max_states is not None and states >= limits.max_states:
+        return state_limit(limits.max_states)
+    if limits.timeout is not None and time.perf_counter() - start > limits.timeout:
+        return time_limit(limits.timeout)
+    if limits.max_memory_mb is not None and resident_mb() > limits.max_memory_mb:
+        return memory_limit(limits.max_memory_mb, exact=True)
+    return None

@@ -22,6 +22,7 @@ from typing import Sequence
 from gaitnet.network import NetworkError, printable
 from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
 
+from gaitnet.verify.results import Stop, StopReason, reason_of
 from gaitnet.verify.runtime import processes
 from gaitnet.verify.runtime.budget import LimitReached
 
@@ -91,8 +92,9 @@ class CompileStopped(LimitReached):
     """A limit or Ctrl-C passed while a core was being compiled: the phase reports it like any limit."""
 
     def __init__(self, limit: str) -> None:
-        super().__init__(f"{limit} while compiling the model (the compile was stopped; a compiled core is "
-                         "cached once its compile finishes, and later runs then start searching at once)")
+        super().__init__(Stop(f"{limit} while compiling the model (the compile was stopped; a compiled core is "
+                         "cached once its compile finishes, and later runs then start searching at once)",
+                              reason_of(limit) or StopReason.OTHER))
         self.limit = limit
 
 

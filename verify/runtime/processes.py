@@ -26,6 +26,7 @@ import time
 from dataclasses import dataclass
 from typing import Callable, Mapping, Sequence
 
+from gaitnet.verify.results import time_limit
 from gaitnet.verify.runtime.budget import limit_passed
 
 SLICE = 0.02            # seconds between polls while a child runs
@@ -140,7 +141,7 @@ def run(args: Sequence[str], *, cwd: str | os.PathLike | None = None, env: Mappi
             now = time.monotonic()
             if stopped is None:
                 if timeout is not None and now - start >= timeout:
-                    stopped = f"time limit ({timeout:g} s) reached"
+                    stopped = time_limit(timeout)
                 elif watch_limits:
                     stopped = limit_passed()
                 if stopped is not None:

@@ -49,7 +49,7 @@ from gaitnet.verify.runtime import processes, representable
 from gaitnet.verify.runtime.budget import STOPPED, LimitReached, interrupt_reason, poll
 from gaitnet.verify.runtime.cbuild import (CompileStopped, ToolchainError, cache_root, compile_c, compiler,
                                            install, private_dir, trusted)
-from gaitnet.verify.results import CheckReport, Limits, PropertyResult, vacuity
+from gaitnet.verify.results import Limits, PropertyResult, Report, Stop, StopReason, reason_of, time_limit, vacuity
 from gaitnet.verify.spin.promela import to_promela
 from gaitnet.verify.properties.property import Property
 from gaitnet.verify.explicit.runs import rerun
@@ -218,7 +218,7 @@ def run_pan(model: str, ts: TransitionSystem, options: SpinOptions, deadlock: bo
                   float(factor.group(1)) if factor else None, seconds, trail, out)
 
 
-def _incomplete(out: str, max_memory_mb: int | None) -> str | None:
+def _incomplete(out: str, max_memory_mb: int | None) -> Stop | None:
     """Why pan's own report says its search did not cover the state space, or None.
 
     pan stops at its memory bound (-DMEMLIM) or when malloc fails and still prints
@@ -227,10 +227,10 @@ def _incomplete(out: str, max_memory_mb: int | None) -> str | None:
     case by the error, which is re-executed.) The depth bound is reported separately.
     """
     if "reached -DMEMLIM bound" in out or "out of memory" in out:
-        return f"memory limit ({max_memory_mb} MB) reached in SPIN's search" if max_memory_mb else \
-            "SPIN's verifier ran out of memory"
+        return Stop(f"memory limit ({max_memory_mb} MB) reached in SPIN's search" if max_memory_mb else
+                    "SPIN's verifier ran out of memory", StopReason.MEMORY_LIMIT)
     if "Search not completed" in out and "max search depth too small" not in out:
-        return "SPIN's verifier did not complete its search (pan: Search not completed)"
+        return Stop("SPIN's verifier did not complete its search (pan: Search not completed)", StopReason.OTHER)
     return None
 
 
@@ -247,7 +247,7 @@ def coverage_estimate(hash_factor: float, k: int = BITS_PER_STATE) -> float:
 
 
 def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
-               options: SpinOptions | None = None) -> CheckReport:
+               options: SpinOptions | None = None) -> Report:
     """Decide invariants and no-deadlock with SPIN; see the module docstring.
 
     Vacuity is decided as the built-in search decides it: each property's antecedent is
@@ -266,7 +266,8 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
         if p.expr is not None or p.kind == "deadlock":
             open_.append(i)
         else:
-            results[i] = PropertyResult(p.name, p.doc, None, note="not decided by the SPIN back end (use --backend gaitnet)")
+            results[i] = PropertyResult(p.name, p.doc, None, note="not decided by the SPIN back end (use --backend gaitnet)",
+                                        not_decided_by="the SPIN back end")
     # the export does not assert the initial state: gaitnet does
     for i in list(open_):
         p = properties[i]
@@ -283,7 +284,7 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
             else:
                 watched[i] = Property(f"watch{i}", "", not_(p.antecedent))
     stored = transitions = depth = 0
-    complete, reason = True, "state space exhausted (SPIN)"
+    complete, reason = True, Stop("state space exhausted (SPIN)", StopReason.EXHAUSTED)
     asserted = [("p", i) for i in open_ if properties[i].expr is not None] + [("w", i) for i in watched]
     number = {key: k for k, key in enumerate(asserted)}        # what INVk of the export stands for
     model = to_promela(ts, [properties[i] if kind == "p" else watched[i] for kind, i in asserted], switchable=True)
@@ -295,7 +296,7 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
         while open_ or watching:
             remaining = None if limits.timeout is None else limits.timeout - (time.perf_counter() - start)
             if remaining is not None and remaining <= 0:
-                complete, reason = False, f"time limit ({limits.timeout:g} s) reached"
+                complete, reason = False, time_limit(limits.timeout)
                 break
             deadlock = any(properties[i].kind == "deadlock" for i in open_)
             off = [k for (kind, i), k in number.items() if (i not in open_ if kind == "p" else i not in watching)]
@@ -306,12 +307,14 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
             depth = max(depth, run.depth // (1 + len(asserted)))
             if not run.error:
                 if run.depth_cut:
-                    complete, reason = False, f"pan's depth bound (-m{options.depth}) cut the search"
+                    complete, reason = False, Stop(f"pan's depth bound (-m{options.depth}) cut the search",
+                                                   StopReason.DEPTH_BOUND)
                 elif options.bitstate is not None:
                     complete = False
                     cover = coverage_estimate(run.hash_factor) if run.hash_factor else None
-                    reason = (f"bitstate search (partial): SPIN's hash factor {run.hash_factor:g}"
-                              + (f", estimated coverage {100 * cover:.4f} %" if cover is not None else ""))
+                    reason = Stop(f"bitstate search (partial): SPIN's hash factor {run.hash_factor:g}"
+                                  + (f", estimated coverage {100 * cover:.4f} %" if cover is not None else ""),
+                                  StopReason.PARTIAL)
                     partial_note = "not violated in a partial (bitstate) search"
                 break
             path = rerun(ts, run.trail)
@@ -323,15 +326,16 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
                                    "please report it")
             for i in shown:
                 results[i] = PropertyResult(properties[i].name, properties[i].doc, False, path,
-                                            note="found by SPIN (depth-first): not necessarily the shortest")
+                                            note="found by SPIN (depth-first): not necessarily the shortest",
+                                            shortest=False)
                 open_.remove(i)
             for i in seen:
                 reached.add(i)
                 watching.discard(i)
     except _Cut as cut:
         complete, reason = False, cut.reason
-        if cut.reason.startswith("time limit") and limits.timeout is not None:     # the user's limit, not what was left
-            reason = f"time limit ({limits.timeout:g} s) reached"
+        if reason_of(cut.reason) is StopReason.TIME_LIMIT and limits.timeout is not None:   # the user's limit
+            reason = time_limit(limits.timeout)
     except STOPPED as stop:
         complete, reason = False, interrupt_reason(stop)
     out = []
@@ -346,7 +350,7 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
                 result.note = result.note or "its antecedent is not reached so far"
         out.append(result)
     how = [options.describe() + f", {runs} pan run{'s' if runs != 1 else ''}"]
-    return CheckReport(out, stored, transitions, time.perf_counter() - start, depth, complete, reason, how, "spin")
+    return Report(out, stored, transitions, time.perf_counter() - start, depth, complete, reason, how, "spin")
 
 
 def _violated(ts: TransitionSystem, p: Property, state: tuple[int, ...]) -> bool:

@@ -21,6 +21,8 @@ from typing import Sequence
 from gaitnet.semantics.expr import Expr
 from gaitnet.semantics.system import FAULT, TransitionSystem
 
+from gaitnet.verify.results import Stop, StopReason
+from gaitnet.verify.timed.modes import Mode, c_definitions
 from gaitnet.verify.runtime import cbuild
 from gaitnet.verify.runtime.representable import Unrepresentable, require
 from gaitnet.verify.runtime.budget import LimitReached
@@ -28,6 +30,11 @@ from gaitnet.verify.runtime.cbuild import available, c_array, c_expr, compiler  
 from gaitnet.verify.timed.observers import Episode
 from gaitnet.verify.timed.symmetry import LEG
 
+# the sentences core.c ends a search with (its protocol), and what each means
+CORE_REASONS = {"zone graph exhausted": StopReason.EXHAUSTED, "interrupted (Ctrl-C)": StopReason.INTERRUPTED,
+                "every watched property failed; search stopped": StopReason.ALL_FAILED,
+                "state limit reached": StopReason.STATE_LIMIT, "time limit reached": StopReason.TIME_LIMIT,
+                "memory limit reached": StopReason.MEMORY_LIMIT}
 CORE = Path(__file__).with_name("core.c")
 
 
@@ -38,7 +45,8 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     refuse(ts, invariants, symmetry)
     widest = max((v.domain for v in ts.variables), default=1)
     storage = "uint8_t" if widest <= 1 << 8 else "uint16_t" if widest <= 1 << 16 else "uint32_t"
-    out = [f"typedef {storage} V;", f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}"]
+    out = [f"typedef {storage} V;", f"#define W {w}", f"#define NC {n}", f"#define NINV {len(invariants)}",
+           c_definitions()]
     out.append(c_array("int", "INIT", ts.initial))
     out.append(f"#define BUDGET {-1 if ts.facts.budget is None else ts.facts.budget}")
     out.append(c_array("int", "LO", [c.window[0] for c in ts.commands]))
@@ -184,10 +192,10 @@ def _path(fields: list[str]) -> CorePath:
     return CorePath(commands, perms)
 
 
-def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, max_memory_mb: int | None,
+def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None, max_memory_mb: int | None,
         symmetry: bool, sup_threshold: int | None = None, stop_when_found: bool = False,
         progress=None, budget_floor: int | None = None) -> CoreResult:
-    args = [str(binary), str(mode), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
+    args = [str(binary), str(int(mode)), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
             str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found)),
             str(-1 if budget_floor is None else budget_floor)]
     out, err, status, cut = cbuild.run_core(args, progress)
@@ -202,8 +210,9 @@ def run(binary: Path, mode: int, max_states: int | None, timeout: float | None, 
                                       entry="--timed", fix="fewer commands with a delay window enabled at once")
             raise MemoryError(f"the timed core: {' '.join(parts[1:])}")
         if parts[0] == "stats":
+            said = " ".join(parts[6:])
             result = CoreResult(int(parts[1]), int(parts[2]), int(parts[3]), float(parts[4]), parts[5] == "1",
-                                " ".join(parts[6:]))
+                                Stop(said, CORE_REASONS.get(said, StopReason.OTHER)))
         elif parts[0] == "found":
             result.found[int(parts[1])] = _path(parts[2:])
         elif parts[0] == "deadlock":

@@ -248,7 +248,7 @@ static size_t add_node(const V *s, int tag, int na_total, const uint16_t *act, i
 
 static int zone_dim(size_t node) { return nact[node] + (tagv[node] ? 1 : 0); }
 
-/* edges of the exact graph (mode 1) */
+/* edges of the graph, kept by MODE_EXACT_EQUALITY and MODE_HULL_EDGES (for cycles) */
 static int32_t *e_from, *e_to; static int16_t *e_cmd; static size_t e_cap1, e_cap2, e_cap3, e_len;
 static void add_edge(int32_t a, int32_t b, int c) {
     GROW(e_from, e_cap1, e_len + 1, int32_t); GROW(e_to, e_cap2, e_len + 1, int32_t); GROW(e_cmd, e_cap3, e_len + 1, int16_t);
@@ -272,7 +272,7 @@ static void print_path(const char *what, long extra, size_t node) {
 }
 
 int main(int argc, char **argv) {
-    int mode = argc > 1 ? atoi(argv[1]) : 0;
+    int mode = argc > 1 ? atoi(argv[1]) : MODE_EXACT_INCLUSION;
     long max_states = argc > 2 ? atol(argv[2]) : 0;
     double timeout = argc > 3 ? atof(argv[3]) : 0;
     long long max_bytes = argc > 4 ? atoll(argv[4]) * 1024LL * 1024LL : 0;
@@ -321,13 +321,15 @@ int main(int argc, char **argv) {
     } while (0)
     LOOK(0);
 
-    int hull = mode >= 2, keep_edges = (mode == 1 || mode == 3);
+    int hull = (mode == MODE_HULL || mode == MODE_HULL_EDGES || mode == MODE_EXACT_IN_EPISODE);
+    int keep_edges = (mode == MODE_EXACT_EQUALITY || mode == MODE_HULL_EDGES);
+    int inclusion = (mode == MODE_EXACT_INCLUSION || mode == MODE_EXACT_IN_EPISODE);
     while (head < queue_len) {
         if (interrupted) { complete = 0; reason = "interrupted (Ctrl-C)"; break; }
         if (stop_when_found && watches && nfound == watches) { complete = 0; reason = "every watched property failed; search stopped"; break; }
         size_t id = (size_t)queue[head++];
         queued[id] = 0;
-        if (!alive[id] && (mode == 0 || mode == 4)) continue;
+        if (!alive[id] && inclusion) continue;
         memcpy(s, st + id * W, sizeof(V) * W);
         tag = tagv[id];
         na = nact[id];
@@ -388,7 +390,7 @@ int main(int argc, char **argv) {
                 int32_t target = -1;
                 if (first >= 0) {
                     int covered = 0;
-                    if (hull && (mode != 4 || ctag == 0)) {     /* one zone per discrete state: widen to the hull */
+                    if (hull && (mode != MODE_EXACT_IN_EPISODE || ctag == 0)) {     /* one zone per discrete state: widen to the hull */
                         B *old = zones + z_off[first];
                         int grew = 0;
                         for (int i = 0; i < len; i++) if (z3[i] > old[i]) { old[i] = z3[i]; grew = 1; }
@@ -397,7 +399,7 @@ int main(int argc, char **argv) {
                         continue;
                     }
                     for (int32_t o = first; o >= 0; o = same_next[o]) {
-                        if (mode == 0 || mode == 4) {
+                        if (inclusion) {
                             if (alive[o] && includes(zones + z_off[o], z3, len)) { covered = 1; target = o; break; }
                         } else if (memcmp(zones + z_off[o], z3, sizeof(B) * len) == 0) { covered = 1; target = o; break; }
                     }
@@ -405,7 +407,7 @@ int main(int argc, char **argv) {
                         if (keep_edges) add_edge((int32_t)id, target, c);
                         continue;
                     }
-                    if (mode == 0 || mode == 4)
+                    if (inclusion)
                         for (int32_t o = first; o >= 0; o = same_next[o])
                             if (alive[o] && includes(z3, zones + z_off[o], len)) alive[o] = 0;
                 }

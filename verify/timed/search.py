@@ -18,6 +18,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
+from gaitnet.verify.results import Stop, StopReason, memory_limit, state_limit, time_limit
 from gaitnet.verify.timed import dbm
 from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason, poll, resident_mb
 from gaitnet.verify.timed.zone_graph import TimedView
@@ -74,7 +75,7 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
     nodes = [Node(s0, tag0, active0, zone0, -1, None, 0)]
     passed: dict[tuple, list[int]] = {(s0, tag0): [0]}
     found: dict[int, int] = {}
-    result = SearchResult(nodes, 0, True, "zone graph exhausted", 0.0, 0, found)
+    result = SearchResult(nodes, 0, True, Stop("zone graph exhausted", StopReason.EXHAUSTED), 0.0, 0, found)
     watches = len(invariants) + (1 if sup_threshold is not None else 0)
 
     def look(index: int) -> None:
@@ -98,7 +99,8 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
         poll()
         while head < len(frontier):
             if stop_when_found and watches and len(found) == watches and (not deadlock or result.deadlock is not None):
-                result.complete, result.reason = False, "every watched property failed; search stopped"
+                result.complete, result.reason = False, Stop("every watched property failed; search stopped",
+                                                                StopReason.ALL_FAILED)
                 break
             index = frontier[head]
             head += 1
@@ -143,13 +145,13 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
                 if progress is not None:
                     progress.update(count, node.depth)
                 if max_states is not None and count >= max_states:
-                    result.complete, result.reason = False, f"state limit ({max_states:,}) reached"
+                    result.complete, result.reason = False, state_limit(max_states)
                     break
                 if timeout is not None and time.perf_counter() - start > timeout:
-                    result.complete, result.reason = False, f"time limit ({timeout:g} s) reached"
+                    result.complete, result.reason = False, time_limit(timeout)
                     break
                 if max_memory_mb is not None and resident_mb() > max_memory_mb:
-                    result.complete, result.reason = False, f"memory limit ({max_memory_mb} MB) reached"
+                    result.complete, result.reason = False, memory_limit(max_memory_mb, exact=True)
                     break
     except STOPPED as stop:
         result.complete, result.reason = False, interrupt_reason(stop)

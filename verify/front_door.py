@@ -1,0 +1,123 @@
+"""The front door: one call checks properties with any engine and answers one ``Report``.
+
+Which engine runs, which options combine, which reduction applies: all of it is
+decided here, so the command line only turns its arguments into ``CheckOptions``
+and prints the ``Report``; a library user gets the same rules and the same
+one-line errors (``SemanticsError`` with the option, and the fix).
+
+Engines: ``bfs`` (the reference breadth-first search, with the compiled core and
+partial-order reduction as options), ``dfs`` (depth-first, for bugs too deep for
+breadth-first), ``spin`` (SPIN's verifier, trails re-executed here) and
+``timed`` (the zone graph of the timed model, with sup bounds).
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+from typing import Sequence
+
+from gaitnet.network import Network
+from gaitnet.semantics.errors import SemanticsError
+from gaitnet.semantics.system import TransitionSystem
+from gaitnet.verify.properties.property import Property
+from gaitnet.verify.results import Limits, Report, stopped_report
+from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason
+
+MAX_FAULT_BUDGET = 16       # beyond this the state space is out of reach for an exhaustive check
+
+
+class Engine(str, enum.Enum):
+    BFS = "bfs"
+    DFS = "dfs"
+    SPIN = "spin"
+    TIMED = "timed"
+
+
+@dataclass(frozen=True)
+class CheckOptions:
+    """How to check: the engine and its options (defaults: breadth-first, auto core, symmetry on)."""
+
+    engine: Engine = Engine.BFS
+    core: str = "auto"                       # bfs: python, compiled or auto
+    por: bool = False                        # bfs: partial-order reduction (Python core, no symmetry)
+    reduce: bool = True                      # the leg symmetry, where the properties allow it
+    depth: int = 100_000                     # dfs: the depth bound
+    shorten: bool = False                    # dfs: keep searching for shorter counterexamples
+    spin_bitstate: int | None = None         # spin: bitstate search in 2^N bits
+    spin_cores: int = 1                      # spin: multi-core search
+    bounds: tuple[str, ...] | None = None    # timed: the sup bounds to compute (None: all)
+    search: str = "bfs"                      # the state search asked for beside the engine (spin refuses dfs)
+
+    def validate(self, limits: Limits | None = None) -> None:
+        """Refuse options that do not combine, with the option to change and how."""
+        limits = limits or Limits()
+        if self.por and (self.engine is not Engine.BFS or self.core == "compiled"):
+            raise SemanticsError("--por is a reduction of the breadth-first search in the Python core", entry="--por",
+                                 fix="leave out --timed, --backend spin, --search dfs and --core compiled")
+        if self.engine is Engine.TIMED:
+            from gaitnet.verify.timed.observers import BOUND_NAMES
+            for name in self.bounds or ():
+                if name not in BOUND_NAMES:
+                    raise SemanticsError(f"unknown bound {name!r}", entry="--sup",
+                                         fix=f"use one of {', '.join(BOUND_NAMES)} (comma-separated or --sup repeated)")
+            return
+        if self.bounds:
+            raise SemanticsError("--sup needs --timed", entry="--sup", fix="add --timed")
+        if self.engine is not Engine.SPIN and (self.spin_bitstate is not None or self.spin_cores != 1):
+            raise SemanticsError("--spin-bitstate and --spin-cores need --backend spin", entry="--spin-bitstate",
+                                 fix="add --backend spin")
+        if self.engine is Engine.SPIN and (self.search != "bfs" or self.core != "auto" or limits.max_states is not None):
+            raise SemanticsError("--backend spin runs SPIN's own search", entry="--backend",
+                                 fix="leave out --search, --core and --max-states (use --spin-bitstate for "
+                                     "models too large to store)")
+        if self.shorten and self.engine is Engine.BFS:
+            raise SemanticsError("--shorten needs --search dfs", entry="--shorten",
+                                 fix="add --search dfs (breadth-first counterexamples are already shortest)")
+
+
+def require_checkable_budget(faults: int) -> None:
+    """An exhaustive check explores every way the environment spends its fault budget."""
+    if not 0 <= faults <= MAX_FAULT_BUDGET:
+        raise SemanticsError(f"--faults must be between 0 and {MAX_FAULT_BUDGET} for exhaustive checking",
+                             entry="--faults", fix="the state space grows quickly with the budget; try 1 or 2")
+
+
+def check(network: Network, ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
+          options: CheckOptions = CheckOptions(), progress=None) -> Report:
+    """Decide ``properties`` on ``ts`` (compiled from ``network``) with the engine ``options`` names.
+
+    A limit or Ctrl-C that stops an untimed check before its search could report anything
+    gives a report with every verdict undecided, and the reason; the timed engine reports
+    each of its searches' stops itself.
+    """
+    from gaitnet.verify.explicit.symmetry import leg_symmetry
+    from gaitnet.verify.runtime.progress import Progress
+    limits = limits or Limits()
+    options.validate(limits)
+    progress = progress or Progress(False)
+    symmetry = leg_symmetry(network, ts, properties) if options.reduce and not options.por else None
+    if options.engine is Engine.TIMED:
+        from gaitnet.verify.timed.checker import check_timed
+        return check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
+                           list(options.bounds) if options.bounds else None)
+    try:
+        report = _untimed(ts, properties, limits, options, symmetry, progress)
+    except STOPPED as stop:
+        report = stopped_report(properties, interrupt_reason(stop))
+    if symmetry is not None and options.engine is not Engine.SPIN and any(p.kind == "liveness" for p in properties):
+        report.reductions.append("walk-liveness searched on the full graph")
+    return report
+
+
+def _untimed(ts: TransitionSystem, properties: Sequence[Property], limits: Limits, options: CheckOptions,
+             symmetry, progress) -> Report:
+    if options.engine is Engine.SPIN:
+        from gaitnet.verify.spin.backend import SpinOptions, check_spin
+        return check_spin(ts, properties, limits, SpinOptions(bitstate=options.spin_bitstate, cores=options.spin_cores))
+    if options.engine is Engine.DFS:
+        from gaitnet.verify.explicit.dfs import check_dfs
+        return check_dfs(ts, properties, limits, progress, symmetry, options.depth, options.shorten)
+    from gaitnet.verify.explicit import bfs
+    return bfs.check(ts, properties, limits, progress, symmetry, set(ts.facts.steps), core=options.core,
+                     por=options.por)
