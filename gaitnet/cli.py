@@ -15,6 +15,7 @@ import sys
 from typing import Callable, Sequence
 
 from gaitnet.network import NetworkError, printable
+from gaitnet.verify.results import StopReason, reason_of
 from gaitnet.verify.runtime.budget import INTERRUPTED, CtrlCMarks, LimitReached, ctrl_c_pending
 from gaitnet.verify.runtime.processes import kill_all
 
@@ -251,7 +252,7 @@ def _classify(args: argparse.Namespace, err: BaseException) -> tuple[int, str, s
         _silence_stdout()            # the reader (head, less) has gone: nothing more to say to it
         return CUT_SHORT, f"{command}: the output was closed", "output closed"
     if isinstance(err, LimitReached):
-        fix = "" if err.reason == INTERRUPTED else " (fix: raise the limit)"
+        fix = "" if reason_of(err.reason) is StopReason.INTERRUPTED else " (fix: raise the limit)"
         return CUT_SHORT, f"{command}: {err.reason} before any verdict could be reported{fix}", err.reason
     if isinstance(err, KeyboardInterrupt):
         return CUT_SHORT, f"{command}: interrupted", INTERRUPTED

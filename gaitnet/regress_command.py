@@ -8,7 +8,7 @@ import json
 from gaitnet.network import write_atomic
 
 from gaitnet.arguments import JOBS
-from gaitnet.exitcodes import FAILS, HOLDS
+from gaitnet.exitcodes import CUT_SHORT, FAILS, HOLDS
 from gaitnet.loading import network_from_arguments, require_pybullet
 from gaitnet.progress import ProgressBar
 
@@ -50,7 +50,7 @@ def run_regress(args: argparse.Namespace) -> int:
                 drifts += compare(name, info, goldens[name])
     if interrupted and args.update_golden:
         print(f"interrupted: {len(results)} of {len(plan)} scenarios finished; no golden was stored")
-        return 3
+        return CUT_SHORT
     if args.update_golden:
         goldens.update(results)
         write_atomic(GOLDEN_PATH, json.dumps(goldens, indent=2, sort_keys=True) + "\n")
@@ -71,5 +71,5 @@ def run_regress(args: argparse.Namespace) -> int:
             print(f"  {d}")
     if interrupted:
         print(f"interrupted: the {len(results)} of {len(plan)} scenarios above finished and were compared")
-        return 3
+        return CUT_SHORT
     return FAILS if drifts else HOLDS

@@ -27,7 +27,7 @@ from gaitnet.semantics.trace import run_traced
 from gaitnet.verify.runtime.budget import STOPPED, ctrl_c_pending, stop_check
 
 from gaitnet import __version__
-from gaitnet.exitcodes import HOLDS
+from gaitnet.exitcodes import CUT_SHORT, HOLDS
 from gaitnet.loading import has_pybullet, network_from_arguments
 from gaitnet.plots import plot_path, plot_run
 from gaitnet.progress import ProgressBar
@@ -288,6 +288,6 @@ def run_report(args: argparse.Namespace) -> int:
     bar.close()
     if summary["interrupted"]:
         print(f"interrupted while {summary['interrupted']}; the stages before it are in {out / 'index.html'}")
-        return 3
+        return CUT_SHORT
     print(f"report written to {out / 'index.html'} ({time.perf_counter() - start:.0f} s); open it in a browser")
     return HOLDS

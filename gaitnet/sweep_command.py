@@ -8,7 +8,7 @@ import json
 from gaitnet.semantics.errors import SemanticsError
 
 from gaitnet.arguments import JOBS, MINUTES, SEEDS
-from gaitnet.exitcodes import FAILS, HOLDS
+from gaitnet.exitcodes import CUT_SHORT, FAILS, HOLDS
 from gaitnet.loading import network_from_arguments, require_pybullet
 from gaitnet.progress import ProgressBar
 
@@ -61,7 +61,7 @@ def run_sweep(args: argparse.Namespace) -> int:
             print(f"{len(results)} runs: speed {min(speeds)}–{max(speeds)} m/min, {len(failed)} tipped or violated")
     if interrupted:
         print(f"interrupted: the {len(results)} of {len(runs)} runs above finished")
-        return 3
+        return CUT_SHORT
     return FAILS if failed else HOLDS
 
 

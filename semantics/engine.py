@@ -15,6 +15,7 @@ the first instant from then on at which its guard holds.
 
 from __future__ import annotations
 
+import enum
 import heapq
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
@@ -40,7 +41,18 @@ class Event:
     among: int = 1
 
 
-INTERRUPTED = "interrupted (Ctrl-C)"
+class RunEnd(enum.StrEnum):
+    """Why a run ended; each member is the sentence a trace's last line records."""
+
+    QUIESCENT = "quiescent: no event is scheduled"
+    EVENT_LIMIT = "event limit"
+    STEP_LIMIT = "step limit"
+    MONITOR = "stopped by a monitor"
+    INTERRUPTED = "interrupted (Ctrl-C)"
+    TIME_LIMIT = "time limit"
+
+
+INTERRUPTED = RunEnd.INTERRUPTED
 
 
 @dataclass
@@ -49,7 +61,7 @@ class RunResult:
     time: int
     events: int
     steps: int
-    reason: str
+    reason: RunEnd
     faults_struck: list[ScheduledFault] = field(default_factory=list)
     faults_pending: list[ScheduledFault] = field(default_factory=list)
     step_times: list[int] = field(default_factory=list)
@@ -227,16 +239,16 @@ class Engine:
         """Run until a time (ticks), a number of events or of steps, or until nothing is scheduled."""
         heap, version = self._heap, self._version
         at_instant, instant = 0, -1
-        reason = "quiescent: no event is scheduled"
+        reason = RunEnd.QUIESCENT
         while True:
             if max_events is not None and self.events >= max_events:
-                reason = "event limit"
+                reason = RunEnd.EVENT_LIMIT
                 break
             if max_steps is not None and self.steps >= max_steps:
-                reason = "step limit"
+                reason = RunEnd.STEP_LIMIT
                 break
             if self.stopped:
-                reason = "stopped by a monitor"
+                reason = RunEnd.MONITOR
                 break
             if self.interrupted:
                 reason = INTERRUPTED
@@ -248,7 +260,7 @@ class Engine:
             urgent_first = next_event is not None and next_event <= (next_fault or 0) and heap[0][1] < 10
             if next_fault is not None and (next_event is None or next_fault <= next_event) and not urgent_first:
                 if until is not None and next_fault > until:
-                    reason = "time limit"
+                    reason = RunEnd.TIME_LIMIT
                     break
                 self.now = max(self.now, next_fault)
                 fault = self._future.pop()[1]
@@ -261,7 +273,7 @@ class Engine:
                 break
             if until is not None and next_event > until:
                 self.now = until
-                reason = "time limit"
+                reason = RunEnd.TIME_LIMIT
                 break
             entry = heapq.heappop(heap)
             pick, among = 0, 1

@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, Phase, given, seed as hypothesis_seed, setti
 
 from gaitnet.network import Network
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import Engine
+from gaitnet.semantics.engine import Engine, RunEnd
 from gaitnet.semantics.expr import guard_function
 from gaitnet.semantics.plant_interface import PlantModel
 from gaitnet.semantics.policy import External
@@ -118,7 +118,7 @@ class FuzzTarget:
             return Outcome(initial, 0, 0, [], 0)
         result = engine.run(until=self.until)
         violated = found[0] if found else None
-        if violated is None and self.deadlock and result.reason.startswith("quiescent"):
+        if violated is None and self.deadlock and result.reason is RunEnd.QUIESCENT:
             violated = "no-deadlock"
         deviations = [f"{f.kind} on leg {f.leg} at {f.time:g} s" if f.leg is not None else f"{f.kind} at {f.time:g} s"
                       for f in result.faults_struck]
