@@ -12,7 +12,7 @@ For each scenario and physics rate, in one process:
 
 Prints both real-time factors, their ratio, and the wall-time shares of the
 physics, the controller (sensing, deciding, actuating) and the monitors.
-Targets (DESIGN.md §8 and the co-simulation issue): at least 100× real time;
+Targets (the project's): at least 100× real time;
 controller and sensing at most 10 % of the wall time.
 Usage: python bench/cosim.py [--scenario NAME ...] [--minutes M] [--hz 120 240]
 """

@@ -23,7 +23,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "verify"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "verify" / "timed"))
 
 from gaitnet.verify.properties.library import library_property  # noqa: E402
 from gaitnet.verify.timed import ccore  # noqa: E402

@@ -106,7 +106,7 @@ exit status: 0 walked without tipping or violation, 1 tipped or a monitor failed
 examples:
   gaitnet sweep --scenario slag-heap --seeds 8 --minutes 5      # eight boulder fields, two at a time
   gaitnet sweep --scenario gravel-pit --scenario snow-chute --json
-on a cluster, call verify.cosim.sweep.sweep(network, runs, executor=...) with a Dask or Ray executor
+on a cluster, call gaitnet.verify.cosim.sweep.sweep(network, runs, executor=...) with a Dask or Ray executor
 (docs/cosim.md). exit status: 0 every run walked, 1 some run tipped or violated, 2 bad input.""",
     "report": """\
 examples:

@@ -71,8 +71,9 @@ FAILURE_MEANING = {
         "The untimed search lets a delivery wait arbitrarily long. Here free_foot[0]'s `free` inhibition has "
         "not reached contact_foot[0] by the time leg 0 has been raised, so contact_foot lowers it again, the "
         "foot touches down and free_foot is freeing while the drive runs. Under the real timing (a latency of "
-        "8.3 ms against 1.5 s leg motions) this run cannot happen: the checker has no clocks yet, so a "
-        "delayed-link counterexample reads as *possible if a signal can be slower than a leg motion*. The timed "
+        "8.3 ms against 1.5 s leg motions) this run cannot happen: the untimed checker has no clocks, so a "
+        "delayed-link counterexample reads as *possible if a signal can be slower than a leg motion*; "
+        "`check --timed` decides it with the timing (docs/timed.md). The timed "
         "hazard that does exist, the drive running for one latency after a slip, is shown by the engine in "
         "`tests/semantics/test_walk.py`."),
 }

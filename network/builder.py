@@ -1,6 +1,6 @@
 """A builder for writing networks in Python, checked exactly as a file would be.
 
-    from network import NetworkBuilder
+    from gaitnet.network import NetworkBuilder
     b = NetworkBuilder("hopper", frames={"body": [0]})
     b.behavior("stand[0]", "contact_foot", leg=0)
     b.behavior("go", "move_frame", stroke=0.3)

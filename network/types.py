@@ -20,7 +20,7 @@ from typing import Any
 from gaitnet.network.kinds import LinkKind, NodeKind, SignalMode
 
 
-# The parts a behavior can play that the controller-level properties ask for (verify/properties.py).
+# The parts a behavior can play that the controller-level properties ask for (verify/properties/library.py).
 # A property finds its behaviors by role, never by type name, so a network's own types are checked
 # as strictly as the built-in ones once they say what they are; the physical properties need none.
 ROLES: dict[str, str] = {

@@ -1,6 +1,6 @@
 """Validation: a network is checked against its node types before anything runs it.
 
-The checks are those of DESIGN.md section 4: unknown types, dangling and
+The checks (docs/file-format.md lists them): unknown types, dangling and
 duplicate links, signal links that touch a sensor or actuator, parameters out of
 their declared range, leg indices outside the robot, and links that do not fit
 the ports the sender's and receiver's types declare. Every problem names the

@@ -1,8 +1,8 @@
-"""The plant: the interface between controller and robot, the abstract framewalker
-used for checking, and (later) the pybullet framewalker with its terrains,
-sensors and actuators used for co-simulation.
+"""The plant: the abstract framewalker used for checking, and the parts of the
+pybullet framewalker used for co-simulation (the robot, its terrains, servos,
+sensing map, posture estimate and tether).
 
-Imports ``network`` and ``semantics`` only.
+Imports ``gaitnet.network`` and ``gaitnet.semantics`` only.
 """
 
 from gaitnet.plant.framewalker import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant

@@ -10,7 +10,7 @@ turn commands; ``step`` advances the world by one physics step. The
 co-simulation master (``verify.cosim``) turns readings into the compiled
 network's sensed variables and the network's actuator commands into calls here.
 
-Practices from DESIGN.md §6: DIRECT mode, a fixed time step, 50 solver
+Practices for a reproducible pybullet world: DIRECT mode, a fixed time step, 50 solver
 iterations, ``deterministicOverlappingPairs``, a fresh connection per run,
 compliant feet, friction set on both bodies, joints looked up by name, the
 tether force re-applied after every step, a heightfield offset by its centre.

@@ -5,7 +5,7 @@ single drive, along Y) carries a small carriage, and a revolute joint ``turn``
 (about Z, limited to ±7.5°, paper §2.1) carries the inner frame. Each frame
 holds four vertical prismatic legs (``leg_0``..``leg_3`` on the inner frame,
 ``leg_4``..``leg_7`` on the outer, as in the network), each ending in a spherical
-foot whose contact is compliant (DESIGN.md §6: rigid feet share load
+foot whose contact is compliant (rigid feet share load
 arbitrarily; about 3e5 N/m with damping near critical makes loads determinate).
 
 The paper gives none of the dimensions or masses used here; they are

@@ -1,7 +1,7 @@
 """The expression language of the transition system: a small typed IR over integer
 state variables.
 
-Guards, effects, sensed predicates and (later) properties are all written in
+Guards, effects, sensed predicates and properties are all written in
 this IR, never as opaque Python callables, because the same expression must be
 run by the engine and the checker, printed for SPIN (Promela) and shown to a
 user. Expressions are immutable trees; the constructors below fold constants,

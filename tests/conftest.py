@@ -65,3 +65,23 @@ def processes_with(words: str) -> list[tuple[int, str]]:
         if words in cmdline and state not in ("Z", "X"):
             found.append((int(entry), cmdline))
     return found
+
+
+# --- networks shared by the verification tests ------------------------------------------------
+
+HOLD = ("physical-frame-safety", "physical-leg-exclusion", "frame-safety", "leg-exclusion", "static-stability",
+        "no-deadlock", "walk-liveness", "bump-response")
+
+
+def without(network, source, target, kind=None):
+    """The network with one link removed, through the file format (as a user would edit it)."""
+    import json
+
+    from gaitnet.network import LinkKind, dumps, loads
+    kind = LinkKind.INHIBIT if kind is None else kind
+    doc = json.loads(dumps(network, "json"))
+    before = len(doc["links"])
+    doc["links"] = [l for l in doc["links"] if not (l["from"] == source and l["to"] == target
+                                                    and l["kind"] == kind.value)]
+    assert len(doc["links"]) == before - 1
+    return loads(json.dumps(doc))

@@ -177,3 +177,20 @@ def test_the_checks_see_an_upward_import_and_a_circle(tmp_path):
     (tmp_path / "semantics" / "b.py").write_text("def f():\n    from gaitnet.semantics import a\n")
     assert upward_imports(tmp_path) == ["gaitnet.network.bad:1 imports gaitnet.verify"]
     assert circles(tmp_path) == [["gaitnet.semantics.a", "gaitnet.semantics.b"]]
+
+
+def test_the_architecture_page_names_every_module():
+    """docs/architecture.md lists each module in its layer's section (a new module needs its line)."""
+    import re
+    page = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
+    sections = {m.group(1): m.group(2) for m in re.finditer(r"^## (\w+)/\n(.*?)(?=^## |\Z)", page, re.M | re.S)}
+    missing = []
+    for folder in FOLDERS:
+        text = sections.get(folder, "")
+        for path in sorted((ROOT / folder).rglob("*")):
+            if path.suffix not in (".py", ".c") or path.name == "__init__.py" or "__pycache__" in path.parts:
+                continue
+            rel = path.relative_to(ROOT / folder).as_posix()
+            if f"`{rel}`" not in text:
+                missing.append(f"{folder}/{rel}")
+    assert missing == []

@@ -37,3 +37,14 @@ def test_the_fix_in_the_guide_is_the_fixed_file():
     fixed = (ROOT / "examples" / "guide" / "shuffler-fixed.yaml").read_text()
     for line in block.strip().splitlines():
         assert line in fixed
+
+
+def test_the_guides_python_example_runs_as_written():
+    """The library example in the guide uses the installed names and runs."""
+    import re
+    import subprocess
+    import sys
+    block = re.search(r"## From Python.*?```python\n(.*?)```", GUIDE, re.S).group(1)
+    result = subprocess.run([sys.executable, "-c", block], cwd="/", capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-800:]
+    assert "static-stability" in result.stdout and "StopReason.EXHAUSTED" in result.stdout

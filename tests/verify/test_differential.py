@@ -6,7 +6,7 @@ locations, literals past 2^31 or 2^64, sums that overflow a C ``int``. Here
 hypothesis builds transition systems directly (variables with domains from 2 to
 70,000 values, guarded commands with delay windows, invariants with literals
 near every limit) and each back end must give the reference's verdicts or
-refuse the model (``Unrepresentable``) for a reason ``verify.representable``
+refuse the model (``Unrepresentable``) for a reason ``verify.runtime.representable``
 names. A back end that answers a model it cannot represent fails here.
 """
 
@@ -102,7 +102,7 @@ def _drawn(data):
 
 def _answered(ts, exprs, backend: str, run):
     """The back end's answer, or None where it refused: refusing is right exactly when
-    ``verify.representable`` names a reason."""
+    ``verify.runtime.representable`` names a reason."""
     why = representable.problem(ts, exprs, backend)
     try:
         got = run()

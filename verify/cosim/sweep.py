@@ -1,7 +1,7 @@
 """Sweeps: many co-simulation runs (scenarios × seeds) at once.
 
 On one machine the runs go to a pool of processes (each run opens its own
-pybullet connection, as DESIGN.md §6 asks, so runs never share a world). On a
+pybullet connection, so runs never share a world). On a
 cluster, pass any executor with the ``concurrent.futures`` shape — ``submit(fn,
 *args)`` returning futures with ``result()`` — for example Dask's
 ``distributed.Client`` or ``client.get_executor()``, or Ray through the

@@ -39,18 +39,18 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
           core: str = "auto", por: bool = False) -> Report:
     """Explore every reachable state of ``ts`` and decide each property.
 
-    With ``symmetry`` (a ``verify.symmetry.LegSymmetry``) only one state per orbit is stored;
+    With ``symmetry`` (a ``verify.explicit.symmetry.LegSymmetry``) only one state per orbit is stored;
     counterexamples are then rebuilt as real runs by following the orbit path. The time and
     memory limits bound the whole call, the liveness phase after the search included.
 
-    ``core`` chooses the state search: ``python`` (the reference), ``compiled`` (``verify/native.py``,
+    ``core`` chooses the state search: ``python`` (the reference), ``compiled`` (``verify/explicit/native.py``,
     the same search generated as C; it needs a C compiler) or ``auto``: Python, and a model
     that grows past ``AUTO_HANDOFF`` states is searched again from the start by the compiled
     core when a compiler is present (so small models never pay for the compiler, large ones
     never for the interpreter). Both store the same states in the same order, so verdicts,
     counts and counterexamples do not depend on the choice.
 
-    ``por``: partial-order reduction (``verify/por.py``), searched by the Python core; it
+    ``por``: partial-order reduction (``verify/explicit/por.py``), searched by the Python core; it
     cannot be combined with ``symmetry``.
     """
     from gaitnet.verify.explicit import native

@@ -3,7 +3,7 @@
 A property library is only as good as the wiring faults it catches. Removing
 each exhibit and inhibit link of a network in turn, and checking the mutant,
 shows which links each property depends on; ``docs/verification.md`` holds the
-table for Dante II and ``tests/verify/test_mutations.py`` pins the links that
+table for Dante II and ``tests/verify/explicit/test_mutations.py`` pins the links that
 must be caught.
 """
 

@@ -9,7 +9,7 @@ of 32-bit indices (``native.c``). The model part (guards, effects, domains,
 packing, invariants, antecedents, symmetry blocks) is generated from the
 compiled system's IR, as ``semantics/successors.py`` generates the Python
 successor function: one transition system, two executors. The Python search is
-the reference; ``tests/verify/test_native.py`` checks that both store the same
+the reference; ``tests/verify/explicit/test_native.py`` checks that both store the same
 states and give the same verdicts and counterexamples on every model the suite
 uses. Without a C compiler, ``available()`` is False and the checker searches in
 Python.
@@ -134,7 +134,7 @@ def build(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Ex
 
 def search(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], deadlock: bool,
            symmetry=None, limits=None, stop_all: bool = False, progress=None) -> NativeResult:
-    """Run the compiled breadth-first search; ``limits`` as ``verify.checker.Limits``."""
+    """Run the compiled breadth-first search; ``limits`` as ``verify.results.Limits``."""
     binary = build(ts, invariants, watches, symmetry)
     max_states = getattr(limits, "max_states", None)
     timeout = getattr(limits, "timeout", None)

@@ -40,7 +40,7 @@ write sets of the IR):
 What it preserves: deadlocks (by the closure alone) and the truth of invariants
 and antecedent reachability (with visibility and the proviso). It does not give
 shortest counterexamples, and the liveness phase searches the full graph as
-before. ``tests/verify/test_por.py`` checks equal verdicts with and without it on
+before. ``tests/verify/explicit/test_por.py`` checks equal verdicts with and without it on
 every model the suite uses.
 """
 

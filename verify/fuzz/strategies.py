@@ -15,7 +15,7 @@ All three shrink towards the default run: no tie changed, no fault, no delay.
 A drawn ``Schedule`` is "the normal run plus these deviations".
 
     from hypothesis import given
-    from verify.strategies import schedules
+    from gaitnet.verify.fuzz.strategies import schedules
     @given(schedules(network, system, max_faults=2, horizon=150.0))
     def test_my_network(schedule): ...
 """

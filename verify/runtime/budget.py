@@ -8,7 +8,7 @@ around the whole command; every long loop calls ``poll()`` (or reads
 once a deadline has passed, and the phase that owns the loop keeps its partial
 work. Child processes (the compiled cores, SPIN's ``pan``, the C compiler,
 TChecker) are given what is left as their own limit and are stopped by their
-process id when it runs out (``verify.processes``).
+process id when it runs out (``verify.runtime.processes``).
 
 Why polling and not a timer that interrupts: an exception raised into the main
 thread from a signal handler or a helper thread lands wherever the interpreter

@@ -1,6 +1,6 @@
 """Generated C, compiled once per model: the toolchain the compiled cores share.
 
-Both compiled cores (the untimed state search, ``verify/native.py``, and the
+Both compiled cores (the untimed state search, ``verify/explicit/native.py``, and the
 zone-graph search, ``verify/timed/ccore.py``) are a fixed C file plus a
 ``model.h`` generated from the compiled system's IR. This module turns IR
 expressions into C, finds the compiler, and builds a binary cached by the hash

@@ -2,7 +2,7 @@
 
 For models past what one Python process holds, or to have a second tool decide a
 verdict, the check is handed to SPIN: the compiled system is exported to Promela
-(``verify/promela.py``, the same export the cross-check uses), SPIN generates its
+(``verify/spin/promela.py``, the same export the cross-check uses), SPIN generates its
 verifier, the C compiler builds it once per model (cached by the hash of the model
 text, the compiler flags and SPIN's version, so the compiler's fifteen seconds are
 paid once), and pan searches. What pan reports is read back into a gaitnet verdict:

@@ -9,7 +9,7 @@ from gaitnet.network.document import network_from_document, network_to_document
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 FAST = {"free_foot": {"lift_height": 0.01, "raise_speed": 0.5}, "contact_foot": {"lower_speed": 0.5},
         "move_frame": {"stroke": 0.05, "speed": 0.2}, "sit_still": {"duration": 0.01}}
 

@@ -17,7 +17,7 @@ from gaitnet.verify.spin.promela import to_promela
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.spin.runner import run_spin
 
-from test_checker import HOLD, without
+from conftest import HOLD, without
 
 pytestmark = pytest.mark.slow
 

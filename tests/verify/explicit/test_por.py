@@ -23,9 +23,9 @@ from gaitnet.verify.explicit.por import StubbornSets, visible_variables
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.properties.invariants import invariant
 
-from test_checker import without
+from conftest import without
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 SAFETY = tuple(n for n in DEFAULT if n != "walk-liveness")
 
 

@@ -12,7 +12,7 @@ import pytest
 from gaitnet.verify.runtime import budget, processes
 from gaitnet.verify.runtime.budget import STOPPED, CtrlCMarks, Deadline, LimitReached, limit_passed, poll
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def _spin(seconds: float) -> None:

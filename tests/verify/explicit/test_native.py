@@ -33,7 +33,7 @@ def _compiler():
     """Skip without a C compiler, except in CI, where its absence is a failure."""
     if not native.available():
         need_binary("cc", "gcc")
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 
 
 def _signature(report) -> tuple:
@@ -146,7 +146,7 @@ def test_cli_reports_the_core_and_its_store(tmp_path):
 @pytest.mark.parametrize("broken", [False, True], ids=["dante", "livelock"])
 def test_walk_liveness_same_verdict_and_lasso(faults, broken):
     from gaitnet.verify.explicit.liveness import check_walk_liveness
-    from test_checker import without
+    from conftest import without
     net = without(dante2(), "free_foot[2]", "contact_foot[2]") if broken else dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
     steps = set(ts.facts.steps)

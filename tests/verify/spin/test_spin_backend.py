@@ -108,7 +108,7 @@ def _families():
     from gaitnet.network import load_network
     from gaitnet.network.dante2 import VARIANTS
     from gaitnet.verify.explicit.mutation import without_link
-    examples = Path(__file__).resolve().parents[2] / "examples"
+    examples = Path(__file__).resolve().parents[3] / "examples"
     out = [(f"dante-atomic-{f}", dante2(), CompileOptions(faults=f)) for f in (0, 1, 2, 3)]
     out += [(f"variant-{v}", dante2(v), CompileOptions(faults=1)) for v in sorted(VARIANTS)]
     for path in sorted(examples.rglob("*.yaml")):

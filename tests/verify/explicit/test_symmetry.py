@@ -16,7 +16,7 @@ from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.properties.invariants import invariant
 from gaitnet.verify.explicit.symmetry import leg_symmetry
 
-from test_checker import without
+from conftest import without
 
 
 def system(network, faults=1, kinds=("slip", "bump", "crumble"), links="atomic"):

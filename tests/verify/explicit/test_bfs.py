@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from conftest import run_gaitnet
+from conftest import HOLD, without, run_gaitnet
 from gaitnet.network import LinkKind, dante2, dumps, loads
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
@@ -15,20 +15,6 @@ from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.properties.property import PropertyError
 from gaitnet.verify.properties.invariants import invariant
-
-HOLD = ("physical-frame-safety", "physical-leg-exclusion", "frame-safety", "leg-exclusion", "static-stability",
-        "no-deadlock", "walk-liveness", "bump-response")
-
-
-def without(network, source, target, kind=LinkKind.INHIBIT):
-    """The network with one link removed, through the file format (as a user would edit it)."""
-    doc = json.loads(dumps(network, "json"))
-    before = len(doc["links"])
-    doc["links"] = [l for l in doc["links"] if not (l["from"] == source and l["to"] == target
-                                                    and l["kind"] == kind.value)]
-    assert len(doc["links"]) == before - 1
-    return loads(json.dumps(doc))
-
 
 def verdicts(network, faults=1, kinds=("slip", "bump", "crumble"), links="atomic", names=DEFAULT, limits=None):
     ts = compile_network(network, AbstractFramewalker(network), CompileOptions(links=links, faults=faults,

@@ -17,7 +17,7 @@ from gaitnet.verify.explicit.dfs import check_dfs
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.explicit.symmetry import leg_symmetry
 
-from test_checker import without
+from conftest import without
 
 SAFETY = tuple(n for n in DEFAULT if n != "walk-liveness")
 
