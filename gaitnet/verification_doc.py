@@ -20,7 +20,7 @@ from pathlib import Path
 from gaitnet.network import dante2, write_atomic
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.verify.results import Limits
+from gaitnet.verify.results import Limits, StopReason
 from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.explicit.mutation import mutants
 from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
@@ -101,7 +101,7 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
             limit = None if links == "atomic" else delayed_states
             symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
             report = check(ts, props, Limits(max_states=limit), None, symmetry, set(ts.facts.steps))
-            if report.reason.startswith("interrupted"):
+            if report.stop is StopReason.INTERRUPTED:
                 raise KeyboardInterrupt   # the checker kept its partial search; the grid stops here
             log(f"  {links} links, {faults} faults: {report.states:,} states, {time.perf_counter() - start:.1f} s")
             for r in report.results:
