@@ -16,6 +16,7 @@ import html
 import json
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from gaitnet.network import NetworkError, fingerprint, printable, render, write_atomic
@@ -62,6 +63,178 @@ PAPER = {"speed_m_per_min": "0.51 m/min on the slag heap (§4.1)", "step_period_
          "max_abs_pitch_deg": "within ±2° (§4.1)", "bump_reaction_s_max": "under 0.5 s (§3.3)"}
 
 
+@dataclass
+class _Report:
+    """What every stage of the report writes into: the page's sections and the summary."""
+
+    network: object
+    out: Path
+    quick: bool
+    log: object
+    summary: dict
+    sections: list[str]
+
+
+def _wiring(r: _Report) -> None:
+    network, out, summary, sections = r.network, r.out, r.summary, r.sections
+    diagram, warning = render(network, out / "wiring.svg")
+    summary["diagram"] = diagram.name
+    sections.append("<h2>Wiring</h2><p class='note'>Exhibit links end in an open circle, inhibit links in a "
+                    f"filled circle.</p><img id='diagram' src='{diagram.name}' alt='wiring diagram'>"
+                    + (f"<p class='note'>{html.escape(warning)}</p>" if warning else ""))
+
+
+def _verdicts(r: _Report) -> None:
+    network, out, quick, log, summary, sections = r.network, r.out, r.quick, r.log, r.summary, r.sections
+    budgets = (0, 1) if quick else (0, 1, 2)
+    columns, cells, figures = verdict_grid(network, out, "images", 5_000 if quick else 20_000, log, budgets)
+    summary["verdicts"] = {"columns": columns, "cells": cells}
+    rows = "".join(f"<tr><td><code>{html.escape(name)}</code><br><span class='note'>"
+                   f"{html.escape(MEANING.get(name, ''))}</span></td>"
+                   + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
+                   + "</tr>" for name, texts in cells.items())
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    sections.append("<h2>Verdicts</h2><p class='note'>Atomic-link searches are exhaustive; untimed "
+                    "delayed-link searches are bounded and say 'undecided' where they stop; the timed columns "
+                    "decide the delayed-link model under its real timing. See docs/verification.md.</p>"
+                    f"<table id='verdicts'><tr><th>property</th>{head}</tr>{rows}</table>")
+    timed_budgets = (0,) if quick else (0, 1)
+    t_columns, t_cells, t_bounds = timed_grid(network, log, timed_budgets, bounds=("unsafe-motion", "slip-stop"))
+    summary["timed_verdicts"] = {"columns": t_columns, "cells": t_cells, "bounds": t_bounds}
+    t_head = "".join(f"<th>{html.escape(c)}</th>" for c in t_columns)
+    t_rows = "".join(f"<tr><td><code>{html.escape(name)}</code></td>"
+                     + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
+                     + "</tr>" for name, texts in t_cells.items())
+    b_rows = "".join(f"<tr><td><code>{html.escape(name)}</code> (sup)</td>"
+                     + "".join(f"<td>{html.escape(t)}</td>" for t in texts) + "</tr>"
+                     for name, texts in t_bounds.items())
+    sections.append("<h2>Timed verdicts</h2><p class='note'>Every delay a window: latency 1 tick to one "
+                    "sensing period, motions +-10 %. Exhaustive on the zone graph; bounds computed with "
+                    "clocks (docs/timed.md).</p>"
+                    f"<table id='timed-verdicts'><tr><th>property</th>{t_head}</tr>{t_rows}{b_rows}</table>")
+    _deadlocks(r)
+    if figures:
+        parts = ["<h2>Counterexamples</h2>"]
+        for f in figures:
+            parts.append(f"<h3>{html.escape(f['property'])}, {f['links']} links, fault budget {f['faults']}</h3>"
+                         f"<p>{html.escape(f['meaning'])}</p><img class='counterexample' src='{f['image']}' "
+                         f"alt='counterexample to {html.escape(f['property'])}'>")
+        sections.append("".join(parts))
+        summary["counterexamples"] = figures
+
+
+def _deadlocks(r: _Report) -> None:
+    """Where deadlock freedom ends: atomic budgets breadth-first, delayed ones depth-first, drawn."""
+    network, out, quick, log, summary, sections = r.network, r.out, r.quick, r.log, r.summary, r.sections
+    cells = deadlock_grid(network, log, range(5), range(2 if quick else 3))
+    summary["deadlocks"] = [{k: c[k] for k in ("links", "faults", "how", "verdict")} for c in cells]
+    rows = "".join(f"<tr><td>{c['links']}</td><td>{c['faults']}</td><td>{html.escape(c['how'])}</td>"
+                   f"<td class='{_cell_class(c['verdict'])}'>{html.escape(c['verdict'])}</td></tr>" for c in cells)
+    parts = ["<h2>Deadlock findings</h2><p class='note'>no-deadlock at every budget: atomic links "
+             "breadth-first (exhaustive where it holds, shortest runs where it fails), delayed links "
+             "depth-first, which reaches the deep deadlocks breadth-first search cannot.</p>"
+             f"<table id='deadlocks'><tr><th>links</th><th>fault budget</th><th>search</th><th>verdict</th></tr>"
+             f"{rows}</table>"]
+    meaning = {"atomic": "A reachable state where no behavior, link or plant command can act: the robot "
+                         "stands and walks no more until the operator restarts the cycle.",
+               "delayed": "Found with signals that may wait arbitrarily long on their wires: a run where a "
+                          "delivery arrives after the step it belonged to. Whether the real latencies allow "
+                          "it is the timed verdicts' question (no-deadlock in the table above)."}
+    for links in ("atomic", "delayed"):
+        found = next((c for c in cells if c["links"] == links and c["path"] is not None), None)
+        if found is None:
+            continue
+        image = f"images/deadlock-{links}.png"
+        plot_path(network, found["system"], found["path"], out / image,
+                  f"no-deadlock fails, {links} links, fault budget {found['faults']}")
+        parts.append(f"<h3>{links} links, fault budget {found['faults']}: {len(found['path']) - 1} steps</h3>"
+                     f"<p>{html.escape(meaning[links])}</p><img class='counterexample' src='{image}' "
+                     f"alt='deadlock, {links} links'>")
+    sections.append("".join(parts))
+
+
+def _simulation(r: _Report) -> None:
+    network, out, summary, sections = r.network, r.out, r.summary, r.sections
+    plant = AbstractFramewalker(network)
+    legs = network.robot.legs
+    # a slip on a leg of the first frame's far end and a bump on another leg, on robots of any size
+    slip_leg, bump_leg = legs[-3 % len(legs)], legs[-2 % len(legs)] if len(legs) > 1 else legs[0]
+    faults = [ScheduledFault(30.0, "slip", slip_leg), ScheduledFault(100.0, "bump", bump_leg)]
+    samples: list = []
+    run = run_traced(network, plant, CompileOptions(faults=2), FIFO(), faults, until=600 * 600,
+                     tool_version=__version__, on_event=lambda e, s: samples.append((e.time, s)),
+                     stop=stop_check())
+    samples.insert(0, (0, run.system.initial))
+    plot_run(network, run.system, samples, run.result.time, out / "simulation.png",
+             plant.timings()["lift_height"], f"{network.name}: ten minutes, a slip at 30 s and a bump at 100 s")
+    write_atomic(out / "simulation.jsonl", run.text)
+    period = run.result.step_period()
+    summary["simulation"] = {"steps": run.result.steps, "seconds_per_step": period / 600 if period else None,
+                             "trace": "simulation.jsonl", "trace_sha256": run.sha256}
+    sections.append(f"<h2>Simulation</h2><p>{run.result.steps} steps in 600 s"
+                    + (f", {period / 600:.1f} s a step (paper: 72 s)" if period else "")
+                    + ". The trace is <code>simulation.jsonl</code>; <code>gaitnet replay simulation.jsonl"
+                    "</code> re-executes it.</p><img src='simulation.png' alt='simulation'>")
+
+
+def _fuzzing(r: _Report) -> None:
+    network, quick, summary, sections = r.network, r.quick, r.summary, r.sections
+    from gaitnet.verify.fuzz.campaign import FuzzTarget, campaign
+    plant = AbstractFramewalker(network)
+    names = ("frame-safety", "leg-exclusion", "static-stability", "bump-response")
+    target = FuzzTarget.for_names(network, plant, CompileOptions(faults=2), names, 150.0)
+    fz = campaign(target, seconds=5 if quick else 20, seed=0)
+    summary["fuzzing"] = {"schedules": fz.runs, "schedules_per_second": round(fz.rate),
+                          "distinct_states": len(fz.visited), "violated": fz.violated}
+    found = (f"<b>{html.escape(fz.violated)} fails</b>: " + "; ".join(map(html.escape, fz.outcome.deviations))
+             if fz.violated else "no violation found")
+    sections.append(f"<h2>Fuzzing</h2><table id='fuzzing'><tr><th>schedules</th><th>per second</th>"
+                    f"<th>distinct states</th><th>result</th></tr><tr><td>{fz.runs:,}</td><td>{fz.rate:,.0f}</td>"
+                    f"<td>{len(fz.visited):,}</td><td>{found}</td></tr></table>")
+
+
+def _cosimulation(r: _Report) -> None:
+    network, out, quick, log, summary, sections = r.network, r.out, r.quick, r.log, r.summary, r.sections
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
+    runs = ([("flat", 1.5), ("leg-bump", 0.9), ("slag-heap", 1.5)] if quick else
+            [("flat", 3.0), ("leg-bump", 0.9), ("pitch-raise", 3.0), ("slag-heap", 5.0),
+             ("spurr-tipover", 1.5)])
+    rows, plots, results = [], [], {}
+    for name, minutes in runs:
+        log(f"co-simulating '{name}' for {minutes:g} minutes")
+        result = CoSimulation(network, SCENARIOS[name]).run(minutes * 60)
+        info = result.as_dict()
+        summary.setdefault("cosim", {})[name] = info
+        results[name] = info
+        bump = info["bump_reaction_s_max"]
+        rows.append(f"<tr><td>{name}</td><td>{info['simulated_minutes']}</td><td>{info['speed_m_per_min']}</td>"
+                    f"<td>{info['steps']}</td><td>{info['step_period_s'] or '—'}</td>"
+                    f"<td>{info['max_abs_roll_deg']}</td><td>{info['max_abs_pitch_deg']}</td>"
+                    f"<td>{bump if bump is not None else '—'}</td>"
+                    f"<td>{html.escape(result.tipped or result.stalled or 'no')}</td>"
+                    f"<td>{info['truth'].get('tip_warning_s') or '—'}</td>"
+                    f"<td>{html.escape('; '.join(result.violations) or 'none')}</td>"
+                    f"<td>{html.escape('; '.join(result.truth_violations) or 'none')}</td>"
+                    f"<td>{html.escape('; '.join(result.disagreements) or 'none')}</td></tr>")
+        plots.append(_cosim_plot(network, result, out / f"cosim-{name}.png", name))
+    slag = results.get("slag-heap", {})
+    bump = results.get("leg-bump", {})
+    paper = "".join(f"<tr><td>{key}</td><td>{(bump if key.startswith('bump') else slag).get(key, '—')}</td>"
+                    f"<td>{html.escape(text)}</td></tr>" for key, text in PAPER.items())
+    sections.append("<h2>Co-simulation</h2><p class='note'>The checked network drives the pybullet "
+                    "framewalker (docs/cosim.md). Roll is the inclinometer's; pitch is relative to the terrain "
+                    "under the feet. Each property is monitored twice: on the controller's state (what it "
+                    "believed) and on the physics alone (what happened); a disagreement is a finding. Bump "
+                    "reactions are timed from the first physical contact.</p>"
+                    "<table id='cosim'><tr><th>scenario</th><th>min</th><th>m/min</th><th>steps</th>"
+                    "<th>s/step</th><th>|roll| max °</th><th>|pitch| max °</th><th>bump reaction s</th>"
+                    "<th>tipped / stalled</th><th>tip warning s</th><th>controller monitors</th>"
+                    "<th>physics monitors</th><th>disagreements</th></tr>" + "".join(rows) + "</table>"
+                    "<h3>Against the paper</h3><table id='paper'><tr><th>figure</th><th>simulated "
+                    "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
+                    + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))
+
+
 def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
     """Write the report; Ctrl-C stops after the stage that is running and writes what is done."""
     out.mkdir(parents=True, exist_ok=True)
@@ -69,161 +242,14 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                      "gaitnet": __version__}
     sections: list[str] = []
 
-    def wiring() -> None:
-        diagram, warning = render(network, out / "wiring.svg")
-        summary["diagram"] = diagram.name
-        sections.append("<h2>Wiring</h2><p class='note'>Exhibit links end in an open circle, inhibit links in a "
-                        f"filled circle.</p><img id='diagram' src='{diagram.name}' alt='wiring diagram'>"
-                        + (f"<p class='note'>{html.escape(warning)}</p>" if warning else ""))
-
-    def verdicts() -> None:
-        budgets = (0, 1) if quick else (0, 1, 2)
-        columns, cells, figures = verdict_grid(network, out, "images", 5_000 if quick else 20_000, log, budgets)
-        summary["verdicts"] = {"columns": columns, "cells": cells}
-        rows = "".join(f"<tr><td><code>{html.escape(name)}</code><br><span class='note'>"
-                       f"{html.escape(MEANING.get(name, ''))}</span></td>"
-                       + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
-                       + "</tr>" for name, texts in cells.items())
-        head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
-        sections.append("<h2>Verdicts</h2><p class='note'>Atomic-link searches are exhaustive; untimed "
-                        "delayed-link searches are bounded and say 'undecided' where they stop; the timed columns "
-                        "decide the delayed-link model under its real timing. See docs/verification.md.</p>"
-                        f"<table id='verdicts'><tr><th>property</th>{head}</tr>{rows}</table>")
-        timed_budgets = (0,) if quick else (0, 1)
-        t_columns, t_cells, t_bounds = timed_grid(network, log, timed_budgets, bounds=("unsafe-motion", "slip-stop"))
-        summary["timed_verdicts"] = {"columns": t_columns, "cells": t_cells, "bounds": t_bounds}
-        t_head = "".join(f"<th>{html.escape(c)}</th>" for c in t_columns)
-        t_rows = "".join(f"<tr><td><code>{html.escape(name)}</code></td>"
-                         + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
-                         + "</tr>" for name, texts in t_cells.items())
-        b_rows = "".join(f"<tr><td><code>{html.escape(name)}</code> (sup)</td>"
-                         + "".join(f"<td>{html.escape(t)}</td>" for t in texts) + "</tr>"
-                         for name, texts in t_bounds.items())
-        sections.append("<h2>Timed verdicts</h2><p class='note'>Every delay a window: latency 1 tick to one "
-                        "sensing period, motions +-10 %. Exhaustive on the zone graph; bounds computed with "
-                        "clocks (docs/timed.md).</p>"
-                        f"<table id='timed-verdicts'><tr><th>property</th>{t_head}</tr>{t_rows}{b_rows}</table>")
-        deadlock_section(quick)
-        if figures:
-            parts = ["<h2>Counterexamples</h2>"]
-            for f in figures:
-                parts.append(f"<h3>{html.escape(f['property'])}, {f['links']} links, fault budget {f['faults']}</h3>"
-                             f"<p>{html.escape(f['meaning'])}</p><img class='counterexample' src='{f['image']}' "
-                             f"alt='counterexample to {html.escape(f['property'])}'>")
-            sections.append("".join(parts))
-            summary["counterexamples"] = figures
-
-    def deadlock_section(quick: bool) -> None:
-        """Where deadlock freedom ends: atomic budgets breadth-first, delayed ones depth-first, drawn."""
-        cells = deadlock_grid(network, log, range(5), range(2 if quick else 3))
-        summary["deadlocks"] = [{k: c[k] for k in ("links", "faults", "how", "verdict")} for c in cells]
-        rows = "".join(f"<tr><td>{c['links']}</td><td>{c['faults']}</td><td>{html.escape(c['how'])}</td>"
-                       f"<td class='{_cell_class(c['verdict'])}'>{html.escape(c['verdict'])}</td></tr>" for c in cells)
-        parts = ["<h2>Deadlock findings</h2><p class='note'>no-deadlock at every budget: atomic links "
-                 "breadth-first (exhaustive where it holds, shortest runs where it fails), delayed links "
-                 "depth-first, which reaches the deep deadlocks breadth-first search cannot.</p>"
-                 f"<table id='deadlocks'><tr><th>links</th><th>fault budget</th><th>search</th><th>verdict</th></tr>"
-                 f"{rows}</table>"]
-        meaning = {"atomic": "A reachable state where no behavior, link or plant command can act: the robot "
-                             "stands and walks no more until the operator restarts the cycle.",
-                   "delayed": "Found with signals that may wait arbitrarily long on their wires: a run where a "
-                              "delivery arrives after the step it belonged to. Whether the real latencies allow "
-                              "it is the timed verdicts' question (no-deadlock in the table above)."}
-        for links in ("atomic", "delayed"):
-            found = next((c for c in cells if c["links"] == links and c["path"] is not None), None)
-            if found is None:
-                continue
-            image = f"images/deadlock-{links}.png"
-            plot_path(network, found["system"], found["path"], out / image,
-                      f"no-deadlock fails, {links} links, fault budget {found['faults']}")
-            parts.append(f"<h3>{links} links, fault budget {found['faults']}: {len(found['path']) - 1} steps</h3>"
-                         f"<p>{html.escape(meaning[links])}</p><img class='counterexample' src='{image}' "
-                         f"alt='deadlock, {links} links'>")
-        sections.append("".join(parts))
-
-    def simulation() -> None:
-        plant = AbstractFramewalker(network)
-        legs = network.robot.legs
-        # a slip on a leg of the first frame's far end and a bump on another leg, on robots of any size
-        slip_leg, bump_leg = legs[-3 % len(legs)], legs[-2 % len(legs)] if len(legs) > 1 else legs[0]
-        faults = [ScheduledFault(30.0, "slip", slip_leg), ScheduledFault(100.0, "bump", bump_leg)]
-        samples: list = []
-        run = run_traced(network, plant, CompileOptions(faults=2), FIFO(), faults, until=600 * 600,
-                         tool_version=__version__, on_event=lambda e, s: samples.append((e.time, s)),
-                         stop=stop_check())
-        samples.insert(0, (0, run.system.initial))
-        plot_run(network, run.system, samples, run.result.time, out / "simulation.png",
-                 plant.timings()["lift_height"], f"{network.name}: ten minutes, a slip at 30 s and a bump at 100 s")
-        write_atomic(out / "simulation.jsonl", run.text)
-        period = run.result.step_period()
-        summary["simulation"] = {"steps": run.result.steps, "seconds_per_step": period / 600 if period else None,
-                                 "trace": "simulation.jsonl", "trace_sha256": run.sha256}
-        sections.append(f"<h2>Simulation</h2><p>{run.result.steps} steps in 600 s"
-                        + (f", {period / 600:.1f} s a step (paper: 72 s)" if period else "")
-                        + ". The trace is <code>simulation.jsonl</code>; <code>gaitnet replay simulation.jsonl"
-                        "</code> re-executes it.</p><img src='simulation.png' alt='simulation'>")
-
-    def fuzzing() -> None:
-        from gaitnet.verify.fuzz.campaign import FuzzTarget, campaign
-        plant = AbstractFramewalker(network)
-        names = ("frame-safety", "leg-exclusion", "static-stability", "bump-response")
-        target = FuzzTarget.for_names(network, plant, CompileOptions(faults=2), names, 150.0)
-        fz = campaign(target, seconds=5 if quick else 20, seed=0)
-        summary["fuzzing"] = {"schedules": fz.runs, "schedules_per_second": round(fz.rate),
-                              "distinct_states": len(fz.visited), "violated": fz.violated}
-        found = (f"<b>{html.escape(fz.violated)} fails</b>: " + "; ".join(map(html.escape, fz.outcome.deviations))
-                 if fz.violated else "no violation found")
-        sections.append(f"<h2>Fuzzing</h2><table id='fuzzing'><tr><th>schedules</th><th>per second</th>"
-                        f"<th>distinct states</th><th>result</th></tr><tr><td>{fz.runs:,}</td><td>{fz.rate:,.0f}</td>"
-                        f"<td>{len(fz.visited):,}</td><td>{found}</td></tr></table>")
-
-    def cosimulation() -> None:
-        from gaitnet.verify.cosim import SCENARIOS, CoSimulation
-        runs = ([("flat", 1.5), ("leg-bump", 0.9), ("slag-heap", 1.5)] if quick else
-                [("flat", 3.0), ("leg-bump", 0.9), ("pitch-raise", 3.0), ("slag-heap", 5.0),
-                 ("spurr-tipover", 1.5)])
-        rows, plots, results = [], [], {}
-        for name, minutes in runs:
-            log(f"co-simulating '{name}' for {minutes:g} minutes")
-            result = CoSimulation(network, SCENARIOS[name]).run(minutes * 60)
-            info = result.as_dict()
-            summary.setdefault("cosim", {})[name] = info
-            results[name] = info
-            bump = info["bump_reaction_s_max"]
-            rows.append(f"<tr><td>{name}</td><td>{info['simulated_minutes']}</td><td>{info['speed_m_per_min']}</td>"
-                        f"<td>{info['steps']}</td><td>{info['step_period_s'] or '—'}</td>"
-                        f"<td>{info['max_abs_roll_deg']}</td><td>{info['max_abs_pitch_deg']}</td>"
-                        f"<td>{bump if bump is not None else '—'}</td>"
-                        f"<td>{html.escape(result.tipped or result.stalled or 'no')}</td>"
-                        f"<td>{info['truth'].get('tip_warning_s') or '—'}</td>"
-                        f"<td>{html.escape('; '.join(result.violations) or 'none')}</td>"
-                        f"<td>{html.escape('; '.join(result.truth_violations) or 'none')}</td>"
-                        f"<td>{html.escape('; '.join(result.disagreements) or 'none')}</td></tr>")
-            plots.append(_cosim_plot(network, result, out / f"cosim-{name}.png", name))
-        slag = results.get("slag-heap", {})
-        bump = results.get("leg-bump", {})
-        paper = "".join(f"<tr><td>{key}</td><td>{(bump if key.startswith('bump') else slag).get(key, '—')}</td>"
-                        f"<td>{html.escape(text)}</td></tr>" for key, text in PAPER.items())
-        sections.append("<h2>Co-simulation</h2><p class='note'>The checked network drives the pybullet "
-                        "framewalker (docs/cosim.md). Roll is the inclinometer's; pitch is relative to the terrain "
-                        "under the feet. Each property is monitored twice: on the controller's state (what it "
-                        "believed) and on the physics alone (what happened); a disagreement is a finding. Bump "
-                        "reactions are timed from the first physical contact.</p>"
-                        "<table id='cosim'><tr><th>scenario</th><th>min</th><th>m/min</th><th>steps</th>"
-                        "<th>s/step</th><th>|roll| max °</th><th>|pitch| max °</th><th>bump reaction s</th>"
-                        "<th>tipped / stalled</th><th>tip warning s</th><th>controller monitors</th>"
-                        "<th>physics monitors</th><th>disagreements</th></tr>" + "".join(rows) + "</table>"
-                        "<h3>Against the paper</h3><table id='paper'><tr><th>figure</th><th>simulated "
-                        "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
-                        + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))
-
     is_dante = ({"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
                 and [list(v) for v in network.robot.frames.values()] == [[0, 1, 2, 3], [4, 5, 6, 7]])
-    stages = [("rendering the wiring diagram", wiring), ("checking every property", verdicts)]
+    r = _Report(network, out, quick, log, summary, sections)
+    stages = [("rendering the wiring diagram", _wiring), ("checking every property", _verdicts)]
     if len(network.robot.frames) == 2:
-        stages += [("simulating ten minutes with a slip and a bump", simulation), ("fuzzing", fuzzing)]
+        stages += [("simulating ten minutes with a slip and a bump", _simulation), ("fuzzing", _fuzzing)]
     if is_dante and has_pybullet():
-        stages.append(("co-simulating", cosimulation))
+        stages.append(("co-simulating", _cosimulation))
     elif is_dante:
         sections.append("<h2>Co-simulation</h2><p>pybullet is not installed: pip install pybullet.</p>")
     interrupted = None
@@ -232,7 +258,7 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
         if progress is not None:
             progress(i, len(stages), words)
         try:
-            stage()
+            stage(r)
         except STOPPED:
             interrupted = words
             break

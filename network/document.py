@@ -240,6 +240,22 @@ def _type_to_document(t: NodeType) -> dict:
 # --- the whole document ----------------------------------------------------------------
 def network_from_document(doc: Any) -> Network:
     """Build and validate a network from a parsed document; raise a ``NetworkError`` if wrong."""
+    doc, name = _top_level(doc)
+    frames = _robot(doc)
+    _sizes(doc)
+    types, declared = _types(doc)
+    nodes = _nodes(doc)
+    links = _links(doc)
+    variant = _text(doc.get("variant"), "variant", "variant", required=False)
+    description = doc.get("description", "")
+    network = Network(name, Robot(frames), types, nodes, links,
+                      description=str(description or ""), declared_types=tuple(declared),
+                      variant=variant, timing=_parse_timing(doc.get("timing"), links))
+    return validate(network)
+
+
+def _top_level(doc: Any) -> tuple[Mapping, str]:
+    """The document's top level checked (keys, version, the two required lists), and its name."""
     if doc is None:
         raise SchemaError("the file is empty", fix="start from the example in docs/file-format.md")
     doc = _mapping(doc, "top level", "the network document")
@@ -256,6 +272,11 @@ def network_from_document(doc: Any) -> Network:
         raise SchemaError("missing the 'links:' list", entry="top level",
                           fix="add 'links:' (it may be an empty list: 'links: []')")
 
+    return doc, name
+
+
+def _robot(doc: Mapping) -> dict[str, tuple[int, ...]]:
+    """The robot's frames: each a list of leg indices, every leg in exactly one frame."""
     robot_doc = _mapping(doc.get("robot", {}) or {}, "robot", "the robot")
     _keys(robot_doc, ("frames",), "robot")
     frames: dict[str, tuple[int, ...]] = {}
@@ -277,6 +298,11 @@ def network_from_document(doc: Any) -> Network:
     if len(seen_legs) > MAX_LEGS:
         raise SchemaError(f"the robot has {len(seen_legs)} legs; gaitnet models at most {MAX_LEGS}",
                           entry="robot.frames", fix=f"model at most {MAX_LEGS} legs (Dante II has 8)")
+    return frames
+
+
+def _sizes(doc: Mapping) -> None:
+    """A network file is bounded: so many types, links and nodes at most."""
     for key, most in (("types", MAX_TYPES), ("links", MAX_LINKS)):
         if isinstance(doc.get(key), list) and len(doc[key]) > most:
             raise SchemaError(f"{len(doc[key])} entries, more than the {most} a network file may have",
@@ -286,6 +312,10 @@ def network_from_document(doc: Any) -> Network:
         raise SchemaError(f"{count} nodes, more than the {MAX_NODES} a network file may have", entry="top level",
                           fix="split the network, or check that the file is the right one")
 
+
+
+def _types(doc: Mapping) -> tuple[dict, list[str]]:
+    """The built-in types with the file's own declared types added (none twice)."""
     types = dict(BUILTIN_TYPES)
     declared = []
     for i, raw in enumerate(_list(doc.get("types", []) or [], "types")):
@@ -296,6 +326,11 @@ def network_from_document(doc: Any) -> Network:
         types[t.name] = t
         declared.append(t.name)
 
+    return types, declared
+
+
+def _nodes(doc: Mapping) -> list[Node]:
+    """Every node of every section, in the file's order, each name used once."""
     nodes: list[Node] = []
     names: dict[str, str] = {}
     for section, kind in NODE_SECTIONS.items():
@@ -322,6 +357,11 @@ def network_from_document(doc: Any) -> Network:
                     value, f"{entry}.params", str(key))
             nodes.append(Node(node_name, kind, type_name, leg, params))
 
+    return nodes
+
+
+def _links(doc: Mapping) -> list[Link]:
+    """The links as the file lists them (resolved and checked by ``validate``)."""
     links = []
     for i, raw in enumerate(_list(doc["links"] or [], "links")):
         entry = f"links[{i}]"
@@ -333,12 +373,7 @@ def network_from_document(doc: Any) -> Network:
         port = _text(raw.get("signal"), entry, "signal", required=False)
         links.append(Link(source, target, kind, port))
 
-    variant = _text(doc.get("variant"), "variant", "variant", required=False)
-    description = doc.get("description", "")
-    network = Network(name, Robot(frames), types, nodes, links,
-                      description=str(description or ""), declared_types=tuple(declared),
-                      variant=variant, timing=_parse_timing(doc.get("timing"), links))
-    return validate(network)
+    return links
 
 
 def _parse_timing(raw: Any, links: list[Link]) -> dict:

@@ -259,98 +259,125 @@ def check_spin(ts: TransitionSystem, properties: Sequence[Property], limits: Lim
     _tools()
     representable.require(ts, [p.expr for p in properties if p.expr is not None]
                           + [p.antecedent for p in properties if p.antecedent is not None], "spin")
-    start = time.perf_counter()
-    results: dict[int, PropertyResult] = {}
-    open_: list[int] = []
-    for i, p in enumerate(properties):
-        if p.expr is not None or p.kind == "deadlock":
-            open_.append(i)
-        else:
-            results[i] = PropertyResult(p.name, p.doc, None, note="not decided by the SPIN back end (use --backend gaitnet)",
-                                        not_decided_by="the SPIN back end")
-    # the export does not assert the initial state: gaitnet does
-    for i in list(open_):
-        p = properties[i]
-        if p.expr is not None and not guard_function(p.expr, p.name)(ts.initial):
-            results[i] = PropertyResult(p.name, p.doc, False, [(None, ts.initial)])
-            open_.remove(i)
-    # antecedents to watch: a watch is a pseudo-property whose "violation" is the antecedent reached
-    reached: set[int] = set()
-    watched: dict[int, Property] = {}
-    for i, p in enumerate(properties):
-        if p.antecedent is not None and p.constant_reason() is None and i not in results:
-            if guard_function(p.antecedent, p.name)(ts.initial):
-                reached.add(i)
-            else:
-                watched[i] = Property(f"watch{i}", "", not_(p.antecedent))
-    stored = transitions = depth = 0
-    complete, reason = True, Stop("state space exhausted (SPIN)", StopReason.EXHAUSTED)
-    asserted = [("p", i) for i in open_ if properties[i].expr is not None] + [("w", i) for i in watched]
-    number = {key: k for k, key in enumerate(asserted)}        # what INVk of the export stands for
-    model = to_promela(ts, [properties[i] if kind == "p" else watched[i] for kind, i in asserted], switchable=True)
-    watching = set(watched)
-    partial_note = ""
-    runs = 0
+    search = _SpinSearch(ts, properties)
     try:
         poll()
-        while open_ or watching:
-            remaining = None if limits.timeout is None else limits.timeout - (time.perf_counter() - start)
-            if remaining is not None and remaining <= 0:
-                complete, reason = False, time_limit(limits.timeout)
-                break
-            deadlock = any(properties[i].kind == "deadlock" for i in open_)
-            off = [k for (kind, i), k in number.items() if (i not in open_ if kind == "p" else i not in watching)]
-            run = run_pan(model, ts, options, deadlock, remaining, limits.max_memory_mb, off)
-            runs += 1
-            # pan counts each switchable assertion as a step of its own: one command is 1 + K steps
-            stored, transitions = max(stored, run.stored), max(transitions, run.transitions)
-            depth = max(depth, run.depth // (1 + len(asserted)))
-            if not run.error:
-                if run.depth_cut:
-                    complete, reason = False, Stop(f"pan's depth bound (-m{options.depth}) cut the search",
-                                                   StopReason.DEPTH_BOUND)
-                elif options.bitstate is not None:
-                    complete = False
-                    cover = coverage_estimate(run.hash_factor) if run.hash_factor else None
-                    reason = Stop(f"bitstate search (partial): SPIN's hash factor {run.hash_factor:g}"
-                                  + (f", estimated coverage {100 * cover:.4f} %" if cover is not None else ""),
-                                  StopReason.PARTIAL)
-                    partial_note = "not violated in a partial (bitstate) search"
-                break
-            path = rerun(ts, run.trail)
-            last = path[-1][1]
-            shown = [i for i in open_ if _violated(ts, properties[i], last)]
-            seen = [i for i in watching if guard_function(properties[i].antecedent, properties[i].name)(last)]
-            if not shown and not seen:
-                raise RuntimeError("SPIN reported an error whose run violates none of the properties; "
-                                   "please report it")
-            for i in shown:
-                results[i] = PropertyResult(properties[i].name, properties[i].doc, False, path,
-                                            note="found by SPIN (depth-first): not necessarily the shortest",
-                                            shortest=False)
-                open_.remove(i)
-            for i in seen:
-                reached.add(i)
-                watching.discard(i)
+        search.run(options, limits)
     except _Cut as cut:
-        complete, reason = False, cut.reason
+        search.complete, search.reason = False, cut.reason
         if reason_of(cut.reason) is StopReason.TIME_LIMIT and limits.timeout is not None:   # the user's limit
-            reason = time_limit(limits.timeout)
+            search.reason = time_limit(limits.timeout)
     except STOPPED as stop:
-        complete, reason = False, interrupt_reason(stop)
-    out = []
-    for i, p in enumerate(properties):
-        result = results.get(i)
-        if result is None:          # searched for and never violated
-            result = PropertyResult(p.name, p.doc, True if complete else None, note="" if complete else partial_note)
-        result.level = p.level
-        if result.holds is not False:
-            result.vacuous = vacuity(p, i in reached, complete)
-            if result.vacuous is None and p.antecedent is not None and i not in reached:
-                result.note = result.note or "its antecedent is not reached so far"
-        out.append(result)
-    how = [options.describe() + f", {runs} pan run{'s' if runs != 1 else ''}"]
-    return Report(out, stored, transitions, time.perf_counter() - start, depth, complete, reason, how, "spin")
+        search.complete, search.reason = False, interrupt_reason(stop)
+    return search.report(options)
+
+
+class _SpinSearch:
+    """One SPIN check: the assertions it asks pan about, what each pan run settled, the verdicts."""
+
+    def __init__(self, ts: TransitionSystem, properties: Sequence[Property]) -> None:
+        self.ts, self.properties = ts, list(properties)
+        self.start = time.perf_counter()
+        self.results: dict[int, PropertyResult] = {}
+        self.open: list[int] = []
+        for i, p in enumerate(properties):
+            if p.expr is not None or p.kind == "deadlock":
+                self.open.append(i)
+            else:
+                self.results[i] = PropertyResult(p.name, p.doc, None,
+                                                 note="not decided by the SPIN back end (use --backend gaitnet)",
+                                                 not_decided_by="the SPIN back end")
+        # the export does not assert the initial state: gaitnet does
+        for i in list(self.open):
+            p = properties[i]
+            if p.expr is not None and not guard_function(p.expr, p.name)(ts.initial):
+                self.results[i] = PropertyResult(p.name, p.doc, False, [(None, ts.initial)])
+                self.open.remove(i)
+        # antecedents to watch: a watch is a pseudo-property whose "violation" is the antecedent reached
+        self.reached: set[int] = set()
+        watched: dict[int, Property] = {}
+        for i, p in enumerate(properties):
+            if p.antecedent is not None and p.constant_reason() is None and i not in self.results:
+                if guard_function(p.antecedent, p.name)(ts.initial):
+                    self.reached.add(i)
+                else:
+                    watched[i] = Property(f"watch{i}", "", not_(p.antecedent))
+        self.asserted = [("p", i) for i in self.open if properties[i].expr is not None] + [("w", i) for i in watched]
+        self.number = {key: k for k, key in enumerate(self.asserted)}     # what INVk of the export stands for
+        self.model = to_promela(ts, [properties[i] if kind == "p" else watched[i] for kind, i in self.asserted],
+                                switchable=True)
+        self.watching = set(watched)
+        self.stored = self.transitions = self.depth = self.runs = 0
+        self.complete, self.reason = True, Stop("state space exhausted (SPIN)", StopReason.EXHAUSTED)
+        self.partial_note = ""
+
+    def run(self, options: SpinOptions, limits: Limits) -> None:
+        """pan again and again, each run with the assertions already settled switched off."""
+        ts, properties = self.ts, self.properties
+        while self.open or self.watching:
+            remaining = None if limits.timeout is None else limits.timeout - (time.perf_counter() - self.start)
+            if remaining is not None and remaining <= 0:
+                self.complete, self.reason = False, time_limit(limits.timeout)
+                return
+            deadlock = any(properties[i].kind == "deadlock" for i in self.open)
+            off = [k for (kind, i), k in self.number.items()
+                   if (i not in self.open if kind == "p" else i not in self.watching)]
+            run = run_pan(self.model, ts, options, deadlock, remaining, limits.max_memory_mb, off)
+            self.runs += 1
+            # pan counts each switchable assertion as a step of its own: one command is 1 + K steps
+            self.stored, self.transitions = max(self.stored, run.stored), max(self.transitions, run.transitions)
+            self.depth = max(self.depth, run.depth // (1 + len(self.asserted)))
+            if not run.error:
+                self._ended(run, options)
+                return
+            self._settle(rerun(ts, run.trail))
+
+    def _ended(self, run: PanRun, options: SpinOptions) -> None:
+        """A pan run without an error: the search is complete unless a bound or bitstate cut it."""
+        if run.depth_cut:
+            self.complete, self.reason = False, Stop(f"pan's depth bound (-m{options.depth}) cut the search",
+                                                     StopReason.DEPTH_BOUND)
+        elif options.bitstate is not None:
+            self.complete = False
+            cover = coverage_estimate(run.hash_factor) if run.hash_factor else None
+            self.reason = Stop(f"bitstate search (partial): SPIN's hash factor {run.hash_factor:g}"
+                               + (f", estimated coverage {100 * cover:.4f} %" if cover is not None else ""),
+                               StopReason.PARTIAL)
+            self.partial_note = "not violated in a partial (bitstate) search"
+
+    def _settle(self, path: list) -> None:
+        """What a pan trail, re-executed, shows: the properties it violates, the antecedents it reaches."""
+        properties, last = self.properties, path[-1][1]
+        shown = [i for i in self.open if _violated(self.ts, properties[i], last)]
+        seen = [i for i in self.watching if guard_function(properties[i].antecedent, properties[i].name)(last)]
+        if not shown and not seen:
+            raise RuntimeError("SPIN reported an error whose run violates none of the properties; "
+                               "please report it")
+        for i in shown:
+            self.results[i] = PropertyResult(properties[i].name, properties[i].doc, False, path,
+                                             note="found by SPIN (depth-first): not necessarily the shortest",
+                                             shortest=False)
+            self.open.remove(i)
+        for i in seen:
+            self.reached.add(i)
+            self.watching.discard(i)
+
+    def report(self, options: SpinOptions) -> Report:
+        out = []
+        for i, p in enumerate(self.properties):
+            result = self.results.get(i)
+            if result is None:          # searched for and never violated
+                result = PropertyResult(p.name, p.doc, True if self.complete else None,
+                                        note="" if self.complete else self.partial_note)
+            result.level = p.level
+            if result.holds is not False:
+                result.vacuous = vacuity(p, i in self.reached, self.complete)
+                if result.vacuous is None and p.antecedent is not None and i not in self.reached:
+                    result.note = result.note or "its antecedent is not reached so far"
+            out.append(result)
+        how = [options.describe() + f", {self.runs} pan run{'s' if self.runs != 1 else ''}"]
+        return Report(out, self.stored, self.transitions, time.perf_counter() - self.start, self.depth,
+                      self.complete, self.reason, how, "spin")
 
 
 def _violated(ts: TransitionSystem, p: Property, state: tuple[int, ...]) -> bool:
