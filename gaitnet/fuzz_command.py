@@ -48,40 +48,9 @@ def add_fuzz_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_fuzz(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
-    kinds = fault_kinds_from(args.fault_kinds)
-    if not 0 <= args.faults <= 16:
-        raise SemanticsError("--faults must be between 0 and 16", entry="--faults", fix="try 2")
-    if args.seconds is not None and args.seconds <= 0 or (args.examples is not None and args.examples < 1):
-        raise SemanticsError("the campaign needs a positive --seconds or --examples", entry="--seconds",
-                             fix="e.g. --seconds 60")
-    if not args.horizon > 0:
-        raise SemanticsError("--horizon must be positive", entry="--horizon", fix="e.g. --horizon 150")
-    names = list(dict.fromkeys(args.property)) or list(FUZZABLE)
-    for name in names:
-        if name == "walk-liveness":
-            raise SemanticsError("walk-liveness is decided by gaitnet check, not by fuzzing", entry="--property",
-                                 fix=f"fuzz one of: {', '.join(FUZZABLE)}")
-    options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds or ("slip",))
-    plant = AbstractFramewalker(network)
-    target = FuzzTarget.for_names(network, plant, options, names, args.horizon)
-    tty = sys.stderr.isatty() and not args.json
-
-    bar = ProgressBar("fuzz", args.seconds, "s", enabled=tty) if args.examples is None else None
-
-    def progress(report) -> None:
-        if bar is not None:
-            bar.update(round(report.seconds, 1), f"{report.runs:,} schedules, {len(report.visited):,} states")
-        elif tty:
-            sys.stderr.write(f"\r  {report.runs:,} schedules  {report.rate:,.0f}/s  "
-                             f"{len(report.visited):,} distinct states   ")
-            sys.stderr.flush()
-
-    report = campaign(target, args.seconds if args.examples is None else None, args.examples, args.seed,
-                      args.profile, args.faults, kinds, progress=progress, include_urgent=args.slow_reactions)
-    if bar is not None:
-        bar.close()
-    elif tty:
-        sys.stderr.write("\n")
+    kinds = _checked_kinds(args)
+    names, target = _target(args, network, kinds)
+    report = _campaign(args, target, kinds)
     reachable = None
     if not args.no_coverage and args.links == "atomic":
         full = check(target.ts, [], Limits(max_states=2_000_000))
@@ -100,18 +69,71 @@ def run_fuzz(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(info, indent=2))
     else:
-        name = printable(network.name + (f" ({network.variant})" if network.variant else ""))
-        print(f"{name}: {report.runs:,} schedules in {report.seconds:.1f} s ({report.rate:,.0f}/s), "
-              f"{len(report.visited):,} distinct states"
-              + (f" of {reachable:,} reachable ({100 * len(report.visited) / reachable:.1f}%)" if reachable else ""))
-        if report.interrupted:
-            print("  interrupted (Ctrl-C): the figures above are what was covered")
-        if report.violated:
-            devs = report.outcome.deviations
-            print(f"  {report.violated} FAILS: the normal run plus {len(devs)} deviation(s):")
-            for d in devs:
-                print(f"    - {d}")
-            print(f"  trace saved: {info['trace']}; reproduce it with: {info['replay']}")
-        else:
-            print(f"  no violation of {', '.join(names)} found")
+        _print(network, report, reachable, names, info)
     return FAILS if report.violated else (CUT_SHORT if report.interrupted else HOLDS)
+
+
+def _checked_kinds(args: argparse.Namespace) -> tuple[str, ...]:
+    """The fault kinds, once the campaign's sizes are known to make sense."""
+    kinds = fault_kinds_from(args.fault_kinds)
+    if not 0 <= args.faults <= 16:
+        raise SemanticsError("--faults must be between 0 and 16", entry="--faults", fix="try 2")
+    if args.seconds is not None and args.seconds <= 0 or (args.examples is not None and args.examples < 1):
+        raise SemanticsError("the campaign needs a positive --seconds or --examples", entry="--seconds",
+                             fix="e.g. --seconds 60")
+    if not args.horizon > 0:
+        raise SemanticsError("--horizon must be positive", entry="--horizon", fix="e.g. --horizon 150")
+    return kinds
+
+
+def _target(args: argparse.Namespace, network, kinds: tuple[str, ...]) -> tuple[list[str], FuzzTarget]:
+    """The properties to fuzz and the compiled target that monitors them."""
+    names = list(dict.fromkeys(args.property)) or list(FUZZABLE)
+    for name in names:
+        if name == "walk-liveness":
+            raise SemanticsError("walk-liveness is decided by gaitnet check, not by fuzzing", entry="--property",
+                                 fix=f"fuzz one of: {', '.join(FUZZABLE)}")
+    options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds or ("slip",))
+    plant = AbstractFramewalker(network)
+    target = FuzzTarget.for_names(network, plant, options, names, args.horizon)
+    return names, target
+
+
+def _campaign(args: argparse.Namespace, target: FuzzTarget, kinds: tuple[str, ...]):
+    """Run the campaign with a progress bar on a terminal (never in a pipe or with --json)."""
+    tty = sys.stderr.isatty() and not args.json
+
+    bar = ProgressBar("fuzz", args.seconds, "s", enabled=tty) if args.examples is None else None
+
+    def progress(report) -> None:
+        if bar is not None:
+            bar.update(round(report.seconds, 1), f"{report.runs:,} schedules, {len(report.visited):,} states")
+        elif tty:
+            sys.stderr.write(f"\r  {report.runs:,} schedules  {report.rate:,.0f}/s  "
+                             f"{len(report.visited):,} distinct states   ")
+            sys.stderr.flush()
+
+    report = campaign(target, args.seconds if args.examples is None else None, args.examples, args.seed,
+                      args.profile, args.faults, kinds, progress=progress, include_urgent=args.slow_reactions)
+    if bar is not None:
+        bar.close()
+    elif tty:
+        sys.stderr.write("\n")
+    return report
+
+
+def _print(network, report, reachable: int | None, names: list[str], info: dict) -> None:
+    name = printable(network.name + (f" ({network.variant})" if network.variant else ""))
+    print(f"{name}: {report.runs:,} schedules in {report.seconds:.1f} s ({report.rate:,.0f}/s), "
+          f"{len(report.visited):,} distinct states"
+          + (f" of {reachable:,} reachable ({100 * len(report.visited) / reachable:.1f}%)" if reachable else ""))
+    if report.interrupted:
+        print("  interrupted (Ctrl-C): the figures above are what was covered")
+    if report.violated:
+        devs = report.outcome.deviations
+        print(f"  {report.violated} FAILS: the normal run plus {len(devs)} deviation(s):")
+        for d in devs:
+            print(f"    - {d}")
+        print(f"  trace saved: {info['trace']}; reproduce it with: {info['replay']}")
+    else:
+        print(f"  no violation of {', '.join(names)} found")
