@@ -103,57 +103,9 @@ def run(args: Sequence[str], *, cwd: str | os.PathLike | None = None, env: Mappi
                             text=True, errors="replace", start_new_session=True)
     with _LOCK:
         _LIVE[proc.pid] = proc
-    lines: "queue.Queue[tuple[str, str | None]]" = queue.Queue()
-    readers = [threading.Thread(target=_reader, args=(proc.stdout, lines, "out"), daemon=True)]
-    if not merge_stderr:
-        readers.append(threading.Thread(target=_reader, args=(proc.stderr, lines, "err"), daemon=True))
-    for reader in readers:
-        reader.start()
-    out: list[str] = []
-    err: list[str] = []
-    open_streams = len(readers)
-    start = time.monotonic()
-    stopped: str | None = None
-    signalled_at: float | None = None
-
-    def drain(wait: float) -> None:
-        nonlocal open_streams
-        try:
-            name, line = lines.get(timeout=wait)
-        except queue.Empty:
-            return
-        while True:
-            if line is None:
-                open_streams -= 1
-            elif name == "out":
-                out.append(line)
-            elif on_stderr_line is None or not on_stderr_line(line):
-                err.append(line)
-            try:
-                name, line = lines.get_nowait()
-            except queue.Empty:
-                return
-
-    exited_at: float | None = None
+    output = _Output(proc, merge_stderr, on_stderr_line)
     try:
-        while open_streams > 0 or proc.poll() is None:
-            drain(SLICE)
-            now = time.monotonic()
-            if stopped is None:
-                if timeout is not None and now - start >= timeout:
-                    stopped = time_limit(timeout)
-                elif watch_limits:
-                    stopped = limit_passed()
-                if stopped is not None:
-                    signalled_at = now
-                    _signal_group(proc, stop_signal)
-            elif signalled_at is not None and now - signalled_at >= grace and proc.poll() is None:
-                _signal_group(proc, signal.SIGKILL)
-                signalled_at = None
-            if proc.poll() is not None:
-                exited_at = exited_at or now
-                if open_streams > 0 and now - exited_at >= grace:
-                    break               # a grandchild holds the pipes open: the group is killed below
+        stopped = _supervise(proc, output, timeout, watch_limits, stop_signal, grace)
         proc.wait()
     except BaseException:
         _signal_group(proc, signal.SIGKILL)
@@ -163,13 +115,84 @@ def run(args: Sequence[str], *, cwd: str | os.PathLike | None = None, env: Mappi
         _signal_group(proc, signal.SIGKILL)      # whatever the child left in its group goes with it
         with _LOCK:
             _LIVE.pop(proc.pid, None)
-        for reader in readers:
-            reader.join(timeout=1)
-    while True:
+        output.join()
+    output.rest()
+    return Finished("".join(output.out), "".join(output.err), proc.returncode, stopped)
+
+
+class _Output:
+    """A child's stdout and stderr, read by one thread each and gathered in the calling thread."""
+
+    def __init__(self, proc: subprocess.Popen, merge_stderr: bool,
+                 on_stderr_line: Callable[[str], bool] | None) -> None:
+        self.lines: "queue.Queue[tuple[str, str | None]]" = queue.Queue()
+        self.readers = [threading.Thread(target=_reader, args=(proc.stdout, self.lines, "out"), daemon=True)]
+        if not merge_stderr:
+            self.readers.append(threading.Thread(target=_reader, args=(proc.stderr, self.lines, "err"), daemon=True))
+        for reader in self.readers:
+            reader.start()
+        self.out: list[str] = []
+        self.err: list[str] = []
+        self.open_streams = len(self.readers)
+        self.on_stderr_line = on_stderr_line
+
+    def drain(self, wait: float) -> None:
+        """Take every line that has come, waiting up to ``wait`` seconds for the first."""
         try:
-            name, line = lines.get_nowait()
+            name, line = self.lines.get(timeout=wait)
         except queue.Empty:
-            break
-        if line is not None:
-            (out if name == "out" else err).append(line)
-    return Finished("".join(out), "".join(err), proc.returncode, stopped)
+            return
+        while True:
+            if line is None:
+                self.open_streams -= 1
+            elif name == "out":
+                self.out.append(line)
+            elif self.on_stderr_line is None or not self.on_stderr_line(line):
+                self.err.append(line)
+            try:
+                name, line = self.lines.get_nowait()
+            except queue.Empty:
+                return
+
+    def join(self) -> None:
+        for reader in self.readers:
+            reader.join(timeout=1)
+
+    def rest(self) -> None:
+        """Whatever the readers queued after the child ended."""
+        while True:
+            try:
+                name, line = self.lines.get_nowait()
+            except queue.Empty:
+                break
+            if line is not None:
+                (self.out if name == "out" else self.err).append(line)
+
+
+def _supervise(proc: subprocess.Popen, output: _Output, timeout: float | None, watch_limits: bool,
+               stop_signal: int, grace: float) -> str | None:
+    """Poll the child until it and its pipes are done; at a limit signal its group, then kill it.
+    Returns the limit that stopped it, or None."""
+    start = time.monotonic()
+    stopped: str | None = None
+    signalled_at: float | None = None
+    exited_at: float | None = None
+    while output.open_streams > 0 or proc.poll() is None:
+        output.drain(SLICE)
+        now = time.monotonic()
+        if stopped is None:
+            if timeout is not None and now - start >= timeout:
+                stopped = time_limit(timeout)
+            elif watch_limits:
+                stopped = limit_passed()
+            if stopped is not None:
+                signalled_at = now
+                _signal_group(proc, stop_signal)
+        elif signalled_at is not None and now - signalled_at >= grace and proc.poll() is None:
+            _signal_group(proc, signal.SIGKILL)
+            signalled_at = None
+        if proc.poll() is not None:
+            exited_at = exited_at or now
+            if output.open_streams > 0 and now - exited_at >= grace:
+                break               # a grandchild holds the pipes open: the group is killed by the caller
+    return stopped
