@@ -286,59 +286,12 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
                              f"{tool_version}", entry="line 1: gaitnet",
                              fix="replay with the gaitnet version named in the header, or re-record the trace")
     try:
-        network = network_from_document(head["network"]["document"])
-        if fingerprint(network) != head["network"]["sha256"]:
-            raise ReplayMismatch("the network in the header does not match its fingerprint",
-                                 entry="line 1: network", fix="the trace was edited; re-record it")
-        plant = make_plant(head["plant"]["name"], network, head["plant"]["config"])
-        options = CompileOptions.from_dict(head["options"])
-        policy_doc = head["policy"]
-        claim = head.get("claim")
-        if claim is not None and (not isinstance(claim, dict) or not isinstance(claim.get("violates"), str)):
-            raise SemanticsError("the claim is not a gaitnet claim", entry="line 1: claim",
-                                 fix="give a trace written by gaitnet, unedited")
+        network, plant, options, policy_doc, claim = _header_parts(head, make_plant)
         version = head.get("gaitnet", tool_version or "0")
         if policy_doc["name"] == "path":
-            system = compile_network(network, plant, options)
-            if system.fingerprint() != head["system_sha256"]:
-                raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",
-                                     entry="line 1", fix="replay with the gaitnet version named in the header")
-            states = replay_path(lines, network, system)
-            path = [(None, states[0])] + [(system.command_index[l["transition"]], st)
-                                          for l, st in zip(lines[1:-1], states[1:])]
-            run = path_trace(network, plant, system, options, path, version, claim=claim)
-            run.states = states
-            _compare(lines, run.lines, text)
-            return run
-        if policy_doc["name"] == "scripted":
-            from gaitnet.semantics.scripted import Scripted
-            system = compile_network(network, plant, options)
-            script = Scripted.from_lines(lines)
-            script.resolve(system.command_index)
-            policy = script
-            delays_given: DelaySource | None = script
-        elif policy_doc["name"] == "external":
-            policy: TieBreak = Recorded({l["n"]: l["pick"] for l in lines[1:] if "pick" in l})
-        else:
-            policy = make_policy(policy_doc["name"], policy_doc.get("seed"))
-        if policy_doc["name"] != "scripted":
-            delays_given = None
-        if not isinstance(head["faults"], list):
-            raise TypeError("faults")
-        schedule = [_fault(f, k) for k, f in enumerate(head["faults"])]
-        limits = head["limits"]
-        tps = options.ticks_per_second
-        until = _whole(limits["until"], "limits.until", MAX_UNTIL_SECONDS * tps)
-        events = _whole(limits["events"], "limits.events", MAX_EVENTS)
-        steps = _whole(limits["steps"], "limits.steps", MAX_EVENTS)
-        if until is None and events is None and steps is None and policy_doc["name"] != "scripted":
-            raise SemanticsError("the trace sets no limit (until, events or steps)", entry="line 1: limits",
-                                 fix="give a trace written by gaitnet simulate, unedited")
-        extra = head.get("extra_delays")
-        if extra is not None and (not isinstance(extra, dict) or not all(
-                isinstance(k, str) and _whole(v, f"extra_delays.{k}", MAX_UNTIL_SECONDS * tps) is not None
-                for k, v in extra.items())):
-            raise TypeError("extra_delays")
+            return _replay_path_trace(lines, network, plant, options, claim, version, text)
+        policy, delays_given = _policy(policy_doc, lines, network, plant, options)
+        schedule, until, events, steps, extra = _limits(head, options, policy_doc["name"])
         delays = delays_given or delays_from_header(head.get("timing"), lines)
     except (KeyError, TypeError, ValueError, AttributeError) as err:
         raise SemanticsError(f"the trace header is incomplete or malformed ({err})", entry="line 1",
@@ -351,6 +304,73 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
                              entry="line 1", fix="replay with the gaitnet version named in the header")
     _compare(lines, run.lines, text)
     return run
+
+
+def _header_parts(head: dict, make_plant: Callable[[str, Network, dict], PlantModel]):
+    """The network (checked against its fingerprint), plant, options, policy and claim a header names."""
+    network = network_from_document(head["network"]["document"])
+    if fingerprint(network) != head["network"]["sha256"]:
+        raise ReplayMismatch("the network in the header does not match its fingerprint",
+                             entry="line 1: network", fix="the trace was edited; re-record it")
+    plant = make_plant(head["plant"]["name"], network, head["plant"]["config"])
+    options = CompileOptions.from_dict(head["options"])
+    policy_doc = head["policy"]
+    claim = head.get("claim")
+    if claim is not None and (not isinstance(claim, dict) or not isinstance(claim.get("violates"), str)):
+        raise SemanticsError("the claim is not a gaitnet claim", entry="line 1: claim",
+                             fix="give a trace written by gaitnet, unedited")
+    return network, plant, options, policy_doc, claim
+
+
+def _replay_path_trace(lines: list[dict], network: Network, plant: PlantModel, options: CompileOptions,
+                       claim, version: str, text: str | None) -> Run:
+    """A checker's counterexample: its path re-executed through the compiled system."""
+    system = compile_network(network, plant, options)
+    if system.fingerprint() != lines[0]["system_sha256"]:
+        raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",
+                             entry="line 1", fix="replay with the gaitnet version named in the header")
+    states = replay_path(lines, network, system)
+    path = [(None, states[0])] + [(system.command_index[l["transition"]], st)
+                                  for l, st in zip(lines[1:-1], states[1:])]
+    run = path_trace(network, plant, system, options, path, version, claim=claim)
+    run.states = states
+    _compare(lines, run.lines, text)
+    return run
+
+
+def _policy(policy_doc: dict, lines: list[dict], network: Network, plant: PlantModel,
+            options: CompileOptions) -> tuple[TieBreak, DelaySource | None]:
+    """The tie-break policy the trace recorded, and the delays a scripted run gives."""
+    if policy_doc["name"] == "scripted":
+        from gaitnet.semantics.scripted import Scripted
+        system = compile_network(network, plant, options)
+        script = Scripted.from_lines(lines)
+        script.resolve(system.command_index)
+        return script, script
+    if policy_doc["name"] == "external":
+        return Recorded({l["n"]: l["pick"] for l in lines[1:] if "pick" in l}), None
+    return make_policy(policy_doc["name"], policy_doc.get("seed")), None
+
+
+def _limits(head: dict, options: CompileOptions, policy: str):
+    """The fault schedule, the run's limits and the fuzzer's extra delays, each bounded."""
+    if not isinstance(head["faults"], list):
+        raise TypeError("faults")
+    schedule = [_fault(f, k) for k, f in enumerate(head["faults"])]
+    limits = head["limits"]
+    tps = options.ticks_per_second
+    until = _whole(limits["until"], "limits.until", MAX_UNTIL_SECONDS * tps)
+    events = _whole(limits["events"], "limits.events", MAX_EVENTS)
+    steps = _whole(limits["steps"], "limits.steps", MAX_EVENTS)
+    if until is None and events is None and steps is None and policy != "scripted":
+        raise SemanticsError("the trace sets no limit (until, events or steps)", entry="line 1: limits",
+                             fix="give a trace written by gaitnet simulate, unedited")
+    extra = head.get("extra_delays")
+    if extra is not None and (not isinstance(extra, dict) or not all(
+            isinstance(k, str) and _whole(v, f"extra_delays.{k}", MAX_UNTIL_SECONDS * tps) is not None
+            for k, v in extra.items())):
+        raise TypeError("extra_delays")
+    return schedule, until, events, steps, extra
 
 
 def _fault(doc, k: int) -> ScheduledFault:
