@@ -87,20 +87,32 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
         edge_attr={"fontname": "Helvetica", "fontsize": "9", "arrowsize": "0.8", "penwidth": "1.1"},
     )
 
-    def node_attrs(name: str) -> dict[str, str]:
-        node = network.node(name)
-        attrs = {"label": text(name),
-                 "tooltip": text(f"{node.type}" + (f" (leg {node.leg})" if node.leg is not None else ""))}
-        if name == focus:
-            attrs.update(penwidth="2.5")
-        if node.kind == NodeKind.SENSOR:
-            attrs.update(shape="ellipse", style="filled", fillcolor="#fff8e1", fontsize="9")
-        elif node.kind == NodeKind.ACTUATOR:
-            attrs.update(shape="box3d", style="filled", fillcolor="#eceff1", fontsize="9")
-        elif node.kind == NodeKind.SUPERVISOR:
-            attrs.update(shape="doubleoctagon", style="filled", fillcolor="#fde0dc")
-        return attrs
+    _behavior_layers(dot, network, shown, ids, focus)
+    _links(dot, network, shown_set, ids, focus)
+    return dot
 
+
+def _node_attrs(network: Network, name: str, focus: str | None) -> dict[str, str]:
+    """How a node is drawn: its kind's shape and colour, its type and leg as the tooltip."""
+    text = graphviz.escape
+    node = network.node(name)
+    attrs = {"label": text(name),
+             "tooltip": text(f"{node.type}" + (f" (leg {node.leg})" if node.leg is not None else ""))}
+    if name == focus:
+        attrs.update(penwidth="2.5")
+    if node.kind == NodeKind.SENSOR:
+        attrs.update(shape="ellipse", style="filled", fillcolor="#fff8e1", fontsize="9")
+    elif node.kind == NodeKind.ACTUATOR:
+        attrs.update(shape="box3d", style="filled", fillcolor="#eceff1", fontsize="9")
+    elif node.kind == NodeKind.SUPERVISOR:
+        attrs.update(shape="doubleoctagon", style="filled", fillcolor="#fde0dc")
+    return attrs
+
+
+def _behavior_layers(dot: graphviz.Digraph, network: Network, shown: list[str], ids: dict[str, str],
+                     focus: str | None) -> None:
+    """Behaviors in one cluster per layer (and per frame inside it); the other nodes outside."""
+    text = graphviz.escape
     layers = _layers(network, shown)
     for index, layer in enumerate(layers):
         members = [n for n in shown if network.node(n).kind == NodeKind.BEHAVIOR
@@ -114,17 +126,22 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
             for f, (frame, names) in enumerate(by_frame.items()):
                 if frame is None:
                     for name in names:
-                        cluster.node(ids[name], **node_attrs(name))
+                        cluster.node(ids[name], **_node_attrs(network, name, focus))
                     continue
                 with cluster.subgraph(name=f"cluster_{index}_{f}") as sub:
                     sub.attr(label=text(f"{frame} frame"), style="rounded,dashed", color="#757575",
                              fontsize="10")
                     for name in names:
-                        sub.node(ids[name], **node_attrs(name))
+                        sub.node(ids[name], **_node_attrs(network, name, focus))
     for name in shown:
         if network.node(name).kind != NodeKind.BEHAVIOR:
-            dot.node(ids[name], **node_attrs(name))
+            dot.node(ids[name], **_node_attrs(network, name, focus))
 
+
+def _links(dot: graphviz.Digraph, network: Network, shown_set: frozenset[str], ids: dict[str, str],
+           focus: str | None) -> None:
+    """Every link between shown nodes, in the paper's notation (open circle exhibit, filled inhibit)."""
+    text = graphviz.escape
     for link in network.links():
         if link.source not in shown_set or link.target not in shown_set:
             continue
@@ -139,7 +156,6 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
         if focus is not None and link.port:
             attrs["label"] = text(link.port)
         dot.edge(ids[link.source], ids[link.target], **attrs)
-    return dot
 
 
 def dot_text(network: Network, focus: str | None = None, io: bool = False) -> str:
