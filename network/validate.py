@@ -80,65 +80,77 @@ def _link_problems(network: Network, link: Link) -> tuple[list[ValidationError],
     if stype is None or ttype is None:
         return found, link  # the node itself is already reported
     if link.kind.is_signal:
-        if link.source == link.target:
-            found.append(ValidationError("a behavior cannot signal itself", entry=entry,
-                                         fix="remove the link; a machine keeps its own state"))
-        if source.kind not in SIGNAL_SOURCES:
-            found.append(ValidationError(
-                f"{link.kind.value} links start at a behavior or supervisor, not a {source.kind.value}",
-                entry=entry, fix="use a 'senses' link from a sensor, or start at a behavior"))
-        if target.kind != NodeKind.BEHAVIOR:
-            found.append(ValidationError(
-                f"{link.kind.value} links end at a behavior, not a {target.kind.value}", entry=entry,
-                fix="use a 'commands' link to drive an actuator"))
-        if found:
-            return found, link
-        if link.kind not in ttype.accepts:
-            found.append(ValidationError(f"type '{ttype.name}' does not accept {link.kind.value} signals",
-                                         entry=entry, fix="remove the link or change its kind"))
-        ports = stype.ports_for(link.kind)
-        if link.port is None:
-            if len(ports) == 1:
-                link = Link(link.source, link.target, link.kind, ports[0].name)
-            elif not ports:
-                found.append(ValidationError(
-                    f"type '{stype.name}' gives no {link.kind.value} signal", entry=entry,
-                    fix=f"its signals are: {', '.join(p.name for p in stype.outputs) or 'none'}"))
-            else:
-                found.append(ValidationError(
-                    f"type '{stype.name}' gives several {link.kind.value} signals", entry=entry,
-                    fix=f"add 'signal:' with one of {', '.join(p.name for p in ports)}"))
-        else:
-            port = stype.output(link.port)
-            if port is None:
-                found.append(ValidationError(
-                    f"type '{stype.name}' has no signal '{link.port}'", entry=entry,
-                    fix=f"its signals are: {', '.join(p.name for p in stype.outputs) or 'none'}"))
-            elif link.kind not in port.kinds:
-                found.append(ValidationError(
-                    f"signal '{link.port}' is carried by {', '.join(k.value for k in port.kinds)} links only",
-                    entry=entry, fix="change the link's kind or its signal"))
+        link = _signal_problems(link, source, target, stype, ttype, entry, found)
     else:
-        if link.port is not None:
-            found.append(ValidationError(f"{link.kind.value} links carry no signal name", entry=entry,
-                                         fix="remove the 'signal' field"))
-        if link.kind == LinkKind.SENSES:
-            if source.kind != NodeKind.SENSOR or target.kind != NodeKind.BEHAVIOR:
-                found.append(ValidationError("senses links run from a sensor to a behavior",
-                                             entry=entry, fix="swap or correct the ends"))
-            elif source.type not in ttype.senses:
-                found.append(ValidationError(
-                    f"type '{ttype.name}' does not read {source.type} sensors", entry=entry,
-                    fix=f"it reads: {', '.join(ttype.senses) or 'nothing'}"))
-        else:
-            if source.kind != NodeKind.BEHAVIOR or target.kind != NodeKind.ACTUATOR:
-                found.append(ValidationError("commands links run from a behavior to an actuator",
-                                             entry=entry, fix="swap or correct the ends"))
-            elif target.type not in stype.commands:
-                found.append(ValidationError(
-                    f"type '{stype.name}' does not drive {target.type} actuators", entry=entry,
-                    fix=f"it drives: {', '.join(stype.commands) or 'nothing'}"))
+        _wiring_problems(link, source, target, stype, ttype, entry, found)
     return found, link
+
+
+def _signal_problems(link: Link, source, target, stype, ttype, entry: str, found: list[ValidationError]) -> Link:
+    """An exhibit or inhibit link: between behaviors (or from a supervisor), of a signal the sender
+    gives and the receiver accepts; a link that names no signal gets the sender's only one."""
+    if link.source == link.target:
+        found.append(ValidationError("a behavior cannot signal itself", entry=entry,
+                                     fix="remove the link; a machine keeps its own state"))
+    if source.kind not in SIGNAL_SOURCES:
+        found.append(ValidationError(
+            f"{link.kind.value} links start at a behavior or supervisor, not a {source.kind.value}",
+            entry=entry, fix="use a 'senses' link from a sensor, or start at a behavior"))
+    if target.kind != NodeKind.BEHAVIOR:
+        found.append(ValidationError(
+            f"{link.kind.value} links end at a behavior, not a {target.kind.value}", entry=entry,
+            fix="use a 'commands' link to drive an actuator"))
+    if found:
+        return link
+    if link.kind not in ttype.accepts:
+        found.append(ValidationError(f"type '{ttype.name}' does not accept {link.kind.value} signals",
+                                     entry=entry, fix="remove the link or change its kind"))
+    ports = stype.ports_for(link.kind)
+    if link.port is None:
+        if len(ports) == 1:
+            link = Link(link.source, link.target, link.kind, ports[0].name)
+        elif not ports:
+            found.append(ValidationError(
+                f"type '{stype.name}' gives no {link.kind.value} signal", entry=entry,
+                fix=f"its signals are: {', '.join(p.name for p in stype.outputs) or 'none'}"))
+        else:
+            found.append(ValidationError(
+                f"type '{stype.name}' gives several {link.kind.value} signals", entry=entry,
+                fix=f"add 'signal:' with one of {', '.join(p.name for p in ports)}"))
+    else:
+        port = stype.output(link.port)
+        if port is None:
+            found.append(ValidationError(
+                f"type '{stype.name}' has no signal '{link.port}'", entry=entry,
+                fix=f"its signals are: {', '.join(p.name for p in stype.outputs) or 'none'}"))
+        elif link.kind not in port.kinds:
+            found.append(ValidationError(
+                f"signal '{link.port}' is carried by {', '.join(k.value for k in port.kinds)} links only",
+                entry=entry, fix="change the link's kind or its signal"))
+    return link
+
+
+def _wiring_problems(link: Link, source, target, stype, ttype, entry: str, found: list[ValidationError]) -> None:
+    """A senses or commands link: a sensor the behavior reads, an actuator the behavior drives."""
+    if link.port is not None:
+        found.append(ValidationError(f"{link.kind.value} links carry no signal name", entry=entry,
+                                     fix="remove the 'signal' field"))
+    if link.kind == LinkKind.SENSES:
+        if source.kind != NodeKind.SENSOR or target.kind != NodeKind.BEHAVIOR:
+            found.append(ValidationError("senses links run from a sensor to a behavior",
+                                         entry=entry, fix="swap or correct the ends"))
+        elif source.type not in ttype.senses:
+            found.append(ValidationError(
+                f"type '{ttype.name}' does not read {source.type} sensors", entry=entry,
+                fix=f"it reads: {', '.join(ttype.senses) or 'nothing'}"))
+    else:
+        if source.kind != NodeKind.BEHAVIOR or target.kind != NodeKind.ACTUATOR:
+            found.append(ValidationError("commands links run from a behavior to an actuator",
+                                         entry=entry, fix="swap or correct the ends"))
+        elif target.type not in stype.commands:
+            found.append(ValidationError(
+                f"type '{stype.name}' does not drive {target.type} actuators", entry=entry,
+                fix=f"it drives: {', '.join(stype.commands) or 'nothing'}"))
 
 
 def _resolve(network: Network) -> tuple[list[ValidationError], list[Link]]:
