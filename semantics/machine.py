@@ -153,44 +153,68 @@ def parse_machine(raw: Any, entry: str = "machine") -> Machine:
                            fix="add locations: [idle]")
     if len(set(locations)) != len(locations):
         raise MachineError("a location is listed twice", entry=f"{entry}.locations", fix="list each once")
+    table = _Table(raw, entry, locations)
+    outputs = table.outputs()
+    actions = table.actions()
+    transitions = [table.transition(i, item) for i, item in enumerate(table.items("transitions"))]
+    engaged = raw.get("initially_engaged", False)
+    if not isinstance(engaged, bool):
+        raise MachineError("'initially_engaged' must be true or false", entry=entry,
+                           fix="write initially_engaged: true")
+    return Machine(locations, tuple(outputs), tuple(actions), tuple(transitions), engaged)
 
-    def check_locations(names: tuple[str, ...], where: str) -> None:
+
+class _Table:
+    """A machine table being read: its raw entries, its name for errors, its locations."""
+
+    def __init__(self, raw: Any, entry: str, locations: tuple[str, ...]) -> None:
+        self.raw, self.entry, self.locations = raw, entry, locations
+
+    def check_locations(self, names: tuple[str, ...], where: str) -> None:
         for name in names:
-            if name not in locations:
+            if name not in self.locations:
                 raise MachineError(f"unknown location '{name}'", entry=where,
-                                   fix=f"the locations are: {', '.join(locations)}")
+                                   fix=f"the locations are: {', '.join(self.locations)}")
 
-    def items(key: str) -> list:
-        value = raw.get(key, []) or []
+    def items(self, key: str) -> list:
+        value = self.raw.get(key, []) or []
         if not isinstance(value, list):
-            raise MachineError("expected a list", entry=f"{entry}.{key}", fix=f"write {key} as '- ...' items")
+            raise MachineError("expected a list", entry=f"{self.entry}.{key}", fix=f"write {key} as '- ...' items")
         return value
 
-    outputs = []
-    for i, item in enumerate(items("outputs")):
-        where = f"{entry}.outputs[{i}]"
-        item = _table(item, where, OUTPUT_KEYS)
-        signal = item.get("signal")
-        if not isinstance(signal, str) or not signal:
-            raise MachineError("missing 'signal'", entry=where, fix="name one of the type's output signals")
-        _identifier(signal, where, "signal")
-        locs = _names(item.get("in"), where)
-        check_locations(locs, where)
-        outputs.append(Output(signal, locs, _when(item.get("when"), where)))
-    actions = []
-    for i, item in enumerate(items("actions")):
-        where = f"{entry}.actions[{i}]"
-        item = _table(item, where, ACTION_KEYS)
-        for key in ("actuator", "command"):
-            if not isinstance(item.get(key), str) or not item.get(key):
-                raise MachineError(f"missing '{key}'", entry=where,
-                                   fix="write e.g. {actuator: leg_servo, command: up}")
-            _identifier(item[key], where, key)
-        locs = _names(item.get("in"), where)
-        check_locations(locs, where)
-        actions.append(Action(item["actuator"], item["command"], locs, _when(item.get("when"), where)))
-    transitions = []
-    for i, item in enumerate(items("transitions")):
+    def outputs(self) -> list[Output]:
+        entry, items, check_locations = self.entry, self.items, self.check_locations
+        outputs = []
+        for i, item in enumerate(items("outputs")):
+            where = f"{entry}.outputs[{i}]"
+            item = _table(item, where, OUTPUT_KEYS)
+            signal = item.get("signal")
+            if not isinstance(signal, str) or not signal:
+                raise MachineError("missing 'signal'", entry=where, fix="name one of the type's output signals")
+            _identifier(signal, where, "signal")
+            locs = _names(item.get("in"), where)
+            check_locations(locs, where)
+            outputs.append(Output(signal, locs, _when(item.get("when"), where)))
+        return outputs
+
+    def actions(self) -> list[Action]:
+        entry, items, check_locations = self.entry, self.items, self.check_locations
+        actions = []
+        for i, item in enumerate(items("actions")):
+            where = f"{entry}.actions[{i}]"
+            item = _table(item, where, ACTION_KEYS)
+            for key in ("actuator", "command"):
+                if not isinstance(item.get(key), str) or not item.get(key):
+                    raise MachineError(f"missing '{key}'", entry=where,
+                                       fix="write e.g. {actuator: leg_servo, command: up}")
+                _identifier(item[key], where, key)
+            locs = _names(item.get("in"), where)
+            check_locations(locs, where)
+            actions.append(Action(item["actuator"], item["command"], locs, _when(item.get("when"), where)))
+        return actions
+
+    def transition(self, i: int, item: Any) -> Transition:
+        entry, check_locations = self.entry, self.check_locations
         where = f"{entry}.transitions[{i}]"
         item = _table(item, where, TRANSITION_KEYS)
         source, target = item.get("from"), item.get("to")
@@ -221,11 +245,6 @@ def parse_machine(raw: Any, entry: str = "machine") -> Machine:
             raise MachineError(f"the label {printable(str(label))[:40]!r} is not words of identifier characters",
                                entry=where, fix=f"write words of ASCII letters, digits and '_' separated by "
                                                 f"single spaces, at most {IDENT_MAX} characters")
-        transitions.append(Transition(source, target, _when(item.get("when"), where), tuple(emits),
-                                      consume, float(delay) if not isinstance(delay, str) else delay,
-                                      str(item.get("label", ""))))
-    engaged = raw.get("initially_engaged", False)
-    if not isinstance(engaged, bool):
-        raise MachineError("'initially_engaged' must be true or false", entry=entry,
-                           fix="write initially_engaged: true")
-    return Machine(locations, tuple(outputs), tuple(actions), tuple(transitions), engaged)
+        return Transition(source, target, _when(item.get("when"), where), tuple(emits),
+                          consume, float(delay) if not isinstance(delay, str) else delay,
+                          str(item.get("label", "")))
