@@ -116,8 +116,15 @@ class Engine:
                 raise ScheduleError(f"fault {fault.describe()} cannot strike this system",
                                     entry="fault schedule",
                                     fix="compile with a fault budget covering the schedule and its kinds")
-        # per command: its delay and priority, and every non-fault command whose guard reads a
-        # variable it may write (a static superset of what one firing can change), in index order
+        self._tables(system, delays, controller_only)
+        for ci in range(n):
+            if not self._passive[ci] and system.guards[ci](self.state):
+                self._push(ci)
+
+    def _tables(self, system: TransitionSystem, delays: DelaySource | None, controller_only: bool) -> None:
+        """Per command: its delay and priority, and every non-fault command whose guard reads a
+        variable it may write (a static superset of what one firing can change), in index order."""
+        n = len(system.commands)
         self.delays = delays if delays is not None else Drawn(0)
         self.delays.bind([c.window for c in system.commands])
         self.delays.fault = [c.klass == "fault" for c in system.commands]
@@ -140,9 +147,6 @@ class Engine:
         self._future.reverse()
         self._passive = [(system.spontaneous[ci] and not scripted)
                          or (controller_only and system.commands[ci].klass == "plant") for ci in range(n)]
-        for ci in range(n):
-            if not self._passive[ci] and system.guards[ci](self.state):
-                self._push(ci)
 
     def write(self, values: dict[int, int]) -> None:
         """Set plant variables from outside (sensed values) at the current time, and re-examine
