@@ -252,21 +252,29 @@ def _safety_compiled(run: _Runner, ts: TransitionSystem, properties: Sequence[Pr
             else:
                 undecided.append(-1)
     if undecided:
-        exact = run.core(Mode.EXACT_INCLUSION, [p.expr for p in invariants], None, start, stop=True, fallback=True)
-        for k in undecided:
-            p = invariants[k] if k >= 0 else [q for q in properties if q.kind == "deadlock"][0]
-            path = exact.found.get(k) if k >= 0 else exact.deadlock
-            if path is not None:
-                timed = concretize(ts, _real_path(ts, run.zsym, path))
-                results[p.name] = _result(p.name, p.doc, False, "exhaustive: exact zone graph", timed)
-            elif exact.complete:
-                results[p.name] = _result(p.name, p.doc, True, "exhaustive (exact zone graph: the hull's "
-                                          "violation is ruled out by the timing)")
-            else:
-                results[p.name] = _result(p.name, p.doc, None, f"undecided: the hull finds a violation "
-                                          f"the exact timing rules out, and the exact search was cut "
-                                          f"short ({exact.reason})")
-                found.cut(exact.reason)
+        _refine_exactly(run, ts, properties, invariants, undecided, found, start)
+
+
+def _refine_exactly(run: _Runner, ts: TransitionSystem, properties: Sequence[Property], invariants: list[Property],
+                    undecided: list[int], found: _Found, start: float) -> None:
+    """The properties whose hull violation is no real timed run, decided on the exact zone graph
+    (``-1`` stands for no-deadlock)."""
+    results = found.results
+    exact = run.core(Mode.EXACT_INCLUSION, [p.expr for p in invariants], None, start, stop=True, fallback=True)
+    for k in undecided:
+        p = invariants[k] if k >= 0 else [q for q in properties if q.kind == "deadlock"][0]
+        path = exact.found.get(k) if k >= 0 else exact.deadlock
+        if path is not None:
+            timed = concretize(ts, _real_path(ts, run.zsym, path))
+            results[p.name] = _result(p.name, p.doc, False, "exhaustive: exact zone graph", timed)
+        elif exact.complete:
+            results[p.name] = _result(p.name, p.doc, True, "exhaustive (exact zone graph: the hull's "
+                                      "violation is ruled out by the timing)")
+        else:
+            results[p.name] = _result(p.name, p.doc, None, f"undecided: the hull finds a violation "
+                                      f"the exact timing rules out, and the exact search was cut "
+                                      f"short ({exact.reason})")
+            found.cut(exact.reason)
 
 
 def _safety_python(run: _Runner, ts: TransitionSystem, properties: Sequence[Property], limits, progress,
@@ -432,20 +440,7 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     tps = ts.ticks_per_second
     cap = 3_600 * tps
     if run.backend != "compiled":
-        view = TimedView(ts, episode.observer(ts, cap))
-        res = search(view, (), symmetry=run.zsym, max_states=run.limits.max_states, timeout=run.limits.timeout)
-        run.searches.append({"search": "exact zone graph (inclusion), Python", "for": episode.name,
-                             "zones": len(res.nodes), "discrete_states": res.discrete, "seconds": res.seconds,
-                             "complete": res.complete, "stopped": res.reason})
-        if res.sup is None:
-            return _result(episode.name, episode.doc, None, "exhaustive: the episode never happens"
-                           if res.complete else f"cut short: {res.reason}", kind="bound", speed=episode.speed,
-                           note="never happens" if res.complete else res.reason, never_happens=res.complete)
-        commands = _python_real_path(ts, run.zsym, res, res.sup_node)
-        timed = _witness(ts, episode, commands, res.nodes[res.sup_node].tag, res.sup)
-        return _result(episode.name, episode.doc, None, "exact zone graph" if res.complete else
-                       f"at least, search cut short ({res.reason})", timed, value_ticks=res.sup,
-                       kind="bound", speed=episode.speed)
+        return _bound_python(run, ts, episode, cap)
     hull = run.core(Mode.HULL, [], episode, start)
     if hull.sup is None:
         return _result(episode.name, episode.doc, None, "exhaustive: the episode never happens in any timed "
@@ -503,6 +498,24 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
                        value_ticks=upper, lower_ticks=0, kind="bound", speed=episode.speed)
     return _result(episode.name, episode.doc, None, f"between {lower} and {upper} ticks: the exact search "
                    f"was cut short ({exact.reason})", timed, value_ticks=upper, lower_ticks=lower,
+                   kind="bound", speed=episode.speed)
+
+
+def _bound_python(run: _Runner, ts: TransitionSystem, episode: Episode, cap: int) -> PropertyResult:
+    """A bound by the Python search of the exact zone graph (no compiled core)."""
+    view = TimedView(ts, episode.observer(ts, cap))
+    res = search(view, (), symmetry=run.zsym, max_states=run.limits.max_states, timeout=run.limits.timeout)
+    run.searches.append({"search": "exact zone graph (inclusion), Python", "for": episode.name,
+                         "zones": len(res.nodes), "discrete_states": res.discrete, "seconds": res.seconds,
+                         "complete": res.complete, "stopped": res.reason})
+    if res.sup is None:
+        return _result(episode.name, episode.doc, None, "exhaustive: the episode never happens"
+                       if res.complete else f"cut short: {res.reason}", kind="bound", speed=episode.speed,
+                       note="never happens" if res.complete else res.reason, never_happens=res.complete)
+    commands = _python_real_path(ts, run.zsym, res, res.sup_node)
+    timed = _witness(ts, episode, commands, res.nodes[res.sup_node].tag, res.sup)
+    return _result(episode.name, episode.doc, None, "exact zone graph" if res.complete else
+                   f"at least, search cut short ({res.reason})", timed, value_ticks=res.sup,
                    kind="bound", speed=episode.speed)
 
 
