@@ -108,6 +108,23 @@ class PhysicalFramewalker:
         self.loose: list[int] = []
         for rock in terrain.all_rocks():
             self._place(rock)
+        self._load_robot(robot, start_roll_deg)
+        self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
+        self.holds: dict[str, float | None] = {}   # per drive joint: where it was stopped and is held
+        # the base's and every link's mass, in the order of ``[-1] + joints`` (the centre of mass needs them)
+        self.masses = [pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0] for i in [-1] + list(self.joints.values())]
+        self.mass = sum(self.masses)
+        self.steps = 0
+        self._pull = (0.0, 0.0, 0.0)
+        self.tether_line = self._tether(TetherParameters()) if tether else None
+        # with a list here, everything sent to the world is kept per step (``replay_open_loop``)
+        self.tape: list[list[tuple]] | None = None
+        self._pending: list[tuple] = []
+
+    def _load_robot(self, robot: RobotParameters, start_roll_deg: float | None) -> None:
+        """The robot from its URDF, set down on the terrain with its legs at their start positions
+        and every joint's motor released (the servos drive them from here)."""
+        pb, c, terrain = self.pb, self.client, self.terrain
         with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
             handle.write(urdf(robot))
             path = handle.name
@@ -143,17 +160,6 @@ class PhysicalFramewalker:
         pb.resetJointState(self.body, self.joints["stroke"], -robot.stroke_limit + 0.09, physicsClientId=c)
         if start_roll_deg is not None:
             self._reach_ground()
-        self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
-        self.holds: dict[str, float | None] = {}   # per drive joint: where it was stopped and is held
-        # the base's and every link's mass, in the order of ``[-1] + joints`` (the centre of mass needs them)
-        self.masses = [pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0] for i in [-1] + list(self.joints.values())]
-        self.mass = sum(self.masses)
-        self.steps = 0
-        self._pull = (0.0, 0.0, 0.0)
-        self.tether_line = self._tether(TetherParameters()) if tether else None
-        # with a list here, everything sent to the world is kept per step (``replay_open_loop``)
-        self.tape: list[list[tuple]] | None = None
-        self._pending: list[tuple] = []
 
     # --- building the world ----------------------------------------------------------
     def _tilt(self, x: float, y: float):

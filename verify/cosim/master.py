@@ -182,6 +182,13 @@ class CoSimulation:
         # seeded standard normals drawn a second's worth at a time (one numpy call, not 18 a tick)
         self.noise = np.random.default_rng(seed) if self.noise_model else None
         self._normals: list[float] = []
+        self._read_parameters()
+        self._index_the_system(network)
+        self.pitch_at_step_start = 0.0
+        self.pitch_capped = False
+
+    def _read_parameters(self) -> None:
+        """The behaviors' parameters the sensing map and the servos need (the network's own values)."""
         timings = self.model.timings()
         self.lift = timings["lift_height"]
         params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
@@ -195,6 +202,11 @@ class CoSimulation:
             params("roll", "target", 0.0), params("roll", "tolerance", 2.0), params("pitch", "tolerance", 2.0),
             params("pitch", "max_correction", 20.0), params("clearance", "minimum", 0.5),
             params("clearance", "maximum", 1.2)))
+
+    def _index_the_system(self, network: Network) -> None:
+        """The compiled system's variables and command bits the master reads and writes each tick,
+        looked up once, and the property monitors."""
+        params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
         self.legs = list(network.robot.legs)
         self.frames = list(network.robot.frames)
         ix = self.ts.index
@@ -226,8 +238,6 @@ class CoSimulation:
         self.q = 0
         self.monitors = [(n, guard_function(library_property(n, network, self.ts).expr, n)) for n in MONITORED]
         self.posture_vars = {bit: ix.get(f"posture.{bit}") for bit in ("roll_error", "pitch_error", "clearance_error")}
-        self.pitch_at_step_start = 0.0
-        self.pitch_capped = False
 
     # sensed readings -> the abstract plant's variables (plant.sensing)
     def quantize(self, r) -> dict[int, int]:
