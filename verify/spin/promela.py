@@ -123,23 +123,27 @@ def to_promela(ts: TransitionSystem, properties: Sequence[Property] = (), switch
     # assert before the loop would be a step of its own and add one state to SPIN's count;
     # gaitnet's checker evaluates the initial state itself.
     lines += ["", "active proctype system() {", "  do"]
-    for c in ts.commands:
-        guard = expression(c.guard, names)
-        if not (c.urgent and c.klass != "fault"):
-            guard = f"!URGENT && {guard}"
-        body = []
-        for k, (index, value) in enumerate(c.assign):
-            body.append(f"scratch[{k}] = {expression(value, names)}")
-        for k, (index, _) in enumerate(c.assign):
-            body.append(f"{names[index]} = scratch[{k}]")
-        for k in range(len(c.assign)):
-            body.append(f"scratch[{k}] = 0")
-        if invariants and switchable:
-            body += [f"if :: c_expr {{ !GNOFF[{i}] }} -> assert(INV{i}) :: else -> skip fi"
-                     for i in range(len(invariants))]
-        elif invariants:
-            body.append("assert(INVARIANTS)")
-        statements = "; ".join(body) if body else "skip"
-        lines.append(f"  :: atomic {{ {guard} -> {statements} }}  /* {comment_text(c.name)} */")
+    lines += [_command(c, names, len(invariants), switchable) for c in ts.commands]
     lines += ["  od", "}", ""]
     return "\n".join(lines)
+
+
+def _command(c, names: Sequence[str], invariants: int, switchable: bool) -> str:
+    """One command as an atomic guarded statement: its assignments through ``scratch`` (so every
+    right-hand side reads the old state), then the invariants asserted."""
+    guard = expression(c.guard, names)
+    if not (c.urgent and c.klass != "fault"):
+        guard = f"!URGENT && {guard}"
+    body = []
+    for k, (index, value) in enumerate(c.assign):
+        body.append(f"scratch[{k}] = {expression(value, names)}")
+    for k, (index, _) in enumerate(c.assign):
+        body.append(f"{names[index]} = scratch[{k}]")
+    for k in range(len(c.assign)):
+        body.append(f"scratch[{k}] = 0")
+    if invariants and switchable:
+        body += [f"if :: c_expr {{ !GNOFF[{i}] }} -> assert(INV{i}) :: else -> skip fi" for i in range(invariants)]
+    elif invariants:
+        body.append("assert(INVARIANTS)")
+    statements = "; ".join(body) if body else "skip"
+    return f"  :: atomic {{ {guard} -> {statements} }}  /* {comment_text(c.name)} */"
