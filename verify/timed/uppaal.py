@@ -51,6 +51,34 @@ class _C:
         return self(e)
 
 
+def _edge(c, e, fn: str, ids: dict[str, str], functions: list[str]) -> str:
+    """One edge as a UPPAAL transition; its updates become a function ``fn`` (appended to
+    ``functions``) so that simultaneous assignments read the old values."""
+    guard = [c.truth(g) for g in e.guard]
+    if e.clock_guard is not None:
+        guard.append(f"{e.clock_guard[0]} >= {e.clock_guard[1]}")
+    assign = [f"{x} = 0" for x in e.resets]
+    if e.updates:
+        body = []
+        for group in e.updates:
+            if len(group) == 1:
+                body.append(f"{c.names[group[0][0]]} = {c(group[0][1])};")
+            else:
+                body.append("{ " + " ".join(f"int t{j} = {c(v)};" for j, (_, v) in enumerate(group))
+                            + " " + " ".join(f"{c.names[var]} = t{j};" for j, (var, _) in enumerate(group))
+                            + " }")
+        functions.append(f"void {fn}() {{ {' '.join(body)} }}")
+        assign.append(f"{fn}()")
+    labels = ""
+    if guard:
+        labels += f'<label kind="guard">{escape(" && ".join(guard))}</label>'
+    if assign:
+        labels += f'<label kind="assignment">{escape(", ".join(assign))}</label>'
+    labels += f'<label kind="comments">{escape(e.event)}</label>'
+    return (f'<transition><source ref="{ids[e.source]}"/><target ref="{ids[e.target]}"/>'
+            f"{labels}</transition>")
+
+
 def print_uppaal(net: Automata) -> tuple[str, str]:
     """(model XML, queries text) for ``net``."""
     c = _C([v.name for v in net.ints])
@@ -75,31 +103,7 @@ def print_uppaal(net: Automata) -> tuple[str, str]:
                 body.append("<urgent/>")
             out.append(f'<location id="{ids[loc.name]}">{"".join(body)}</location>')
         out.append(f'<init ref="{ids[proc.initial().name]}"/>')
-        for k, e in enumerate(proc.edges):
-            guard = [c.truth(g) for g in e.guard]
-            if e.clock_guard is not None:
-                guard.append(f"{e.clock_guard[0]} >= {e.clock_guard[1]}")
-            assign = [f"{x} = 0" for x in e.resets]
-            if e.updates:
-                fn = f"{template}_do{k}"
-                body = []
-                for group in e.updates:
-                    if len(group) == 1:
-                        body.append(f"{c.names[group[0][0]]} = {c(group[0][1])};")
-                    else:
-                        body.append("{ " + " ".join(f"int t{j} = {c(v)};" for j, (_, v) in enumerate(group))
-                                    + " " + " ".join(f"{c.names[var]} = t{j};" for j, (var, _) in enumerate(group))
-                                    + " }")
-                functions.append(f"void {fn}() {{ {' '.join(body)} }}")
-                assign.append(f"{fn}()")
-            labels = ""
-            if guard:
-                labels += f'<label kind="guard">{escape(" && ".join(guard))}</label>'
-            if assign:
-                labels += f'<label kind="assignment">{escape(", ".join(assign))}</label>'
-            labels += f'<label kind="comments">{escape(e.event)}</label>'
-            out.append(f'<transition><source ref="{ids[e.source]}"/><target ref="{ids[e.target]}"/>'
-                       f"{labels}</transition>")
+        out += [_edge(c, e, f"{template}_do{k}", ids, functions) for k, e in enumerate(proc.edges)]
         out.append("</template>")
         templates.append("\n".join(out))
     xml.append(f"<declaration>{escape(chr(10).join(decl + functions))}</declaration>")
