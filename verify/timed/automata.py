@@ -193,6 +193,25 @@ def _clock(ts: TransitionSystem, c: int) -> str | None:
     return f"x{c}" if ts.commands[c].window[1] > 0 else None
 
 
+def _successor(member: int, chains: dict[int, list[int]], pos: dict[int, int], idle: int, fired: Var) -> Expr:
+    """``turn``'s next value after ``member`` updates, by the command that fired."""
+    nexts: dict[int, list[int]] = {}
+    for i, chain in chains.items():
+        if member in chain:
+            k = chain.index(member)
+            nexts.setdefault(idle if k + 1 == len(chain) else pos[chain[k + 1]], []).append(i)
+    if not nexts:
+        return Const(idle)
+    common = max(sorted(nexts), key=lambda v: len(nexts[v]))
+    out: Expr = Const(common)
+    for value in sorted(nexts, reverse=True):
+        if value == common:
+            continue
+        for i in nexts[value]:
+            out = Ite(_is(fired, i), Const(value), out)
+    return out
+
+
 def _chain(net: Automata, ts: TransitionSystem, clocked: list[int], chains: dict[int, list[int]],
            urgent: Expr, hurry0: bool, step_guard: dict[int, list[Expr]]) -> None:
     """Every firing is followed by an update chain: ``turn`` names each process whose guard
@@ -202,24 +221,6 @@ def _chain(net: Automata, ts: TransitionSystem, clocked: list[int], chains: dict
     pos[-1] = len(clocked)
     idle = len(clocked) + 1
     urg, turn, fired = net.var("urg"), net.var("turn"), net.var("fired")
-
-    def successor(member: int) -> Expr:
-        """``turn``'s next value after ``member`` updates, by the command that fired."""
-        nexts: dict[int, list[int]] = {}
-        for i, chain in chains.items():
-            if member in chain:
-                k = chain.index(member)
-                nexts.setdefault(idle if k + 1 == len(chain) else pos[chain[k + 1]], []).append(i)
-        if not nexts:
-            return Const(idle)
-        common = max(sorted(nexts), key=lambda v: len(nexts[v]))
-        out: Expr = Const(common)
-        for value in sorted(nexts, reverse=True):
-            if value == common:
-                continue
-            for i in nexts[value]:
-                out = Ite(_is(fired, i), Const(value), out)
-        return out
 
     def fire(i: int, source: str) -> Edge:
         c = ts.commands[i]
@@ -239,7 +240,7 @@ def _chain(net: Automata, ts: TransitionSystem, clocked: list[int], chains: dict
     for i in range(n):
         if i not in pos:
             system.edges.append(fire(i, "hurry" if ts.urgent[i] else "calm"))
-    after = successor(-1)
+    after = _successor(-1, chains, pos, idle, fired)
     for source in ("calm", "hurry", "u"):
         for target, value in (("hurry", 1), ("calm", 0)):
             system.edges.append(Edge(source, target, "update", [_is(turn, pos[-1]), _is(urg, value)], None, [],
@@ -254,7 +255,7 @@ def _chain(net: Automata, ts: TransitionSystem, clocked: list[int], chains: dict
             Location("on", initial=on0, urgent=True)
         proc = Process(f"p{c}", [Location("off", initial=not on0), on, Location("u", urgent=True)])
         proc.edges.append(fire(c, "on"))
-        after = successor(c)
+        after = _successor(c, chains, pos, idle, fired)
         for source in ("off", "on", "u"):
             resets = [clock] if clock and source != "on" else []
             proc.edges.append(Edge(source, "on", "update", [_is(turn, pos[c]), cmd.guard], None, resets,
