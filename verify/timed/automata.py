@@ -163,16 +163,28 @@ def automata(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bo
     _chain(net, ts, clocked, chains, urgent, hurry0, step_guard)
     between = [_is(net.var("turn"), idle)]      # the monitor and the liveness gadget act only between chains
     if steps is not None:
-        acting = any_of(c.guard for c in ts.commands if c.klass != FAULT)
-        net.processes.append(Process("live", [Location("free", initial=True), Location("quiet", labels=("nostep",))],
-                                     [Edge("free", "quiet", "tau", list(between), None, [],
-                                           [[(quiet.index, Const(1))]])]))
-        net.processes.append(Process("clockwork", [Location("wait", initial=True), Location("tick", labels=("tick",))],
-                                     [Edge("wait", "tick", "tau", [_is(quiet, 1)] + between + [acting],
-                                           ("y", 1), ["y"], []),
-                                      Edge("tick", "wait", "tau")]))
-        net.labels = {"nostep": "no step follows", "tick": "a tick passed while a command is enabled"}
+        _liveness_gadget(net, ts, quiet, between)
         return net
+    _monitor(net, ts, invariants, deadlock, titles, between)
+    return net
+
+
+def _liveness_gadget(net: Automata, ts: TransitionSystem, quiet: Var, between: list[Expr]) -> None:
+    """``live`` guesses that no step follows; ``clockwork`` ticks once a tick while a command is enabled."""
+    acting = any_of(c.guard for c in ts.commands if c.klass != FAULT)
+    net.processes.append(Process("live", [Location("free", initial=True), Location("quiet", labels=("nostep",))],
+                                 [Edge("free", "quiet", "tau", list(between), None, [],
+                                       [[(quiet.index, Const(1))]])]))
+    net.processes.append(Process("clockwork", [Location("wait", initial=True), Location("tick", labels=("tick",))],
+                                 [Edge("wait", "tick", "tau", [_is(quiet, 1)] + between + [acting],
+                                       ("y", 1), ["y"], []),
+                                  Edge("tick", "wait", "tau")]))
+    net.labels = {"nostep": "no step follows", "tick": "a tick passed while a command is enabled"}
+
+
+def _monitor(net: Automata, ts: TransitionSystem, invariants: Sequence[Expr], deadlock: bool,
+             titles: Sequence[str], between: list[Expr]) -> None:
+    """The monitor: a location ``badK`` per invariant and ``dead`` for deadlock, entered between chains."""
     monitor = Process("mon", [Location("ok", initial=True)])
     for k, e in enumerate(invariants):
         monitor.locations.append(Location(f"bad{k}", labels=(f"bad_{k}", "bad")))
@@ -185,7 +197,6 @@ def automata(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bo
     if monitor.locations[1:]:
         net.labels["bad"] = "some property fails or nothing can happen (one search for all of them)"
     net.processes.append(monitor)
-    return net
 
 
 def _clock(ts: TransitionSystem, c: int) -> str | None:

@@ -62,6 +62,16 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     out.append("}")
     out.append(cbuild.c_effect(ts))
     out.append(cbuild.c_cases("invariant", invariants, 1))
+    out += _observer_source(episode, cap)
+    legs = list(ts_legs(ts))
+    out.append(f"#define NLEGS {max(legs) + 1 if legs else 0}")
+    out += _symmetry_source(symmetry, legs)
+    return "\n".join(out) + "\n"
+
+
+def _observer_source(episode: Episode | None, cap: int) -> list[str]:
+    """The episode observer: which tags are running, when one starts and ends (none without one)."""
+    out: list[str] = []
     if episode is not None:
         tags = list(episode.during)
         out += ["#define OBS_ON 1", f"#define OBS_BRANCH {int(episode.branch)}", f"#define OBS_CAP {cap}",
@@ -84,8 +94,12 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
                 "static const int OBS_TAGS[] = {0};",
                 "static int obs_start(int t, int c, const V *b, const V *a) { (void)t; (void)c; (void)b; (void)a; return 0; }",
                 "static int obs_ends(int t, const V *a) { (void)t; (void)a; return 1; }"]
-    legs = list(ts_legs(ts))
-    out.append(f"#define NLEGS {max(legs) + 1 if legs else 0}")
+    return out
+
+
+def _symmetry_source(symmetry, legs: list[int]) -> list[str]:
+    """The leg symmetry's tables: frames, each leg's variable block, every command permutation."""
+    out: list[str] = []
     if symmetry is not None:
         frames = symmetry.frames
         out.append(f"#define NFRAMES {len(frames)}")
@@ -113,7 +127,7 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
         out.append("static const int16_t *CPERM[] = {" + ", ".join(f"CPERM_{i}" for i in range(len(frames))) + "};")
     else:
         out.append("#define NFRAMES 0")
-    return "\n".join(out) + "\n"
+    return out
 
 
 MAX_COMMANDS = 32_000      # commands are numbered in 16 bits
