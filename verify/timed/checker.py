@@ -470,22 +470,11 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
                            value_ticks=upper, kind="bound", speed=episode.speed)
         if got is not None and (lower is None or got > lower):
             timed, lower = attempt, got
-    # a witness among the runs that use fewer faults (each a run of this model): the same search
-    # on the sub-model where the budget never falls below a floor, largest sub-model first
-    budget = ts.facts.budget
-    for floor in range(1, ts.initial[budget] + 1) if budget is not None else ():
-        sub = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True, budget_floor=floor)
-        if not sub.complete or sub.sup is None:
-            continue
-        attempt, got = _attempt(run, ts, episode, sub.sup_path, upper)
-        if got is not None and got >= upper:
-            used = ts.initial[budget] - floor
-            return _result(episode.name, episode.doc, None, f"exact: the upper bound is attained by a timed run "
-                           f"that uses {used} fault{'s' if used != 1 else ''}", attempt, value_ticks=upper,
-                           kind="bound", speed=episode.speed)
-        if got is not None and (lower is None or got > lower):
-            timed, lower = attempt, got
-        break           # the largest sub-model that fits gives the best lower bound
+    exact_by_fewer, attempt, got = _with_fewer_faults(run, ts, episode, start, upper)
+    if exact_by_fewer is not None:
+        return exact_by_fewer
+    if got is not None and (lower is None or got > lower):
+        timed, lower = attempt, got
     exact = run.core(Mode.EXACT_INCLUSION, [], episode, start, fallback=True)
     if exact.complete and exact.sup is not None:
         commands = _real_path(ts, run.zsym, exact.sup_path)
@@ -499,6 +488,26 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     return _result(episode.name, episode.doc, None, f"between {lower} and {upper} ticks: the exact search "
                    f"was cut short ({exact.reason})", timed, value_ticks=upper, lower_ticks=lower,
                    kind="bound", speed=episode.speed)
+
+
+def _with_fewer_faults(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
+                       upper: int) -> tuple[PropertyResult | None, Timed | None, int | None]:
+    """A witness among the runs that use fewer faults (each a run of this model): the same search
+    on the sub-model where the budget never falls below a floor, largest sub-model first. The
+    bound made exact by it, or None with the best witness found and how long it holds."""
+    budget = ts.facts.budget
+    for floor in range(1, ts.initial[budget] + 1) if budget is not None else ():
+        sub = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True, budget_floor=floor)
+        if not sub.complete or sub.sup is None:
+            continue
+        attempt, got = _attempt(run, ts, episode, sub.sup_path, upper)
+        if got is not None and got >= upper:
+            used = ts.initial[budget] - floor
+            return _result(episode.name, episode.doc, None, f"exact: the upper bound is attained by a timed run "
+                           f"that uses {used} fault{'s' if used != 1 else ''}", attempt, value_ticks=upper,
+                           kind="bound", speed=episode.speed), None, None
+        return None, attempt, got   # the largest sub-model that fits gives the best lower bound
+    return None, None, None
 
 
 def _bound_python(run: _Runner, ts: TransitionSystem, episode: Episode, cap: int) -> PropertyResult:
