@@ -156,14 +156,11 @@ class _Outcome:
 def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int | None) -> _Outcome | None:
     """The reference breadth-first search; None if it handed the model over at ``handoff`` states."""
     ts, canon, symmetry = plan.ts, plan.canon, plan.symmetry
-    invariants = [(i, guard_function(plan.properties[i].expr, plan.properties[i].name)) for i in plan.invariants]
     deadlock = plan.deadlock
-    watching = {i: guard_function(plan.properties[i].antecedent, f"{plan.properties[i].name} antecedent")
-                for i in plan.antecedents}
     reached: dict[int, int] = {}
-    response, bump_vars = plan.response, plan.bump_vars
     first_bump: list[tuple[int, ...]] = []
     failed: dict[int, tuple[int, ...]] = {}
+    look, looking = _looker(plan, failed, reached, first_bump)
     start = time.perf_counter()
     initial = canon(ts.initial)
     parents: dict[tuple[int, ...], tuple[tuple[int, ...] | None, int | None, int]] = {initial: (None, None, 0)}
@@ -173,18 +170,6 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
     successors = ts.successors
     wanted = plan.wanted
     por = plan.por
-
-    def look(state: tuple[int, ...], depth: int) -> None:
-        for i, inv in invariants:
-            if i not in failed and not inv(state):
-                failed[i] = state
-        if response and not first_bump and any(state[v] for v in bump_vars):
-            first_bump.append(state)
-        if watching:
-            for i, holds in list(watching.items()):
-                if holds(state):
-                    reached[i] = depth
-                    del watching[i]
 
     look(initial, 0)
     try:
@@ -202,14 +187,7 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
                 for i in deadlock:
                     failed.setdefault(i, state)
             elif por is not None and len(succ) > 1:
-                chosen = por.ample(state, [c for c, _ in succ])
-                if chosen is not None:
-                    reduced = [(c, t) for c, t in succ if c in chosen]
-                    # the cycle proviso: every cycle has an edge to a state no deeper than its
-                    # source (breadth-first depths cannot rise all the way round); expand those fully
-                    if all(parents.get(canon(t), (None, None, d + 1))[2] > d for _, t in reduced):
-                        succ = reduced
-                        por.reduced += 1
+                succ = _ample(por, state, succ, parents, canon, d)
             transitions += len(succ)
             for command, nxt in succ:
                 if symmetry is not None:
@@ -217,7 +195,7 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
                 if nxt not in parents:
                     parents[nxt] = (state, command, d + 1)
                     frontier.append(nxt)
-                    if invariants or watching:
+                    if looking():
                         look(nxt, d + 1)
             n = len(parents)
             if n & 1023 == 0:
@@ -237,22 +215,61 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
     except STOPPED as stop:
         complete, reason = False, interrupt_reason(stop)
     progress.update(len(parents), depth, force=True)
-
-    def orbit_to(state: tuple[int, ...]):
-        def path() -> list[tuple[int | None, tuple[int, ...]]]:
-            orbit = []
-            cursor: tuple[int, ...] | None = state
-            while cursor is not None:
-                parent, command, _ = parents[cursor]
-                orbit.append((command, cursor))
-                cursor = parent
-            orbit.reverse()
-            return orbit
-        return path
-
     return _Outcome(len(parents), transitions, time.perf_counter() - start, depth, complete and not frontier,
-                    reason, {i: orbit_to(s) for i, s in failed.items()}, reached,
-                    orbit_to(first_bump[0]) if first_bump else None)
+                    reason, {i: _orbit_to(parents, s) for i, s in failed.items()}, reached,
+                    _orbit_to(parents, first_bump[0]) if first_bump else None)
+
+
+def _looker(plan: _Plan, failed: dict, reached: dict, first_bump: list):
+    """``look(state, depth)``, which records in the three what a newly stored state shows (the
+    invariants it violates, the first bump, the antecedents it reaches), and ``looking()``: is
+    anything still looked for."""
+    props = plan.properties
+    invariants = [(i, guard_function(props[i].expr, props[i].name)) for i in plan.invariants]
+    watching = {i: guard_function(props[i].antecedent, f"{props[i].name} antecedent") for i in plan.antecedents}
+    response, bump_vars = plan.response, plan.bump_vars
+
+    def look(state: tuple[int, ...], depth: int) -> None:
+        for i, inv in invariants:
+            if i not in failed and not inv(state):
+                failed[i] = state
+        if response and not first_bump and any(state[v] for v in bump_vars):
+            first_bump.append(state)
+        if watching:
+            for i, holds in list(watching.items()):
+                if holds(state):
+                    reached[i] = depth
+                    del watching[i]
+
+    return look, lambda: bool(invariants) or bool(watching)
+
+
+def _ample(por, state: tuple[int, ...], succ: list, parents: dict, canon, d: int) -> list:
+    """The successors partial-order reduction keeps: a stubborn set's, if the cycle proviso allows
+    it (every cycle has an edge to a state no deeper than its source, and breadth-first depths
+    cannot rise all the way round), else all of them."""
+    chosen = por.ample(state, [c for c, _ in succ])
+    if chosen is None:
+        return succ
+    reduced = [(c, t) for c, t in succ if c in chosen]
+    if all(parents.get(canon(t), (None, None, d + 1))[2] > d for _, t in reduced):
+        por.reduced += 1
+        return reduced
+    return succ
+
+
+def _orbit_to(parents: dict, state: tuple[int, ...]):
+    """A function giving the path of representatives from the initial state to ``state``."""
+    def path() -> list[tuple[int | None, tuple[int, ...]]]:
+        orbit = []
+        cursor: tuple[int, ...] | None = state
+        while cursor is not None:
+            parent, command, _ = parents[cursor]
+            orbit.append((command, cursor))
+            cursor = parent
+        orbit.reverse()
+        return orbit
+    return path
 
 
 def _search_native(plan: _Plan, limits: Limits, progress: Progress, start: float) -> _Outcome:
