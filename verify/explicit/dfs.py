@@ -137,6 +137,16 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> Report:
     if complete and cut:
         complete, reason = False, Stop(f"depth bound ({bound:,}) cut the search", StopReason.DEPTH_BOUND)
     exhausted = complete
+    results = _results(properties, found, first_found, undecidable, reached, exhausted, shorten)
+    how = f"depth-first (bound {bound:,}" + (f", {shortened} shortenings)" if shorten else ", no shortening)")
+    reductions = [how] + ([symmetry.describe()] if symmetry is not None else [])
+    return Report(results, len(visited), transitions, time.perf_counter() - start, deepest,
+                       exhausted and not undecidable, reason, reductions)
+
+
+def _results(properties, found: dict, first_found: dict, undecidable: list[int], reached: dict, exhausted: bool,
+             shorten: bool) -> list[PropertyResult]:
+    """Each property's verdict from what the search found, with the time of its first counterexample."""
     results = []
     for i, prop in enumerate(properties):
         if i in found:
@@ -154,7 +164,4 @@ def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> Report:
         if result.holds is not False:
             result.vacuous = vacuity(prop, i in reached, exhausted)
         results.append(result)
-    how = f"depth-first (bound {bound:,}" + (f", {shortened} shortenings)" if shorten else ", no shortening)")
-    reductions = [how] + ([symmetry.describe()] if symmetry is not None else [])
-    return Report(results, len(visited), transitions, time.perf_counter() - start, deepest,
-                       exhausted and not undecidable, reason, reductions)
+    return results
