@@ -29,6 +29,13 @@ LONG_PATH = 60    # a counterexample longer than this prints its first and last 
 
 
 def add_check_arguments(p: argparse.ArgumentParser) -> None:
+    _what_to_check(p)
+    _how_to_search(p)
+    _limits_and_output(p)
+
+
+def _what_to_check(p: argparse.ArgumentParser) -> None:
+    """The properties, the model (links, timing, faults) they are checked on."""
     p.add_argument("--property", action="append", default=[], metavar="NAME",
                    help=f"a property to check (repeatable): {', '.join(LIBRARY)}")
     p.add_argument("--all", action="store_true", help="check every property of the library (the default)")
@@ -47,6 +54,10 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--faults", type=FAULT_BUDGET, default=1, metavar="N", help="fault budget of the environment (default 1)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K",
                    help=f"which faults the environment may inject (of {', '.join(FAULT_KINDS)}; or all)")
+
+
+def _how_to_search(p: argparse.ArgumentParser) -> None:
+    """The engine and its options: search order, core, back end, reductions."""
     p.add_argument("--stroke-steps", type=STROKE_STEPS, default=4, metavar="N", help="resolution of the abstract stroke")
     p.add_argument("--search", choices=["bfs", "dfs"], default="bfs",
                    help="bfs (default): breadth-first, shortest counterexamples, decides every property; dfs: "
@@ -72,6 +83,10 @@ def add_check_arguments(p: argparse.ArgumentParser) -> None:
                         "stays undecided, with SPIN's hash factor and a coverage estimate)")
     p.add_argument("--spin-cores", type=SPIN_CORES, default=1, metavar="N",
                    help="with --backend spin: SPIN's multi-core search (-DNCORE=N)")
+
+
+def _limits_and_output(p: argparse.ArgumentParser) -> None:
+    """Limits, and what is written besides the verdicts."""
     p.add_argument("--max-states", type=MAX_STATES, metavar="N", help="stop after N states (partial result)")
     p.add_argument("--max-memory", type=MAX_MEMORY, metavar="MB", help="stop when the process uses MB of memory")
     p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="stop after S seconds")

@@ -127,19 +127,8 @@ exit status: 0 every line re-executed identically, 1 a line differs, 2 not a rea
 }
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = OneLineParser(prog="gaitnet", description=DESCRIPTION,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--version", action="version", version=f"gaitnet {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-
-    def command(name: str, help: str, run: Callable[[argparse.Namespace], int]) -> argparse.ArgumentParser:
-        p = sub.add_parser(name, help=help, description=help, epilog=EXAMPLES.get(name),
-                           formatter_class=argparse.RawDescriptionHelpFormatter)
-        add_network_arguments(p)
-        p.set_defaults(run=run)
-        return p
-
+def _network_commands(command: Callable[..., argparse.ArgumentParser]) -> None:
+    """validate, render and export: the commands that read a network and need no search."""
     p = command("validate", "check a network file against its types and print a summary", run_validate)
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--strict", action="store_true",
@@ -165,6 +154,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--property", action="append", default=[], metavar="NAME",
                    help="promela: properties to assert (default: the safety properties)")
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default stdout)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = OneLineParser(prog="gaitnet", description=DESCRIPTION,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"gaitnet {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    def command(name: str, help: str, run: Callable[[argparse.Namespace], int]) -> argparse.ArgumentParser:
+        p = sub.add_parser(name, help=help, description=help, epilog=EXAMPLES.get(name),
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        add_network_arguments(p)
+        p.set_defaults(run=run)
+        return p
+
+    _network_commands(command)
 
     # the commands whose options live beside their implementation: (name, help, run, add options)
     for name, help, run, add_arguments in (
