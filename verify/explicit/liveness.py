@@ -38,6 +38,32 @@ class LivenessResult:
 def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_states: int | None = None) -> LivenessResult:
     if not step_commands:
         return LivenessResult(None, 0, reason="the network has no step-completing command (no lower_legs)")
+    graph = _graph(ts, max_states)
+    if isinstance(graph, LivenessResult):
+        return graph
+    states, parent, edges = graph
+    n = len(states)
+    comp, components = _stepless_components(edges, step_commands)
+    for c, members in enumerate(components):
+        inside = [(v, cmd, w) for v in members for cmd, w in edges[v]
+                  if comp[w] == c and cmd not in step_commands]
+        if not inside:
+            continue
+        always = set(cmd for cmd, _ in edges[members[0]])
+        for v in members[1:]:
+            always &= {cmd for cmd, _ in edges[v]}
+        taken = {cmd for _, cmd, _ in inside}
+        if always <= taken:
+            entry = min(members)            # BFS ids: the smallest is the closest to the start
+            return LivenessResult(False, n, _stem(entry, parent, states), _cycle(entry, inside, states))
+    return LivenessResult(True, n)
+
+
+
+
+def _graph(ts: TransitionSystem, max_states: int | None):
+    """The whole reachable graph breadth-first: states, each one's parent, each one's edges
+    (a ``LivenessResult`` instead when it outgrows ``max_states``)."""
     ids: dict[tuple[int, ...], int] = {ts.initial: 0}
     states = [ts.initial]
     parent: list[tuple[int, int | None]] = [(-1, None)]
@@ -59,8 +85,13 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
                     return LivenessResult(None, len(states), reason=state_limit(max_states))
             out.append((command, j))
         edges.append(out)
-    n = len(states)
-    # iterative Tarjan over the edges that complete no step
+    return states, parent, edges
+
+
+def _stepless_components(edges: list[list[tuple[int, int]]], step_commands: set[int]):
+    """The strongly connected components of the graph without the step-completing edges
+    (iterative Tarjan): each state's component, and the components' members."""
+    n = len(edges)
     index = [-1] * n
     low = [0] * n
     on_stack = [False] * n
@@ -108,19 +139,7 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
                     if w == v:
                         break
                 components.append(members)
-    for c, members in enumerate(components):
-        inside = [(v, cmd, w) for v in members for cmd, w in edges[v]
-                  if comp[w] == c and cmd not in step_commands]
-        if not inside:
-            continue
-        always = set(cmd for cmd, _ in edges[members[0]])
-        for v in members[1:]:
-            always &= {cmd for cmd, _ in edges[v]}
-        taken = {cmd for _, cmd, _ in inside}
-        if always <= taken:
-            entry = min(members)            # BFS ids: the smallest is the closest to the start
-            return LivenessResult(False, n, _stem(entry, parent, states), _cycle(entry, inside, states))
-    return LivenessResult(True, n)
+    return comp, components
 
 
 def _stem(k: int, parent, states) -> list[tuple[int | None, tuple[int, ...]]]:
