@@ -58,25 +58,18 @@ class SearchResult:
         return out
 
 
-def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), deadlock: bool = False,
-           symmetry=None, max_states: int | None = None, timeout: float | None = None,
-           max_memory_mb: int | None = None, progress=None, stop_when_found: bool = False,
-           sup_threshold: int | None = None) -> SearchResult:
-    """Explore the zone graph; test ``invariants`` on every discrete state reached.
-
-    With an observer in ``view``, the largest value its clock reaches is recorded; with
-    ``sup_threshold`` the first state where it can exceed the threshold is a violation
-    (reported under index ``len(invariants)``).
-    """
-    start = time.perf_counter()
+def _initial_node(view: TimedView, symmetry) -> Node:
     s0, tag0, active0, zone0 = view.initial()
     if symmetry is not None:
         s0, tag0, active0, zone0 = symmetry.canonical(s0, tag0, active0, zone0)
-    nodes = [Node(s0, tag0, active0, zone0, -1, None, 0)]
-    passed: dict[tuple, list[int]] = {(s0, tag0): [0]}
-    found: dict[int, int] = {}
-    result = SearchResult(nodes, 0, True, Stop("zone graph exhausted", StopReason.EXHAUSTED), 0.0, 0, found)
-    watches = len(invariants) + (1 if sup_threshold is not None else 0)
+    return Node(s0, tag0, active0, zone0, -1, None, 0)
+
+
+def _looker(view: TimedView, nodes: list, invariants: Sequence[Callable[[tuple], bool]], result: "SearchResult",
+            sup_threshold: int | None) -> Callable[[int], None]:
+    """``look(index)``: record in ``result`` what a new node shows (the invariants it violates, the
+    observer clock's largest value, the first node past ``sup_threshold``)."""
+    found = result.found
 
     def look(index: int) -> None:
         node = nodes[index]
@@ -89,7 +82,68 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
                 result.sup, result.sup_node = top, index
             if sup_threshold is not None and top > sup_threshold and len(invariants) not in found:
                 found[len(invariants)] = index
+    return look
 
+
+def _finished(result: "SearchResult", passed: dict, start: float, progress) -> "SearchResult":
+    if progress is not None:
+        progress.update(len(result.nodes), result.nodes[-1].depth, force=True)
+    result.discrete = len({key[0] for key in passed})
+    result.seconds = time.perf_counter() - start
+    return result
+
+
+def _bucket(passed: dict[tuple, list[int]], nodes: list, key: tuple, zone) -> list[int] | None:
+    """The stored zones of a discrete state (with its observer tag), made ready for ``zone``:
+    None if one of them includes it, else the list with every zone it includes marked dead and
+    dropped (zone inclusion: only maximal zones are kept and expanded)."""
+    bucket = passed.get(key)
+    if bucket is None:
+        bucket = passed[key] = []
+        return bucket
+    for other in bucket:
+        if dbm.includes(nodes[other].zone, zone):
+            return None
+    keep = []
+    for other in bucket:
+        if dbm.includes(zone, nodes[other].zone):
+            nodes[other].alive = False
+        else:
+            keep.append(other)
+    bucket[:] = keep
+    return bucket
+
+
+def _limit(count: int, start: float, max_states: int | None, timeout: float | None,
+           max_memory_mb: int | None) -> Stop | None:
+    """The search's own limit it has reached, or None."""
+    if max_states is not None and count >= max_states:
+        return state_limit(max_states)
+    if timeout is not None and time.perf_counter() - start > timeout:
+        return time_limit(timeout)
+    if max_memory_mb is not None and resident_mb() > max_memory_mb:
+        return memory_limit(max_memory_mb, exact=True)
+    return None
+
+
+def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), deadlock: bool = False,
+           symmetry=None, max_states: int | None = None, timeout: float | None = None,
+           max_memory_mb: int | None = None, progress=None, stop_when_found: bool = False,
+           sup_threshold: int | None = None) -> SearchResult:
+    """Explore the zone graph; test ``invariants`` on every discrete state reached.
+
+    With an observer in ``view``, the largest value its clock reaches is recorded; with
+    ``sup_threshold`` the first state where it can exceed the threshold is a violation
+    (reported under index ``len(invariants)``).
+    """
+    start = time.perf_counter()
+    nodes = [_initial_node(view, symmetry)]
+    passed: dict[tuple, list[int]] = {(nodes[0].state, nodes[0].tag): [0]}
+    found: dict[int, int] = {}
+    result = SearchResult(nodes, 0, True, Stop("zone graph exhausted", StopReason.EXHAUSTED), 0.0, 0, found)
+    watches = len(invariants) + (1 if sup_threshold is not None else 0)
+
+    look = _looker(view, nodes, invariants, result, sup_threshold)
     look(0)
     frontier = [0]
     head = 0
@@ -116,25 +170,9 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
             for command, t, tag, active, zone, _ in succ:
                 if canon is not None:
                     t, tag, active, zone = canon(t, tag, active, zone)
-                key = (t, tag)
-                bucket = passed.get(key)
-                if bucket is not None:
-                    covered = False
-                    for other in bucket:
-                        if dbm.includes(nodes[other].zone, zone):
-                            covered = True
-                            break
-                    if covered:
-                        continue
-                    keep = []
-                    for other in bucket:
-                        if dbm.includes(zone, nodes[other].zone):
-                            nodes[other].alive = False
-                        else:
-                            keep.append(other)
-                    bucket[:] = keep
-                else:
-                    bucket = passed[key] = []
+                bucket = _bucket(passed, nodes, (t, tag), zone)
+                if bucket is None:
+                    continue            # a stored zone of the same state includes this one
                 nodes.append(Node(t, tag, active, zone, index, command, node.depth + 1))
                 new = len(nodes) - 1
                 bucket.append(new)
@@ -144,19 +182,10 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
             if count & 1023 == 0:
                 if progress is not None:
                     progress.update(count, node.depth)
-                if max_states is not None and count >= max_states:
-                    result.complete, result.reason = False, state_limit(max_states)
-                    break
-                if timeout is not None and time.perf_counter() - start > timeout:
-                    result.complete, result.reason = False, time_limit(timeout)
-                    break
-                if max_memory_mb is not None and resident_mb() > max_memory_mb:
-                    result.complete, result.reason = False, memory_limit(max_memory_mb, exact=True)
+                stopped = _limit(count, start, max_states, timeout, max_memory_mb)
+                if stopped is not None:
+                    result.complete, result.reason = False, stopped
                     break
     except STOPPED as stop:
         result.complete, result.reason = False, interrupt_reason(stop)
-    if progress is not None:
-        progress.update(len(nodes), nodes[-1].depth, force=True)
-    result.discrete = len({key[0] for key in passed})
-    result.seconds = time.perf_counter() - start
-    return result
+    return _finished(result, passed, start, progress)
