@@ -340,19 +340,11 @@ class CoSimulation:
 
     def run(self, seconds: float, progress=None) -> CosimResult:
         """Walk for ``seconds`` of simulated time; Ctrl-C ends the run early with what it has."""
-        w, ts, engine = self.world, self.ts, self.engine
+        w, ts = self.world, self.ts
         per_sense = max(1, w.hz // SENSING_HZ)
         ticks_per_sense = ts.ticks_per_second // SENSING_HZ
         tick = 1 / SENSING_HZ
-        w.drive(0.0, w.sense().stroke)
-        if self.K:
-            w.set_turn(-self.turn_inner)     # the abstract plant starts at the outer end of the turn
-        w.update_tether(w.sense().pitch_deg, pretension=True)
-        self.stand(w)
-        heading = w.heading_deg()
-        start = w.body_midpoint()
-        self.pitch_at_step_start = w.sense().pitch_deg
-        self.first_run_step = w.steps     # the walk's first physics step (the stand comes before it)
+        heading, start = self._start_walk(w)
         wall = time.perf_counter()
         controller = physics = monitoring = 0.0
         log = RunRecord(roll_target_deg=self.posture.s.roll_target_deg)
@@ -373,32 +365,7 @@ class CoSimulation:
                 monitoring += time.perf_counter() - tm
                 if truth.tipped or truth.stalled:
                     break
-                if self.noise is not None:
-                    self._add_noise(r)
-                log.posture_bounds(now, r)
-                engine.write(self.quantize(r))
-                log.sensed_bumps(now, self.bumped)
-                log.sensed_contacts(now, self.in_contact)
-                engine.run(until=(k + 1) * ticks_per_sense)
-                state = engine.state
-                if engine.steps != log.steps_seen:
-                    log.step(now, engine.steps, w.body_midpoint())
-                    self.pitch_at_step_start, self.pitch_capped = r.pitch_deg, False
-                self._cap_pitch(now, r, log)
-                bits = self.command_bits(state)
-                log.reactions(now, tick, lambda leg: bits[self.up_slot[leg]],
-                              any(self.commanded(bits, "drive", f"advance_{f}") for f in self.frames))
-                posture = self.commanded_posture(bits)
-                log.corrections(now, posture, self.posture)
-                log.monitors(now, state, self.monitors)
-                if k % SAMPLE_EVERY == 0:
-                    log.samples.append(self._sample(now, r))
-                if k % SENSING_HZ == 0:
-                    if ctrl_c_pending():        # a Ctrl-C whose exception a callback swallowed
-                        raise KeyboardInterrupt
-                    if progress is not None:
-                        progress(now, seconds)
-                self.actuate(state, r, posture, bits)
+                self._control(k, now, r, log, tick, ticks_per_sense, progress, seconds)
                 if k % (SENSING_HZ // 10) == 0:
                     w.update_tether(r.pitch_deg)
                 t1 = time.perf_counter()
@@ -416,18 +383,71 @@ class CoSimulation:
             log.violations.append(f"pitch corrected by {log.max_correction:.1f}° in one step "
                                   f"(more than {limit:.0f}° is harmful)")
         truth.finish(simulated)
-        events = sorted(log.events + truth.events, key=lambda e: e[0])
-        account = truth.as_dict()
-        result = CosimResult(self.scenario.name, self.seed, simulated, truth.walked_m,
-                             engine.steps, log.max_roll, log.max_pitch, truth.tipped, log.violations,
-                             simulated / max(elapsed, 1e-9), log.samples, events, log.step_times,
-                             log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
-                             w.heading_deg() - heading, account, truth.violations(),
-                             self._disagreements(log, truth), truth.stalled,
-                             math.dist(w.body_midpoint(), start), log.bumps, monitoring)
+        result = self._result(log, truth, simulated, elapsed, interrupted, (controller, physics, monitoring),
+                              heading, start)
         self.end_body = w.body_midpoint()
         w.close()
         return result
+
+    def _control(self, k: int, now: float, r, log: RunRecord, tick: float, ticks_per_sense: int, progress,
+                 seconds: float) -> None:
+        """One sensing period of the controller: the readings into the compiled network, the network
+        run to the period's end, its decisions recorded and sent to the actuators."""
+        engine, w = self.engine, self.world
+        if self.noise is not None:
+            self._add_noise(r)
+        log.posture_bounds(now, r)
+        engine.write(self.quantize(r))
+        log.sensed_bumps(now, self.bumped)
+        log.sensed_contacts(now, self.in_contact)
+        engine.run(until=(k + 1) * ticks_per_sense)
+        state = engine.state
+        if engine.steps != log.steps_seen:
+            log.step(now, engine.steps, w.body_midpoint())
+            self.pitch_at_step_start, self.pitch_capped = r.pitch_deg, False
+        self._cap_pitch(now, r, log)
+        bits = self.command_bits(state)
+        log.reactions(now, tick, lambda leg: bits[self.up_slot[leg]],
+                      any(self.commanded(bits, "drive", f"advance_{f}") for f in self.frames))
+        posture = self.commanded_posture(bits)
+        log.corrections(now, posture, self.posture)
+        log.monitors(now, state, self.monitors)
+        if k % SAMPLE_EVERY == 0:
+            log.samples.append(self._sample(now, r))
+        if k % SENSING_HZ == 0:
+            if ctrl_c_pending():        # a Ctrl-C whose exception a callback swallowed
+                raise KeyboardInterrupt
+            if progress is not None:
+                progress(now, seconds)
+        self.actuate(state, r, posture, bits)
+
+    def _start_walk(self, w: PhysicalFramewalker) -> tuple[float, tuple]:
+        """Put the drives at their start, pretension the tether, stand the robot up; its heading and
+        place when the walk begins."""
+        w.drive(0.0, w.sense().stroke)
+        if self.K:
+            w.set_turn(-self.turn_inner)     # the abstract plant starts at the outer end of the turn
+        w.update_tether(w.sense().pitch_deg, pretension=True)
+        self.stand(w)
+        heading = w.heading_deg()
+        start = w.body_midpoint()
+        self.pitch_at_step_start = w.sense().pitch_deg
+        self.first_run_step = w.steps     # the walk's first physics step (the stand comes before it)
+        return heading, start
+
+    def _result(self, log: RunRecord, truth: TruthMonitors, simulated: float, elapsed: float, interrupted: bool,
+                times: tuple[float, float, float], heading: float, start: tuple) -> CosimResult:
+        """The run's metrics, from both sides: the controller's record and the physics' monitors."""
+        w, (controller, physics, monitoring) = self.world, times
+        events = sorted(log.events + truth.events, key=lambda e: e[0])
+        account = truth.as_dict()
+        return CosimResult(self.scenario.name, self.seed, simulated, truth.walked_m,
+                           self.engine.steps, log.max_roll, log.max_pitch, truth.tipped, log.violations,
+                           simulated / max(elapsed, 1e-9), log.samples, events, log.step_times,
+                           log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
+                           w.heading_deg() - heading, account, truth.violations(),
+                           self._disagreements(log, truth), truth.stalled,
+                           math.dist(w.body_midpoint(), start), log.bumps, monitoring)
 
     @staticmethod
     def _disagreements(log: RunRecord, truth: TruthMonitors) -> list[str]:
