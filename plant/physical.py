@@ -384,26 +384,7 @@ class PhysicalFramewalker:
         r = Readings()
         position, orientation = pb.getBasePositionAndOrientation(body, physicsClientId=c)
         m = pb.getMatrixFromQuaternion(orientation)
-        # per touching foot: the force on it (normal force along the contact normal plus both
-        # frictions) and the normal-force-weighted contact point
-        acc: dict[int, list[float]] = {}
-        leg_of_link = self.leg_of_link
-        for point in pb.getContactPoints(bodyA=body, physicsClientId=c):
-            leg = leg_of_link.get(point[3])
-            if leg is None or point[2] == body:
-                continue
-            a = acc.get(leg)
-            if a is None:
-                a = acc[leg] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-            fn, n, f1, d1, f2, d2, at = point[9], point[7], point[10], point[11], point[12], point[13], point[6]
-            a[0] += fn * n[0] + f1 * d1[0] + f2 * d2[0]
-            a[1] += fn * n[1] + f1 * d1[1] + f2 * d2[1]
-            a[2] += fn * n[2] + f1 * d1[2] + f2 * d2[2]
-            w = fn if fn > 1e-6 else 1e-6
-            a[3] += w * at[0]
-            a[4] += w * at[1]
-            a[5] += w * at[2]
-            a[6] += w
+        acc = self._foot_forces()
         joints = self.leg_order
         states = pb.getJointStates(body, self._sensed_joints, physicsClientId=c)
         links = pb.getLinkStates(body, self._leg_links, computeForwardKinematics=True, physicsClientId=c)
@@ -442,18 +423,51 @@ class PhysicalFramewalker:
         # ground truth: the plane of what the eight feet stand on (a loaded foot's own contact, so a
         # boulder under it counts; the terrain beneath a raised one), against the body's axes
         if truth:
-            ground = plane_slopes([(p[0], p[1], p[2] - radius if load[leg] > 50.0 else surface.height(p[0], p[1]))
-                                    for leg, p in feet_world.items()])
-            if ground is not None:
-                r.terrain_roll_deg = r.roll_deg - math.degrees(math.atan(ground[0]))
-                r.terrain_pitch_deg = r.pitch_deg - math.degrees(math.atan(ground[1]))
-            # and against the plane of the supporting feet alone (where they really touch): the
-            # paper's definition of pitch, which the controller estimates from its encoders
-            support = plane_slopes([self._contacts[leg] for leg in self._contacts if load[leg] > SUPPORT_N])
-            if support is not None:
-                r.support_pitch_deg = r.pitch_deg - math.degrees(math.atan(support[1]))
+            self._truth_planes(r, feet_world, radius)
         r.body_x, r.body_y, r.body_z = position
         return r
+
+    def _foot_forces(self) -> dict[int, list[float]]:
+        """Per touching foot, one pass over the contact points: the force on it (the normal force along
+        the contact normal plus both frictions) and the normal-force-weighted contact point, as
+        [fx, fy, fz, wx, wy, wz, w]."""
+        pb, c, body, leg_of_link = self.pb, self.client, self.body, self.leg_of_link
+        # per touching foot: the force on it (normal force along the contact normal plus both
+        # frictions) and the normal-force-weighted contact point
+        acc: dict[int, list[float]] = {}
+        for point in pb.getContactPoints(bodyA=body, physicsClientId=c):
+            leg = leg_of_link.get(point[3])
+            if leg is None or point[2] == body:
+                continue
+            a = acc.get(leg)
+            if a is None:
+                a = acc[leg] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+            fn, n, f1, d1, f2, d2, at = point[9], point[7], point[10], point[11], point[12], point[13], point[6]
+            a[0] += fn * n[0] + f1 * d1[0] + f2 * d2[0]
+            a[1] += fn * n[1] + f1 * d1[1] + f2 * d2[1]
+            a[2] += fn * n[2] + f1 * d1[2] + f2 * d2[2]
+            w = fn if fn > 1e-6 else 1e-6
+            a[3] += w * at[0]
+            a[4] += w * at[1]
+            a[5] += w * at[2]
+            a[6] += w
+        return acc
+
+    def _truth_planes(self, r: Readings, feet_world: dict, radius: float) -> None:
+        """The ground truth: the body's roll and pitch against the plane of what the feet stand on (a
+        loaded foot's own contact, so a boulder under it counts; the terrain beneath a raised one),
+        and its pitch against the plane of the supporting feet alone (the paper's definition)."""
+        load, surface = r.load, self.surface
+        ground = plane_slopes([(p[0], p[1], p[2] - radius if load[leg] > 50.0 else surface.height(p[0], p[1]))
+                                for leg, p in feet_world.items()])
+        if ground is not None:
+            r.terrain_roll_deg = r.roll_deg - math.degrees(math.atan(ground[0]))
+            r.terrain_pitch_deg = r.pitch_deg - math.degrees(math.atan(ground[1]))
+        # and against the plane of the supporting feet alone (where they really touch): the
+        # paper's definition of pitch, which the controller estimates from its encoders
+        support = plane_slopes([self._contacts[leg] for leg in self._contacts if load[leg] > SUPPORT_N])
+        if support is not None:
+            r.support_pitch_deg = r.pitch_deg - math.degrees(math.atan(support[1]))
 
     def ground_truth(self, r: Readings) -> Truth:
         """The physics of the moment ``r`` was sensed (call before any noise is added to ``r``)."""
