@@ -41,107 +41,121 @@ def check_dfs(ts: TransitionSystem, properties: Sequence[Property], limits: Limi
 
 
 def _dfs(ts, properties, limits, progress, symmetry, bound, shorten) -> Report:
-    canon = symmetry.canonical if symmetry is not None else (lambda s: s)
-    invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties) if p.expr is not None]
-    deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
-    undecidable = [i for i, p in enumerate(properties) if p.expr is None and p.kind != "deadlock"]
-    watching = {i: guard_function(p.antecedent, f"{p.name} antecedent") for i, p in enumerate(properties)
-                if p.antecedent is not None and p.constant_reason() is None}
-    reached: dict[int, int] = {}
-    found: dict[int, list[tuple[int | None, tuple[int, ...]]]] = {}
-    first_found: dict[int, float] = {}          # seconds into the search of each first counterexample
-    shortened = 0
-    successors = ts.successors
-    start = time.perf_counter()
-    visited: dict[tuple[int, ...], int] = {canon(ts.initial): 0}
-    path: list[tuple[int | None, tuple[int, ...]]] = [(None, ts.initial)]
-    pending: list[list[tuple[int, tuple[int, ...]]]] = []
-    cut = False                 # some state's successors were not explored because of the bound
-    transitions, deepest = 0, 0
-    complete, reason = True, EXHAUSTED
-    wanted = len(invariants) + len(deadlock)
+    search = _DepthFirst(ts, properties, symmetry, bound, shorten)
+    complete, reason = search.run(limits, progress)
+    progress.update(len(search.visited), search.deepest, force=True)
+    progress.close()
+    if complete and search.cut:
+        complete, reason = False, Stop(f"depth bound ({search.bound:,}) cut the search", StopReason.DEPTH_BOUND)
+    exhausted = complete
+    results = _results(properties, search.found, search.first_found, search.undecidable, search.reached,
+                       exhausted, shorten)
+    how = f"depth-first (bound {search.bound:,}" + (f", {search.shortened} shortenings)" if shorten
+                                                    else ", no shortening)")
+    reductions = [how] + ([symmetry.describe()] if symmetry is not None else [])
+    return Report(results, len(search.visited), search.transitions, time.perf_counter() - search.start,
+                  search.deepest, exhausted and not search.undecidable, reason, reductions)
 
-    def record(i: int, depth: int) -> None:
+
+class _DepthFirst:
+    """One depth-first search: the path being explored, the pending successors of each state on it,
+    the depth each state was first stored at, and what was found."""
+
+    def __init__(self, ts, properties, symmetry, bound: int, shorten: bool) -> None:
+        self.ts, self.bound, self.shorten = ts, bound, shorten
+        self.canon = symmetry.canonical if symmetry is not None else (lambda s: s)
+        self.invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties)
+                           if p.expr is not None]
+        self.deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
+        self.undecidable = [i for i, p in enumerate(properties) if p.expr is None and p.kind != "deadlock"]
+        self.watching = {i: guard_function(p.antecedent, f"{p.name} antecedent") for i, p in enumerate(properties)
+                         if p.antecedent is not None and p.constant_reason() is None}
+        self.reached: dict[int, int] = {}
+        self.found: dict[int, list[tuple[int | None, tuple[int, ...]]]] = {}
+        self.first_found: dict[int, float] = {}     # seconds into the search of each first counterexample
+        self.shortened = 0
+        self.start = time.perf_counter()
+        self.visited: dict[tuple[int, ...], int] = {self.canon(ts.initial): 0}
+        self.path: list[tuple[int | None, tuple[int, ...]]] = [(None, ts.initial)]
+        self.cut = False            # some state's successors were not explored because of the bound
+        self.transitions, self.deepest = 0, 0
+        self.wanted = len(self.invariants) + len(self.deadlock)
+
+    def record(self, i: int, depth: int) -> None:
         """Keep ``path`` as property i's counterexample if it is the first or a shorter one."""
-        nonlocal bound, shortened
+        found = self.found
         if i in found and len(found[i]) - 1 <= depth:
             return
         if i in found:
-            shortened += 1
-        found[i] = list(path)
-        first_found.setdefault(i, time.perf_counter() - start)
-        if shorten and len(found) == wanted:        # every property has failed: look for shorter runs
-            bound = min(bound, max(len(f) - 1 for f in found.values()) - 1)
+            self.shortened += 1
+        found[i] = list(self.path)
+        self.first_found.setdefault(i, time.perf_counter() - self.start)
+        if self.shorten and len(found) == self.wanted:      # every property has failed: look for shorter runs
+            self.bound = min(self.bound, max(len(f) - 1 for f in found.values()) - 1)
 
-    def look(state: tuple[int, ...], depth: int) -> None:
-        for i, inv in invariants:
+    def look(self, state: tuple[int, ...], depth: int) -> None:
+        for i, inv in self.invariants:
             if not inv(state):
-                record(i, depth)
+                self.record(i, depth)
+        watching = self.watching
         for i, holds in list(watching.items()):
             if holds(state):
-                reached[i] = depth
+                self.reached[i] = depth
                 del watching[i]
 
-    def expand(state: tuple[int, ...]) -> list[tuple[int, tuple[int, ...]]]:
-        nonlocal transitions
-        succ = successors(state)
-        transitions += len(succ)
+    def expand(self, state: tuple[int, ...]) -> list[tuple[int, tuple[int, ...]]]:
+        succ = self.ts.successors(state)
+        self.transitions += len(succ)
         if not succ:
-            for i in deadlock:
-                record(i, len(path) - 1)
+            for i in self.deadlock:
+                self.record(i, len(self.path) - 1)
         return list(reversed(succ))
 
-    look(ts.initial, 0)
-    try:
-        poll()
-        pending.append(expand(ts.initial))
-        count = steps = 0
-        while pending:
-            if not shorten and wanted and len(found) == wanted:
-                complete, reason = False, ALL_FAILED
-                break
-            steps += 1
-            if steps & 1023 == 0:
-                poll()                  # Ctrl-C and the command's deadline, while backtracking too
-            if not pending[-1]:
-                pending.pop()
-                path.pop()
-                continue
-            depth = len(path)           # the depth of the successor about to be entered
-            if depth > bound:
-                cut = True
-                pending[-1] = []
-                continue
-            command, nxt = pending[-1].pop()
-            key = canon(nxt)
-            seen = visited.get(key)
-            if seen is not None and seen <= depth:
-                continue
-            visited[key] = depth
-            path.append((command, nxt))
-            if depth > deepest:
-                deepest = depth
-            look(nxt, depth)
-            pending.append(expand(nxt))
-            count += 1
-            if count & 1023 == 0:
-                progress.update(len(visited), depth)
-                passed = limit_check(limits, len(visited), start)
-                if passed:
-                    complete, reason = False, passed
-                    break
-    except STOPPED as stop:
-        complete, reason = False, interrupt_reason(stop)
-    progress.update(len(visited), deepest, force=True)
-    progress.close()
-    if complete and cut:
-        complete, reason = False, Stop(f"depth bound ({bound:,}) cut the search", StopReason.DEPTH_BOUND)
-    exhausted = complete
-    results = _results(properties, found, first_found, undecidable, reached, exhausted, shorten)
-    how = f"depth-first (bound {bound:,}" + (f", {shortened} shortenings)" if shorten else ", no shortening)")
-    reductions = [how] + ([symmetry.describe()] if symmetry is not None else [])
-    return Report(results, len(visited), transitions, time.perf_counter() - start, deepest,
-                       exhausted and not undecidable, reason, reductions)
+    def run(self, limits: Limits, progress) -> tuple[bool, str]:
+        """Search until the stack is empty, every property has failed, or a limit stops it."""
+        canon, visited, path, found = self.canon, self.visited, self.path, self.found
+        look, expand = self.look, self.expand
+        pending: list[list[tuple[int, tuple[int, ...]]]] = []
+        look(self.ts.initial, 0)
+        try:
+            poll()
+            pending.append(expand(self.ts.initial))
+            count = steps = 0
+            while pending:
+                if not self.shorten and self.wanted and len(found) == self.wanted:
+                    return False, ALL_FAILED
+                steps += 1
+                if steps & 1023 == 0:
+                    poll()                  # Ctrl-C and the command's deadline, while backtracking too
+                if not pending[-1]:
+                    pending.pop()
+                    path.pop()
+                    continue
+                depth = len(path)           # the depth of the successor about to be entered
+                if depth > self.bound:
+                    self.cut = True
+                    pending[-1] = []
+                    continue
+                command, nxt = pending[-1].pop()
+                key = canon(nxt)
+                seen = visited.get(key)
+                if seen is not None and seen <= depth:
+                    continue
+                visited[key] = depth
+                path.append((command, nxt))
+                if depth > self.deepest:
+                    self.deepest = depth
+                look(nxt, depth)
+                pending.append(expand(nxt))
+                count += 1
+                if count & 1023 == 0:
+                    progress.update(len(visited), depth)
+                    passed = limit_check(limits, len(visited), self.start)
+                    if passed:
+                        return False, passed
+        except STOPPED as stop:
+            return False, interrupt_reason(stop)
+        return True, EXHAUSTED
 
 
 def _results(properties, found: dict, first_found: dict, undecidable: list[int], reached: dict, exhausted: bool,
