@@ -198,17 +198,11 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
                     if looking():
                         look(nxt, d + 1)
             n = len(parents)
-            if n & 1023 == 0:
-                if handoff is not None and n >= handoff:
-                    return None
-                progress.update(n, depth)
-                passed = limit_check(limits, n, start)
-                if passed:
-                    complete, reason = False, passed
-                    break
             popped += 1
-            if popped & 255 == 0:       # time, memory and Ctrl-C even while no new state is stored
-                passed = limit_check(limits, 0, start)
+            if n & 1023 == 0 or popped & 255 == 0:  # time, memory and Ctrl-C even while no state is new
+                if n & 1023 == 0 and handoff is not None and n >= handoff:
+                    return None
+                passed = _checkpoint(progress, limits, n, depth, start, popped)
                 if passed:
                     complete, reason = False, passed
                     break
@@ -218,6 +212,18 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
     return _Outcome(len(parents), transitions, time.perf_counter() - start, depth, complete and not frontier,
                     reason, {i: _orbit_to(parents, s) for i, s in failed.items()}, reached,
                     _orbit_to(parents, first_bump[0]) if first_bump else None)
+
+
+def _checkpoint(progress: Progress, limits: Limits, n: int, depth: int, start: float, popped: int):
+    """Every 1,024 stored states: progress, and the limits counting states; every 256 popped
+    ones: the time, memory and Ctrl-C limits alone. The limit passed, or None."""
+    passed = None
+    if n & 1023 == 0:
+        progress.update(n, depth)
+        passed = limit_check(limits, n, start)
+    if not passed and popped & 255 == 0:
+        passed = limit_check(limits, 0, start)
+    return passed
 
 
 def _looker(plan: _Plan, failed: dict, reached: dict, first_bump: list):
