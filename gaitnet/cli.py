@@ -117,14 +117,28 @@ examples:
   gaitnet regress                       # every scenario against its golden metrics
   gaitnet regress my.yaml --scenario flat
   gaitnet regress --update-golden       # after a deliberate change
-every scenario (flat, slope, leg-bump, pitch-raise, slag-heap, gravel-pit, snow-chute) runs in
-parallel processes; tolerances are in docs/cosim.md.
+the scenarios (each runs in its own process; tolerances are in docs/cosim.md):
+{scenarios}
 exit status: 0 within tolerance, 1 a metric drifted, 2 bad input, 3 interrupted.""",
     "replay": """\
 examples:
   gaitnet simulate -o run.jsonl && gaitnet replay run.jsonl
 exit status: 0 every line re-executed identically, 1 a line differs, 2 not a readable trace.""",
 }
+
+
+def _epilog(name: str) -> str | None:
+    """A command's examples; regress lists every scenario from the scenarios themselves."""
+    text = EXAMPLES.get(name)
+    if name != "regress" or text is None:
+        return text
+    import textwrap
+    from gaitnet.verify.cosim.scenarios import SCENARIOS
+    lines = []
+    for scenario in SCENARIOS.values():
+        head = f"  {scenario.name:<18} {scenario.regress_minutes:g} min: "
+        lines += textwrap.wrap(scenario.doc, 100, initial_indent=head, subsequent_indent=" " * len(head))
+    return text.replace("{scenarios}", "\n".join(lines))
 
 
 def _network_commands(command: Callable[..., argparse.ArgumentParser]) -> None:
@@ -163,7 +177,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     def command(name: str, help: str, run: Callable[[argparse.Namespace], int]) -> argparse.ArgumentParser:
-        p = sub.add_parser(name, help=help, description=help, epilog=EXAMPLES.get(name),
+        p = sub.add_parser(name, help=help, description=help, epilog=_epilog(name),
                            formatter_class=argparse.RawDescriptionHelpFormatter)
         add_network_arguments(p)
         p.set_defaults(run=run)

@@ -72,3 +72,13 @@ def test_exporting_uppaal_into_a_folder_writes_nothing(tmp_path):
     result = run_gaitnet("export", "--format", "uppaal", "-o", str(tmp_path))
     assert result.returncode == 2 and "is a folder" in result.stderr
     assert "wrote" not in result.stderr and list(tmp_path.iterdir()) == []
+
+
+def test_regress_help_lists_every_scenario_it_runs():
+    """regress runs every scenario by default, and its help says which, with their minutes."""
+    from gaitnet.verify.cosim.scenarios import SCENARIOS
+    result = run_gaitnet("regress", "--help")
+    assert result.returncode == 0
+    epilog = result.stdout.split("the scenarios (")[1]
+    for name, scenario in SCENARIOS.items():
+        assert f"  {name} " in epilog and f"{scenario.regress_minutes:g} min" in epilog, name
