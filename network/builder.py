@@ -16,12 +16,12 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Iterable, Mapping
 
-from gaitnet.network.catalog import BUILTIN_TYPES
-from gaitnet.network.errors import ValidationError
-from gaitnet.network.graph import Link, Network, Node, Robot
-from gaitnet.network.kinds import LinkKind, NodeKind
-from gaitnet.network.types import NodeType
-from gaitnet.network.validate import validate
+from .catalog import BUILTIN_TYPES
+from .errors import ValidationError
+from .graph import Link, Network, Node, Robot
+from .kinds import LinkKind, NodeKind
+from .types import NodeType
+from .validate import validate
 
 
 class NetworkBuilder:

@@ -11,8 +11,8 @@ written as metres, say).
 
 from __future__ import annotations
 
-from gaitnet.network.kinds import LinkKind, NodeKind, SignalMode
-from gaitnet.network.types import SUPERVISOR_TYPE, NodeType, OutputPort, Parameter
+from .kinds import LinkKind, NodeKind, SignalMode
+from .types import SUPERVISOR_TYPE, NodeType, OutputPort, Parameter
 
 EX, IN = LinkKind.EXHIBIT, LinkKind.INHIBIT
 LEVEL, PULSE = SignalMode.LEVEL, SignalMode.PULSE

@@ -15,9 +15,9 @@ from __future__ import annotations
 
 from typing import Callable
 
-from gaitnet.network.builder import NetworkBuilder
-from gaitnet.network.errors import ValidationError
-from gaitnet.network.graph import Network
+from .builder import NetworkBuilder
+from .errors import ValidationError
+from .graph import Network
 
 INNER, OUTER = (0, 1, 2, 3), (4, 5, 6, 7)
 LEGS = INNER + OUTER

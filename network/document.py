@@ -14,14 +14,14 @@ import json
 import math
 from typing import Any, Mapping
 
-from gaitnet.network.catalog import BUILTIN_TYPES
-from gaitnet.network.errors import SchemaError
-from gaitnet.network.graph import Link, Network, Node, Robot
-from gaitnet.network.kinds import LinkKind, NodeKind, SignalMode, choices
-from gaitnet.network.names import IDENTIFIER_FIX, is_identifier
-from gaitnet.network.safe_text import printable, suggest
-from gaitnet.network.types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
-from gaitnet.network.validate import validate
+from .catalog import BUILTIN_TYPES
+from .errors import SchemaError
+from .graph import Link, Network, Node, Robot
+from .kinds import LinkKind, NodeKind, SignalMode, choices
+from .names import IDENTIFIER_FIX, is_identifier
+from .safe_text import printable, suggest
+from .types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
+from .validate import validate
 
 FORMAT_VERSION = 1
 
@@ -384,7 +384,7 @@ def _parse_timing(raw: Any, links: list[Link]) -> dict:
     """
     if raw is None:
         return {}
-    from gaitnet.network.timing import parse_window
+    from .timing import parse_window
     raw = _mapping(raw, "timing", "the timing section")
     _keys(raw, TIMING_KEYS, "timing")
     out: dict[str, Any] = {}

@@ -13,10 +13,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from gaitnet.network.errors import ValidationError
-from gaitnet.network.graph import Link, Network, Node
-from gaitnet.network.kinds import NodeKind
-from gaitnet.network.validate import validate
+from .errors import ValidationError
+from .graph import Link, Network, Node
+from .kinds import NodeKind
+from .validate import validate
 
 FILE_ORDER = (NodeKind.BEHAVIOR, NodeKind.SENSOR, NodeKind.ACTUATOR, NodeKind.SUPERVISOR)
 

@@ -8,7 +8,7 @@ where to look and what to do, and tests can assert on the parts.
 
 from __future__ import annotations
 
-from gaitnet.network.safe_text import printable
+from .safe_text import printable
 
 
 class NetworkError(Exception):

@@ -20,10 +20,10 @@ from typing import Any
 import networkx as nx
 import yaml
 
-from gaitnet.network.atomic import write_atomic
-from gaitnet.network.document import network_from_document, network_to_document
-from gaitnet.network.errors import FileFormatError, NetworkError
-from gaitnet.network.graph import Network
+from .atomic import write_atomic
+from .document import network_from_document, network_to_document
+from .errors import FileFormatError, NetworkError
+from .graph import Network
 
 MAX_BYTES = 8 * 1024 * 1024
 MAX_DEPTH = 64

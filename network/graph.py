@@ -16,9 +16,9 @@ from typing import Iterator, Mapping
 
 import networkx as nx
 
-from gaitnet.network.errors import ValidationError
-from gaitnet.network.kinds import LinkKind, NodeKind
-from gaitnet.network.types import NodeType
+from .errors import ValidationError
+from .kinds import LinkKind, NodeKind
+from .types import NodeType
 
 
 @dataclass(frozen=True)

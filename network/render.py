@@ -25,11 +25,11 @@ from pathlib import Path
 
 import graphviz
 
-from gaitnet.network.atomic import write_atomic
-from gaitnet.network.errors import ValidationError
-from gaitnet.network.graph import Network
-from gaitnet.network.safe_text import suggest
-from gaitnet.network.kinds import LinkKind, NodeKind
+from .atomic import write_atomic
+from .errors import ValidationError
+from .graph import Network
+from .safe_text import suggest
+from .kinds import LinkKind, NodeKind
 
 LAYER_COLOURS = {"stand": "#dbe9f6", "step": "#dcefd9", "walk": "#f6ead2", "posture": "#e7e0f3"}
 FALLBACK_COLOURS = ("#f3dede", "#dff3f1", "#eeeeee", "#f6f2cc")

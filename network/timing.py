@@ -13,7 +13,7 @@ import math
 import re
 from dataclasses import dataclass
 
-from gaitnet.network.errors import SchemaError
+from .errors import SchemaError
 
 NUMBER = re.compile(r"^\s*(?P<value>[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(?P<unit>t|s)?\s*$")
 MAX_SECONDS = 86_400.0   # a window longer than a day is a mistake, not a latency

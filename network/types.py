@@ -17,7 +17,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from gaitnet.network.kinds import LinkKind, NodeKind, SignalMode
+from .kinds import LinkKind, NodeKind, SignalMode
 
 
 # The parts a behavior can play that the controller-level properties ask for (verify/properties/library.py).

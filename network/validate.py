@@ -13,11 +13,11 @@ carries.
 from __future__ import annotations
 
 
-from gaitnet.network.errors import ValidationError
-from gaitnet.network.graph import Link, Network, Node
-from gaitnet.network.safe_text import suggest
-from gaitnet.network.kinds import LinkKind, NodeKind
-from gaitnet.network.names import NODE_NAME_FIX, is_node_name
+from .errors import ValidationError
+from .graph import Link, Network, Node
+from .safe_text import suggest
+from .kinds import LinkKind, NodeKind
+from .names import NODE_NAME_FIX, is_node_name
 
 SIGNAL_SOURCES = (NodeKind.BEHAVIOR, NodeKind.SUPERVISOR)
 

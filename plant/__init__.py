@@ -5,6 +5,6 @@ sensing map, posture estimate and tether).
 Imports ``gaitnet.network`` and ``gaitnet.semantics`` only.
 """
 
-from gaitnet.plant.framewalker import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
+from .framewalker import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters, make_plant
 
 __all__ = ["AbstractFramewalker", "FAULT_KINDS", "FramewalkerParameters", "make_plant"]

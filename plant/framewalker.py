@@ -26,12 +26,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from gaitnet.network import Network, Node
-from gaitnet.semantics.context import CompileContext
-from gaitnet.semantics.errors import SemanticsError
-from gaitnet.semantics.expr import Const, Expr, Var, all_of, and_, any_of, arith, cmp, eq, ite, not_, or_
-from gaitnet.semantics.plant_interface import FaultSpec
-from gaitnet.semantics.system import PLANT
+from ..network import Network, Node
+from ..semantics.context import CompileContext
+from ..semantics.errors import SemanticsError
+from ..semantics.expr import Const, Expr, Var, all_of, and_, any_of, arith, cmp, eq, ite, not_, or_
+from ..semantics.plant_interface import FaultSpec
+from ..semantics.system import PLANT
 
 LEG_COMMANDS = ("up", "down", "roll", "pitch", "clearance")
 POSTURE = (("roll", "roll_error", "tilt"), ("pitch", "pitch_error", "pitch"),

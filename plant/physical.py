@@ -24,11 +24,11 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
-from gaitnet.plant.posture import plane_slopes
-from gaitnet.plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf
-from gaitnet.plant.servo import TrapezoidalProfile
-from gaitnet.plant.terrain import Rock, Terrain
-from gaitnet.plant.tether import Tether, TetherParameters
+from .posture import plane_slopes
+from .robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf
+from .servo import TrapezoidalProfile
+from .terrain import Rock, Terrain
+from .tether import Tether, TetherParameters
 
 __all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth", "replay_open_loop"]
 

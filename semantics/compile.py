@@ -22,17 +22,16 @@ docs/semantics.md is the formal definition; this code follows it line by line.
 
 from __future__ import annotations
 
-from gaitnet.network import Link, LinkKind, Network, Node, NodeKind, SignalMode, fingerprint
-from gaitnet.semantics.condition import parse_condition
-from gaitnet.semantics.context import BUDGET_VARIABLE, CompileContext, CompileOptions
-from gaitnet.semantics.errors import SemanticsError
-from gaitnet.semantics.expr import (FALSE, TRUE, Const, Expr, Var, and_, any_of, arith, cmp, eq, evaluate,
-                                    not_, or_)
-from gaitnet.semantics.library import builtin_machine
-from gaitnet.semantics.machine import Machine, parse_machine
-from gaitnet.semantics.plant_interface import PlantModel
-from gaitnet.semantics.system import BEHAVIOR, FAULT, LINK, Facts, TransitionSystem, Variable
-from gaitnet.semantics.timing import parse_window
+from ..network import Link, LinkKind, Network, Node, NodeKind, SignalMode, fingerprint
+from .condition import parse_condition
+from .context import BUDGET_VARIABLE, CompileContext, CompileOptions
+from .errors import SemanticsError
+from .expr import FALSE, TRUE, Const, Expr, Var, and_, any_of, arith, cmp, eq, evaluate, not_, or_
+from .library import builtin_machine
+from .machine import Machine, parse_machine
+from .plant_interface import PlantModel
+from .system import BEHAVIOR, FAULT, LINK, Facts, TransitionSystem, Variable
+from .timing import parse_window
 
 
 class _Compiler:
@@ -360,7 +359,7 @@ def machine_warnings(network: Network, plant: PlantModel, options: CompileOption
 
     Each type is reported once, by its first behavior.
     """
-    from gaitnet.semantics.expr import evaluate, reads
+    from .expr import evaluate, reads
     compiler = _Compiler(network, plant, options or CompileOptions())
     compiler.run()
     variables = compiler.ctx.variables

@@ -22,8 +22,8 @@ from __future__ import annotations
 import re
 from typing import Callable
 
-from gaitnet.semantics.errors import ConditionError
-from gaitnet.semantics.expr import FALSE, TRUE, Const, Expr, and_, arith, cmp, not_, or_
+from .errors import ConditionError
+from .expr import FALSE, TRUE, Const, Expr, and_, arith, cmp, not_, or_
 
 # a name: dotted parts, each may carry one index (leg.h[3], asserts.free_foot[0].freeing)
 NAME = r"[A-Za-z_][A-Za-z0-9_]*(?:\[\d+\])?(?:\.[A-Za-z_][A-Za-z0-9_]*(?:\[\d+\])?)*"

@@ -12,11 +12,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Mapping
 
-from gaitnet.network import Node, NodeKind, Network
-from gaitnet.semantics.errors import SemanticsError
-from gaitnet.semantics.expr import FALSE, Expr, Var, any_of
-from gaitnet.semantics.system import Command, Variable
-from gaitnet.semantics.timing import jittered
+from ..network import Node, NodeKind, Network
+from .errors import SemanticsError
+from .expr import FALSE, Expr, Var, any_of
+from .system import Command, Variable
+from .timing import jittered
 
 
 TICKS_PER_SECOND = 600          # the least common multiple of 120 Hz sensing and 150 Hz servo loops

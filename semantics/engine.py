@@ -20,11 +20,11 @@ import heapq
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
 
-from gaitnet.semantics.errors import ScheduleError, SemanticsError
-from gaitnet.semantics.policy import FIFO, TieBreak
-from gaitnet.semantics.schedule import ScheduledFault
-from gaitnet.semantics.system import PRIORITY, TransitionSystem
-from gaitnet.semantics.timing import DelaySource, Drawn
+from .errors import ScheduleError, SemanticsError
+from .policy import FIFO, TieBreak
+from .schedule import ScheduledFault
+from .system import PRIORITY, TransitionSystem
+from .timing import DelaySource, Drawn
 
 ZENO_LIMIT = 100_000  # events at one instant before the engine calls the run Zeno
 

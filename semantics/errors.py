@@ -7,7 +7,7 @@ condition that cannot be compiled is bad input, like a dangling link.
 
 from __future__ import annotations
 
-from gaitnet.network.errors import NetworkError
+from ..network.errors import NetworkError
 
 
 class SemanticsError(NetworkError):

@@ -18,9 +18,9 @@ from __future__ import annotations
 
 from typing import Callable
 
-from gaitnet.network import Network
+from ..network import Network
 
-from gaitnet.semantics.machine import Machine, parse_machine
+from .machine import Machine, parse_machine
 
 
 def contact_foot(network: Network) -> dict:

@@ -20,10 +20,10 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from gaitnet.network import printable
-from gaitnet.network.names import IDENT_MAX, IDENTIFIER_FIX, is_identifier, is_label
+from ..network import printable
+from ..network.names import IDENT_MAX, IDENTIFIER_FIX, is_identifier, is_label
 
-from gaitnet.semantics.errors import MachineError
+from .errors import MachineError
 
 TABLE_KEYS = ("locations", "outputs", "actions", "transitions", "initially_engaged", "doc")
 OUTPUT_KEYS = ("signal", "in", "when")

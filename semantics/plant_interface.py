@@ -15,9 +15,9 @@ from __future__ import annotations
 
 from typing import Mapping, Protocol
 
-from gaitnet.network import Node
-from gaitnet.semantics.context import CompileContext
-from gaitnet.semantics.expr import Expr
+from ..network import Node
+from .context import CompileContext
+from .expr import Expr
 
 
 class FaultSpec:

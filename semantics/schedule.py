@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable
 
-from gaitnet.semantics.errors import ScheduleError
+from .errors import ScheduleError
 
 SPEC = re.compile(r"^(?P<kind>[a-z_]+)(?:@(?P<leg>-?\d+))?:(?P<time>\S+)$")
 
@@ -72,8 +72,8 @@ def check_fault(kind: Any, leg: Any, time: Any, kinds: tuple, legs: tuple, per_l
 def load_schedule(path: str | Path, kinds: Iterable[str], legs: Iterable[int],
                   per_leg: Iterable[str]) -> list[ScheduledFault]:
     """A schedule file: a YAML list of {kind, leg, time} (time in seconds)."""
-    from gaitnet.network.fileformat import parse_text, read_user_file
-    from gaitnet.network.errors import NetworkError
+    from ..network.fileformat import parse_text, read_user_file
+    from ..network.errors import NetworkError
     try:
         doc = parse_text(read_user_file(path, "fault schedule (YAML)", 1 << 20), str(path))
     except OSError as err:

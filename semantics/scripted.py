@@ -15,9 +15,9 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from gaitnet.semantics.errors import ReplayMismatch
-from gaitnet.semantics.policy import External
-from gaitnet.semantics.timing import DelaySource
+from .errors import ReplayMismatch
+from .policy import External
+from .timing import DelaySource
 
 NEVER = 1 << 62
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import Callable, Sequence
 
-from gaitnet.semantics.expr import Const, Expr, PythonSource, Var, children
+from .expr import Const, Expr, PythonSource, Var, children
 
 
 def _shared(roots: Sequence[Expr]) -> set[Expr]:

@@ -19,7 +19,7 @@ import json
 from dataclasses import dataclass, field
 from typing import Callable, Mapping, Sequence
 
-from gaitnet.semantics.expr import Expr, guard_function, reads, update_function, value_function
+from .expr import Expr, guard_function, reads, update_function, value_function
 
 BEHAVIOR, LINK, PLANT, FAULT = "behavior", "link", "plant", "fault"
 PRIORITY = {BEHAVIOR: 0, LINK: 1, PLANT: 2, FAULT: 3}
@@ -136,7 +136,7 @@ class TransitionSystem:
     def successors(self) -> Callable[[tuple[int, ...]], list[tuple[int, tuple[int, ...]]]]:
         """The successor relation as one generated function (built on first use)."""
         if self._successors is None:
-            from gaitnet.semantics.successors import successor_function
+            from .successors import successor_function
             self._successors = successor_function([c.guard for c in self.commands],
                                                   [dict(c.assign) for c in self.commands],
                                                   self.urgent, len(self.variables))

@@ -16,7 +16,7 @@ import math
 import random
 from typing import Sequence
 
-from gaitnet.network.timing import Window, parse_window
+from ..network.timing import Window, parse_window
 
 __all__ = ["Window", "parse_window", "jittered", "DelaySource", "Nominal", "Drawn"]
 

@@ -35,18 +35,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, TextIO
 
-from gaitnet.network import Network, NetworkError, fingerprint
-from gaitnet.network.fileformat import read_user_file
-from gaitnet.network.document import network_from_document, network_to_document
+from ..network import Network, NetworkError, fingerprint
+from ..network.fileformat import read_user_file
+from ..network.document import network_from_document, network_to_document
 
-from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import INTERRUPTED, Engine, Event, RunResult
-from gaitnet.semantics.errors import ReplayMismatch, SemanticsError
-from gaitnet.semantics.plant_interface import PlantModel
-from gaitnet.semantics.policy import Recorded, TieBreak, make_policy
-from gaitnet.semantics.schedule import ScheduledFault
-from gaitnet.semantics.system import TransitionSystem
-from gaitnet.semantics.timing import DelaySource, Drawn
+from .compile import CompileOptions, compile_network
+from .engine import INTERRUPTED, Engine, Event, RunResult
+from .errors import ReplayMismatch, SemanticsError
+from .plant_interface import PlantModel
+from .policy import Recorded, TieBreak, make_policy
+from .schedule import ScheduledFault
+from .system import TransitionSystem
+from .timing import DelaySource, Drawn
 
 SCHEMA, VERSION = "gaitnet.trace", 2
 FOUND_BY = {"check": "counterexample", "check --timed": "timed counterexample", "fuzz": "fuzzing counterexample"}
@@ -342,7 +342,7 @@ def _policy(policy_doc: dict, lines: list[dict], network: Network, plant: PlantM
             options: CompileOptions) -> tuple[TieBreak, DelaySource | None]:
     """The tie-break policy the trace recorded, and the delays a scripted run gives."""
     if policy_doc["name"] == "scripted":
-        from gaitnet.semantics.scripted import Scripted
+        from .scripted import Scripted
         system = compile_network(network, plant, options)
         script = Scripted.from_lines(lines)
         script.resolve(system.command_index)
@@ -448,7 +448,7 @@ def timed_trace(network: Network, plant: PlantModel, system: TransitionSystem, o
                 firings: list[tuple[int, int]], end: int, tool_version: str = "0", claim: dict | None = None,
                 on_event: Callable[[Event, tuple[int, ...]], bool | None] | None = None) -> Run:
     """A run of the timed model with the given (command, tick) firings, executed by the engine."""
-    from gaitnet.semantics.scripted import Scripted
+    from .scripted import Scripted
     script = Scripted(firings)
     run = run_traced(network, plant, options, script, (), until=end, tool_version=tool_version,
                      system=system, claim=claim, delays=script, on_event=on_event)

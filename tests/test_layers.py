@@ -132,6 +132,20 @@ def test_no_module_imports_in_a_circle():
     assert circles(ROOT) == []
 
 
+def test_the_layers_import_each_other_relatively():
+    """Inside network/, semantics/, plant/ and verify/ every project import is relative: an absolute
+    ``gaitnet....`` import names the top-level package, the application layer, and a reader of the
+    folders (or a checker that goes by top-level names) would see the layer importing upwards."""
+    found = []
+    for folder in ORDER[:4]:
+        for path in sorted((ROOT / folder).rglob("*.py")):
+            for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+                names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                    [node.module] if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module else []
+                found += [f"{path.relative_to(ROOT)}:{node.lineno} {n}" for n in names if n.split(".")[0] == "gaitnet"]
+    assert found == []
+
+
 def test_every_import_uses_the_installed_name():
     """No project module is imported by a bare layer name (``import network``): installed, it
     does not exist."""

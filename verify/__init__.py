@@ -23,7 +23,7 @@ The layers, each a sub-package that imports only from the ones before it:
 Imports ``gaitnet.network``, ``gaitnet.semantics`` and ``gaitnet.plant`` only.
 """
 
-from gaitnet.verify.front_door import CheckOptions, Engine, check
-from gaitnet.verify.results import Limits, PropertyResult, Report, Stop, StopReason, verdict
+from .front_door import CheckOptions, Engine, check
+from .results import Limits, PropertyResult, Report, Stop, StopReason, verdict
 
 __all__ = ["CheckOptions", "Engine", "Limits", "PropertyResult", "Report", "Stop", "StopReason", "check", "verdict"]

@@ -17,12 +17,12 @@ import enum
 from dataclasses import dataclass
 from typing import Sequence
 
-from gaitnet.network import Network
-from gaitnet.semantics.errors import SemanticsError
-from gaitnet.semantics.system import TransitionSystem
-from gaitnet.verify.properties.property import Property
-from gaitnet.verify.results import Limits, Report, stopped_report
-from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason
+from ..network import Network
+from ..semantics.errors import SemanticsError
+from ..semantics.system import TransitionSystem
+from .properties.property import Property
+from .results import Limits, Report, stopped_report
+from .runtime.budget import STOPPED, interrupt_reason
 
 MAX_FAULT_BUDGET = 16       # beyond this the state space is out of reach for an exhaustive check
 
@@ -56,7 +56,7 @@ class CheckOptions:
             raise SemanticsError("--por is a reduction of the breadth-first search in the Python core", entry="--por",
                                  fix="leave out --timed, --backend spin, --search dfs and --core compiled")
         if self.engine is Engine.TIMED:
-            from gaitnet.verify.timed.observers import BOUND_NAMES
+            from .timed.observers import BOUND_NAMES
             for name in self.bounds or ():
                 if name not in BOUND_NAMES:
                     raise SemanticsError(f"unknown bound {name!r}", entry="--sup",
@@ -91,14 +91,14 @@ def check(network: Network, ts: TransitionSystem, properties: Sequence[Property]
     gives a report with every verdict undecided, and the reason; the timed engine reports
     each of its searches' stops itself.
     """
-    from gaitnet.verify.explicit.symmetry import leg_symmetry
-    from gaitnet.verify.runtime.progress import Progress
+    from .explicit.symmetry import leg_symmetry
+    from .runtime.progress import Progress
     limits = limits or Limits()
     options.validate(limits)
     progress = progress or Progress(False)
     symmetry = leg_symmetry(network, ts, properties) if options.reduce and not options.por else None
     if options.engine is Engine.TIMED:
-        from gaitnet.verify.timed.checker import check_timed
+        from .timed.checker import check_timed
         return check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
                            list(options.bounds) if options.bounds else None)
     try:
@@ -113,11 +113,11 @@ def check(network: Network, ts: TransitionSystem, properties: Sequence[Property]
 def _untimed(ts: TransitionSystem, properties: Sequence[Property], limits: Limits, options: CheckOptions,
              symmetry, progress) -> Report:
     if options.engine is Engine.SPIN:
-        from gaitnet.verify.spin.backend import SpinOptions, check_spin
+        from .spin.backend import SpinOptions, check_spin
         return check_spin(ts, properties, limits, SpinOptions(bitstate=options.spin_bitstate, cores=options.spin_cores))
     if options.engine is Engine.DFS:
-        from gaitnet.verify.explicit.dfs import check_dfs
+        from .explicit.dfs import check_dfs
         return check_dfs(ts, properties, limits, progress, symmetry, options.depth, options.shorten)
-    from gaitnet.verify.explicit import bfs
+    from .explicit import bfs
     return bfs.check(ts, properties, limits, progress, symmetry, set(ts.facts.steps), core=options.core,
                      por=options.por)

@@ -10,7 +10,7 @@ itself senses and estimates (the sensing map, the posture plane fit, the
 tether) lives in ``plant``.
 """
 
-from gaitnet.verify.cosim.master import SENSING_HZ, CoSimulation, CosimResult, trace_text
-from gaitnet.verify.cosim.scenarios import SCENARIOS, Scenario
+from .master import SENSING_HZ, CoSimulation, CosimResult, trace_text
+from .scenarios import SCENARIOS, Scenario
 
 __all__ = ["SCENARIOS", "SENSING_HZ", "CoSimulation", "CosimResult", "Scenario", "trace_text"]

@@ -32,23 +32,23 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from gaitnet.network import Network, fingerprint
-from gaitnet.plant.framewalker import AbstractFramewalker
-from gaitnet.plant.physical import PHYSICS_HZ, PhysicalFramewalker
-from gaitnet.plant.posture import PostureSensing, PostureSettings
-from gaitnet.plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension
-from gaitnet.plant.sensing import SensingMap, SensingThresholds, stroke_position
-from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import Engine
-from gaitnet.semantics.errors import SemanticsError
-from gaitnet.semantics.expr import FALSE, bits_function, guard_function
+from ...network import Network, fingerprint
+from ...plant.framewalker import AbstractFramewalker
+from ...plant.physical import PHYSICS_HZ, PhysicalFramewalker
+from ...plant.posture import PostureSensing, PostureSettings
+from ...plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension
+from ...plant.sensing import SensingMap, SensingThresholds, stroke_position
+from ...semantics.compile import CompileOptions, compile_network
+from ...semantics.engine import Engine
+from ...semantics.errors import SemanticsError
+from ...semantics.expr import FALSE, bits_function, guard_function
 
-from gaitnet.verify.runtime.budget import ctrl_c_pending
-from gaitnet.network.edits import with_params
-from gaitnet.verify.properties.library import library_property
-from gaitnet.verify.cosim.record import POSTURE, RunRecord
-from gaitnet.verify.cosim.scenarios import NOISY, SCENARIOS, Scenario
-from gaitnet.verify.cosim.truth import TruthMonitors
+from ..runtime.budget import ctrl_c_pending
+from ...network.edits import with_params
+from ..properties.library import library_property
+from .record import POSTURE, RunRecord
+from .scenarios import NOISY, SCENARIOS, Scenario
+from .truth import TruthMonitors
 
 __all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
 

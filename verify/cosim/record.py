@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from gaitnet.plant.posture import PostureSensing
+from ...plant.posture import PostureSensing
 
 POSTURE = ("roll", "pitch", "clearance")
 WARMUP_S = 10.0     # the robot starts parallel to the terrain; roll and pitch are judged after it levels

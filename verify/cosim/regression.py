@@ -17,7 +17,7 @@ VOLATILE = ("real_time_factor", "controller_share", "monitor_share", "trace_sha2
 
 def runs() -> dict[str, float]:
     """Simulated minutes per scenario, from the scenarios themselves."""
-    from gaitnet.verify.cosim.scenarios import SCENARIOS
+    from .scenarios import SCENARIOS
     return {name: s.regress_minutes for name, s in SCENARIOS.items()}
 
 

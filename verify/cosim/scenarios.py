@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from gaitnet.plant.terrain import Rock, Terrain
+from ...plant.terrain import Rock, Terrain
 
 
 @dataclass(frozen=True)

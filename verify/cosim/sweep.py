@@ -18,10 +18,10 @@ from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable
 
-from gaitnet.network import Network
-from gaitnet.network.document import network_from_document, network_to_document
+from ...network import Network
+from ...network.document import network_from_document, network_to_document
 
-from gaitnet.verify.runtime.budget import ctrl_c_pending
+from ..runtime.budget import ctrl_c_pending
 
 
 class SweepInterrupted(KeyboardInterrupt):
@@ -41,7 +41,7 @@ class SweepRun:
 
 def run_one(document: dict, run: SweepRun) -> dict:
     """One co-simulation in this process; the metrics as ``CosimResult.as_dict`` gives them."""
-    from gaitnet.verify.cosim.master import SCENARIOS, CoSimulation
+    from .master import SCENARIOS, CoSimulation
     network = network_from_document(document)
     return CoSimulation(network, SCENARIOS[run.scenario], seed=run.seed).run(run.minutes * 60).as_dict()
 

@@ -44,7 +44,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from gaitnet.plant.physical import Truth
+from ...plant.physical import Truth
 
 __all__ = ["Episodes", "TruthMonitors", "TruthThresholds", "tip_margin"]
 

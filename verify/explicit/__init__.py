@@ -9,8 +9,8 @@ a found path through the transition system, and ``mutation`` the analysis of
 which properties catch which removed link.
 """
 
-from gaitnet.verify.explicit.bfs import AUTO_HANDOFF, CORES, check
-from gaitnet.verify.explicit.dfs import check_dfs
-from gaitnet.verify.explicit.symmetry import LegSymmetry, leg_symmetry
+from .bfs import AUTO_HANDOFF, CORES, check
+from .dfs import check_dfs
+from .symmetry import LegSymmetry, leg_symmetry
 
 __all__ = ["AUTO_HANDOFF", "CORES", "LegSymmetry", "check", "check_dfs", "leg_symmetry"]

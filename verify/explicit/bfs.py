@@ -19,15 +19,15 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from gaitnet.semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.runtime.budget import STOPPED, Deadline, interrupt_reason, poll
-from gaitnet.verify.runtime.budget import passed as limit_check
-from gaitnet.verify.properties.property import Property
-from gaitnet.verify.results import (ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, StopReason, reason_of,
-                                    time_limit, vacuity)
-from gaitnet.verify.runtime.progress import Progress
+from ..runtime.budget import STOPPED, Deadline, interrupt_reason, poll
+from ..runtime.budget import passed as limit_check
+from ..properties.property import Property
+from ..results import (ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, StopReason, reason_of,
+                       time_limit, vacuity)
+from ..runtime.progress import Progress
 
 
 AUTO_HANDOFF = 50_000     # core="auto": the Python search hands a model this large to the compiled core
@@ -53,7 +53,7 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
     ``por``: partial-order reduction (``verify/explicit/por.py``), searched by the Python core; it
     cannot be combined with ``symmetry``.
     """
-    from gaitnet.verify.explicit import native
+    from . import native
     if core not in CORES:
         raise ValueError(f"unknown core {core!r}: one of {', '.join(CORES)}")
     if core == "compiled" and not native.available():
@@ -71,7 +71,7 @@ def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits |
         start = time.perf_counter()
         outcome = None
         if core == "compiled":
-            from gaitnet.verify.runtime.representable import require
+            from ..runtime.representable import require
             require(ts, plan.native_exprs(), "compiled")
         if core != "compiled":
             handoff = AUTO_HANDOFF if core == "auto" and native.available() and not por and \
@@ -107,7 +107,7 @@ class _Plan:
             self.wanted == len(self.invariants) + len(self.deadlock)
         self.por = None
         if por:
-            from gaitnet.verify.explicit.por import StubbornSets, visible_variables
+            from .por import StubbornSets, visible_variables
             seen = [p.expr for p in properties] + [p.antecedent for p in properties]
             self.por = StubbornSets(ts, visible_variables(ts, seen, self.bump_vars if self.response else ()))
 
@@ -280,8 +280,8 @@ def _orbit_to(parents: dict, state: tuple[int, ...]):
 
 def _search_native(plan: _Plan, limits: Limits, progress: Progress, start: float) -> _Outcome:
     """The same search by the compiled core (the limits count from ``start``, the whole check's)."""
-    from gaitnet.verify.explicit import native
-    from gaitnet.verify.explicit.runs import rerun
+    from . import native
+    from .runs import rerun
     ts, props = plan.ts, plan.properties
     watches = [props[i].antecedent for i in plan.antecedents]
     bump = plan.bump_watch()
@@ -351,8 +351,8 @@ def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], lim
               exhausted: bool, core: str = "python") -> PropertyResult:
     """walk-liveness on the full graph; with core auto a graph past AUTO_HANDOFF states (or any,
     with core compiled) is built by the compiled core, which gives the same verdict."""
-    from gaitnet.verify.explicit import native
-    from gaitnet.verify.explicit.liveness import check_walk_liveness
+    from . import native
+    from .liveness import check_walk_liveness
     if not exhausted:
         return PropertyResult(prop.name, prop.doc, None)
     use_native = native.fits(ts) and (core == "compiled" or (core == "auto" and native.available()))
@@ -366,7 +366,7 @@ def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], lim
         if found is None:
             got = native.walk_liveness(ts, sorted(step_commands), limits)
             if got.holds is False:
-                from gaitnet.verify.explicit.runs import rerun
+                from .runs import rerun
                 path = rerun(ts, got.stem + got.cycle)
                 return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(got.stem))
             return PropertyResult(prop.name, prop.doc, got.holds, note=got.reason)

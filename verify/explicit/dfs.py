@@ -19,14 +19,14 @@ from __future__ import annotations
 import time
 from typing import Sequence
 
-from gaitnet.semantics.expr import guard_function
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import guard_function
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.runtime.budget import STOPPED, Deadline, interrupt_reason, poll
-from gaitnet.verify.runtime.budget import passed as limit_check
-from gaitnet.verify.results import ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, Stop, StopReason, vacuity
-from gaitnet.verify.runtime.progress import Progress
-from gaitnet.verify.properties.property import Property
+from ..runtime.budget import STOPPED, Deadline, interrupt_reason, poll
+from ..runtime.budget import passed as limit_check
+from ..results import ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, Stop, StopReason, vacuity
+from ..runtime.progress import Progress
+from ..properties.property import Property
 
 DEFAULT_DEPTH = 100_000
 

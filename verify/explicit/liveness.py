@@ -20,10 +20,10 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.results import state_limit
-from gaitnet.verify.runtime.budget import poll
+from ..results import state_limit
+from ..runtime.budget import poll
 
 
 @dataclass

@@ -12,13 +12,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Iterable, Sequence
 
-from gaitnet.network import Link, Network
-from gaitnet.network.edits import without_link
+from ...network import Link, Network
+from ...network.edits import without_link
 
-from gaitnet.verify.results import Limits
-from gaitnet.verify.explicit.bfs import check
-from gaitnet.verify.properties.library import library_property
-from gaitnet.verify.explicit.symmetry import leg_symmetry
+from ..results import Limits
+from .bfs import check
+from ..properties.library import library_property
+from .symmetry import leg_symmetry
 
 
 @dataclass

@@ -25,12 +25,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
-from gaitnet.semantics.expr import Expr
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import Expr
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.results import ALL_FAILED, EXHAUSTED, Stop, StopReason, memory_limit, state_limit, time_limit
-from gaitnet.verify.runtime import cbuild, representable
-from gaitnet.verify.runtime.budget import LimitReached
+from ..results import ALL_FAILED, EXHAUSTED, Stop, StopReason, memory_limit, state_limit, time_limit
+from ..runtime import cbuild, representable
+from ..runtime.budget import LimitReached
 
 CORE = Path(__file__).with_name("native.c")
 WHY = {"exhausted": EXHAUSTED, "failed": ALL_FAILED, "interrupted": Stop("interrupted", StopReason.INTERRUPTED)}

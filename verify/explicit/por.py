@@ -48,8 +48,8 @@ from __future__ import annotations
 
 from typing import Iterable, Sequence
 
-from gaitnet.semantics.expr import And, Expr, guard_function, reads
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import And, Expr, guard_function, reads
+from ...semantics.system import TransitionSystem
 
 
 def _bits(items: Iterable[int]) -> int:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Callable, Sequence
 
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.system import TransitionSystem
 
 
 def rerun(ts: TransitionSystem, commands: Sequence[int],

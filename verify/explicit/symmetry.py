@@ -25,11 +25,11 @@ import re
 from dataclasses import dataclass
 from typing import Sequence
 
-from gaitnet.network import Network
-from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
-from gaitnet.semantics.system import TransitionSystem
+from ...network import Network
+from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.properties.property import Property
+from ..properties.property import Property
 
 LEG_INDEX = re.compile(r"\[(\d+)\]")
 

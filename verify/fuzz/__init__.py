@@ -5,7 +5,7 @@ the properties until a time or example budget ends, shrinks what it finds, and
 hands it over as a trace that replay re-executes.
 """
 
-from gaitnet.verify.fuzz.campaign import CampaignReport, FuzzTarget, campaign
-from gaitnet.verify.fuzz.strategies import Schedule, schedules
+from .campaign import CampaignReport, FuzzTarget, campaign
+from .strategies import Schedule, schedules
 
 __all__ = ["CampaignReport", "FuzzTarget", "Schedule", "campaign", "schedules"]

@@ -15,17 +15,17 @@ from typing import Callable, Sequence
 
 from hypothesis import HealthCheck, Phase, given, seed as hypothesis_seed, settings
 
-from gaitnet.network import Network
-from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.engine import Engine, RunEnd
-from gaitnet.semantics.expr import guard_function
-from gaitnet.semantics.plant_interface import PlantModel
-from gaitnet.semantics.policy import External
-from gaitnet.semantics.trace import Run, run_traced
+from ...network import Network
+from ...semantics.compile import CompileOptions, compile_network
+from ...semantics.engine import Engine, RunEnd
+from ...semantics.expr import guard_function
+from ...semantics.plant_interface import PlantModel
+from ...semantics.policy import External
+from ...semantics.trace import Run, run_traced
 
-from gaitnet.verify.runtime.budget import ctrl_c_pending
-from gaitnet.verify.properties.property import Property
-from gaitnet.verify.fuzz.strategies import Schedule, schedules
+from ..runtime.budget import ctrl_c_pending
+from ..properties.property import Property
+from .strategies import Schedule, schedules
 
 PROFILES = {"dev": {"batch": 200, "derandomize": False},
             "ci": {"batch": 1000, "derandomize": True},
@@ -78,7 +78,7 @@ class FuzzTarget:
     def for_names(cls, network: Network, plant: PlantModel, options: CompileOptions, names: Sequence[str],
                   horizon: float) -> "FuzzTarget":
         """A target monitoring the library properties ``names``, compiled once."""
-        from gaitnet.verify.properties.library import library_property
+        from ..properties.library import library_property
         target = cls(network, plant, options, [], horizon)
         target.properties = [library_property(n, network, target.ts) for n in names]
         target.deadlock = any(p.kind == "deadlock" for p in target.properties)

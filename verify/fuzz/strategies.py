@@ -26,9 +26,9 @@ from dataclasses import dataclass
 
 from hypothesis import strategies as st
 
-from gaitnet.network import Network
-from gaitnet.semantics.schedule import ScheduledFault
-from gaitnet.semantics.system import BEHAVIOR, LINK, TransitionSystem
+from ...network import Network
+from ...semantics.schedule import ScheduledFault
+from ...semantics.system import BEHAVIOR, LINK, TransitionSystem
 
 PER_LEG = ("slip", "bump", "crumble")
 

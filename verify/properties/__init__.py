@@ -9,10 +9,10 @@ is the typed ``Claim`` a counterexample trace carries and the check that a repla
 confirms exactly what it claims.
 """
 
-from gaitnet.verify.properties.evidence import Claim, confirm
-from gaitnet.verify.properties.invariants import invariant, names_for_invariants
-from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
-from gaitnet.verify.properties.property import Property, PropertyError
+from .evidence import Claim, confirm
+from .invariants import invariant, names_for_invariants
+from .library import DEFAULT, LIBRARY, library_property
+from .property import Property, PropertyError
 
 __all__ = ["DEFAULT", "LIBRARY", "Claim", "Property", "PropertyError", "confirm", "invariant", "library_property",
            "names_for_invariants"]

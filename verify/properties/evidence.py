@@ -14,12 +14,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from gaitnet.semantics.errors import ReplayMismatch
-from gaitnet.semantics.expr import Const, evaluate
-from gaitnet.semantics.trace import FOUND_BY, Run
+from ...semantics.errors import ReplayMismatch
+from ...semantics.expr import Const, evaluate
+from ...semantics.trace import FOUND_BY, Run
 
-from gaitnet.verify.properties.library import LIBRARY, library_property
-from gaitnet.verify.properties.invariants import invariant
+from .library import LIBRARY, library_property
+from .invariants import invariant
 
 # which kind of run each finder records, as the trace's policy names it
 POLICY_OF = {"check": "path", "check --timed": "scripted", "fuzz": "external"}

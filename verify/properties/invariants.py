@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import difflib
 
-from gaitnet.network import Network
-from gaitnet.semantics.condition import is_name, parse_condition
-from gaitnet.semantics.expr import Expr, Var, eq
-from gaitnet.semantics.system import TransitionSystem
-from gaitnet.verify.properties.property import Property
+from ...network import Network
+from ...semantics.condition import is_name, parse_condition
+from ...semantics.expr import Expr, Var, eq
+from ...semantics.system import TransitionSystem
+from .property import Property
 
 
 def invariant(text: str, network: Network, ts: TransitionSystem, name: str | None = None) -> Property:

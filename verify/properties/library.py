@@ -17,11 +17,11 @@ import difflib
 from dataclasses import dataclass
 from typing import Callable
 
-from gaitnet.network import Network
-from gaitnet.network.kinds import NodeKind
-from gaitnet.semantics.expr import FALSE, Const, Expr, Var, and_, any_of, cmp, eq, not_, or_
-from gaitnet.semantics.system import TransitionSystem
-from gaitnet.verify.properties.property import Property, PropertyError
+from ...network import Network
+from ...network.kinds import NodeKind
+from ...semantics.expr import FALSE, Const, Expr, Var, and_, any_of, cmp, eq, not_, or_
+from ...semantics.system import TransitionSystem
+from .property import Property, PropertyError
 
 
 def observed(ts: TransitionSystem, name: str) -> Expr:

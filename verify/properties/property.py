@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from gaitnet.semantics.errors import SemanticsError
-from gaitnet.semantics.expr import Const, Expr
+from ...semantics.errors import SemanticsError
+from ...semantics.expr import Const, Expr
 
 
 @dataclass(frozen=True)

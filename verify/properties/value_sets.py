@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from itertools import product
 
-from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.system import TransitionSystem
 
 __all__ = ["possible_values", "can_hold"]
 

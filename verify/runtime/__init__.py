@@ -9,7 +9,7 @@ cannot represent is refused rather than truncated; ``progress`` is the one-line
 display of a long search.
 """
 
-from gaitnet.verify.runtime.budget import STOPPED, CtrlCMarks, Deadline, LimitReached, interrupt_reason, poll
-from gaitnet.verify.runtime.processes import kill_all
+from .budget import STOPPED, CtrlCMarks, Deadline, LimitReached, interrupt_reason, poll
+from .processes import kill_all
 
 __all__ = ["STOPPED", "CtrlCMarks", "Deadline", "LimitReached", "interrupt_reason", "kill_all", "poll"]

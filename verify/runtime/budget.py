@@ -33,7 +33,7 @@ import threading
 import time
 from typing import Callable
 
-from gaitnet.verify.results import INTERRUPTED, Limits, Stop, StopReason, memory_limit, state_limit, time_limit
+from ..results import INTERRUPTED, Limits, Stop, StopReason, memory_limit, state_limit, time_limit
 
 MEMORY_EVERY = 0.05        # seconds between looks at the resident memory (reading it costs ~10 µs)
 

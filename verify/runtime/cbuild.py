@@ -19,12 +19,12 @@ import tempfile
 from pathlib import Path
 from typing import Sequence
 
-from gaitnet.network import NetworkError, printable
-from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...network import NetworkError, printable
+from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
 
-from gaitnet.verify.results import Stop, StopReason, reason_of
-from gaitnet.verify.runtime import processes
-from gaitnet.verify.runtime.budget import LimitReached
+from ..results import Stop, StopReason, reason_of
+from . import processes
+from .budget import LimitReached
 
 
 OPTIMIZE = "-O2"        # the cores' optimisation; tests that build hundreds of tiny models use -O0

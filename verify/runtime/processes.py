@@ -26,8 +26,8 @@ import time
 from dataclasses import dataclass
 from typing import Callable, Mapping, Sequence
 
-from gaitnet.verify.results import time_limit
-from gaitnet.verify.runtime.budget import limit_passed
+from ..results import time_limit
+from .budget import limit_passed
 
 SLICE = 0.02            # seconds between polls while a child runs
 GRACE = 3.0             # seconds a child has to print its partial result after stop_signal

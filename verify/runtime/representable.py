@@ -18,9 +18,9 @@ from __future__ import annotations
 
 from typing import Iterable, Sequence
 
-from gaitnet.network import NetworkError
-from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
-from gaitnet.semantics.system import TransitionSystem
+from ...network import NetworkError
+from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.system import TransitionSystem
 
 INT32 = (-(2**31), 2**31 - 1)
 # SPIN reads "-2147483648" as minus the literal 2147483648, which its int cannot hold: one less

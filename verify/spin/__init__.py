@@ -7,7 +7,7 @@ limits, and re-executes every trail through the compiled system, so that a SPIN
 verdict is reported only when gaitnet's own semantics confirms it.
 """
 
-from gaitnet.verify.spin.backend import SpinOptions, check_spin
-from gaitnet.verify.spin.promela import to_promela
+from .backend import SpinOptions, check_spin
+from .promela import to_promela
 
 __all__ = ["SpinOptions", "check_spin", "to_promela"]

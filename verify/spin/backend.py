@@ -40,20 +40,20 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
-from gaitnet.semantics.expr import guard_function, not_
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import guard_function, not_
+from ...semantics.system import TransitionSystem
 
-from gaitnet.network import printable
+from ...network import printable
 
-from gaitnet.verify.runtime import processes, representable
-from gaitnet.verify.runtime.budget import STOPPED, LimitReached, interrupt_reason, poll
-from gaitnet.verify.runtime.cbuild import (CompileStopped, ToolchainError, cache_root, compile_c, compiler,
-                                           install, private_dir, trusted)
-from gaitnet.verify.results import Limits, PropertyResult, Report, Stop, StopReason, reason_of, time_limit, vacuity
-from gaitnet.verify.spin.promela import to_promela
-from gaitnet.verify.properties.property import Property
-from gaitnet.verify.explicit.runs import rerun
-from gaitnet.verify.spin.runner import SpinUnavailable
+from ..runtime import processes, representable
+from ..runtime.budget import STOPPED, LimitReached, interrupt_reason, poll
+from ..runtime.cbuild import (CompileStopped, ToolchainError, cache_root, compile_c, compiler, install,
+                              private_dir, trusted)
+from ..results import Limits, PropertyResult, Report, Stop, StopReason, reason_of, time_limit, vacuity
+from .promela import to_promela
+from ..properties.property import Property
+from ..explicit.runs import rerun
+from .runner import SpinUnavailable
 
 STEP = re.compile(r"^\s*(\d+):\s+proc\s+\d+\s+\(\w+:\d+\)\s+\S+?:(\d+)\s+\(state (\d+)\)\s+\[")
 BITS_PER_STATE = 3          # pan's default -k

@@ -18,11 +18,11 @@ from __future__ import annotations
 import re
 from typing import Sequence
 
-from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.properties.property import Property
-from gaitnet.verify.runtime.representable import require
+from ..properties.property import Property
+from ..runtime.representable import require
 
 
 _COMMENT_KEEP = re.compile(r"[^A-Za-z0-9_ .,:;=\[\](){}'<>+-]")

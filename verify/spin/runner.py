@@ -15,8 +15,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from gaitnet.verify.runtime import processes
-from gaitnet.verify.runtime.budget import LimitReached
+from ..runtime import processes
+from ..runtime.budget import LimitReached
 
 
 @dataclass

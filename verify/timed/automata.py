@@ -30,8 +30,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from gaitnet.semantics.expr import Cmp, Const, Expr, Ite, Not, Var, any_of, reads
-from gaitnet.semantics.system import FAULT, TransitionSystem
+from ...semantics.expr import Cmp, Const, Expr, Ite, Not, Var, any_of, reads
+from ...semantics.system import FAULT, TransitionSystem
 
 
 @dataclass(frozen=True)

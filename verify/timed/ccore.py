@@ -18,17 +18,17 @@ from itertools import permutations
 from pathlib import Path
 from typing import Sequence
 
-from gaitnet.semantics.expr import Expr
-from gaitnet.semantics.system import FAULT, TransitionSystem
+from ...semantics.expr import Expr
+from ...semantics.system import FAULT, TransitionSystem
 
-from gaitnet.verify.results import Stop, StopReason
-from gaitnet.verify.timed.modes import Mode, c_definitions
-from gaitnet.verify.runtime import cbuild
-from gaitnet.verify.runtime.representable import Unrepresentable, require
-from gaitnet.verify.runtime.budget import LimitReached
-from gaitnet.verify.runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
-from gaitnet.verify.timed.observers import Episode
-from gaitnet.verify.timed.symmetry import LEG
+from ..results import Stop, StopReason
+from .modes import Mode, c_definitions
+from ..runtime import cbuild
+from ..runtime.representable import Unrepresentable, require
+from ..runtime.budget import LimitReached
+from ..runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
+from .observers import Episode
+from .symmetry import LEG
 
 # the sentences core.c ends a search with (its protocol), and what each means
 CORE_REASONS = {"zone graph exhausted": StopReason.EXHAUSTED, "interrupted (Ctrl-C)": StopReason.INTERRUPTED,

@@ -29,21 +29,21 @@ import time
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from gaitnet.network import Network
-from gaitnet.semantics.expr import Expr, guard_function, not_
-from gaitnet.semantics.system import TransitionSystem
-from gaitnet.verify.results import PropertyResult, Report, Stop, StopReason, vacuity
-from gaitnet.verify.properties.property import Property
-from gaitnet.verify.properties.value_sets import can_hold, possible_values
+from ...network import Network
+from ...semantics.expr import Expr, guard_function, not_
+from ...semantics.system import TransitionSystem
+from ..results import PropertyResult, Report, Stop, StopReason, vacuity
+from ..properties.property import Property
+from ..properties.value_sets import can_hold, possible_values
 
-from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason, limit_passed
-from gaitnet.verify.timed import ccore
-from gaitnet.verify.timed.modes import Mode
-from gaitnet.verify.timed.concrete import Timed, concretize, longest
-from gaitnet.verify.timed.observers import Episode, episodes
-from gaitnet.verify.timed.search import search
-from gaitnet.verify.timed.symmetry import ZoneSymmetry
-from gaitnet.verify.timed.zone_graph import TimedView
+from ..runtime.budget import STOPPED, interrupt_reason, limit_passed
+from . import ccore
+from .modes import Mode
+from .concrete import Timed, concretize, longest
+from .observers import Episode, episodes
+from .search import search
+from .symmetry import ZoneSymmetry
+from .zone_graph import TimedView
 
 
 def _result(name: str, doc: str, holds: bool | None, how: str, run: Timed | None = None, **more) -> PropertyResult:
@@ -140,7 +140,7 @@ def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pro
                 bounds: Sequence[str] | None = None, frame_bound: int | None = None) -> Report:
     """Decide every property on the zone graph; the time and memory limits bound every phase
     (each core search stops itself with a partial result; the watchdog is the backstop)."""
-    from gaitnet.verify.runtime.budget import Deadline
+    from ..runtime.budget import Deadline
     with Deadline(limits.timeout, limits.max_memory_mb):
         return _check_timed(network, ts, properties, limits, symmetry, step_commands, progress, bounds,
                             frame_bound)

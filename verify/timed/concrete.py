@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from gaitnet.semantics.system import FAULT, TransitionSystem
+from ...semantics.system import FAULT, TransitionSystem
 
 INF = float("inf")
 

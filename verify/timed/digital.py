@@ -18,7 +18,7 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from gaitnet.semantics.system import FAULT, TransitionSystem
+from ...semantics.system import FAULT, TransitionSystem
 
 
 @dataclass

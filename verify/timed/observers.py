@@ -15,12 +15,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping
 
-from gaitnet.network import Network
-from gaitnet.semantics.expr import Expr, Var, eq, not_
-from gaitnet.semantics.system import TransitionSystem
-from gaitnet.verify.properties.library import behaviors_playing, body_motion, frame_safety
+from ...network import Network
+from ...semantics.expr import Expr, Var, eq, not_
+from ...semantics.system import TransitionSystem
+from ..properties.library import behaviors_playing, body_motion, frame_safety
 
-from gaitnet.verify.timed.zone_graph import Observer
+from .zone_graph import Observer
 
 
 BOUND_NAMES = ("bump-clear", "unsafe-motion", "slip-stop")     # every bound ``episodes`` can define
@@ -36,7 +36,7 @@ class Episode:
     speed: float | None = None        # metres a second of the motion the episode measures, if any
 
     def observer(self, ts: TransitionSystem, cap: int) -> Observer:
-        from gaitnet.semantics.expr import guard_function
+        from ...semantics.expr import guard_function
         tests = {tag: guard_function(e, f"{self.name}[{tag}]") for tag, e in self.during.items()}
         after = frozenset(self.after)
 

@@ -18,10 +18,10 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-from gaitnet.verify.results import Stop, StopReason, memory_limit, state_limit, time_limit
-from gaitnet.verify.timed import dbm
-from gaitnet.verify.runtime.budget import STOPPED, interrupt_reason, poll, resident_mb
-from gaitnet.verify.timed.zone_graph import TimedView
+from ..results import Stop, StopReason, memory_limit, state_limit, time_limit
+from . import dbm
+from ..runtime.budget import STOPPED, interrupt_reason, poll, resident_mb
+from .zone_graph import TimedView
 
 
 @dataclass

@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import re
 
-from gaitnet.semantics.system import TransitionSystem
-from gaitnet.verify.explicit.symmetry import LegSymmetry
+from ...semantics.system import TransitionSystem
+from ..explicit.symmetry import LegSymmetry
 
-from gaitnet.verify.timed import dbm
+from . import dbm
 
 LEG = re.compile(r"\[(\d+)\]")
 

@@ -15,11 +15,11 @@ import tempfile
 from pathlib import Path
 from typing import Sequence
 
-from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.runtime import processes
-from gaitnet.verify.timed.automata import Automata, Edge, automata, ident
+from ..runtime import processes
+from .automata import Automata, Edge, automata, ident
 
 
 class _Printer:

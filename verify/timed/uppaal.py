@@ -16,10 +16,10 @@ from __future__ import annotations
 from typing import Sequence
 from xml.sax.saxutils import escape
 
-from gaitnet.semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
-from gaitnet.semantics.system import TransitionSystem
+from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.system import TransitionSystem
 
-from gaitnet.verify.timed.automata import Automata, automata
+from .automata import Automata, automata
 
 
 class _C:

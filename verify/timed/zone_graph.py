@@ -28,9 +28,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from gaitnet.semantics.system import FAULT, TransitionSystem
+from ...semantics.system import FAULT, TransitionSystem
 
-from gaitnet.verify.timed import dbm
+from . import dbm
 
 
 @dataclass(frozen=True)
