@@ -74,6 +74,8 @@ def run_cosim(args: argparse.Namespace) -> int:
         for b in info["bumps"]:
             answer = (f"body stopped {b['reaction_s'] * 1000:.0f} ms after the first contact" if b["answered"]
                       else "the body never stopped during the contact")
+            answer += (f", foot over the obstacle's top after {b['clear_s']:.2f} s" if b.get("clear_s") is not None
+                       else ", the foot never rose over the obstacle's top")
             print(f"  leg {b['leg']} met terrain at {b['t']:.2f} s while its frame moved: {answer} "
                   f"({b['taps']} contact{'s' if b['taps'] > 1 else ''}, {b['contact_s']} s)")
         for v in result.violations:
@@ -82,6 +84,8 @@ def run_cosim(args: argparse.Namespace) -> int:
             print(f"  violation (physics): {v}")
         for d in result.disagreements:
             print(f"  finding: {d}")
+        for f in result.findings:
+            print(f"  finding (physics): {f}")
         for key in ("plot", "trace"):
             if key in info:
                 print(f"  {key} written to {info[key]}")
@@ -89,4 +93,4 @@ def run_cosim(args: argparse.Namespace) -> int:
         print(f"interrupted after {info['simulated_minutes']} simulated minutes; the metrics cover that part"
               + (" and the plot/trace were written" if args.plot or args.trace else ""))
         return CUT_SHORT
-    return FAILS if result.tipped or result.stalled or result.violations or result.truth_violations else HOLDS
+    return FAILS if result.failed else HOLDS

@@ -25,18 +25,35 @@ import time
 from dataclasses import dataclass, field
 
 from .posture import plane_slopes
-from .robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf
+from .robot import INNER_LEGS, OUTER_LEGS, RobotParameters, urdf, within_travel
 from .servo import TrapezoidalProfile
 from .terrain import Rock, Terrain
 from .tether import Tether, TetherParameters
 
-__all__ = ["PHYSICS_HZ", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth", "replay_open_loop"]
+__all__ = ["PHYSICS_HZ", "Command", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth", "replay_open_loop"]
 
 MOTOR, FORCE, RESET = "motor", "force", "reset"   # what a tape holds: motor commands, the tether, joint resets
 PHYSICS_HZ = 120      # one physics step per sensing tick; 240 Hz gives the same metrics (docs/cosim.md)
 ROCK_DENSITY = 2000.0    # kg/m³, for loose rocks
 SUPPORT_N = 200.0        # N, a foot carrying more supports the body (contact_foot's default threshold)
 TETHER_HEIGHT = 1.0      # m above the terrain at which the tether's anchor holds the line
+
+
+POSITION, VELOCITY, HOLD = "position", "velocity", "hold"
+
+
+@dataclass(frozen=True)
+class Command:
+    """What an actuator was last told, as the caller asked it (a position is kept as requested, even
+    past the joint's travel, so that a monitor can compare the request with what the joint did).
+
+    ``kind`` is ``position`` (go to ``value`` at ``speed``), ``velocity`` (run at ``value``, with at
+    most ``force``) or ``hold`` (stay at ``value``)."""
+
+    kind: str
+    value: float
+    speed: float = 0.0
+    force: float = 0.0
 
 
 @dataclass
@@ -81,6 +98,12 @@ class Truth:
     terrain_pitch_deg: float
     body: tuple[float, float, float]            # midway between the frames' centres
     support_pitch_deg: float = 0.0              # against the plane of the feet carrying load
+    # per actuator ("leg_0".."leg_7", "stroke", "turn"): the last command, the joint's position and speed
+    commands: dict[str, Command] = field(default_factory=dict)
+    joints: dict[str, tuple[float, float]] = field(default_factory=dict)
+    # per robot link other than a foot ("outer_frame", "carriage", "inner_frame") touching terrain or a
+    # rock: the normal force (N) and where (world)
+    body_contacts: dict[str, tuple[float, tuple[float, float, float]]] = field(default_factory=dict)
 
 
 class PhysicalFramewalker:
@@ -111,6 +134,7 @@ class PhysicalFramewalker:
         self._load_robot(robot, start_roll_deg)
         self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
         self.holds: dict[str, float | None] = {}   # per drive joint: where it was stopped and is held
+        self.commands: dict[str, Command] = {}     # per actuator, what it was last told (``Command``)
         # the base's and every link's mass, in the order of ``[-1] + joints`` (the centre of mass needs them)
         self.masses = [pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0] for i in [-1] + list(self.joints.values())]
         self.mass = sum(self.masses)
@@ -144,6 +168,9 @@ class PhysicalFramewalker:
         self._leg_links = [self.leg_joint[leg] for leg in self.leg_order]
         self._sensed_joints = self._leg_links + [self.joints["stroke"], self.joints["turn"]]
         self.inner_link = self.joints["turn"]
+        self.link_names = {-1: "outer_frame", self.joints["stroke"]: "carriage", self.inner_link: "inner_frame"}
+        self._touched: dict[str, tuple[float, tuple[float, float, float]]] = {}
+        self._pressed: dict[int, int] = {}
         for leg, j in self.leg_joint.items():
             pb.changeDynamics(self.body, j, lateralFriction=robot.friction, contactStiffness=robot.contact_stiffness,
                               contactDamping=robot.contact_damping, physicsClientId=c)
@@ -225,12 +252,13 @@ class PhysicalFramewalker:
 
     def _place(self, rock: Rock) -> None:
         pb, c, t = self.pb, self.client, self.terrain
-        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[rock.size / 2] * 3, physicsClientId=c)
+        half = rock.tall / 2
+        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[rock.size / 2, rock.size / 2, half],
+                                        physicsClientId=c)
         tilt = self._tilt(rock.x, rock.y)
         normal = self._normal(tilt)
-        base = [rock.x + normal[0] * rock.size / 2, rock.y + normal[1] * rock.size / 2,
-                t.height(rock.x, rock.y) + normal[2] * rock.size / 2 + 0.002]
-        mass = ROCK_DENSITY * rock.size ** 3 if rock.loose else 0.0
+        base = [rock.x + normal[0] * half, rock.y + normal[1] * half, t.height(rock.x, rock.y) + normal[2] * half + 0.002]
+        mass = ROCK_DENSITY * rock.size ** 2 * rock.tall if rock.loose else 0.0
         body = pb.createMultiBody(mass, shape, basePosition=base, baseOrientation=tilt, physicsClientId=c)
         pb.changeDynamics(body, -1, lateralFriction=1.0, physicsClientId=c)   # rock, whatever it lies on
         self.obstacles.append(body)
@@ -260,6 +288,9 @@ class PhysicalFramewalker:
 
     def hold_leg(self, leg: int) -> None:
         """Hold the leg on its target (a profile under way finishes first)."""
+        previous = self.commands.get(f"leg_{leg}")
+        if previous is None or previous.kind != POSITION or leg not in self.profiles:
+            self.commands[f"leg_{leg}"] = Command(HOLD, self.targets[leg])
         if leg in self.profiles:
             self.goals[leg] = (self.targets[leg], self.goals.get(leg, (0.0, 0.2))[1])
         else:
@@ -275,10 +306,13 @@ class PhysicalFramewalker:
         if position is None:
             position = pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
         self.targets[leg] = position
+        self.commands[f"leg_{leg}"] = Command(VELOCITY, velocity, abs(velocity), force)
 
     def set_leg_target(self, leg: int, position: float, speed: float) -> None:
-        low, high = self.robot.leg_limits
-        self.targets[leg] = position = min(high, max(low, position))
+        """Move the leg to ``position`` along a trapezoidal profile; a position past the leg's travel
+        is brought inside it (``robot.within_travel``) and recorded as asked."""
+        self.commands[f"leg_{leg}"] = Command(POSITION, position, speed)
+        self.targets[leg] = position = within_travel(self.robot, position)
         if leg not in self.profiles:
             now = self.pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
             self.profiles[leg] = TrapezoidalProfile(now)
@@ -295,9 +329,11 @@ class PhysicalFramewalker:
     def _run_or_hold(self, joint: str, velocity: float, position: float) -> None:
         pb, j = self.pb, self.joints[joint]
         if velocity:
+            self.commands[joint] = Command(VELOCITY, velocity, abs(velocity), 40000.0)
             self.holds[joint] = None
             self._command(j, pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
         elif self.holds.get(joint) is None:
+            self.commands[joint] = Command(HOLD, position)
             self.holds[joint] = position
             self._command(j, pb.POSITION_CONTROL, targetPosition=position, maxVelocity=0.05, force=40000)
 
@@ -413,6 +449,7 @@ class PhysicalFramewalker:
             dx, dy, dz = cx - px, cy - py, cz - pz
             in_body[leg] = (m[0] * dx + m[3] * dy + m[6] * dz, m[1] * dx + m[4] * dy + m[7] * dz,
                             m[2] * dx + m[5] * dy + m[8] * dz)
+        self._states = states     # the ground truth's joint motion is this tick's
         r.stroke, r.stroke_velocity = states[-2][0], states[-2][1]
         r.turn, r.turn_velocity = states[-1][0], states[-1][1]
         self._feet_world = feet_world
@@ -435,13 +472,22 @@ class PhysicalFramewalker:
         # per touching foot: the force on it (normal force along the contact normal plus both
         # frictions) and the normal-force-weighted contact point
         acc: dict[int, list[float]] = {}
+        touched: dict[int, list[float]] = {}
         for point in pb.getContactPoints(bodyA=body, physicsClientId=c):
+            if point[2] == body:
+                continue
             leg = leg_of_link.get(point[3])
-            if leg is None or point[2] == body:
+            if leg is None:
+                # a frame or the carriage against terrain or a rock: its force and where
+                t = touched.setdefault(point[3], [0.0, 0.0, 0.0, 0.0])
+                t[0] += point[9]
+                t[1], t[2], t[3] = point[6]
                 continue
             a = acc.get(leg)
             if a is None:
-                a = acc[leg] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+                a = acc[leg] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, point[2], 0.0]
+            if point[9] > a[8]:          # the body the foot presses hardest
+                a[7], a[8] = point[2], point[9]
             fn, n, f1, d1, f2, d2, at = point[9], point[7], point[10], point[11], point[12], point[13], point[6]
             a[0] += fn * n[0] + f1 * d1[0] + f2 * d2[0]
             a[1] += fn * n[1] + f1 * d1[1] + f2 * d2[1]
@@ -451,6 +497,8 @@ class PhysicalFramewalker:
             a[4] += w * at[1]
             a[5] += w * at[2]
             a[6] += w
+        self._pressed = {leg: int(a[7]) for leg, a in sorted(acc.items())}
+        self._touched = {self.link_names[link]: (f[0], (f[1], f[2], f[3])) for link, f in sorted(touched.items())}
         return acc
 
     def _truth_planes(self, r: Readings, feet_world: dict, radius: float) -> None:
@@ -485,7 +533,27 @@ class PhysicalFramewalker:
         return Truth(dict(r.load), dict(r.lateral), dict(r.foot_height), dict(self._contacts), dict(self._feet_world),
                      (com[0] / total, com[1] / total, com[2] / total), tuple(self._pull), self.tension,
                      r.stroke_velocity, r.turn_velocity, r.roll_deg, r.pitch_deg, r.terrain_roll_deg,
-                     r.terrain_pitch_deg, self.body_midpoint(), r.support_pitch_deg)
+                     r.terrain_pitch_deg, self.body_midpoint(), r.support_pitch_deg, dict(self.commands),
+                     self._joint_motion(), dict(self._touched))
+
+    def obstacle_top(self, leg: int) -> float | None:
+        """The height (world z) of the top of what the foot of ``leg`` touches now: a rock's highest
+        point, or the highest terrain within half a metre of the contact; None when it touches nothing.
+        A foot whose bottom is above it has cleared the obstacle."""
+        body = self._pressed.get(leg)
+        if body is None:
+            return None
+        if body != self.ground:
+            return self.pb.getAABB(body, physicsClientId=self.client)[1][2]
+        x, y, _ = self._contacts[leg]
+        grid = [i * 0.1 for i in range(-5, 6)]
+        return max(self.surface.height(x + dx, y + dy) for dx in grid for dy in grid)
+
+    def _joint_motion(self) -> dict[str, tuple[float, float]]:
+        """Every actuated joint's position and speed as ``sense`` read them, by the actuator names
+        ``commands`` uses."""
+        names = [f"leg_{leg}" for leg in self.leg_order] + ["stroke", "turn"]
+        return {name: (state[0], state[1]) for name, state in zip(names, self._states)}
 
 
 def replay_open_loop(world: PhysicalFramewalker, tape: list[list[tuple]], timed_from: int = 0) -> float:

@@ -8,6 +8,10 @@ holds four vertical prismatic legs (``leg_0``..``leg_3`` on the inner frame,
 foot whose contact is compliant (rigid feet share load
 arbitrarily; about 3e5 N/m with damping near critical makes loads determinate).
 
+The frames and the carriage between them collide with the terrain and rocks as
+the boxes they are drawn as (the paper's robot stops for its body's clearance,
+§3); the links of one robot never collide with each other.
+
 The paper gives none of the dimensions or masses used here; they are
 assumptions, all parameters, listed in docs/cosim.md: a total mass near 770 kg,
 an outer frame 3.0 m by 2.2 m and an inner frame 2.2 m by 1.4 m, legs that
@@ -17,6 +21,7 @@ of a 0.61 m step fits inside it with margin).
 
 from __future__ import annotations
 
+import zlib
 from dataclasses import dataclass
 
 INNER_LEGS, OUTER_LEGS = (0, 1, 2, 3), (4, 5, 6, 7)
@@ -41,14 +46,17 @@ class RobotParameters:
     leg_acceleration: float = 0.5    # m/s², the leg servos' trapezoidal profile (the paper gives none)
 
 
-def _box(size, mass, rgba, xyz="0 0 0"):
+def _box(size, mass, rgba, xyz="0 0 0", collides: bool = True):
     x, y, z = size
     ixx, iyy, izz = mass * (y * y + z * z) / 12, mass * (x * x + z * z) / 12, mass * (x * x + y * y) / 12
     return f"""
     <inertial><origin xyz="{xyz}"/><mass value="{mass}"/>
       <inertia ixx="{ixx:.4f}" iyy="{iyy:.4f}" izz="{izz:.4f}" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><origin xyz="{xyz}"/><geometry><box size="{x} {y} {z}"/></geometry>
-      <material name="m{abs(hash(rgba)) % 997}"><color rgba="{rgba}"/></material></visual>"""
+      <material name="m{zlib.crc32(rgba.encode()) % 997}"><color rgba="{rgba}"/></material></visual>""" + (
+        f"""
+    <collision><origin xyz="{xyz}"/><geometry><box size="{x} {y} {z}"/></geometry></collision>"""
+        if collides else "")
 
 
 def extension(p: RobotParameters, joint: float) -> float:
@@ -58,6 +66,20 @@ def extension(p: RobotParameters, joint: float) -> float:
     default geometry a robot standing level on eight feet reads about 0.85 m.
     """
     return p.leg_limits[1] - joint
+
+
+def within_travel(p: RobotParameters, joint: float) -> float:
+    """A leg joint position brought inside the leg's travel: the one statement of the limits that
+    the servo (``plant.physical``) and the co-simulation master both apply, so a target a leg can
+    never reach is never stored (a raise stored past the limit never reads as done)."""
+    low, high = p.leg_limits
+    return min(high, max(low, joint))
+
+
+def body_clearance(p: RobotParameters, joint: float) -> float:
+    """How far the underside of a frame is above the bottom of its foot, at joint position ``joint``
+    (m): what a rock between the feet must stay under. The frame's box is centred on its hips."""
+    return p.leg_travel + p.foot_radius - joint - p.outer_size[2] / 2
 
 
 def leg_positions(size) -> list[tuple[float, float]]:

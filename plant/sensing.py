@@ -8,7 +8,7 @@ so the map must say *the same thing the abstract plant would*: if it reads a
 foot as raised while it still rests on the ground, the controller drives the
 frame with a foot dragging and the proof says nothing about that run.
 
-Three rules make the map faithful (docs/cosim.md has the whole table):
+Five rules make the map faithful (docs/cosim.md has the whole table):
 
 * **A leg's phase comes from its commands, not from its load.** A leg is
   *supporting* until it is commanded up; then *rising* until its foot is
@@ -35,7 +35,17 @@ Three rules make the map faithful (docs/cosim.md has the whole table):
   the tick it is sensed. A lowering foot's vertical load is its landing. A rising foot still leaving the ground drags on it
   sideways; that is the raise under way, not a bump.
 
-A supporting foot that loses its load slipped (``gap`` 1) or, hanging more
+* **A supporting foot stands while it feels the ground.** It becomes
+  supporting when its load passes ``contact_force`` (the landing), and it has
+  lost the ground only when its load falls under ``touch_force``, the
+  vertical force that still is terrain contact: the paper's contact foot
+  lowers a foot "whenever a vertical force is not sensed", not whenever it
+  carries less than a landing's load. On a slope or a cross-slope the uphill
+  feet shed load to the downhill ones; read as slipped at 200 N they were
+  pushed down at the seeking force and levered the body over (docs/cosim.md,
+  the cross-slope table).
+
+A supporting foot that has lost the ground slipped (``gap`` 1) or, hanging more
 than 1.5 lift heights, had the ground crumble under it (``gap`` 2), as the
 abstract plant's slip and crumble faults say.
 """
@@ -58,7 +68,7 @@ class SensingThresholds:
     bump_force: float = 4.4         # free_foot's bump_force: lateral load that is a bump
     lift: float = 0.15              # free_foot's lift_height
     raised_clearance: float = 0.05  # a rising foot is raised once this far above the terrain
-    touch_force: float = 50.0       # vertical load on a raised foot that is terrain contact (5 σ of the load cell)
+    touch_force: float = 50.0       # vertical load that is terrain contact (free_foot's contact_force; 5 σ of the load cell)
     high_factor: float = 1.5        # above this many lift heights a raised foot is high (level 2)
 
 
@@ -91,6 +101,7 @@ class SensingMap:
                  frames: list[list[int]] | None = None) -> None:
         self.t = thresholds
         self.phase: dict[int, LegPhase] = {leg: SUPPORTING for leg in legs}
+        self.latched: set[int] = set()     # legs read bumped until the raise that answers it is done
         groups = frames if frames is not None else [[leg] for leg in legs]
         self.mates: dict[int, list[int]] = {leg: [m for m in group if m != leg] for group in groups for leg in group}
 
@@ -102,6 +113,13 @@ class SensingMap:
             self.phase[leg] = RISING
         elif down and not up and phase in (RISING, RAISED):
             self.phase[leg] = LOWERING
+            self.latched.discard(leg)      # the abstract plant's lower clears the bump as well
+
+    def raise_done(self, leg: int) -> None:
+        """The leg's raise reached its target: a bump it answered is over (the abstract plant's raise
+        clears ``bump`` as it completes; until then the leg reads bumped, so the frame stays stopped
+        while the foot rises instead of resuming the moment the pressure on it eases)."""
+        self.latched.discard(leg)
 
     def recovering(self, leg: int) -> bool:
         return self.phase[leg] != SUPPORTING
@@ -110,7 +128,10 @@ class SensingMap:
         t, phase = self.t, self.phase[leg]
         loaded = load > t.contact_force
         if phase == SUPPORTING:
-            if loaded:
+            if load > t.touch_force:
+                # still in contact: a supporting foot has lost the ground only when no vertical force is
+                # sensed (paper §3: contact foot lowers "whenever a vertical force is not sensed"); one that
+                # sheds load to its neighbours on a slope still stands
                 return LegReading(0, 0, 0)
             if foot_height < t.raised_clearance and any(self.phase[m] in (RISING, RAISED)
                                                         for m in self.mates.get(leg, ())):
@@ -127,7 +148,8 @@ class SensingMap:
             if foot_height < t.raised_clearance:
                 return LegReading(0, 0, 0)       # the raise has not cleared the terrain yet
             self.phase[leg] = RAISED
-        if lateral > t.bump_force or (phase == RAISED and load > t.touch_force):
+        if lateral > t.bump_force or (phase == RAISED and load > t.touch_force) or leg in self.latched:
+            self.latched.add(leg)
             return LegReading(1, 0, 1)
         return LegReading(2 if foot_height >= t.high_factor * t.lift else 1, 0, 0)
 

@@ -26,12 +26,19 @@ from functools import cached_property
 
 @dataclass(frozen=True)
 class Rock:
-    """A box resting on the surface: ``size`` is its edge (m); ``loose`` rocks can be pushed."""
+    """A box resting on the surface: ``size`` is its edge across and along the path (m), ``height``
+    how tall it stands (the edge again when not given: a cube); ``loose`` rocks can be pushed. A tall
+    narrow one is a pillar between the feet, a wide cube taller than a leg can lift is a wall."""
 
     x: float
     y: float
     size: float
     loose: bool = False
+    height: float | None = None
+
+    @property
+    def tall(self) -> float:
+        return self.size if self.height is None else self.height
 
 
 @dataclass(frozen=True)

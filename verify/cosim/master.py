@@ -28,7 +28,7 @@ import hashlib
 import json
 import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -36,7 +36,7 @@ from ...network import Network, fingerprint
 from ...plant.framewalker import AbstractFramewalker
 from ...plant.physical import PHYSICS_HZ, PhysicalFramewalker
 from ...plant.posture import PostureSensing, PostureSettings
-from ...plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension
+from ...plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension, within_travel
 from ...plant.sensing import SensingMap, SensingThresholds, stroke_position
 from ...semantics.compile import CompileOptions, compile_network
 from ...semantics.engine import Engine
@@ -48,13 +48,16 @@ from ...network.edits import with_params
 from ..properties.library import library_property
 from .record import POSTURE, RunRecord
 from .scenarios import NOISY, SCENARIOS, Scenario
-from .truth import TruthMonitors
+from .actuators import ActuatorMonitor, actuator_limits
+from .bumps import BumpMonitor
+from .truth import TruthMonitors, TruthThresholds
 
 __all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
 
 SENSING_HZ = 120
 SAMPLE_EVERY = 12   # sensing ticks between the 10 Hz samples kept for plots and traces
 HALF_STEP = 0.61    # the 1.22 m stroke runs between -0.61 and +0.61 m; the body advances 0.61 m a step
+RAISE_DONE_M = 0.004   # a raise is done once the leg is this close to its target
 MONITORED = ("frame-safety", "leg-exclusion", "static-stability")
 
 
@@ -87,6 +90,12 @@ class CosimResult:
     displacement_m: float = 0.0                             # straight-line, start to end, slides included
     controller_bumps: list[tuple[float, int, float]] = field(default_factory=list)   # sensed bump -> answer
     monitor_seconds: float = 0.0    # wall time of the ground-truth monitors (controller_seconds excludes it)
+    findings: list = field(default_factory=list)   # the physics' monitors' findings (verify.cosim.findings)
+
+    @property
+    def failed(self) -> bool:
+        """Whether anything the run's monitors judge failed it (the command's exit 1)."""
+        return bool(self.tipped or self.stalled or self.violations or self.truth_violations or self.findings)
 
     @property
     def wall_shares(self) -> dict[str, float]:
@@ -141,7 +150,9 @@ class CosimResult:
                 "slide_m": self.truth.get("slide_m"),
                 "stalled": self.stalled, "truth_violations": self.truth_violations,
                 "disagreements": self.disagreements,
+                "findings": [f.as_dict() for f in self.findings],
                 "tip_warning_s": self.truth.get("tip_warning_s"),
+                "tip_lead_s": self.truth.get("tip_lead_s"),
                 "tip_margin_min_deg": self.truth.get("tip_margin_min_deg"),
                 # bumps are timed from the first physical contact to the frame stopping
                 "bumps": self.truth.get("contacts", []),
@@ -171,7 +182,7 @@ class CoSimulation:
         self.model = AbstractFramewalker(network)
         self.ts = compile_network(network, self.model, CompileOptions())
         self.engine = Engine(self.ts, None, (), None, list(self.ts.facts.steps), controller_only=True)
-        terrain = replace(scenario.terrain, seed=scenario.terrain.seed + seed)
+        terrain = scenario.terrain_for(seed)
         self.robot = robot
         roll_target = self.model._param("roll", "target", default=0.0)
         self.world_start_roll = roll_target if scenario.start == "level" else None
@@ -194,6 +205,7 @@ class CoSimulation:
         params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
         self.contact_force = params("contact_foot", "contact_force", 200.0)
         self.bump_force = params("free_foot", "bump_force", 4.4)
+        self.touch_force = params("free_foot", "contact_force", 50.0)   # vertical force that is terrain contact
         self.raise_speed = params("free_foot", "raise_speed", 0.1)
         self.lower_speed = params("contact_foot", "lower_speed", 0.1)
         self.drive_speed = params("move_frame", "speed", 0.019)
@@ -218,7 +230,8 @@ class CoSimulation:
         self.stroke_var = ix["frame.stroke"]
         self.raising: dict[int, float] = {}
         self.planted: set[int] = set()     # legs commanded down that found their load and now hold
-        self.sensing = SensingMap(self.legs, SensingThresholds(self.contact_force, self.bump_force, self.lift),
+        self.sensing = SensingMap(self.legs, SensingThresholds(self.contact_force, self.bump_force, self.lift,
+                                                                      touch_force=self.touch_force),
                                   [list(legs) for legs in network.robot.frames.values()])
         obs = self.ts.observables
 
@@ -291,21 +304,26 @@ class CoSimulation:
             if commanded and not (kind == "pitch" and self.pitch_capped):
                 for leg, rate in self.posture.rates(kind, {leg: r.foot_in_body[leg] for leg in commanded}).items():
                     shift[leg] += rate * dt
+        travel = lambda q: within_travel(self.robot, q)  # noqa: E731 - targets live inside the legs' travel
         for leg in self.legs:
             target = self.raising.get(leg)
-            if target is not None and abs(r.extension[leg] - target) < 0.004:
+            finished = target is not None and abs(r.extension[leg] - target) < RAISE_DONE_M
+            if finished:
+                # the raise is done (at the limit, if the lift did not fit): as the abstract plant's
+                # raise completing, it clears the bump the raise answered
                 del self.raising[leg]
+                self.sensing.raise_done(leg)
                 target = None
             up, down = bits[self.up_slot[leg]], bits[self.down_slot[leg]]
             if up and down:      # the abstract plant moves a leg only on one of the two (its guards)
                 up = down = False
             self.sensing.commanded(leg, up, down)
-            if up and target is None:
-                self.raising[leg] = r.extension[leg] + self.lift
+            if up and target is None and not finished:
+                self.raising[leg] = travel(r.extension[leg] + self.lift)
                 w.set_leg_target(leg, self.raising[leg], self.raise_speed)
             elif target is not None:
                 if shift[leg]:
-                    self.raising[leg] = target + shift[leg]
+                    self.raising[leg] = travel(target + shift[leg])
                     w.set_leg_target(leg, self.raising[leg], self.raise_speed)
             elif down and r.load[leg] <= self.contact_force:
                 # lowering stops once the foot is loaded, as the abstract plant's lower does; a leg
@@ -317,7 +335,7 @@ class CoSimulation:
                 w.set_leg_target(leg, r.extension[leg], 0.2)
             elif shift[leg]:
                 self.planted.discard(leg)
-                w.set_leg_target(leg, w.targets[leg] + shift[leg], 0.2)
+                w.set_leg_target(leg, travel(w.targets[leg] + shift[leg]), 0.2)
             elif not down:
                 self.planted.discard(leg)
                 w.hold_leg(leg)
@@ -348,10 +366,7 @@ class CoSimulation:
         wall = time.perf_counter()
         controller = physics = monitoring = 0.0
         log = RunRecord(roll_target_deg=self.posture.s.roll_target_deg)
-        s = self.posture.s
-        truth = TruthMonitors(dict(self.network.robot.frames), w.mass * 9.81, tick, s.roll_target_deg,
-                              s.roll_tolerance_deg, s.pitch_tolerance_deg, self.robot.leg_limits,
-                              w.terrain.slope_at)
+        truth = self._truth_monitors(w, tick)
         interrupted = False
         senses = int(seconds * SENSING_HZ)
         k = -1
@@ -388,6 +403,22 @@ class CoSimulation:
         self.end_body = w.body_midpoint()
         w.close()
         return result
+
+    def reflex_bound_s(self) -> float:
+        """How long the bump reflex takes to answer a bump by rising a lift height: the raise at the
+        free foot's speed, the servo reaching that speed, and a second's grace."""
+        return self.lift / self.raise_speed + self.raise_speed / self.robot.leg_acceleration + 1.0
+
+    def _truth_monitors(self, w: PhysicalFramewalker, tick: float) -> TruthMonitors:
+        """Every ground-truth monitor of a run, with the robot's travel and the reflex's numbers."""
+        s, robot = self.posture.s, self.robot
+        actuators = ActuatorMonitor(actuator_limits(robot.leg_limits, self.legs, robot.stroke_limit,
+                                                    robot.turn_limit_deg))
+        bumps = BumpMonitor(robot.foot_radius, self.lift, self.reflex_bound_s(), TruthThresholds().touch_n,
+                            top_of=w.obstacle_top)
+        return TruthMonitors(dict(self.network.robot.frames), w.mass * 9.81, tick, s.roll_target_deg,
+                             s.roll_tolerance_deg, s.pitch_tolerance_deg, robot.leg_limits, w.terrain.slope_at,
+                             actuators=actuators, bumps=bumps)
 
     def _control(self, k: int, now: float, r, log: RunRecord, tick: float, ticks_per_sense: int, progress,
                  seconds: float) -> None:
@@ -447,7 +478,7 @@ class CoSimulation:
                            log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
                            w.heading_deg() - heading, account, truth.violations(),
                            self._disagreements(log, truth), truth.stalled,
-                           math.dist(w.body_midpoint(), start), log.bumps, monitoring)
+                           math.dist(w.body_midpoint(), start), log.bumps, monitoring, truth.findings())
 
     @staticmethod
     def _disagreements(log: RunRecord, truth: TruthMonitors) -> list[str]:

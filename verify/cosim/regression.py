@@ -67,7 +67,7 @@ def compare(scenario: str, got: dict, golden: dict) -> list[str]:
     for key in ("tipped", "stalled"):
         if bool(got.get(key)) != bool(golden.get(key)):
             drifts.append(f"{scenario}: {key} is {got.get(key)!r}, golden {golden.get(key)!r}")
-    for key in ("violations", "truth_violations", "disagreements"):
+    for key in ("violations", "truth_violations", "disagreements", "findings"):
         if len(got.get(key, [])) != len(golden.get(key, [])):
             drifts.append(f"{scenario}: {key} {got.get(key)}, golden {golden.get(key)}")
     for tol in TOLERANCES:

@@ -10,7 +10,8 @@ docs/cosim.md.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import random
+from dataclasses import dataclass, replace
 
 from ...plant.terrain import Rock, Terrain
 
@@ -36,33 +37,60 @@ class Scenario:
     # this ground levelling), or "parallel" to the terrain beneath it
     start: str = "level"
 
+    @property
+    def seeded(self) -> tuple[str, ...]:
+        """What ``--seed`` changes on this scenario: the terrain's seeded roughness, ruts and boulders,
+        the placement of its named rocks, the sensor noise. Every scenario has at least one."""
+        t = self.terrain
+        out = []
+        if t.roughness_m or t.scatter[0] or t.cross_wave[0]:
+            out.append("terrain")
+        if t.rocks:
+            out.append("rocks")
+        if self.noise is not None:
+            out.append("noise")
+        return tuple(out)
+
+    def terrain_for(self, seed: int) -> Terrain:
+        """The terrain a run with ``seed`` walks: the terrain's own seed shifted by it (another pit,
+        another scatter of boulders), and each named rock moved by up to ``ROCK_JITTER_M`` across and
+        twice that along the path (seed 0 leaves them where the scenario puts them)."""
+        t = self.terrain
+        rocks = t.rocks
+        if seed and rocks:
+            rng = random.Random(seed * 104729 + 3)
+            rocks = tuple(replace(r, x=round(r.x + rng.uniform(-1, 1) * ROCK_JITTER_M, 3),
+                                  y=round(r.y + rng.uniform(-2, 2) * ROCK_JITTER_M, 3)) for r in rocks)
+        return replace(t, seed=t.seed + seed, rocks=rocks)
+
 
 NOISY = SensorNoise()
+ROCK_JITTER_M = 0.05    # a seed moves a named rock up to this across the path and twice it along
 
 
 def _descent(slope: float) -> Scenario:
     return Scenario(f"descent-{slope:.0f}", Terrain(f"descent-{slope:.0f}", slope_deg=slope, length_m=20.0),
                     f"a plain {slope:.0f}° descent on the compliant tether: tension and foot shear grow with "
-                    f"the slope (§4.1)", 3.0)
+                    f"the slope (§4.1)", 3.0, NOISY)
 
 
 def _cross(cross: float) -> Scenario:
     return Scenario(f"cross-{cross:.0f}", Terrain(f"cross-{cross:.0f}", slope_deg=15.0, cross_slope_deg=cross,
                                                   length_m=20.0),
                     f"a 15° descent across {cross:.0f}° of cross-slope, levelled by the roll behavior (§4.3: "
-                    f"cross-slopes up to 30°)", 4.0)
+                    f"cross-slopes up to 30°)", 4.0, NOISY)
 
 
 SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
-    Scenario("flat", Terrain("flat"), "level ground", 3.0),
-    Scenario("slope", Terrain("slope", slope_deg=20.0), "a plain 20° descent with the tether paid out", 3.0),
+    Scenario("flat", Terrain("flat"), "level ground", 3.0, NOISY),
+    Scenario("slope", Terrain("slope", slope_deg=20.0), "a plain 20° descent with the tether paid out", 3.0, NOISY),
     # Figure 4: inner leg 0 skims 0.15 m above the ground and meets a 0.2 m rock in its path
     Scenario("leg-bump", Terrain("flat", rocks=(Rock(-0.6, 1.05, 0.2),)),
              "a raised leg hits a rock while the body advances (Figure 4)", 0.9),
     # Figure 6: the slope changes under the robot; it pitches to follow and raises its body
     Scenario("pitch-raise", Terrain("pitch-raise", slope_deg=35.0, sections=((1.5, 0.0),), blend_m=0.6, length_m=20.0),
              "a 35° descent that levels out 1.5 m ahead, under the walking robot: it pitches to follow "
-             "and raises its body (Figure 6)", 3.0, start="parallel"),
+             "and raises its body (Figure 6)", 3.0, NOISY, start="parallel"),
     # §4.1: 30–40° of slag with ±5° of cross-slope and boulders, on the tether; the sections are
     # spaced so a ten-minute run (5 m) crosses 30°, 35° and 40°
     Scenario("slag-heap", Terrain("slag-heap", slope_deg=30.0, sections=((1.8, 35.0), (3.4, 40.0), (5.5, 33.0)),
@@ -98,6 +126,18 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
                                       seed=4),
              "a teleoperated-style ascent across a 24° cross-slope, the body held parallel to the ground: "
              "the robot tips when the inner frame alone supports it, and the margin monitor warns first "
-             "(§4.3)", 1.5,
+             "(§4.3)", 1.5, NOISY,
              params=(("roll", "target", 22.0), ("roll", "tolerance", 15.0)), start="parallel"),
+    # obstacles the paper's robot meets and this model must judge, not walk through: a stone
+    # taller than a lift that the inner front leg climbs over by repeated bumps; a pillar between
+    # the feet taller than the body's clearance; a wall higher than any leg can lift
+    Scenario("stone-step", Terrain("flat", rocks=(Rock(-0.3, 1.75, 0.9),)),
+             "a 0.9 m stone in the inner front leg's path: the leg climbs it bump by bump, steps onto or "
+             "past it and is lowered again", 3.0),
+    Scenario("pillar", Terrain("flat", rocks=(Rock(0.0, 1.9, 0.6, height=1.8),)),
+             "a 1.8 m pillar between the feet, taller than the body's clearance: the frame meets it "
+             "(a body-collision finding, exit 1)", 2.0),
+    Scenario("wall", Terrain("flat", rocks=(Rock(0.0, 2.3, 1.5, height=1.3),)),
+             "a 1.3 m wall across the inner legs' path, higher than they can lift: the robot stalls with "
+             "an unanswered bump (exit 1)", 3.0),
 )}
