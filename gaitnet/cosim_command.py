@@ -28,6 +28,9 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
     noise.add_argument("--noise", dest="noise", action="store_true", default=None,
                        help="noisy load cells, strain gauges and inclinometer (the field scenarios have it)")
     noise.add_argument("--no-noise", dest="noise", action="store_false", help="exact sensors")
+    p.add_argument("--fault", action="append", default=[], metavar="KIND@SECONDS",
+                   help="inject an equipment fault: tether@30 cuts the tether 30 s into the walk (the slide "
+                        "and tip that follow are monitored); repeatable")
     p.add_argument("--gui", action="store_true", help="watch in pybullet's window (needs a display)")
     p.add_argument("--plot", metavar="OUT.png", help="leg extensions over time as in Figures 4 and 6, events marked")
     p.add_argument("--trace", metavar="OUT.jsonl", help="write the run's samples, events and metrics")
@@ -42,9 +45,11 @@ def run_cosim(args: argparse.Namespace) -> int:
         raise SemanticsError("--gui needs a display and none is set (DISPLAY is empty)", entry="--gui",
                              fix="run without --gui and use --plot, or run on a desktop session")
     network = network_from_arguments(args)    # bad input is reported before pybullet prints its banner
-    from gaitnet.verify.cosim import SCENARIOS, CoSimulation, trace_text
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation, parse_fault, trace_text
+    faults = tuple(parse_fault(text) for text in args.fault)
     bar = ProgressBar(f"cosim {args.scenario}", args.minutes, "simulated min", enabled=None if not args.json else False)
-    result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui, noise=args.noise).run(
+    result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui, noise=args.noise,
+                          faults=faults).run(
         args.minutes * 60, lambda done, total: bar.update(round(done / 60, 1)))
     bar.close()
     info = result.as_dict()
@@ -85,7 +90,7 @@ def run_cosim(args: argparse.Namespace) -> int:
         for d in result.disagreements:
             print(f"  finding: {d}")
         for f in result.findings:
-            print(f"  finding (physics): {f}")
+            print(f"  finding (physics{'' if f.fails else ', reported, does not fail the run'}): {f}")
         for key in ("plot", "trace"):
             if key in info:
                 print(f"  {key} written to {info[key]}")

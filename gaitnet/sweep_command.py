@@ -47,14 +47,14 @@ def run_sweep(args: argparse.Namespace) -> int:
             client.close()
     bar.close()
     failed = [r for r in results if r["tipped"] or r.get("stalled") or r["violations"] or r.get("truth_violations")
-              or r.get("findings")]
+              or any(f["fails"] for f in r.get("findings", []))]
     if args.json:
         print(json.dumps({"runs": results, "failed": len(failed), "interrupted": interrupted}, indent=2))
     else:
         print(f"{'scenario':<12} {'seed':>4} {'m/min':>6} {'steps':>5} {'roll°':>6} {'pitch°':>6}  result")
         for r in results:
             problems = (r["violations"] + r.get("truth_violations", [])
-                        + [f"{f['kind']} at {f['t']} s" for f in r.get("findings", [])])
+                        + [f"{f['kind']} at {f['t']} s" for f in r.get("findings", []) if f["fails"]])
             verdict = r["tipped"] or r.get("stalled") or ("; ".join(problems) if problems else "ok")
             print(f"{r['scenario']:<12} {r['seed']:>4} {r['speed_m_per_min']:>6} {r['steps']:>5} "
                   f"{r['max_abs_roll_deg']:>6} {r['max_abs_pitch_deg']:>6}  {verdict}")

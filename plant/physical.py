@@ -370,6 +370,11 @@ class PhysicalFramewalker:
             if pretension:
                 self.tether_line.pretension(self._attach())
 
+    def cut_tether(self) -> None:
+        """The tether parts (a fault): from the next step on nothing holds the robot but its feet."""
+        self.tether_line = None
+        self._pull = (0.0, 0.0, 0.0)
+
     @property
     def tension(self) -> float:
         return self.tether_line.tension if self.tether_line is not None else 0.0
@@ -538,7 +543,8 @@ class PhysicalFramewalker:
 
     def obstacle_top(self, leg: int) -> float | None:
         """The height (world z) of the top of what the foot of ``leg`` touches now: a rock's highest
-        point, or the highest terrain within half a metre of the contact; None when it touches nothing.
+        point, or the highest terrain in the foot's way (0.3 m ahead of the contact along the path, a
+        foot's width across); None when it touches nothing.
         A foot whose bottom is above it has cleared the obstacle."""
         body = self._pressed.get(leg)
         if body is None:
@@ -546,8 +552,9 @@ class PhysicalFramewalker:
         if body != self.ground:
             return self.pb.getAABB(body, physicsClientId=self.client)[1][2]
         x, y, _ = self._contacts[leg]
-        grid = [i * 0.1 for i in range(-5, 6)]
-        return max(self.surface.height(x + dx, y + dy) for dx in grid for dy in grid)
+        across = [i * 0.06 for i in range(-2, 3)]
+        ahead = [i * 0.05 for i in range(0, 7)]      # the path ahead of the contact (+Y, the walk's way)
+        return max(self.surface.height(x + dx, y + dy) for dx in across for dy in ahead)
 
     def _joint_motion(self) -> dict[str, tuple[float, float]]:
         """Every actuated joint's position and speed as ``sense`` read them, by the actuator names

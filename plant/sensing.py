@@ -8,7 +8,7 @@ so the map must say *the same thing the abstract plant would*: if it reads a
 foot as raised while it still rests on the ground, the controller drives the
 frame with a foot dragging and the proof says nothing about that run.
 
-Five rules make the map faithful (docs/cosim.md has the whole table):
+Six rules make the map faithful (docs/cosim.md has the whole table):
 
 * **A leg's phase comes from its commands, not from its load.** A leg is
   *supporting* until it is commanded up; then *rising* until its foot is
@@ -32,20 +32,23 @@ Five rules make the map faithful (docs/cosim.md has the whole table):
   contact load, or a raised foot whose vertical load exceeds ``touch_force``
   (the paper's free foot reacts to "either vertical or horizontal terrain
   contact"), reads as a skimming leg that met terrain (level 1, bumped) at
-  the tick it is sensed. A lowering foot's vertical load is its landing. A rising foot still leaving the ground drags on it
-  sideways; that is the raise under way, not a bump.
+  the tick it is sensed. A lowering foot's vertical load is its landing. A
+  rising foot still leaving the ground drags on it sideways; that is the
+  raise under way, not a bump.
+* **Loaded means the network's loaded.** A supporting foot is loaded while
+  it carries more than ``contact_force`` (contact foot's own parameter, the
+  threshold the frame-safety property is stated against) and has lost its
+  load below it. A foot shedding load to its neighbours on a cross-slope
+  therefore reads as slipped and is lowered, as the paper's contact foot
+  lowers a foot that has lost its support; docs/cosim.md's cross-slope table
+  shows where that reflex, not the map, tips the robot.
+* **A bump lasts until the raise that answers it is done.** As the abstract
+  plant's raise clears ``bump`` only when it completes, a bumped foot reads
+  bumped until the master reports its raise done (``raise_done``), so the
+  frame stays stopped while the foot rises instead of resuming the moment
+  the pressure on it eases.
 
-* **A supporting foot stands while it feels the ground.** It becomes
-  supporting when its load passes ``contact_force`` (the landing), and it has
-  lost the ground only when its load falls under ``touch_force``, the
-  vertical force that still is terrain contact: the paper's contact foot
-  lowers a foot "whenever a vertical force is not sensed", not whenever it
-  carries less than a landing's load. On a slope or a cross-slope the uphill
-  feet shed load to the downhill ones; read as slipped at 200 N they were
-  pushed down at the seeking force and levered the body over (docs/cosim.md,
-  the cross-slope table).
-
-A supporting foot that has lost the ground slipped (``gap`` 1) or, hanging more
+A supporting foot that has lost its load slipped (``gap`` 1) or, hanging more
 than 1.5 lift heights, had the ground crumble under it (``gap`` 2), as the
 abstract plant's slip and crumble faults say.
 """
@@ -128,10 +131,7 @@ class SensingMap:
         t, phase = self.t, self.phase[leg]
         loaded = load > t.contact_force
         if phase == SUPPORTING:
-            if load > t.touch_force:
-                # still in contact: a supporting foot has lost the ground only when no vertical force is
-                # sensed (paper §3: contact foot lowers "whenever a vertical force is not sensed"); one that
-                # sheds load to its neighbours on a slope still stands
+            if loaded:
                 return LegReading(0, 0, 0)
             if foot_height < t.raised_clearance and any(self.phase[m] in (RISING, RAISED)
                                                         for m in self.mates.get(leg, ())):

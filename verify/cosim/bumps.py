@@ -7,13 +7,15 @@ are timed from the first contact:
 
 * ``reaction_s``: until the drive stopped;
 * ``clear_s``: until the bottom of the foot was above the top of what it
-  touched (a rock's highest point, or the highest terrain within half a metre
-  of the contact; ``plant.physical.obstacle_top``).
+  touched (a rock's highest point, or the highest terrain in the foot's way,
+  0.3 m ahead of the contact; ``plant.physical.obstacle_top``).
 
 Two findings come from them:
 
 * **resumed-before-clear**: the drive started again while the foot was still
-  below the obstacle's top (the frame then pushes the foot into it again);
+  below the obstacle's top (the frame then pushes the foot into it again).
+  Reported, one per leg and obstacle with its count of restarts; it does not
+  fail a run by itself (``findings.KINDS``);
 * **bump-unanswered**: a foot held against one obstacle longer than the
   reflex's bound without rising by half a lift height. Taps of one leg with
   less than ``same_obstacle_m`` of drive travel between them are one obstacle

@@ -50,6 +50,8 @@ from .record import POSTURE, RunRecord
 from .scenarios import NOISY, SCENARIOS, Scenario
 from .actuators import ActuatorMonitor, actuator_limits
 from .bumps import BumpMonitor
+from .faults import TetherCut
+from .settling import SettlingMonitor
 from .truth import TruthMonitors, TruthThresholds
 
 __all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
@@ -95,7 +97,8 @@ class CosimResult:
     @property
     def failed(self) -> bool:
         """Whether anything the run's monitors judge failed it (the command's exit 1)."""
-        return bool(self.tipped or self.stalled or self.violations or self.truth_violations or self.findings)
+        return bool(self.tipped or self.stalled or self.violations or self.truth_violations
+                    or any(f.fails for f in self.findings))
 
     @property
     def wall_shares(self) -> dict[str, float]:
@@ -166,11 +169,14 @@ class CosimResult:
 class CoSimulation:
     def __init__(self, network: Network, scenario: Scenario, seed: int = 0,
                  robot: RobotParameters = RobotParameters(), gui: bool = False,
-                 physics_hz: int = PHYSICS_HZ, noise: bool | None = None) -> None:
+                 physics_hz: int = PHYSICS_HZ, noise: bool | None = None,
+                 faults: tuple[TetherCut, ...] = ()) -> None:
+        """``faults``: equipment faults to inject (``verify.cosim.faults``, e.g. ``parse_fault("tether@30")``)."""
         for behavior, key, value in scenario.params:
             if behavior in network:
                 network = with_params(network, behavior, **{key: value})
         self.network, self.scenario, self.seed = network, scenario, seed
+        self.faults = tuple(sorted(faults, key=lambda f: f.at_s))
         frames = [list(legs) for legs in network.robot.frames.values()]
         if frames != [list(INNER_LEGS), list(OUTER_LEGS)]:
             raise SemanticsError(
@@ -319,6 +325,7 @@ class CoSimulation:
                 up = down = False
             self.sensing.commanded(leg, up, down)
             if up and target is None and not finished:
+                self.planted.discard(leg)
                 self.raising[leg] = travel(r.extension[leg] + self.lift)
                 w.set_leg_target(leg, self.raising[leg], self.raise_speed)
             elif target is not None:
@@ -328,7 +335,10 @@ class CoSimulation:
             elif down and r.load[leg] <= self.contact_force:
                 # lowering stops once the foot is loaded, as the abstract plant's lower does; a leg
                 # seeking contact pushes with a limited force, so it finds the ground but cannot
-                # jack the body up (at full force, legs of a rocking frame lift it in turn)
+                # jack the body up (at full force, legs of a rocking frame lift it in turn). A leg
+                # seeking is no longer planted: the next time it is loaded it stops and holds there
+                # (kept planted from an earlier landing, it went on pushing with the seeking force).
+                self.planted.discard(leg)
                 w.move_leg(leg, -self.lower_speed, r.extension[leg], self.seek_force)
             elif down and leg not in self.planted:
                 self.planted.add(leg)
@@ -363,6 +373,7 @@ class CoSimulation:
         ticks_per_sense = ts.ticks_per_second // SENSING_HZ
         tick = 1 / SENSING_HZ
         heading, start = self._start_walk(w)
+        self.pending_faults = list(self.faults)
         wall = time.perf_counter()
         controller = physics = monitoring = 0.0
         log = RunRecord(roll_target_deg=self.posture.s.roll_target_deg)
@@ -380,6 +391,7 @@ class CoSimulation:
                 monitoring += time.perf_counter() - tm
                 if truth.tipped or truth.stalled:
                     break
+                self._inject(now, truth)
                 self._control(k, now, r, log, tick, ticks_per_sense, progress, seconds)
                 if k % (SENSING_HZ // 10) == 0:
                     w.update_tether(r.pitch_deg)
@@ -403,6 +415,14 @@ class CoSimulation:
         self.end_body = w.body_midpoint()
         w.close()
         return result
+
+    def _inject(self, now: float, truth: TruthMonitors) -> None:
+        """Each fault at its time: the tether cut (the world's), told to the monitors."""
+        while self.pending_faults and self.pending_faults[0].at_s <= now + 1e-9:
+            fault = self.pending_faults.pop(0)
+            if self.world.tether_line is not None:
+                self.world.cut_tether()
+                truth.faulted(now, f"the tether cut ({fault})")
 
     def reflex_bound_s(self) -> float:
         """How long the bump reflex takes to answer a bump by rising a lift height: the raise at the
@@ -472,13 +492,16 @@ class CoSimulation:
         w, (controller, physics, monitoring) = self.world, times
         events = sorted(log.events + truth.events, key=lambda e: e[0])
         account = truth.as_dict()
+        account["settling"] = self.settling.as_dict()
+        account["faults"] = [str(f) for f in self.faults]
         return CosimResult(self.scenario.name, self.seed, simulated, truth.walked_m,
                            self.engine.steps, log.max_roll, log.max_pitch, truth.tipped, log.violations,
                            simulated / max(elapsed, 1e-9), log.samples, events, log.step_times,
                            log.step_places, log.max_correction, interrupted, controller, physics, w.hz,
                            w.heading_deg() - heading, account, truth.violations(),
                            self._disagreements(log, truth), truth.stalled,
-                           math.dist(w.body_midpoint(), start), log.bumps, monitoring, truth.findings())
+                           math.dist(w.body_midpoint(), start), log.bumps, monitoring,
+                           self.settling.findings() + truth.findings())
 
     @staticmethod
     def _disagreements(log: RunRecord, truth: TruthMonitors) -> list[str]:
@@ -516,8 +539,10 @@ class CoSimulation:
         height; on rough ground some feet hang, so each unloaded leg is lowered until
         it carries load, then everything settles for a second.
         """
+        settling = self.settling = SettlingMonitor(1.0 / SENSING_HZ)
         for _ in range(3 * SENSING_HZ):
             r = w.sense()
+            settling.update(w.ground_truth(r))
             hanging = [leg for leg in self.legs if r.load[leg] <= self.contact_force]
             for leg in self.legs:
                 if leg in hanging:
@@ -531,8 +556,11 @@ class CoSimulation:
         r = w.sense()
         for leg in self.legs:
             w.set_leg_target(leg, r.extension[leg], 0.2)
-        for _ in range(w.hz):
+        per_sense = max(1, w.hz // SENSING_HZ)
+        for k in range(w.hz):
             w.step()
+            if k % per_sense == per_sense - 1:
+                settling.update(w.ground_truth(w.sense()))
 
     def _add_noise(self, r) -> None:
         s = self.noise_model

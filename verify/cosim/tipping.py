@@ -7,18 +7,21 @@ sensing map, no behavior state):
 
 * **the margin now** (``margin_m``): how far the centre of mass is inside the
   convex hull of the contact points of the feet carrying more than
-  ``carry_n`` (negative: outside), and the smallest rotation about a hull
+  ``carry_n`` on average over the last ``average_s`` (negative: outside), and the smallest rotation about a hull
   edge that would bring it over (degrees);
 * **the margin the next raise leaves** (``next_m``): the walk alternates
   frames, so the frame that landed last carries the robot alone at the next
-  raise; while it stands on all its feet its own polygon's margin is the
-  margin the robot will have then. Before any frame has landed there is no
+  raise (a frame has landed when all its feet carry load after none did);
+  while it stands on all its feet its own polygon's margin is the margin the
+  robot will have then. Before any frame has landed there is no
   prediction (the first raise can be either frame's);
 * **the warning**: either margin below ``warn_m`` continuously for
   ``warn_hold_s``, from the start of that stretch. It needs no hysteresis: the
   hold is the only filter, and the warning is the first such stretch;
 * **the tip**: the margin now below zero for ``tip_hold_s``, from the moment
-  it went below. The lead time is the tip's time minus the warning's.
+  it went below. The lead time runs from the start of the warning stretch in
+  force at the tip (an earlier warning the robot came out of is reported as
+  the first warning, not as this tip's lead).
 
 docs/cosim.md states the numbers and the cross-slope table they give.
 """
@@ -26,6 +29,7 @@ docs/cosim.md states the numbers and the cross-slope table they give.
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 
 from ...plant.physical import Truth
@@ -35,16 +39,18 @@ __all__ = ["TipMonitor", "TipRule", "tip_margin"]
 
 @dataclass(frozen=True)
 class TipRule:
-    carry_n: float = 50.0       # a foot carrying more than this is part of the support polygon
-    off_share: float = 0.1      # a frame whose feet carry less than this share of the weight is off the ground
+    carry_n: float = 50.0       # a foot carrying more than this (averaged over average_s) is part of the support
+    average_s: float = 0.1
     warn_m: float = 0.10        # margin (now, or after the next raise) under this ...
     warn_hold_s: float = 0.5    # ... this long: the warning
     tip_hold_s: float = 0.5     # the centre of mass outside the support this long: tipped
 
 
 class TipMonitor:
-    def __init__(self, frames: dict[str, list[int]], rule: TipRule = TipRule()) -> None:
-        self.frames, self.rule = frames, rule
+    def __init__(self, frames: dict[str, list[int]], rule: TipRule = TipRule(), dt: float = 1.0 / 120.0) -> None:
+        self.frames, self.rule, self.dt = frames, rule, dt
+        self.window = max(1, round(rule.average_s / dt))
+        self.loads: deque[dict[int, float]] = deque()
         self.was_off: dict[str, bool] = {f: False for f in frames}
         self.next_carrier: str | None = None
         self.min_m, self.min_deg, self.min_at = math.inf, 90.0, None
@@ -55,17 +61,30 @@ class TipMonitor:
         self.outside_since: float | None = None
         self.tipped_at: float | None = None
         self.tipped: str | None = None
+        self.stretch_at_tip: float | None = None
         self.below_s = 0.0
+
+    def _carrying(self, s: Truth) -> list[int]:
+        """The feet in contact whose load, averaged over the last ``average_s``, exceeds ``carry_n``:
+        compliant feet pushing against each other can trade their load from one physics step to the
+        next, and a polygon rebuilt each step from that chatter would never hold still."""
+        history = self.loads
+        history.append(dict(s.load))
+        if len(history) > self.window:
+            history.popleft()
+        n = len(history)
+        return [leg for leg in sorted(s.contacts)
+                if sum(loads[leg] for loads in history) / n > self.rule.carry_n]
 
     def update(self, now: float, s: Truth, weight: float) -> None:
         r = self.rule
-        carrying = [leg for leg in sorted(s.contacts) if s.load[leg] > r.carry_n]
+        carrying = self._carrying(s)
         force = (s.pull[0], s.pull[1], s.pull[2] - weight)
         margin_m, margin_deg = tip_margin(s.com, [s.contacts[leg] for leg in carrying], force)
         if margin_m < self.min_m:
             self.min_m, self.min_deg, self.min_at = margin_m, margin_deg, now
         for f, legs in self.frames.items():
-            off = sum(max(0.0, s.load[leg]) for leg in legs) < r.off_share * weight
+            off = not any(leg in carrying for leg in legs)      # raised: none of its feet carries
             if self.was_off[f] and all(leg in carrying for leg in legs):
                 self.next_carrier, self.was_off[f] = f, False       # it landed: it carries at the next raise
             elif off:
@@ -77,7 +96,7 @@ class TipMonitor:
             self.min_next_m = next_m if self.min_next_m is None else min(self.min_next_m, next_m)
         low = min(margin_m, next_m if next_m is not None else math.inf)
         if low < r.warn_m:
-            self.below_s += 1.0 / 120.0
+            self.below_s += self.dt
             if self.below_since is None:
                 self.below_since = now
             if self.warned_at is None and now - self.below_since >= r.warn_hold_s - 1e-9:
@@ -93,6 +112,7 @@ class TipMonitor:
                 self.outside_since = now
             if self.tipped_at is None and now - self.outside_since >= r.tip_hold_s - 1e-9:
                 self.tipped_at = self.outside_since
+                self.stretch_at_tip = self.below_since      # the warning stretch in force when it went over
                 loaded = ", ".join(str(leg) for leg in carrying)
                 self.tipped = (f"tipped over at {self.tipped_at:.1f} s: the centre of mass left the polygon of the "
                                f"feet carrying load (legs {loaded}; {margin_m:+.2f} m, {margin_deg:.1f}°)"
@@ -101,14 +121,18 @@ class TipMonitor:
             self.outside_since = None
 
     def lead_words(self, tip_s: float) -> str:
-        if self.warned_at is None:
+        start = self.below_since if self.stretch_at_tip is None else self.stretch_at_tip
+        if self.warned_at is None or start is None:
             return "; no warning before it"
-        return f"; warned at {self.warned_at:.1f} s, {tip_s - self.warned_at:.1f} s before"
+        first = f" (first warning at {self.warned_at:.1f} s)" if self.warned_at < start - 1e-9 else ""
+        return f"; the warning in force from {start:.1f} s, {tip_s - start:.1f} s before{first}"
 
     def lead_s(self) -> float | None:
-        if self.warned_at is None or self.tipped_at is None:
+        """From the start of the warning stretch in force at the tip to the tip: the warning of *this*
+        tip, not of an earlier stretch the robot came out of."""
+        if self.tipped_at is None or self.stretch_at_tip is None or self.warned_at is None:
             return None
-        return self.tipped_at - self.warned_at
+        return self.tipped_at - self.stretch_at_tip
 
     def as_dict(self) -> dict:
         seen = self.min_at is not None

@@ -16,12 +16,13 @@ threshold; a disagreement between the two sides is a finding either way.
   touching.
 * **static-stability (physical)**: no frame has all its feet carrying
   ``support_n``.
-* **posture band**: after the warm-up, roll (gravity-relative, minus the roll
-  behavior's target) or pitch to the terrain beyond the behaviors' tolerances.
-  The pitch against the plane of the supporting feet alone (the paper's
-  definition, what the controller estimates) is reported beside it: the two
-  part while the moving frame passes a change of slope the supporting feet
-  do not stand on.
+* **posture bands**: after the warm-up, roll (gravity-relative, minus the
+  roll behavior's target) or pitch beyond a band, four times over: the
+  behaviors' own tolerances and the paper's ±2°, each with pitch against the
+  terrain under all eight feet and against the plane of the supporting feet
+  alone (the paper's definition, what the controller estimates). The two
+  pitches part while the moving frame passes a change of slope the
+  supporting feet do not stand on.
 * **tip-over** (``tipping``): the margin of the centre of mass inside the
   polygon of the feet carrying load, now and after the next raise; the
   warning and the tip, with its lead time.
@@ -46,6 +47,7 @@ from ...plant.physical import Truth
 from .actuators import ActuatorMonitor
 from .bumps import BumpMonitor
 from .collision import BodyCollisionMonitor
+from .faults import SLIDE_M
 from .findings import Finding
 from .tipping import TipMonitor, TipRule, tip_margin
 
@@ -113,6 +115,50 @@ class Episodes:
                 "worst_at_s": round(self.worst[0], 3) if self.worst else None}
 
 
+TERRAIN, SUPPORT = "terrain", "supporting feet"
+PAPER_BAND_DEG = 2.0     # §4.1: the slag heap's roll and pitch stayed within ±2°
+TRANSIENT_S = 2.0        # an excursion out of a band this short is a transient (a frame landing, a bump)
+
+
+class PostureBand:
+    """Time out of one band: roll beyond ``roll_deg`` (gravity-relative, minus the roll target) or
+    pitch beyond ``pitch_deg`` against ``against`` (the plane under all eight feet, or the plane of
+    the supporting feet, the paper's definition). Each band names its thresholds wherever it is
+    printed, so "out of ±1°" is never read as "out of ±2°"."""
+
+    def __init__(self, name: str, roll_deg: float, pitch_deg: float, against: str, grace_s: float) -> None:
+        self.name, self.roll_deg, self.pitch_deg, self.against = name, roll_deg, pitch_deg, against
+        self.episodes = Episodes(self.label, grace_s)
+        self.sustained_s = 0.0     # time out of the band in episodes longer than TRANSIENT_S
+
+    @property
+    def label(self) -> str:
+        return (f"roll beyond ±{self.roll_deg:g}° or pitch to the {self.against} beyond ±{self.pitch_deg:g}° "
+                f"({self.name})")
+
+    def update(self, now: float, roll: float, pitch: float, dt: float) -> None:
+        out = roll > self.roll_deg or pitch > self.pitch_deg
+        self.episodes.update(now, out, dt)
+        start = self.episodes.start
+        if out and start is not None and now + dt - start > TRANSIENT_S:
+            # the whole episode counts once it outlasts a transient
+            self.sustained_s += dt if now - start > TRANSIENT_S else now + dt - start
+
+    def as_dict(self) -> dict:
+        return {"band": self.label, "source": self.name, "roll_limit_deg": self.roll_deg,
+                "pitch_limit_deg": self.pitch_deg, "pitch_against": self.against, **self.episodes.as_dict(),
+                "sustained_s": round(self.sustained_s, 3), "transient_s": TRANSIENT_S}
+
+
+def posture_bands(roll_tolerance_deg: float, pitch_tolerance_deg: float, grace_s: float) -> list[PostureBand]:
+    """The behaviors' own tolerances and the paper's ±2°, each with both definitions of pitch."""
+    return [PostureBand(name, roll, pitch, against, grace_s)
+            for name, roll, pitch in (("the roll and pitch behaviors' tolerances", roll_tolerance_deg,
+                                       pitch_tolerance_deg),
+                                      ("the paper's ±2°", PAPER_BAND_DEG, PAPER_BAND_DEG))
+            for against in (TERRAIN, SUPPORT)]
+
+
 class TruthMonitors:
     """Every ground-truth monitor of one run, updated once a sensing tick."""
 
@@ -124,20 +170,23 @@ class TruthMonitors:
         """``actuators`` and ``bumps``: the commanded-against-actual and bump monitors, built by the
         caller that knows the robot's travel and the reflex's parameters (without them, neither runs)."""
         self.t, self.frames, self.weight, self.dt = thresholds, frames, weight_n, dt
-        self.roll_target, self.roll_tol, self.pitch_tol = roll_target_deg, roll_tolerance_deg, pitch_tolerance_deg
+        self.roll_target = roll_target_deg
         self.leg_limits = leg_limits
         g = thresholds.grace_s
         self.unloaded_support = Episodes("frame moved with a supporting foot unloaded", g)
         self.recovering_contact = Episodes("frame moved with a recovering foot on terrain", g)
         self.frame_safety = Episodes("frame-safety", g)
         self.static = Episodes("static-stability", g)
-        self.posture = Episodes("posture outside the band", g)
-        self.support_posture = Episodes("posture outside the band, pitch against the supporting feet", g)
+        self.bands = posture_bands(roll_tolerance_deg, pitch_tolerance_deg, g)
         self.low_clearance = Episodes("frame moved with a recovering foot skimming under the clearance", math.inf)
         self.actuators, self.bump_monitor = actuators, bumps
         self.collisions = BodyCollisionMonitor()
-        self.tip = TipMonitor(frames, tip_rule)
+        self.tip = TipMonitor(frames, tip_rule, dt)
         self.progress: deque[tuple[float, float]] = deque()    # (time, walked) over the stall window
+        self.fault: tuple[str, float] | None = None           # the fault injected and when
+        self.now = 0.0
+        self.fault_slide = [0.0, 0.0]
+        self.fault_findings: list[Finding] = []
         self.tipped: str | None = None
         self.stalled: str | None = None
         self.max_roll = self.max_pitch = self.max_support_pitch = 0.0
@@ -150,6 +199,7 @@ class TruthMonitors:
 
     def update(self, now: float, s: Truth, joints: dict[int, float]) -> None:
         t = self.t
+        self.now = now
         moving = abs(s.stroke_velocity) > t.moving_m_s or abs(s.turn_velocity) > t.turning_rad_s
         moved = abs(s.stroke_velocity) * self.dt if moving else 0.0
         loads = {f: [s.load[leg] for leg in legs] for f, legs in self.frames.items()}
@@ -191,6 +241,17 @@ class TruthMonitors:
             return
         held = [leg for leg in s.feet if s.load[leg] >= self.t.support_n and before.load[leg] >= self.t.support_n]
         slid = sum(s.feet[leg][1] - before.feet[leg][1] for leg in held) / len(held) if held else 0.0
+        if held and self.fault is not None:
+            self.fault_slide[0] += sum(s.feet[leg][0] - before.feet[leg][0] for leg in held) / len(held)
+            self.fault_slide[1] += slid
+            moved = math.hypot(*self.fault_slide)
+            if moved > SLIDE_M and not self.fault_findings:
+                what, when = self.fault
+                self.fault_findings.append(Finding(
+                    "fault-slide", when, f"after {what} the feet carrying load slid more than {SLIDE_M:g} m "
+                                         f"(by {self.now:.1f} s)", {"fault": what}))
+            if self.fault_findings:
+                self.fault_findings[0].details["slide_m"] = round(moved, 3)
         along = 1.0 / math.cos(math.radians(self.slope_at(s.body[1])))
         self.slide_m += slid * along
         self.walked_m += (s.body[1] - before.body[1] - slid) * along
@@ -201,8 +262,9 @@ class TruthMonitors:
         roll, pitch = abs(s.roll_deg - self.roll_target), abs(s.terrain_pitch_deg)
         self.max_roll, self.max_pitch = max(self.max_roll, roll), max(self.max_pitch, pitch)
         self.max_support_pitch = max(self.max_support_pitch, abs(s.support_pitch_deg))
-        self.posture.update(now, roll > self.roll_tol or pitch > self.pitch_tol, self.dt)
-        self.support_posture.update(now, roll > self.roll_tol or abs(s.support_pitch_deg) > self.pitch_tol, self.dt)
+        support = abs(s.support_pitch_deg)
+        for band in self.bands:
+            band.update(now, roll, pitch if band.against == TERRAIN else support, self.dt)
 
     def _margin(self, now: float, s: Truth) -> None:
         if now < self.t.settle_s:
@@ -261,9 +323,15 @@ class TruthMonitors:
                 out.append(f"{name} (physical) at {ep.first_violation:.2f} s: {ep.longest_s:.2f} s at worst")
         return out
 
+    def faulted(self, now: float, what: str) -> None:
+        """A fault struck now (``faults``): from here the supporting feet's slide is watched."""
+        self.fault = (what, now)
+        self.fault_slide = [0.0, 0.0]
+        self.events.append((round(now, 3), "fault", what))
+
     def findings(self) -> list[Finding]:
         """Every finding of the physics' monitors, in time order."""
-        out = list(self.collisions.findings)
+        out = list(self.collisions.findings) + self.fault_findings
         for monitor in (self.actuators, self.bump_monitor):
             if monitor is not None:
                 out += monitor.findings
@@ -286,8 +354,7 @@ class TruthMonitors:
             "recovering_contact": self.recovering_contact.as_dict(),
             "static_stability": self.static.as_dict(),
             "low_clearance": self.low_clearance.as_dict(),
-            "posture_out_of_band": self.posture.as_dict(),
-            "support_posture_out_of_band": self.support_posture.as_dict(),
+            "posture_bands": [band.as_dict() for band in self.bands],
             "max_abs_roll_deg": round(self.max_roll, 2), "max_abs_pitch_deg": round(self.max_pitch, 2),
             "max_abs_support_pitch_deg": round(self.max_support_pitch, 2),
             **self.tip.as_dict(),
