@@ -21,14 +21,16 @@ Two findings come from them:
   less than ``same_obstacle_m`` of drive travel between them are one obstacle
   (a foot at a wall taps it each time the drive restarts); the reflex answered
   a tap if the foot rose by half a lift before the next one, and a single
-  contact that lasts longer than the bound with the foot not rising is
-  unanswered too. The bound is the time the reflex's raise takes (lift height
+  contact that lasts longer than the bound with the foot not rising half a
+  lift over the last bound is unanswered too (a leg that rose to its limit
+  and stays pressed on the wall). The bound is the time the reflex's raise takes (lift height
   over raise speed, plus reaching that speed) and ``grace_s``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections import deque
+from dataclasses import dataclass, field
 
 from ...plant.physical import Truth
 from .findings import Finding
@@ -53,6 +55,7 @@ class Contact:
     cleared_after: float | None = None
     resumed_after: float | None = None
     below_top_m: float | None = None     # how far under the top the foot was when the drive resumed
+    heights: deque = field(default_factory=deque)   # (time, foot bottom) over the last bound, while touching
 
 
 class BumpMonitor:
@@ -78,7 +81,14 @@ class BumpMonitor:
             if not touching[leg] or leg not in recovering:
                 contact.lasted = now - contact.t
                 del self.open[leg]
-            elif now - contact.t > self.bound and self._bottom(s, leg) - contact.foot_z < self.lift / 2:
+                continue
+            # the foot's height over the last bound: pressed on the obstacle that long without rising
+            # half a lift is unanswered, however far it rose before (a leg that reached its limit)
+            heights = contact.heights
+            heights.append((now, self._bottom(s, leg)))
+            while len(heights) > 1 and heights[1][0] <= now - self.bound:
+                heights.popleft()
+            if now - contact.t > self.bound and heights[-1][1] - heights[0][1] < self.lift / 2:
                 self._unanswered(now, leg, contact, "pressed on it")
         for contact in list(self.watched):
             self._watch(now, s, contact, moving, recovering)

@@ -51,4 +51,5 @@ class Finding:
         return {"kind": self.kind, "t": round(self.t, 3), "fails": self.fails, "words": self.words, **self.details}
 
     def __str__(self) -> str:
-        return f"{self.kind} at {self.t:.2f} s: {self.words}"
+        lasted = self.details.get("lasted_s")
+        return f"{self.kind} at {self.t:.2f} s: {self.words}" + (f" (lasted {lasted:g} s)" if lasted else "")

@@ -279,19 +279,24 @@ class TruthMonitors:
             self.events.append((round(self.tip.tipped_at, 3), "tip-over", self.tipped))
 
     def _stall(self, now: float, s: Truth, joints: dict[int, float]) -> None:
-        """Stalled: over the last ``stall_s`` the body advanced less than ``stall_m`` along the path
-        (slides excluded), whatever the drive did in between."""
+        """Stalled: within the last ``stall_s`` the body never got ``stall_m`` further along the path
+        (slides excluded) than where the window began, whatever the drive did in between."""
         t = self.t
         if now < t.settle_s:
             return
         window = self.progress
+        if window and now - window[-1][0] < 1.0 - 1e-9:
+            return                               # the window is sampled once a second
         window.append((now, self.walked_m))
-        while len(window) > 1 and window[1][0] <= now - t.stall_s:
+        while len(window) > 1 and window[1][0] <= now - t.stall_s + 1e-9:
             window.popleft()
         since, walked = window[0]
-        if self.stalled is not None or now - since < t.stall_s - 1e-9 or self.walked_m - walked >= t.stall_m:
+        # the furthest the body got within the window: a body that pitches onto a stone moves its midpoint
+        # back without the gait losing ground
+        advanced = max(w for _, w in window) - walked
+        if self.stalled is not None or now - since < t.stall_s - 1e-9 or advanced >= t.stall_m:
             return
-        self.stalled = (f"stalled: the body advanced {self.walked_m - walked:.3f} m in {t.stall_s:.0f} s from "
+        self.stalled = (f"stalled: the body advanced at most {advanced:.3f} m in {t.stall_s:.0f} s from "
                         f"{since:.1f} s (under {t.stall_m:g} m); " + ("; ".join(self._stall_causes(s, joints, since))
                                                                        or "no leg at a limit"))
         self.events.append((round(now, 3), "stall", self.stalled))
