@@ -137,7 +137,8 @@ def _epilog(name: str) -> str | None:
     lines = []
     for scenario in SCENARIOS.values():
         head = f"  {scenario.name:<18} {scenario.regress_minutes:g} min: "
-        lines += textwrap.wrap(scenario.doc, 100, initial_indent=head, subsequent_indent=" " * len(head))
+        words = f"{scenario.doc} [the seed changes: {', '.join(scenario.seeded)}]"
+        lines += textwrap.wrap(words, 100, initial_indent=head, subsequent_indent=" " * len(head))
     return text.replace("{scenarios}", "\n".join(lines))
 
 

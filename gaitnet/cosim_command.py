@@ -23,11 +23,17 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
                    help="; ".join(f"{k}: {v.doc}" for k, v in SCENARIOS.items()))
     p.add_argument("--minutes", type=MINUTES, default=5.0, help="simulated minutes (default 5)")
     p.add_argument("--seed", type=SEED, default=0,
-                   help="moves the terrain's seeded boulders and roughness and the sensor noise (default 0)")
+                   help="what each scenario's seed varies (regress --help lists it): the terrain's seeded "
+                        "boulders, roughness and ruts, the placement of its named rocks, the sensor noise (default 0)")
     noise = p.add_mutually_exclusive_group()
     noise.add_argument("--noise", dest="noise", action="store_true", default=None,
                        help="noisy load cells, strain gauges and inclinometer (the field scenarios have it)")
     noise.add_argument("--no-noise", dest="noise", action="store_false", help="exact sensors")
+    p.add_argument("--rock", action="append", default=[], metavar="X,Y,SIZE[,HEIGHT]",
+                   help="add a fixed rock to the scenario's terrain: its centre X across and Y along the path "
+                        "(m, the robot starts at 0,0 facing +Y), its edge SIZE and, for a pillar or a wall, "
+                        "its HEIGHT; repeatable (e.g. --rock=-0.3,1.75,0.9 puts a 0.9 m stone in the inner "
+                        "front leg's path; write it with = when X is negative)")
     p.add_argument("--fault", action="append", default=[], metavar="KIND@SECONDS",
                    help="inject an equipment fault: tether@30 cuts the tether 30 s into the walk (the slide "
                         "and tip that follow are monitored); repeatable")
@@ -45,10 +51,11 @@ def run_cosim(args: argparse.Namespace) -> int:
         raise SemanticsError("--gui needs a display and none is set (DISPLAY is empty)", entry="--gui",
                              fix="run without --gui and use --plot, or run on a desktop session")
     network = network_from_arguments(args)    # bad input is reported before pybullet prints its banner
-    from gaitnet.verify.cosim import SCENARIOS, CoSimulation, parse_fault, trace_text
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation, parse_fault, parse_rock, trace_text, with_rocks
     faults = tuple(parse_fault(text) for text in args.fault)
+    scenario = with_rocks(SCENARIOS[args.scenario], tuple(parse_rock(text) for text in args.rock))
     bar = ProgressBar(f"cosim {args.scenario}", args.minutes, "simulated min", enabled=None if not args.json else False)
-    result = CoSimulation(network, SCENARIOS[args.scenario], seed=args.seed, gui=args.gui, noise=args.noise,
+    result = CoSimulation(network, scenario, seed=args.seed, gui=args.gui, noise=args.noise,
                           faults=faults).run(
         args.minutes * 60, lambda done, total: bar.update(round(done / 60, 1)))
     bar.close()

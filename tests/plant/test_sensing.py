@@ -34,9 +34,24 @@ def test_lateral_contact_of_a_raised_foot_is_a_bump_at_once_and_a_vertical_touch
     m.read(0, 0.0, 0.0, 0.10)
     r = m.read(0, 0.0, 6.0, 0.09)                              # presses sideways on a rock
     assert (r.h, r.bump) == (1, 1) and r.contact
-    assert m.read(0, 0.0, 1.0, 0.12).bump == 0                 # clear of it again
+    assert m.read(0, 0.0, 1.0, 0.12).bump == 1                 # off it, but its raise is not done yet
+    m.raise_done(0)
+    assert m.read(0, 0.0, 1.0, 0.12).bump == 0                 # the raise that answered it is done
     r = m.read(0, 80.0, 0.0, 0.10)                             # stands on something with 80 N
     assert r.bump == 1
+
+
+def test_a_bump_lasts_until_its_raise_is_done_or_the_leg_is_commanded_down():
+    """As the abstract plant's raise clears bump only when it completes: a map that cleared it when the
+    pressure eased let the drive resume 40 ms after a bump with the foot still below the rock's top."""
+    m = SensingMap([0], T)
+    m.commanded(0, True, False)
+    m.read(0, 0.0, 0.0, 0.10)
+    assert m.read(0, 0.0, 6.0, 0.09).bump == 1
+    for height in (0.10, 0.15, 0.20):                          # rising, no longer pressed
+        assert m.read(0, 0.0, 0.0, height).bump == 1
+    m.commanded(0, False, True)                                # lowered instead: the lower clears it
+    assert m.read(0, 0.0, 0.0, 0.20).bump == 0
 
 
 def test_a_recovering_leg_stays_recovering_until_commanded_down_and_loaded():

@@ -15,7 +15,7 @@ tether) lives in ``plant``.
 from .faults import TetherCut, parse_fault
 from .findings import Finding
 from .master import SENSING_HZ, CoSimulation, CosimResult, trace_text
-from .scenarios import SCENARIOS, Scenario
+from .scenarios import SCENARIOS, Scenario, parse_rock, with_rocks
 
 __all__ = ["SCENARIOS", "SENSING_HZ", "CoSimulation", "CosimResult", "Finding", "Scenario", "TetherCut",
-           "parse_fault", "trace_text"]
+           "parse_fault", "parse_rock", "trace_text", "with_rocks"]

@@ -1,8 +1,11 @@
 """The named co-simulation scenarios: terrains from the paper's field trials (§4) and its figures.
 
-Each scenario fixes a terrain (seeded: ``--seed`` shifts the terrain's seed, so
-boulders and roughness move while the kind of ground stays), whether the
-sensors are noisy, and how long ``gaitnet regress`` runs it. Where the paper
+Each scenario fixes a terrain, whether the sensors are noisy (all are, by
+default: the seed then always draws other noise) and how long ``gaitnet
+regress`` runs it. ``--seed`` changes what ``Scenario.seeded`` names: the
+terrain's seed (boulders, roughness and ruts move while the kind of ground
+stays), the placement of the named rocks (``Scenario.terrain_for``) and the
+sensor noise. Where the paper
 gives a number (slopes, cross-slope, rut depths) it is used; where it does not
 (rock sizes and counts, friction of snow), the choice is documented in
 docs/cosim.md.
@@ -14,6 +17,7 @@ import random
 from dataclasses import dataclass, replace
 
 from ...plant.terrain import Rock, Terrain
+from ...semantics.errors import SemanticsError
 
 
 @dataclass(frozen=True)
@@ -86,7 +90,7 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
     Scenario("slope", Terrain("slope", slope_deg=20.0), "a plain 20° descent with the tether paid out", 3.0, NOISY),
     # Figure 4: inner leg 0 skims 0.15 m above the ground and meets a 0.2 m rock in its path
     Scenario("leg-bump", Terrain("flat", rocks=(Rock(-0.6, 1.05, 0.2),)),
-             "a raised leg hits a rock while the body advances (Figure 4)", 0.9),
+             "a raised leg hits a rock while the body advances (Figure 4)", 0.9, NOISY),
     # Figure 6: the slope changes under the robot; it pitches to follow and raises its body
     Scenario("pitch-raise", Terrain("pitch-raise", slope_deg=35.0, sections=((1.5, 0.0),), blend_m=0.6, length_m=20.0),
              "a 35° descent that levels out 1.5 m ahead, under the walking robot: it pitches to follow "
@@ -133,11 +137,35 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
     # the feet taller than the body's clearance; a wall higher than any leg can lift
     Scenario("stone-step", Terrain("flat", rocks=(Rock(-0.3, 1.75, 0.9),)),
              "a 0.9 m stone in the inner front leg's path: the leg climbs it bump by bump, steps onto or "
-             "past it and is lowered again", 3.0),
+             "past it and is lowered again", 3.0, NOISY),
     Scenario("pillar", Terrain("flat", rocks=(Rock(0.0, 1.9, 0.6, height=1.8),)),
              "a 1.8 m pillar between the feet, taller than the body's clearance: the frame meets it "
-             "(a body-collision finding, exit 1)", 2.0),
+             "(a body-collision finding, exit 1)", 2.0, NOISY),
     Scenario("wall", Terrain("flat", rocks=(Rock(0.0, 2.3, 1.5, height=1.3),)),
              "a 1.3 m wall across the inner legs' path, higher than they can lift: the robot stalls with "
-             "an unanswered bump (exit 1)", 3.0),
+             "an unanswered bump (exit 1)", 3.0, NOISY),
 )}
+
+
+def with_rocks(scenario: Scenario, rocks: tuple[Rock, ...]) -> Scenario:
+    """The scenario with more fixed rocks on its terrain (``--rock``): the same name, another ground."""
+    if not rocks:
+        return scenario
+    return replace(scenario, terrain=replace(scenario.terrain, rocks=scenario.terrain.rocks + rocks))
+
+
+def parse_rock(text: str) -> Rock:
+    """``X,Y,SIZE[,HEIGHT]`` in metres: a rock's centre across and along the path, its edge, its height."""
+    fix = "write X,Y,SIZE or X,Y,SIZE,HEIGHT in metres, e.g. --rock=-0.3,1.75,0.9"
+    parts = text.split(",")
+    try:
+        numbers = [float(p) for p in parts]
+    except ValueError:
+        raise SemanticsError(f"the rock {text!r} is not numbers", entry="--rock", fix=fix) from None
+    if len(numbers) not in (3, 4) or any(n != n or abs(n) > 1e4 for n in numbers):
+        raise SemanticsError(f"the rock {text!r} needs three or four finite numbers", entry="--rock", fix=fix)
+    x, y, size, *height = numbers
+    if not 0.01 <= size <= 20 or (height and not 0.01 <= height[0] <= 20):
+        raise SemanticsError(f"the rock {text!r}: its edge and height must be between 0.01 and 20 m",
+                             entry="--rock", fix=fix)
+    return Rock(x, y, size, height=height[0] if height else None)

@@ -17,6 +17,12 @@ def _pybullet():
     need_pybullet()
 
 
+def band(info: dict, source: str, against: str) -> dict:
+    """One posture band of a run's account, by where its thresholds come from and what pitch it uses."""
+    [found] = [b for b in info["truth"]["posture_bands"] if b["source"] == source and b["pitch_against"] == against]
+    return found
+
+
 def test_the_robot_stands_on_eight_determinate_loads():
     from gaitnet.plant.physical import PhysicalFramewalker
     world = PhysicalFramewalker()
@@ -40,6 +46,7 @@ def test_a_heightfield_terrain_is_where_its_height_function_says():
     from gaitnet.verify.cosim.scenarios import SCENARIOS
     terrain = SCENARIOS["gravel-pit"].terrain
     world = PhysicalFramewalker(terrain)
+    world.pb.removeBody(world.body, physicsClientId=world.client)   # its frames collide too
     try:
         for x, y in ((0.0, 0.0), (2.0, 1.0), (-3.0, 5.0), (1.5, 12.0)):
             hit = world.pb.rayTest([x, y, 50], [x, y, -80], physicsClientId=world.client)[0]
@@ -78,7 +85,8 @@ def test_pitch_raise_known_limit_the_feet_bump_over_the_transition_and_posture_l
     assert result.tipped is None and result.violations == [] and result.truth_violations == []
     front = [b for b in info["bumps"] if b["leg"] in (4, 5)]
     assert len(front) >= 4 and all(b["reaction_s"] is not None and b["reaction_s"] < 0.05 for b in front[:-1])
-    assert info["truth"]["posture_out_of_band"]["total_s"] > 30 and info["truth"]["max_abs_pitch_deg"] > 5
+    terrain_band = band(info, "the roll and pitch behaviors' tolerances", "terrain")
+    assert terrain_band["total_s"] > 30 and info["truth"]["max_abs_pitch_deg"] > 5
 
 
 def test_a_loose_rock_on_the_snow_chute_is_cleared_when_bumped():
@@ -180,11 +188,11 @@ def test_sensor_noise_is_optional_and_seeded():
         result = run_gaitnet("cosim", "--scenario", "flat", "--minutes", "0.3", "--json", *extra)
         assert result.returncode == 0, result.stderr
         return json.loads(result.stdout)["trace_sha256"]
-    exact = sha()
-    assert sha("--no-noise") == exact                      # level ground has exact sensors by default
-    noisy = sha("--noise")
-    assert noisy != exact and sha("--noise") == noisy      # noise changes the run, the seed fixes it
-    assert sha("--noise", "--seed", "1") != noisy
+    noisy = sha()
+    assert sha("--noise") == noisy                         # level ground has noisy sensors by default
+    exact = sha("--no-noise")
+    assert exact != noisy and sha("--no-noise") == exact   # noise changes the run, the seed fixes it
+    assert sha("--seed", "1") != noisy and sha("--no-noise", "--seed", "1") == exact   # the seed is the noise's
 
 
 def test_a_network_that_turns_changes_heading_by_its_turn_each_step():
@@ -221,9 +229,11 @@ def test_the_spurr_tipover_is_predicted_before_the_robot_goes_over():
     assert result.returncode == 1, result.stderr            # a tip is a failure
     info = json.loads(result.stdout)
     assert info["tipped"] and "centre of mass" in info["tipped"]
-    warned, tipped_at = info["tip_warning_s"], float(info["tipped"].split(" at ")[1].split(" s")[0])
-    assert warned is not None and warned < tipped_at - 10   # the margin monitor warned well before
-    assert info["truth"]["tip_margin_one_frame_min_deg"] < 5
+    warned, lead = info["tip_warning_s"], info["tip_lead_s"]
+    tipped_at = float(info["tipped"].split(" at ")[1].split(" s")[0])
+    assert warned is not None and warned > 2.5              # not on the first tick the monitor runs
+    assert lead is not None and lead >= 2.0 and abs(warned + lead - tipped_at) < 0.2
+    assert info["truth"]["tip_margin_next_raise_min_m"] < 0 and "warning in force" in info["tipped"]
 
 
 def test_a_bump_sensor_that_reads_nothing_is_caught_by_the_physics_monitors():
@@ -259,11 +269,99 @@ def test_steeper_descents_load_the_tether_more():
     assert tension[0] < tension[1]
 
 
-def test_a_stall_is_reported_with_the_legs_at_their_limits():
+def test_a_wall_higher_than_a_leg_can_lift_is_a_stall_and_an_unanswered_bump():
+    """The inner legs rise to their limit against a 1.3 m wall and stay pressed on it: the body makes
+    no progress (a stall by distance, not by the drive's restarts) and the bump is unanswered."""
+    result = run_gaitnet("cosim", "--scenario", "wall", "--minutes", "3", "--json")
+    assert result.returncode == 1, result.stderr
+    info = json.loads(result.stdout)
+    assert info["stalled"] and "retracted" in info["stalled"] and "bump-unanswered" in info["stalled"]
+    unanswered = [f for f in info["findings"] if f["kind"] == "bump-unanswered"]
+    assert {f["leg"] for f in unanswered} == {0, 1} and all(f["fails"] and f["lasted_s"] > 30 for f in unanswered)
+
+
+def test_cross_30_walks_level_with_its_raise_targets_inside_the_legs_travel():
+    """A raise stored past the joint limit never read as done, and every later down for that leg
+    was swallowed: cross-30 stalled after one step. With targets inside the travel it walks."""
+    result = run_gaitnet("cosim", "--scenario", "cross-30", "--minutes", "4", "--json")
+    assert result.returncode == 0, result.stderr
+    info = json.loads(result.stdout)
+    assert info["stalled"] is None and info["steps"] >= 3 and info["max_abs_roll_deg"] < 1.0
+    assert not [f for f in info["findings"] if f["kind"] == "leg-stuck"]
+
+
+def test_a_leg_that_climbs_a_stone_is_lowered_again():
+    """A 0.9 m stone: the inner front leg climbs it bump by bump (each raise at most to its limit),
+    then is lowered; no actuator is ever stuck and the walk goes on."""
     from gaitnet.network import dante2
     from gaitnet.verify.cosim import SCENARIOS, CoSimulation
-    info = CoSimulation(dante2(), SCENARIOS["cross-30"]).run(240).as_dict()
-    assert info["stalled"] and ("retracted" in info["stalled"] or "extension" in info["stalled"])
+    sim = CoSimulation(dante2(), SCENARIOS["stone-step"])
+    result = sim.run(300)
+    assert result.stalled is None and result.tipped is None and result.steps >= 2
+    assert not [f for f in result.findings if f.kind.endswith("-stuck")]
+    bumps = [b for b in result.as_dict()["bumps"] if b["leg"] == 0]
+    assert bumps and bumps[-1]["clear_s"] is not None             # its foot got over the stone's top
+    after = [row["extension"][0] for row in result.samples if row["t"] > bumps[-1]["t"]]
+    climbing = min(after[:100])
+    assert max(after) > climbing + 0.3                             # and the leg was lowered again
+
+
+def test_a_pillar_between_the_feet_is_a_body_collision():
+    """Only the feet collided before: a rock taller than the body's clearance passed through the frame.
+    Now the frame meets it, with time, link and force, and the run fails."""
+    result = run_gaitnet("cosim", "--scenario", "pillar", "--minutes", "2", "--json")
+    assert result.returncode == 1, result.stderr
+    hits = [f for f in json.loads(result.stdout)["findings"] if f["kind"] == "body-collision"]
+    assert hits and hits[0]["link"] in ("inner_frame", "outer_frame", "carriage") and hits[0]["max_force_n"] > 100
+
+
+def test_a_leg_commanded_past_its_travel_is_reported_stuck():
+    """The monitor compares what each actuator was asked with what its joint did: a raise asked past
+    the leg's limit arrives at the limit and stays short of the request."""
+    from gaitnet.plant.physical import Command, Truth
+    from gaitnet.verify.cosim.actuators import ActuatorMonitor, actuator_limits
+    monitor = ActuatorMonitor(actuator_limits((-0.675, 0.925), [0], 0.7, 7.5))
+    for k in range(1200):
+        truth = Truth({0: 0.0}, {0: 0.0}, {0: 0.5}, {}, {}, (0, 0, 0), (0, 0, 0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                      (0, 0, 0), commands={"leg_0": Command("position", 1.2, 0.1)},
+                      joints={"leg_0": (min(0.925, 0.5 + k / 1200), 0.0), "stroke": (0.0, 0.0), "turn": (0.0, 0.0)})
+        monitor.update(k / 120, truth)
+    monitor.finish(10.0)
+    [stuck] = monitor.findings
+    assert stuck.kind == "leg-stuck" and stuck.details["at_limit"] and "upper limit" in stuck.words
+
+
+def test_the_tether_cut_is_a_fault_whose_slide_and_tip_are_monitored():
+    result = run_gaitnet("cosim", "--scenario", "descent-40", "--minutes", "1", "--fault", "tether@20", "--json")
+    assert result.returncode == 1, result.stderr
+    info = json.loads(result.stdout)
+    assert info["truth"]["faults"] == ["tether@20"]
+    assert [f["kind"] for f in info["findings"]][:1] == ["fault-slide"] and info["findings"][0]["t"] == 20.0
+    bad = run_gaitnet("cosim", "--scenario", "flat", "--fault", "winch@3")
+    assert bad.returncode == 2 and "--fault" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_seeds_0_and_5_give_different_traces_on_every_scenario():
+    """Each scenario says what its seed changes (terrain, rock placement, sensor noise), and it does; with
+    exact sensors a seed still moves a scenario's rocks."""
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
+    for name, scenario in SCENARIOS.items():
+        assert scenario.seeded, name
+        hashes = {CoSimulation(dante2(), scenario, seed=seed).run(10).trace_hash for seed in (0, 5)}
+        assert len(hashes) == 2, name
+    leg_bump = SCENARIOS["leg-bump"]
+    assert leg_bump.terrain_for(0).rocks != leg_bump.terrain_for(5).rocks and leg_bump.terrain_for(0) == \
+        leg_bump.terrain
+
+
+def test_every_posture_band_names_its_thresholds():
+    from gaitnet.network import dante2
+    from gaitnet.verify.cosim import SCENARIOS, CoSimulation
+    bands = CoSimulation(dante2(), SCENARIOS["flat"]).run(15).as_dict()["truth"]["posture_bands"]
+    assert {(b["roll_limit_deg"], b["pitch_limit_deg"]) for b in bands} == {(1.5, 1.0), (2.0, 2.0)}
+    assert {b["pitch_against"] for b in bands} == {"terrain", "supporting feet"}
+    assert all(f"±{b['roll_limit_deg']:g}°" in b["band"] and f"±{b['pitch_limit_deg']:g}°" in b["band"] for b in bands)
 
 
 def test_a_dask_cluster_gives_the_same_runs_as_the_process_pool():
@@ -292,6 +390,7 @@ def test_a_compound_plane_is_exactly_the_surface_its_height_function_describes()
     from gaitnet.plant.terrain import Terrain
     terrain = Terrain("compound", slope_deg=20.0, cross_slope_deg=7.5)
     world = PhysicalFramewalker(terrain)
+    world.pb.removeBody(world.body, physicsClientId=world.client)   # its frames collide too
     try:
         for x, y in ((0.0, 0.0), (2.0, 1.0), (-3.0, 5.0), (1.5, -4.0)):
             hit = world.pb.rayTest([x, y, 50], [x, y, -80], physicsClientId=world.client)[0]
@@ -311,9 +410,9 @@ def test_posture_known_limit_pitch_holds_against_the_supporting_feet_but_not_the
     info = CoSimulation(dante2(), SCENARIOS["gravel-pit"]).run(300).as_dict()
     truth = info["truth"]
     assert info["tipped"] is None and info["truth_violations"] == [] and info["disagreements"] == []
-    support = truth["support_posture_out_of_band"]
-    assert support["longest_s"] < 6.0 and support["total_s"] < 0.1 * 300
-    assert truth["max_abs_pitch_deg"] > 4.0 and truth["posture_out_of_band"]["longest_s"] > 20.0
+    support = band(info, "the paper's ±2°", "supporting feet")
+    assert support["sustained_s"] == 0.0 and support["longest_s"] < support["transient_s"]
+    assert truth["max_abs_pitch_deg"] > 4.0 and band(info, "the paper's ±2°", "terrain")["longest_s"] > 20.0
 
 
 def test_posture_at_rest_costs_posture_not_step_time_because_nothing_waits_for_a_correction():
