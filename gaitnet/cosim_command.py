@@ -79,8 +79,12 @@ def run_cosim(args: argparse.Namespace) -> int:
         truth = info["truth"]
         if result.tipped:
             print(f"  {result.tipped}")
-        elif truth.get("tip_warning_s") is not None:
-            print(f"  tip-over warning at {truth['tip_warning_s']} s (margin down to {truth['tip_margin_min_deg']}°)")
+        elif truth.get("tip_warning") is not None:
+            print(f"  {truth['tip_warning']}; the robot did not tip (margin down to {truth['tip_margin_min_m']} m)")
+        for band in truth["posture_bands"]:
+            if band["total_s"]:
+                print(f"  {band['band']}: {band['total_s']} s, the longest {band['longest_s']} s "
+                      f"({band['sustained_s']} s in excursions over {band['transient_s']:g} s)")
         if result.stalled:
             print(f"  {result.stalled}")
         for b in info["bumps"]:

@@ -6,6 +6,7 @@ import argparse
 import json
 
 from gaitnet.network import write_atomic
+from gaitnet.semantics.errors import SemanticsError
 
 from gaitnet.arguments import JOBS
 from gaitnet.exitcodes import CUT_SHORT, FAILS, HOLDS
@@ -18,14 +19,21 @@ def add_regress_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scenario", action="append", default=[], choices=list(SCENARIOS),
                    help="a scenario to run (repeatable; default all)")
     p.add_argument("--jobs", type=JOBS, default=0, help="parallel processes (default: one per core)")
-    p.add_argument("--update-golden", action="store_true", help="store this run's metrics as the goldens")
+    p.add_argument("--update-golden", action="store_true",
+                   help="store this run's metrics as the goldens; a golden that changes needs --reason")
+    p.add_argument("--reason", metavar="TEXT",
+                   help="with --update-golden: why the goldens change (which fix), kept in each changed "
+                        "golden's record with the metrics that moved")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON")
 
 
 def run_regress(args: argparse.Namespace) -> int:
     require_pybullet("regress")
-    from gaitnet.verify.cosim.regression import GOLDEN_PATH, VOLATILE, compare, load_goldens, runs
+    from gaitnet.verify.cosim.regression import GOLDEN_PATH, VOLATILE, compare, load_goldens, remade, runs
     from gaitnet.verify.cosim.sweep import SweepInterrupted, SweepRun, sweep
+    if args.reason is not None and not args.update_golden:
+        raise SemanticsError("--reason explains an --update-golden", entry="--reason",
+                             fix="add --update-golden, or drop --reason")
     network = network_from_arguments(args)
     goldens = load_goldens()
     minutes = runs()
@@ -52,9 +60,10 @@ def run_regress(args: argparse.Namespace) -> int:
         print(f"interrupted: {len(results)} of {len(plan)} scenarios finished; no golden was stored")
         return CUT_SHORT
     if args.update_golden:
-        goldens.update(results)
+        changed = remade(goldens, results, args.reason)
         write_atomic(GOLDEN_PATH, json.dumps(goldens, indent=2, sort_keys=True) + "\n")
-        print(f"goldens updated in {GOLDEN_PATH}")
+        print(f"goldens updated in {GOLDEN_PATH}: {len(changed)} changed"
+              + (f" ({', '.join(changed)}), because: {args.reason}" if changed else ""))
         return HOLDS
     if args.json:
         print(json.dumps({"scenarios": results, "drifts": drifts, "passed": not drifts and not interrupted,

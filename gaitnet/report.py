@@ -207,15 +207,20 @@ def _cosimulation(r: _Report) -> None:
         summary.setdefault("cosim", {})[name] = info
         results[name] = info
         bump = info["bump_reaction_s_max"]
+        bands = "<br>".join(html.escape(f"{b['band']}: {b['total_s']} s ({b['sustained_s']} s in excursions "
+                                        f"over {b['transient_s']:g} s)") for b in info["truth"]["posture_bands"])
         rows.append(f"<tr><td>{name}</td><td>{info['simulated_minutes']}</td><td>{info['speed_m_per_min']}</td>"
                     f"<td>{info['steps']}</td><td>{info['step_period_s'] or '—'}</td>"
                     f"<td>{info['max_abs_roll_deg']}</td><td>{info['max_abs_pitch_deg']}</td>"
                     f"<td>{bump if bump is not None else '—'}</td>"
                     f"<td>{html.escape(result.tipped or result.stalled or 'no')}</td>"
-                    f"<td>{info['truth'].get('tip_warning_s') or '—'}</td>"
+                    f"<td>{info['truth'].get('tip_warning_s') or '—'}"
+                    f"{' (' + str(info['tip_lead_s']) + ')' if info.get('tip_lead_s') is not None else ''}</td>"
                     f"<td>{html.escape('; '.join(result.violations) or 'none')}</td>"
                     f"<td>{html.escape('; '.join(result.truth_violations) or 'none')}</td>"
-                    f"<td>{html.escape('; '.join(result.disagreements) or 'none')}</td></tr>")
+                    f"<td>{html.escape('; '.join(result.disagreements) or 'none')}</td>"
+                    f"<td>{html.escape('; '.join(str(f) for f in result.findings) or 'none')}</td>"
+                    f"<td>{bands}</td></tr>")
         plots.append(_cosim_plot(network, result, out / f"cosim-{name}.png", name))
     slag = results.get("slag-heap", {})
     bump = results.get("leg-bump", {})
@@ -227,9 +232,10 @@ def _cosimulation(r: _Report) -> None:
                     "believed) and on the physics alone (what happened); a disagreement is a finding. Bump "
                     "reactions are timed from the first physical contact.</p>"
                     "<table id='cosim'><tr><th>scenario</th><th>min</th><th>m/min</th><th>steps</th>"
-                    "<th>s/step</th><th>|roll| max °</th><th>|pitch| max °</th><th>bump reaction s</th>"
-                    "<th>tipped / stalled</th><th>tip warning s</th><th>controller monitors</th>"
-                    "<th>physics monitors</th><th>disagreements</th></tr>" + "".join(rows) + "</table>"
+                    "<th>s/step</th><th>|roll| max °</th><th>|pitch to the terrain| max °</th><th>bump reaction s</th>"
+                    "<th>tipped / stalled</th><th>tip warning s (lead s)</th><th>controller monitors</th>"
+                    "<th>physics monitors</th><th>disagreements</th><th>findings (physics)</th>"
+                    "<th>time out of each posture band</th></tr>" + "".join(rows) + "</table>"
                     "<h3>Against the paper</h3><table id='paper'><tr><th>figure</th><th>simulated "
                     "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
                     + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))

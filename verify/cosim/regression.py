@@ -3,6 +3,13 @@
 A golden is the metrics of one scenario run for a fixed time on the built-in
 network. ``compare`` lists every metric that drifted beyond its tolerance; a
 changed behavior parameter that changes how the robot walks shows up here.
+
+A golden records a result, not a verdict on it: a golden that stores a defect
+as the expected run (a stall the master caused, a rock passing through the
+body) makes the regression defend the defect. So each golden keeps a
+``record``: every time it was re-made, why (the fix that changed it) and the
+metrics that moved, and ``remade`` refuses to change a golden without a
+reason.
 """
 
 from __future__ import annotations
@@ -81,3 +88,25 @@ def compare(scenario: str, got: dict, golden: dict) -> list[str]:
         if abs(a - b) > allowed + 1e-12:
             drifts.append(f"{scenario}: {tol.metric} {a} differs from golden {b} by more than {allowed:g}")
     return drifts
+
+
+def remade(goldens: dict, results: dict, reason: str | None) -> list[str]:
+    """Store ``results`` as the goldens, in place: a new or changed golden gets an entry in its
+    ``record`` (the reason and what moved); an unchanged one keeps its record. Returns the scenarios
+    whose goldens changed. Raises ``SemanticsError`` if one changes and no reason is given."""
+    from ...semantics.errors import SemanticsError
+    changed = {}
+    for name, info in results.items():
+        old = goldens.get(name)
+        moved = ["new golden"] if old is None else compare(name, info, old)
+        if moved:
+            changed[name] = moved
+    if changed and not (reason and reason.strip()):
+        raise SemanticsError(f"the goldens of {', '.join(changed)} would change and no reason was given",
+                             entry="--update-golden", fix='add --reason "the fix that changed them"')
+    for name, info in results.items():
+        record = list((goldens.get(name) or {}).get("record", []))
+        if name in changed:
+            record.append({"reason": reason.strip(), "moved": changed[name]})
+        goldens[name] = {**info, "record": record}
+    return list(changed)
