@@ -75,8 +75,11 @@ def compare(scenario: str, got: dict, golden: dict) -> list[str]:
         if bool(got.get(key)) != bool(golden.get(key)):
             drifts.append(f"{scenario}: {key} is {got.get(key)!r}, golden {golden.get(key)!r}")
     for key in ("violations", "truth_violations", "disagreements", "findings"):
-        if len(got.get(key, [])) != len(golden.get(key, [])):
-            drifts.append(f"{scenario}: {key} {got.get(key)}, golden {golden.get(key)}")
+        a, b = got.get(key, []), golden.get(key, [])
+        if len(a) != len(b):
+            def said(items):
+                return "; ".join(x["kind"] if isinstance(x, dict) else str(x) for x in items) or "none"
+            drifts.append(f"{scenario}: {len(a)} {key} ({said(a)}), golden {len(b)} ({said(b)})")
     for tol in TOLERANCES:
         a, b = _metric(got, tol.metric), _metric(golden, tol.metric)
         if a is None and b is None:
@@ -91,16 +94,23 @@ def compare(scenario: str, got: dict, golden: dict) -> list[str]:
 
 
 def remade(goldens: dict, results: dict, reason: str | None) -> list[str]:
-    """Store ``results`` as the goldens, in place: a new or changed golden gets an entry in its
-    ``record`` (the reason and what moved); an unchanged one keeps its record. Returns the scenarios
+    """Store ``results`` as the goldens, in place: a new or changed golden (any stored metric differs)
+    gets an entry in its ``record`` (the reason and what moved: the drifts beyond tolerance, or the
+    metrics that changed within it); an unchanged one keeps its record. Returns the scenarios
     whose goldens changed. Raises ``SemanticsError`` if one changes and no reason is given."""
     from ...semantics.errors import SemanticsError
     changed = {}
     for name, info in results.items():
         old = goldens.get(name)
-        moved = ["new golden"] if old is None else compare(name, info, old)
-        if moved:
-            changed[name] = moved
+        if old is None:
+            changed[name] = ["new golden"]
+            continue
+        old = {k: v for k, v in old.items() if k != "record"}
+        if info != old:
+            # beyond tolerance in words; within it, which metrics moved at all
+            changed[name] = compare(name, info, old) or [
+                f"{name}: within tolerance, changed: " + ", ".join(sorted(k for k in set(info) | set(old)
+                                                                          if info.get(k) != old.get(k)))]
     if changed and not (reason and reason.strip()):
         raise SemanticsError(f"the goldens of {', '.join(changed)} would change and no reason was given",
                              entry="--update-golden", fix='add --reason "the fix that changed them"')
