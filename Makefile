@@ -47,10 +47,7 @@ fast: setup
 	$(BIN)/python -m pytest
 
 bench: setup
-	$(BIN)/python bench/engine.py
-	$(BIN)/python bench/checker.py
-	$(BIN)/python bench/fuzz.py
-	$(BIN)/python bench/timed.py
+	$(BIN)/python bench/table.py
 
 clean:
 	rm -rf $(VENV) $(OUT) build *.egg-info

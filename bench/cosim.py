@@ -20,6 +20,7 @@ Usage: python bench/cosim.py [--scenario NAME ...] [--minutes M] [--hz 120 240]
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 from pathlib import Path
@@ -31,7 +32,8 @@ from gaitnet.plant.physical import PhysicalFramewalker, replay_open_loop  # noqa
 from gaitnet.verify.cosim import SCENARIOS, CoSimulation  # noqa: E402
 
 
-def measure(scenario: str, seconds: float, hz: int) -> str:
+def measure(scenario: str, seconds: float, hz: int) -> dict:
+    """One scenario at one physics rate: the co-simulation and the open-loop replay of its walk."""
     cosim = CoSimulation(dante2(), SCENARIOS[scenario], physics_hz=hz)
     cosim.world.tape = []
     world_args = dict(terrain=cosim.world.terrain, robot=cosim.robot, physics_hz=hz,
@@ -45,12 +47,21 @@ def measure(scenario: str, seconds: float, hz: int) -> str:
     anchor_world.close()
     anchor = walk_steps / hz / max(anchor_wall, 1e-9)
     shares = result.wall_shares
-    return (f"  {scenario}, physics {hz} Hz: open-loop replay of the same walk {anchor:6.1f}x real time (anchor); "
-            f"co-simulation {result.real_time_factor:6.1f}x (target >= 100x); ratio "
-            f"{result.real_time_factor / anchor:.2f}\n"
-            f"    wall time: physics {100 * shares['physics']:.0f}%, controller and sensing "
-            f"{100 * shares['controller']:.0f}% (target <= 10%), ground-truth monitors {100 * shares['monitors']:.0f}%; "
-            f"{result.speed_m_per_min:.3f} m/min; the replay ends {1000 * same:.2f} mm from the walk's end")
+    return {"scenario": scenario, "hz": hz, "open_loop_rtf": round(anchor, 1),
+            "cosim_rtf": round(result.real_time_factor, 1), "ratio": round(result.real_time_factor / anchor, 3),
+            "physics_share": round(shares["physics"], 3), "controller_share": round(shares["controller"], 3),
+            "monitor_share": round(shares["monitors"], 3), "speed_m_per_min": round(result.speed_m_per_min, 3),
+            "replay_end_mm": round(1000 * same, 2), "goal": ">= 0.9 of the open-loop replay"}
+
+
+def words(row: dict) -> str:
+    return (f"  {row['scenario']}, physics {row['hz']} Hz: open-loop replay of the same walk {row['open_loop_rtf']:6.1f}x "
+            f"real time (anchor); co-simulation {row['cosim_rtf']:6.1f}x (target >= 100x); ratio "
+            f"{row['ratio']:.2f} (goal >= 0.9)\n"
+            f"    wall time: physics {100 * row['physics_share']:.0f}%, controller and sensing "
+            f"{100 * row['controller_share']:.0f}%, ground-truth monitors {100 * row['monitor_share']:.0f}% (the two "
+            f"together: target <= 10%); {row['speed_m_per_min']:.3f} m/min; the replay ends "
+            f"{row['replay_end_mm']:.2f} mm from the walk's end")
 
 
 def main() -> int:
@@ -58,11 +69,18 @@ def main() -> int:
     parser.add_argument("--scenario", choices=list(SCENARIOS), nargs="+", default=["flat", "slag-heap"])
     parser.add_argument("--minutes", type=float, default=2.0)
     parser.add_argument("--hz", type=int, nargs="+", default=[120], help="physics rates to measure")
+    parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    print(f"{args.minutes:g} simulated minutes a run, sensing and control at 120 Hz")
+    if not args.json:
+        print(f"{args.minutes:g} simulated minutes a run, sensing and control at 120 Hz")
+    rows = []
     for scenario in args.scenario:
         for hz in args.hz:
-            print(measure(scenario, args.minutes * 60, hz), flush=True)
+            rows.append(measure(scenario, args.minutes * 60, hz))
+            if not args.json:
+                print(words(rows[-1]), flush=True)
+    if args.json:
+        print(json.dumps(rows, indent=2))
     return 0
 
 

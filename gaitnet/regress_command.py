@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import time
 
 from gaitnet.network import write_atomic
 from gaitnet.semantics.errors import SemanticsError
@@ -41,15 +42,20 @@ def run_regress(args: argparse.Namespace) -> int:
     plan = [SweepRun(name, 0, minutes[name]) for name in names]
     bar = ProgressBar("regress", len(plan), "scenarios", enabled=None if not args.json else False)
     results, drifts, interrupted = {}, [], False
+    started = time.perf_counter()
     try:
         finished = sweep(network, plan, workers=args.jobs or None, progress=lambda done, total: bar.update(done))
     except SweepInterrupted as stop:
         finished, interrupted = stop.results, True
     bar.close()
+    wall = time.perf_counter() - started
+    timing = {}
     for run, info in zip(plan, finished):
+        timing[run.scenario] = {"wall_seconds": info.get("wall_seconds"), "real_time_factor": info.get("real_time_factor")}
         for key in VOLATILE:
             info.pop(key, None)
         results[run.scenario] = info
+    simulated = sum(info["simulated_minutes"] for info in results.values()) * 60
     for name, info in results.items():
         if not args.update_golden:
             if name not in goldens:
@@ -67,15 +73,20 @@ def run_regress(args: argparse.Namespace) -> int:
         return HOLDS
     if args.json:
         print(json.dumps({"scenarios": results, "drifts": drifts, "passed": not drifts and not interrupted,
-                          "interrupted": interrupted}, indent=2))
+                          "interrupted": interrupted, "timing": timing, "wall_seconds": round(wall, 2),
+                          "real_time_factor": round(simulated / max(wall, 1e-9), 1)}, indent=2))
     else:
-        print(f"{'scenario':<12} {'m/min':>6} {'steps':>5} {'s/step':>6} {'roll°':>6} {'pitch°':>6} {'bump s':>7}  result")
+        print(f"{'scenario':<18} {'m/min':>6} {'steps':>5} {'s/step':>6} {'roll°':>6} {'pitch°':>6} {'bump s':>7} "
+              f"{'wall s':>7} {'×real':>6}  result")
         for name, info in results.items():
             bad = [d for d in drifts if d.startswith(name + ":")]
             bump, period = info["bump_reaction_s_max"], info["step_period_s"]
-            print(f"{name:<12} {info['speed_m_per_min']:>6} {info['steps']:>5} {period if period else '-':>6} "
-                  f"{info['max_abs_roll_deg']:>6} {info['max_abs_pitch_deg']:>6} {bump if bump is not None else '-':>7}  "
-                  f"{'REGRESSED' if bad else 'ok'}")
+            t = timing[name]
+            print(f"{name:<18} {info['speed_m_per_min']:>6} {info['steps']:>5} {period if period else '-':>6} "
+                  f"{info['max_abs_roll_deg']:>6} {info['max_abs_pitch_deg']:>6} {bump if bump is not None else '-':>7} "
+                  f"{t['wall_seconds']:>7} {t['real_time_factor']:>6}  {'REGRESSED' if bad else 'ok'}")
+        print(f"{len(results)} scenarios, {simulated / 60:.1f} simulated minutes in {wall:.1f} s of wall time "
+              f"({simulated / max(wall, 1e-9):.1f}× real time over all workers)")
         for d in drifts:
             print(f"  {d}")
     if interrupted:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import time
 
 from gaitnet.semantics.errors import SemanticsError
 
@@ -37,6 +38,7 @@ def run_sweep(args: argparse.Namespace) -> int:
     client = _dask_client(args.scheduler) if args.scheduler else None
     bar = ProgressBar("sweep", len(runs), "runs", enabled=None if not args.json else False)
     interrupted = False
+    started = time.perf_counter()
     try:
         results = sweep(network, runs, workers=args.jobs or None, progress=lambda done, total: bar.update(done),
                         executor=client.get_executor() if client is not None else None)
@@ -46,21 +48,29 @@ def run_sweep(args: argparse.Namespace) -> int:
         if client is not None:
             client.close()
     bar.close()
+    wall = time.perf_counter() - started
+    simulated = sum(r["simulated_minutes"] for r in results) * 60
     failed = [r for r in results if r["tipped"] or r.get("stalled") or r["violations"] or r.get("truth_violations")
               or any(f["fails"] for f in r.get("findings", []))]
     if args.json:
-        print(json.dumps({"runs": results, "failed": len(failed), "interrupted": interrupted}, indent=2))
+        print(json.dumps({"runs": results, "failed": len(failed), "interrupted": interrupted,
+                          "wall_seconds": round(wall, 2), "real_time_factor": round(simulated / max(wall, 1e-9), 1)},
+                         indent=2))
     else:
-        print(f"{'scenario':<12} {'seed':>4} {'m/min':>6} {'steps':>5} {'roll°':>6} {'pitch°':>6}  result")
+        print(f"{'scenario':<18} {'seed':>4} {'m/min':>6} {'steps':>5} {'roll°':>6} {'pitch°':>6} {'wall s':>7} "
+              f"{'×real':>6}  result")
         for r in results:
             problems = (r["violations"] + r.get("truth_violations", [])
                         + [f"{f['kind']} at {f['t']} s" for f in r.get("findings", []) if f["fails"]])
             verdict = r["tipped"] or r.get("stalled") or ("; ".join(problems) if problems else "ok")
-            print(f"{r['scenario']:<12} {r['seed']:>4} {r['speed_m_per_min']:>6} {r['steps']:>5} "
-                  f"{r['max_abs_roll_deg']:>6} {r['max_abs_pitch_deg']:>6}  {verdict}")
+            print(f"{r['scenario']:<18} {r['seed']:>4} {r['speed_m_per_min']:>6} {r['steps']:>5} "
+                  f"{r['max_abs_roll_deg']:>6} {r['max_abs_pitch_deg']:>6} {r['wall_seconds']:>7} "
+                  f"{r['real_time_factor']:>6}  {verdict}")
         speeds = [r["speed_m_per_min"] for r in results]
         if speeds:
-            print(f"{len(results)} runs: speed {min(speeds)}–{max(speeds)} m/min, {len(failed)} tipped or violated")
+            print(f"{len(results)} runs: speed {min(speeds)}–{max(speeds)} m/min, {len(failed)} tipped or violated; "
+                  f"{simulated / 60:.1f} simulated minutes in {wall:.1f} s of wall time "
+                  f"({simulated / max(wall, 1e-9):.1f}× real time over all workers)")
     if interrupted:
         print(f"interrupted: the {len(results)} of {len(runs)} runs above finished")
         return CUT_SHORT

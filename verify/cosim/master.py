@@ -147,6 +147,7 @@ class CosimResult:
                 "heading_change_deg": round(self.heading_change_deg, 2),
                 "tipped": self.tipped, "violations": self.violations,
                 "real_time_factor": round(self.real_time_factor, 1),
+                "wall_seconds": round(self.simulated_seconds / max(self.real_time_factor, 1e-9), 2),
                 "controller_share": round(self.wall_shares["controller"], 3),
                 "monitor_share": round(self.wall_shares["monitors"], 3),
                 "displacement_m": round(self.displacement_m, 3),
@@ -590,7 +591,7 @@ def trace_text(network: Network, result: CosimResult) -> str:
     """A co-simulation run as JSON lines: a header, the 10 Hz samples, the events, the metrics.
 
     Two runs of the same scenario and seed give the same lines except the wall-clock
-    fields of the metrics (``real_time_factor``, ``controller_share``, ``monitor_share``).
+    fields of the metrics (``real_time_factor``, ``wall_seconds``, ``controller_share``, ``monitor_share``).
     """
     lines = [json.dumps({"schema": TRACE_SCHEMA, "version": 1, "scenario": result.scenario, "seed": result.seed,
                          "network": network.name, "fingerprint": fingerprint(network),

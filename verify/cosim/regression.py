@@ -19,7 +19,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 GOLDEN_PATH = Path(__file__).with_name("data") / "cosim-goldens.json"
-VOLATILE = ("real_time_factor", "controller_share", "monitor_share", "trace_sha256", "events", "interrupted")
+VOLATILE = ("real_time_factor", "wall_seconds", "controller_share", "monitor_share", "trace_sha256", "events",
+            "interrupted")
 
 
 def runs() -> dict[str, float]:

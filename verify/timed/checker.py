@@ -88,6 +88,7 @@ class _Runner:
         # a model the compiled core cannot represent exactly is searched by the Python reference
         self.backend = "compiled" if ccore.available() and ccore.fits(ts, exprs) else "python"
         self.searches: list[dict] = []
+        self.hull_edges = None              # the properties' hull pass when it kept its edges (liveness reuses it)
         self.stopped: str | None = None     # the limit or Ctrl-C that cut a search, once one did
 
     def remaining(self, start: float) -> float | None:
@@ -214,7 +215,11 @@ def _safety_compiled(run: _Runner, ts: TransitionSystem, properties: Sequence[Pr
     want_deadlock = any(p.kind == "deadlock" for p in properties)
     results, antecedent = found.results, found.antecedent
     how_sym = f", {run.zsym.describe()}" if run.zsym is not None else ""
-    first = run.core(Mode.HULL, [p.expr for p in invariants] + [not_(p.antecedent) for p in watched], None, start)
+    # with walk-liveness to decide too, the one hull pass keeps its edges and answers both: the same
+    # graph, explored in the same order, so the same zones, verdicts and counterexamples
+    mode = Mode.HULL_EDGES if any(p.kind == "liveness" for p in properties) else Mode.HULL
+    first = run.core(mode, [p.expr for p in invariants] + [not_(p.antecedent) for p in watched], None, start)
+    run.hull_edges = first if mode == Mode.HULL_EDGES else None
     for w, p in enumerate(watched):          # an antecedent watched as the invariant "not antecedent"
         path = first.found.get(len(invariants) + w)
         if path is not None and concretize(ts, _real_path(ts, run.zsym, path)) is not None:
@@ -333,7 +338,7 @@ def _walk_liveness(run: _Runner, ts: TransitionSystem, p: Property, found: _Foun
         results[p.name] = _result(p.name, p.doc, None, "undecided: the timed liveness search needs "
                                   "the compiled core (install a C compiler, e.g. apt-get install gcc)")
         return
-    hull = run.core(Mode.HULL_EDGES, [], None, start)
+    hull = run.hull_edges if run.hull_edges is not None else run.core(Mode.HULL_EDGES, [], None, start)
     if hull.complete and hull.live:
         results[p.name] = _result(p.name, p.doc, True, "exhaustive: no cycle of the convex-hull zone "
                                   f"graph completes no step while time diverges{how_sym}")
