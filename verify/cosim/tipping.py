@@ -50,7 +50,8 @@ class TipMonitor:
     def __init__(self, frames: dict[str, list[int]], rule: TipRule = TipRule(), dt: float = 1.0 / 120.0) -> None:
         self.frames, self.rule, self.dt = frames, rule, dt
         self.window = max(1, round(rule.average_s / dt))
-        self.loads: deque[dict[int, float]] = deque()
+        self.loads: deque[tuple[float, ...]] = deque()     # each tick's loads, in ``legs`` order
+        self.legs = sorted(leg for legs in frames.values() for leg in legs)
         self.was_off: dict[str, bool] = {f: False for f in frames}
         self.next_carrier: str | None = None
         self.min_m, self.min_deg, self.min_at = math.inf, 90.0, None
@@ -68,13 +69,15 @@ class TipMonitor:
         """The feet in contact whose load, averaged over the last ``average_s``, exceeds ``carry_n``:
         compliant feet pushing against each other can trade their load from one physics step to the
         next, and a polygon rebuilt each step from that chatter would never hold still."""
-        history = self.loads
-        history.append(dict(s.load))
+        history, legs = self.loads, self.legs
+        load = s.load
+        history.append(tuple(load[leg] for leg in legs))
         if len(history) > self.window:
             history.popleft()
-        n = len(history)
-        return [leg for leg in sorted(s.contacts)
-                if sum(loads[leg] for loads in history) / n > self.rule.carry_n]
+        n, carry = len(history), self.rule.carry_n
+        # each column summed in time order, as a sum over the window would be: the same floats
+        mean = {leg: sum(column) / n for leg, column in zip(legs, zip(*history))}
+        return [leg for leg in sorted(s.contacts) if mean[leg] > carry]
 
     def update(self, now: float, s: Truth, weight: float) -> None:
         r = self.rule
