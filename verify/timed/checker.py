@@ -25,7 +25,10 @@ safety and bounds.
 
 from __future__ import annotations
 
+import copy
+import os
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Sequence
 
@@ -75,6 +78,7 @@ def _real_path(ts: TransitionSystem, zsym: ZoneSymmetry | None, path: ccore.Core
 
 FALLBACK_MB = 8_000     # an exact refinement never takes more than this much memory unless asked
 FALLBACK_S = 300.0      # nor longer than this
+LANES = 2               # chains of searches side by side at most (each search one process; 2 × FALLBACK_MB fits)
 
 
 class _Runner:
@@ -90,6 +94,19 @@ class _Runner:
         self.searches: list[dict] = []
         self.hull_edges = None              # the properties' hull pass when it kept its edges (liveness reuses it)
         self.stopped: str | None = None     # the limit or Ctrl-C that cut a search, once one did
+
+    def lane(self) -> "_Runner":
+        """A runner for searches that run beside this one's (their own process each): the same model,
+        limits and symmetry, its own record of searches, merged back in plan order by ``absorb``."""
+        other = copy.copy(self)
+        other.searches, other.stopped, other.hull_edges = [], None, None
+        return other
+
+    def absorb(self, lanes: Sequence["_Runner"]) -> None:
+        for lane in lanes:
+            self.searches += lane.searches
+            self.stopped = self.stopped or lane.stopped
+            self.hull_edges = self.hull_edges or lane.hull_edges
 
     def remaining(self, start: float) -> float | None:
         if self.limits.timeout is None:
@@ -169,15 +186,34 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     start = time.perf_counter()
     run = _Runner(ts, properties, symmetry, limits, progress, step_commands)
     found = _Found()
-    if run.backend == "compiled":
-        _safety_compiled(run, ts, properties, found, start)
+
+    def decide_properties(lane: _Runner) -> None:
+        if lane.backend == "compiled":
+            _safety_compiled(lane, ts, properties, found, start)
+        else:
+            _safety_python(lane, ts, properties, limits, progress, found)
+        for p in properties:
+            if p.kind == "liveness":
+                _walk_liveness(lane, ts, p, found, start)
+
+    plan = _bound_plan(network, ts, bounds)
+    frame = frame_bound if frame_bound is not None else latency_bound(ts)
+    workers = _lanes(run, limits, 1 + len(plan))
+    if workers > 1:
+        # the properties and each bound are independent chains of searches, each search a process of
+        # its own: side by side on the machine's cores, every search and its result exactly as one by one
+        lanes = [run.lane() for _ in range(1 + len(plan))]
+        with ThreadPoolExecutor(workers, thread_name_prefix="timed-lane") as pool:
+            futures = [pool.submit(decide_properties, lanes[0])]
+            futures += [pool.submit(_bound_named, lane, ts, name, episode, start)
+                        for lane, (name, episode) in zip(lanes[1:], plan)]
+            outcomes = [future.result() for future in futures]
+        run.absorb(lanes)
+        bound_results = outcomes[1:]
     else:
-        _safety_python(run, ts, properties, limits, progress, found)
-    for p in properties:
-        if p.kind == "liveness":
-            _walk_liveness(run, ts, p, found, start)
+        decide_properties(run)
+        bound_results = [_bound_named(run, ts, name, episode, start) for name, episode in plan]
     results = found.results
-    bound_results, frame = _bounds(run, network, ts, bounds, frame_bound, start)
     ordered = [results[p.name] for p in properties if p.name in results]
     sets = possible_values(ts)      # where the search could not tell: a sound over-approximation
     for p in properties:
@@ -364,21 +400,30 @@ def _walk_liveness(run: _Runner, ts: TransitionSystem, p: Property, found: _Foun
         found.cut(exact.reason)
 
 
-def _bounds(run: _Runner, network: Network, ts: TransitionSystem, bounds: Sequence[str] | None,
-            frame_bound: int | None, start: float) -> tuple[list[PropertyResult], int]:
-    """The sup bounds asked for (all the network has, by default), and the latency bound in ticks."""
+def _bound_plan(network: Network, ts: TransitionSystem,
+                bounds: Sequence[str] | None) -> list[tuple[str, Episode | None]]:
+    """The sup bounds asked for (all the network has, by default), each with its episode (None: the
+    network has no such episode)."""
     found_bounds = episodes(network, ts) if bounds is None or bounds else {}     # bounds=(): none asked for
     names = list(found_bounds) if bounds is None else list(bounds)
-    bound_results = []
-    frame = frame_bound if frame_bound is not None else latency_bound(ts)
-    for name in names:
-        episode = found_bounds.get(name)
-        if episode is None:
-            bound_results.append(_result(name, "", None, "not defined for this network", kind="bound",
-                                         note="the network has no such episode"))
-            continue
-        bound_results.append(_bound(run, ts, episode, start))
-    return bound_results, frame
+    return [(name, found_bounds.get(name)) for name in names]
+
+
+def _bound_named(run: _Runner, ts: TransitionSystem, name: str, episode: Episode | None,
+                 start: float) -> PropertyResult:
+    if episode is None:
+        return _result(name, "", None, "not defined for this network", kind="bound",
+                       note="the network has no such episode")
+    return _bound(run, ts, episode, start)
+
+
+def _lanes(run: _Runner, limits, chains: int) -> int:
+    """How many chains of searches run side by side: one per core, up to LANES, when the compiled core
+    runs them and no memory limit is given (a limit bounds every search, and two at once could pass
+    it together); one otherwise."""
+    if run.backend != "compiled" or limits.max_memory_mb is not None or chains < 2:
+        return 1
+    return max(1, min(LANES, os.cpu_count() or 1, chains))
 
 
 def _python_real_path(ts, zsym, res, index: int) -> list[int]:
