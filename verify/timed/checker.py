@@ -35,11 +35,11 @@ from typing import Sequence
 from ...network import Network
 from ...semantics.expr import Expr, guard_function, not_
 from ...semantics.system import TransitionSystem
-from ..results import PropertyResult, Report, Stop, StopReason, vacuity
+from ..results import INTERRUPTED, PropertyResult, Report, Stop, StopReason, vacuity
 from ..properties.property import Property
 from ..properties.value_sets import can_hold, possible_values
 
-from ..runtime.budget import STOPPED, interrupt_reason, limit_passed
+from ..runtime.budget import STOPPED, Deadline, interrupt_reason, limit_passed
 from . import ccore
 from .modes import Mode
 from .concrete import Timed, concretize, longest
@@ -203,11 +203,17 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         # the properties and each bound are independent chains of searches, each search a process of
         # its own: side by side on the machine's cores, every search and its result exactly as one by one
         lanes = [run.lane() for _ in range(1 + len(plan))]
-        with ThreadPoolExecutor(workers, thread_name_prefix="timed-lane") as pool:
+        with Deadline() as lanes_stop, ThreadPoolExecutor(workers, thread_name_prefix="timed-lane") as pool:
             futures = [pool.submit(decide_properties, lanes[0])]
             futures += [pool.submit(_bound_named, lane, ts, name, episode, start)
                         for lane, (name, episode) in zip(lanes[1:], plan)]
-            outcomes = [future.result() for future in futures]
+            try:
+                outcomes = [future.result() for future in futures]
+            except BaseException:
+                # a KeyboardInterrupt (a library caller's Ctrl-C) or a lane's error: every other lane's
+                # search stops as at a limit, and no further search starts, before the pool is left
+                lanes_stop.reason = INTERRUPTED
+                raise
         run.absorb(lanes)
         bound_results = outcomes[1:]
     else:

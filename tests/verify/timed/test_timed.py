@@ -477,3 +477,45 @@ def test_tchecker_agrees_on_a_planted_violation():
     ours = _tck_case(quick(network_from_document(doc)), "atomic", 1, names=("frame-safety",),
                      fault_kinds=("slip",))
     assert 0 in ours.found
+
+
+LIBRARY_CTRL_C = """
+import time
+from gaitnet.network import dante2
+from gaitnet.plant import AbstractFramewalker
+from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.properties.library import library_property
+from gaitnet.verify.results import Limits
+from gaitnet.verify.timed.checker import check_timed
+net = dante2()
+ts = compile_network(net, AbstractFramewalker(net), CompileOptions(links="delayed", faults=2))
+props = [library_property(n, net, ts) for n in ("frame-safety", "walk-liveness")]
+print("searching", flush=True)
+try:
+    check_timed(net, ts, props, Limits(), None, list(ts.facts.steps))
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+
+
+@needs_cc
+@pytest.mark.slow
+def test_a_library_callers_ctrl_c_stops_every_side_by_side_search_at_once():
+    """With no memory limit the properties and each bound search side by side; a KeyboardInterrupt in
+    the caller's thread stops the other lanes' searches as a limit would, instead of waiting minutes
+    for them (budget 2: each search takes about 40 s)."""
+    import signal
+    import time
+    proc = subprocess.Popen([sys.executable, "-c", LIBRARY_CTRL_C], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "searching"
+    time.sleep(8)                                  # both lanes are inside a search by now
+    pressed = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    try:
+        out, _ = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:            # cut short: its lanes' cores are in groups of their own
+            proc.kill()
+    waited = time.monotonic() - pressed
+    assert "interrupted" in out and proc.returncode == 0
+    assert waited < 20, f"the lanes took {waited:.0f} s to stop"
