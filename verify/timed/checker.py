@@ -204,14 +204,15 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         # its own: side by side on the machine's cores, every search and its result exactly as one by one
         lanes = [run.lane() for _ in range(1 + len(plan))]
         with Deadline() as lanes_stop, ThreadPoolExecutor(workers, thread_name_prefix="timed-lane") as pool:
-            futures = [pool.submit(decide_properties, lanes[0])]
-            futures += [pool.submit(_bound_named, lane, ts, name, episode, start)
-                        for lane, (name, episode) in zip(lanes[1:], plan)]
             try:
+                futures = [pool.submit(decide_properties, lanes[0])]
+                futures += [pool.submit(_bound_named, lane, ts, name, episode, start)
+                            for lane, (name, episode) in zip(lanes[1:], plan)]
                 outcomes = [future.result() for future in futures]
             except BaseException:
-                # a KeyboardInterrupt (a library caller's Ctrl-C) or a lane's error: every other lane's
-                # search stops as at a limit, and no further search starts, before the pool is left
+                # a KeyboardInterrupt (a library caller's Ctrl-C, wherever it lands, submitting
+                # included) or a lane's error: every lane's search stops as at a limit, and no
+                # further search starts, before the pool is left
                 lanes_stop.reason = INTERRUPTED
                 raise
         run.absorb(lanes)

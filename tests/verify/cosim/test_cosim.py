@@ -144,7 +144,7 @@ def test_same_scenario_and_seed_give_the_same_trace_hash_in_two_processes(tmp_pa
                              "--trace", str(tmp_path / f"run{i}.jsonl"))
         assert result.returncode == 0, result.stderr
         info = json.loads(result.stdout)
-        for key in ("real_time_factor", "controller_share", "monitor_share", "trace"):
+        for key in ("real_time_factor", "wall_seconds", "controller_share", "monitor_share", "trace"):
             info.pop(key)
         runs.append(info)
     assert runs[0] == runs[1] and len(runs[0]["trace_sha256"]) == 64
@@ -376,7 +376,7 @@ def test_a_dask_cluster_gives_the_same_runs_as_the_process_pool():
             remote = sweep(dante2(), runs, executor=client.get_executor())
             cli = run_gaitnet("sweep", "--scenario", "flat", "--seeds", "1", "--minutes", "0.15", "--json",
                               "--scheduler", cluster.scheduler_address)
-    volatile = ("real_time_factor", "controller_share", "monitor_share")
+    volatile = ("real_time_factor", "wall_seconds", "controller_share", "monitor_share")
     strip = lambda r: {k: v for k, v in r.items() if k not in volatile}   # noqa: E731
     assert [strip(r) for r in remote] == [strip(r) for r in local]
     assert [r["trace_sha256"] for r in remote] == [r["trace_sha256"] for r in local]

@@ -480,7 +480,10 @@ def test_tchecker_agrees_on_a_planted_violation():
 
 
 LIBRARY_CTRL_C = """
-import time
+import signal, time
+# Python's own Ctrl-C, whatever the test runner left: a parent that ignores SIGINT (pytest-xdist's
+# workers) passes that on, and Python then installs no KeyboardInterrupt handler
+signal.signal(signal.SIGINT, signal.default_int_handler)
 from gaitnet.network import dante2
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
