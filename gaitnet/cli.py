@@ -98,10 +98,14 @@ examples:
   gaitnet cosim --scenario leg-bump --plot bump.png        # Figure 4: the bump reflex
   gaitnet cosim --scenario pitch-raise --plot fig6.png     # Figure 6: pitch, then raise, downhill
   gaitnet cosim --scenario gravel-pit --seed 3 --trace run.jsonl
-the network decides, pybullet is the plant (docs/cosim.md); speed, steps, roll, pitch to the
-terrain and bump reactions are measured; the safety properties are monitored on the run.
-exit status: 0 walked without tipping or violation, 1 tipped or a monitor failed, 2 bad input,
-3 interrupted (Ctrl-C: the metrics, plot and trace cover the part that ran).""",
+  gaitnet cosim --scenario flat --rock=-0.3,1.75,0.9      # a 0.9 m stone in the inner front leg's path
+  gaitnet cosim --scenario descent-40 --fault tether@20   # the tether cut: slide and tip monitored
+the network decides, pybullet is the plant (docs/cosim.md); speed, steps, roll, pitch in named
+bands, bump reactions and the tip margin are measured; the safety properties are monitored on the
+controller's state and on the physics, and the physics' findings (a stuck leg or drive, the body
+against rock, an unanswered bump, a slide) are listed with their times.
+exit status: 0 walked without tipping, stall, violation or failing finding; 1 one of those;
+2 bad input; 3 interrupted (Ctrl-C: the metrics, plot and trace cover the part that ran).""",
     "sweep": """\
 examples:
   gaitnet sweep --scenario slag-heap --seeds 8 --minutes 5      # eight boulder fields, two at a time

@@ -27,8 +27,9 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
                         "boulders, roughness and ruts, the placement of its named rocks, the sensor noise (default 0)")
     noise = p.add_mutually_exclusive_group()
     noise.add_argument("--noise", dest="noise", action="store_true", default=None,
-                       help="noisy load cells, strain gauges and inclinometer (the field scenarios have it)")
-    noise.add_argument("--no-noise", dest="noise", action="store_false", help="exact sensors")
+                       help="noisy load cells, strain gauges and inclinometer (every scenario has it by default)")
+    noise.add_argument("--no-noise", dest="noise", action="store_false",
+                       help="exact sensors (a plain slope's seed then changes nothing)")
     p.add_argument("--rock", action="append", default=[], metavar="X,Y,SIZE[,HEIGHT]",
                    help="add a fixed rock to the scenario's terrain: its centre X across and Y along the path "
                         "(m, the robot starts at 0,0 facing +Y), its edge SIZE and, for a pillar or a wall, "
