@@ -139,14 +139,10 @@ class ActuatorMonitor:
             self._unstick(now, track)
 
 
-def leg_names(legs) -> list[str]:
-    return [f"leg_{leg}" for leg in legs]
-
-
 def actuator_limits(leg_limits: tuple[float, float], legs, stroke_limit: float,
                     turn_limit_deg: float) -> dict[str, tuple[float, float]]:
     """Every actuator's travel, by name: the legs', the drive's and the turn joint's."""
-    out = {name: leg_limits for name in leg_names(legs)}
+    out = {f"leg_{leg}": leg_limits for leg in legs}
     out["stroke"] = (-stroke_limit, stroke_limit)
     turn = math.radians(turn_limit_deg)
     out["turn"] = (-turn, turn)

@@ -59,9 +59,9 @@ class Contact:
 
 
 class BumpMonitor:
-    def __init__(self, foot_radius: float, lift_m: float, bound_s: float, touch_n: float,
+    def __init__(self, foot_radius: float, lift_m: float, bound_s: float,
                  same_obstacle_m: float = 0.05, top_of=lambda leg: None) -> None:
-        self.radius, self.lift, self.bound, self.touch_n = foot_radius, lift_m, bound_s, touch_n
+        self.radius, self.lift, self.bound = foot_radius, lift_m, bound_s
         self.same_obstacle_m = same_obstacle_m
         self.top_of = top_of
         self.contacts: list[Contact] = []

@@ -52,7 +52,7 @@ from .actuators import ActuatorMonitor, actuator_limits
 from .bumps import BumpMonitor
 from .faults import TetherCut
 from .settling import SettlingMonitor
-from .truth import TruthMonitors, TruthThresholds
+from .truth import TruthMonitors
 
 __all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
 
@@ -435,8 +435,7 @@ class CoSimulation:
         s, robot = self.posture.s, self.robot
         actuators = ActuatorMonitor(actuator_limits(robot.leg_limits, self.legs, robot.stroke_limit,
                                                     robot.turn_limit_deg))
-        bumps = BumpMonitor(robot.foot_radius, self.lift, self.reflex_bound_s(), TruthThresholds().touch_n,
-                            top_of=w.obstacle_top)
+        bumps = BumpMonitor(robot.foot_radius, self.lift, self.reflex_bound_s(), top_of=w.obstacle_top)
         return TruthMonitors(dict(self.network.robot.frames), w.mass * 9.81, tick, s.roll_target_deg,
                              s.roll_tolerance_deg, s.pitch_tolerance_deg, robot.leg_limits, w.terrain.slope_at,
                              actuators=actuators, bumps=bumps)

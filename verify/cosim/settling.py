@@ -16,6 +16,7 @@ import math
 from ...plant.physical import Truth
 from .collision import BodyCollisionMonitor
 from .findings import Finding
+from .truth import held_slide
 
 __all__ = ["SETTLE_SLIDE_M", "SettlingMonitor"]
 
@@ -30,21 +31,16 @@ class SettlingMonitor:
         self.collisions = BodyCollisionMonitor()
         self.slide = [0.0, 0.0]           # x, y of the feet carrying load, accumulated
         self._previous: Truth | None = None
-        self.start_body: tuple | None = None
-        self.end_body: tuple | None = None
 
     def update(self, s: Truth) -> None:
         self.collisions.update(self.ticks * self.dt, s)
         before, self._previous = self._previous, s
-        self.start_body = self.start_body or s.body
-        self.end_body = s.body
         self.ticks += 1
         if before is None:
             return
-        held = [leg for leg in s.feet if s.load[leg] >= CARRY_N and before.load[leg] >= CARRY_N]
-        if held:
-            for i in (0, 1):
-                self.slide[i] += sum(s.feet[leg][i] - before.feet[leg][i] for leg in held) / len(held)
+        across, along = held_slide(before, s, CARRY_N)
+        self.slide[0] += across
+        self.slide[1] += along
 
     def findings(self) -> list[Finding]:
         """The settling's findings, their times moved to before the walk (t < 0)."""

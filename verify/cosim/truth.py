@@ -115,6 +115,16 @@ class Episodes:
                 "worst_at_s": round(self.worst[0], 3) if self.worst else None}
 
 
+def held_slide(before: Truth, s: Truth, carry_n: float) -> tuple[float, float]:
+    """How far (x, y) the feet carrying ``carry_n`` at both ticks moved between them, on average: the
+    robot's slide (a foot that carries load and moves has slid). (0, 0) when no foot carried load."""
+    held = [leg for leg in s.feet if s.load[leg] >= carry_n and before.load[leg] >= carry_n]
+    if not held:
+        return 0.0, 0.0
+    return (sum(s.feet[leg][0] - before.feet[leg][0] for leg in held) / len(held),
+            sum(s.feet[leg][1] - before.feet[leg][1] for leg in held) / len(held))
+
+
 TERRAIN, SUPPORT = "terrain", "supporting feet"
 PAPER_BAND_DEG = 2.0     # §4.1: the slag heap's roll and pitch stayed within ±2°
 TRANSIENT_S = 2.0        # an excursion out of a band this short is a transient (a frame landing, a bump)
@@ -239,10 +249,9 @@ class TruthMonitors:
         before, self._previous = self._previous, s
         if before is None:
             return
-        held = [leg for leg in s.feet if s.load[leg] >= self.t.support_n and before.load[leg] >= self.t.support_n]
-        slid = sum(s.feet[leg][1] - before.feet[leg][1] for leg in held) / len(held) if held else 0.0
-        if held and self.fault is not None:
-            self.fault_slide[0] += sum(s.feet[leg][0] - before.feet[leg][0] for leg in held) / len(held)
+        across, slid = held_slide(before, s, self.t.support_n)
+        if self.fault is not None and (across or slid):
+            self.fault_slide[0] += across
             self.fault_slide[1] += slid
             moved = math.hypot(*self.fault_slide)
             if moved > SLIDE_M and not self.fault_findings:
