@@ -42,7 +42,20 @@ def _what_to_check(p: argparse.ArgumentParser) -> None:
     p.add_argument("--invariant", action="append", default=[], metavar="EXPR",
                    help="your own invariant over variables and observables, e.g. "
                         "'not (exhibits.move_frame and not loaded[5])'")
-    p.add_argument("--list-names", action="store_true", help="list the names an invariant may use and exit")
+    p.add_argument("--always", action="append", default=[], metavar="EXPR",
+                   help="a property: EXPR holds in every reachable state (as --invariant); '[*]' is each leg")
+    p.add_argument("--never", action="append", default=[], metavar="EXPR",
+                   help="a property: EXPR holds in no reachable state, e.g. 'moves[inner] and not loaded[4]'")
+    p.add_argument("--response", action="append", default=[], metavar="'P --> Q [within D]'",
+                   help="a property: every state where P holds is followed by one where Q holds, within D "
+                        "(0.5s, 500ms, 300t) with --timed, which also prints the longest wait; without "
+                        "--timed, eventually under weak fairness. e.g. 'leg.bump[*] == 1 --> leg.bump[*] == 0 "
+                        "within 0.5s' (each leg, the same leg on both sides)")
+    p.add_argument("--bound", action="append", default=[], metavar="'P [after K,K]'",
+                   help="with --timed: the longest time P holds without a break (a sup, with its witness run); "
+                        "'after slip,crumble' measures only from such a fault striking with P true")
+    p.add_argument("--list-names", action="store_true",
+                   help="list the names an invariant or property may use and exit")
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="link mode (default atomic)")
     p.add_argument("--timed", action="store_true",
                    help="check the timed model: every delay a window (--latency, --jitter), decided on the "
@@ -131,6 +144,27 @@ def describe_step(ts, command, before, after) -> str:
     return f"{name}" + (f"  [{', '.join(changed)}]" if changed else "")
 
 
+def asked_properties(args: argparse.Namespace, network, ts) -> list:
+    """The library's properties asked for (all by default), the file's ``properties:`` (all, or the
+    ones --property names) and the command line's own, each resolved against ``ts``."""
+    from gaitnet.network.property_specs import parse_option
+    from gaitnet.verify.properties.language import from_spec
+    from gaitnet.verify.timed.observers import BOUND_NAMES
+    taken = (*LIBRARY, *BOUND_NAMES, "timed-frame-safety")
+    own = {spec.name: spec for spec in network.properties}
+    names = [n for n in args.property if n not in own]
+    chosen = [n for n in args.property if n in own]
+    given = [parse_option(kind, text, k) for kind in ("always", "never", "response", "bound")
+             for k, text in enumerate(getattr(args, kind), 1)]
+    if args.all or (not args.property and not args.invariant and not given):
+        names = [n for n in DEFAULT if n not in names] + names
+    properties = [library_property(n, network, ts) for n in dict.fromkeys(names)]
+    properties += [invariant(text, network, ts) for text in args.invariant]
+    specs = [own[n] for n in chosen] if args.property else list(network.properties)
+    properties += [from_spec(spec, network, ts, taken) for spec in specs + given]
+    return properties
+
+
 def run_check(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
     options = _options(args)
@@ -141,11 +175,8 @@ def run_check(args: argparse.Namespace) -> int:
     if args.list_names:
         print("\n".join(names_for_invariants(ts)))
         return HOLDS
-    names = list(args.property)
-    if args.all or (not names and not args.invariant):
-        names = [n for n in DEFAULT if n not in names] + names
-    properties = [library_property(n, network, ts) for n in dict.fromkeys(names)]
-    properties += [invariant(text, network, ts) for text in args.invariant]
+    properties = asked_properties(args, network, ts)
+    specs = {p.name: p.spec for p in properties if p.spec is not None}
     if args.promela:
         from gaitnet.verify.spin.promela import to_promela
         write_atomic(args.promela, to_promela(ts, properties))
@@ -154,7 +185,8 @@ def run_check(args: argparse.Namespace) -> int:
     progress = Progress(None if not args.json else False)
     if args.timed:
         from gaitnet.timed_check import report_timed
-        return report_timed(args, network, plant, ts, options, check(network, ts, properties, limits, how, progress))
+        return report_timed(args, network, plant, ts, options, check(network, ts, properties, limits, how, progress),
+                            specs)
     report = check(network, ts, properties, limits, how, progress)
     failing = [r for r in report.results if r.holds is False]
     first = min(failing, key=lambda r: r.depth or 0) if failing else None
@@ -166,7 +198,7 @@ def run_check(args: argparse.Namespace) -> int:
     counterexample_path = None
     unwritten: list[str] = []
     if args.counterexample and failing:
-        claim = Claim.of_counterexample(first.name, args.invariant, "check", first.loop_start)
+        claim = Claim.of_counterexample(first.name, args.invariant, "check", first.loop_start, specs.get(first.name))
         run = path_trace(network, plant, ts, options, first.path, __version__, claim=claim.as_dict())
         try:
             write_atomic(args.counterexample, run.text)

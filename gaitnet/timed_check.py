@@ -27,7 +27,7 @@ def _commands(ts: TransitionSystem, r: PropertyResult) -> list[dict] | None:
 
 
 def report_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionSystem, options: CompileOptions,
-                 report: Report) -> int:
+                 report: Report, specs: dict | None = None) -> int:
     """Print a timed check's report (and write its counterexample and timeline); the exit status."""
     failing = [r for r in report.properties if r.holds is False and r.run is not None]
     first = min(failing, key=lambda r: len(r.run.commands)) if failing else None
@@ -35,7 +35,8 @@ def report_timed(args: argparse.Namespace, network: Network, plant, ts: Transiti
     if first is not None and (args.counterexample or args.plot):
         firings = list(zip(first.run.commands, first.run.times))
         samples = [(0, ts.initial)]
-        claim = Claim.of_counterexample(first.name, args.invariant, "check --timed")
+        claim = Claim.of_counterexample(first.name, args.invariant, "check --timed", None,
+                                        (specs or {}).get(first.name))
         run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__, claim=claim.as_dict(),
                           on_event=lambda e, s: samples.append((e.time, s)) and None)
         if run.result.state != first.run.states[-1]:
@@ -66,6 +67,11 @@ def _json(report: Report, ts, options: CompileOptions, trace: str | None, plot: 
             entry["verdict"] = r.verdict
             if r.vacuous:
                 entry["vacuous"] = r.vacuous
+            if r.value_ticks is not None or r.lower_ticks is not None:       # a response: its longest wait
+                entry["wait_ticks"] = r.value_ticks
+                entry["wait_seconds"] = _seconds(r.value_ticks, tps)
+                if r.lower_ticks is not None:
+                    entry["wait_at_least_ticks"] = r.lower_ticks
             if r.run is not None:
                 entry["counterexample"] = _commands(ts, r)
                 entry["counterexample_seconds"] = round(r.run.end / tps, 6)

@@ -19,6 +19,7 @@ from .errors import SchemaError
 from .graph import Link, Network, Node, Robot
 from .kinds import LinkKind, NodeKind, SignalMode, choices
 from .names import IDENTIFIER_FIX, is_identifier
+from .property_specs import parse_properties
 from .safe_text import printable, suggest
 from .types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
 from .validate import validate
@@ -31,7 +32,8 @@ NODE_SECTIONS = {
     "actuators": NodeKind.ACTUATOR,
     "supervisors": NodeKind.SUPERVISOR,
 }
-TOP_KEYS = ("gaitnet", "name", "description", "variant", "robot", "types", *NODE_SECTIONS, "links", "timing")
+TOP_KEYS = ("gaitnet", "name", "description", "variant", "robot", "types", *NODE_SECTIONS, "links", "timing",
+            "properties")
 TIMING_KEYS = ("latency", "links")
 TIMING_LINK_KEYS = ("from", "to", "signal", "latency")
 NODE_KEYS = ("name", "type", "leg", "params")
@@ -250,7 +252,8 @@ def network_from_document(doc: Any) -> Network:
     description = doc.get("description", "")
     network = Network(name, Robot(frames), types, nodes, links,
                       description=str(description or ""), declared_types=tuple(declared),
-                      variant=variant, timing=_parse_timing(doc.get("timing"), links))
+                      variant=variant, timing=_parse_timing(doc.get("timing"), links),
+                      properties=parse_properties(doc.get("properties")))
     return validate(network)
 
 
@@ -449,6 +452,8 @@ def network_to_document(network: Network) -> dict:
         doc["links"].append(entry)
     if network.timing:
         doc["timing"] = network.timing
+    if network.properties:
+        doc["properties"] = [spec.to_document() for spec in network.properties]
     return doc
 
 

@@ -25,7 +25,7 @@ def _rebuilt(network: Network, nodes: list[Node], links: list[Link]) -> Network:
     ordered = [n for kind in FILE_ORDER for n in nodes if n.kind == kind]
     return validate(Network(network.name, network.robot, network.types, ordered, links,
                             description=network.description, declared_types=network.declared_types,
-                            variant=network.variant, timing=network.timing))
+                            variant=network.variant, timing=network.timing, properties=network.properties))
 
 
 def without_link(network: Network, link: Link) -> Network:

@@ -184,4 +184,4 @@ def validate(network: Network) -> Network:
         raise first
     return Network(network.name, network.robot, network.types, network.nodes(), resolved,
                    description=network.description, declared_types=network.declared_types,
-                   variant=network.variant, timing=network.timing)
+                   variant=network.variant, timing=network.timing, properties=network.properties)

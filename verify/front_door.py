@@ -107,6 +107,8 @@ def check(network: Network, ts: TransitionSystem, properties: Sequence[Property]
         report = stopped_report(properties, interrupt_reason(stop))
     if symmetry is not None and options.engine is not Engine.SPIN and any(p.kind == "liveness" for p in properties):
         report.reductions.append("walk-liveness searched on the full graph")
+    if options.engine is Engine.BFS and any(p.kind == "leads-to" for p in properties):
+        report.reductions.append("responses searched on the full graph")
     return report
 
 

@@ -97,13 +97,15 @@ class _Plan:
         self.deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
         self.liveness = [i for i, p in enumerate(properties) if p.kind == "liveness"]
         self.response = [i for i, p in enumerate(properties) if p.kind == "response"]
+        self.leads_to = [i for i, p in enumerate(properties) if p.kind == "leads-to"]    # decided on the full graph
+        self.bounds = [i for i, p in enumerate(properties) if p.kind == "bound"]         # need clocks
         # each property's antecedent, watched until some state satisfies it (then its depth is kept)
         self.antecedents = [i for i, p in enumerate(properties)
                             if p.antecedent is not None and p.constant_reason() is None]
         self.bump_vars = [var for _, var, _ in ts.facts.bumps]     # the compiler says which they are
-        self.wanted = len(properties) - len(self.liveness)
+        self.wanted = len(properties) - len(self.liveness) - len(self.leads_to) - len(self.bounds)
         # the search may stop early once every property it decides has failed
-        self.stop_all = bool(self.wanted) and not self.liveness and \
+        self.stop_all = bool(self.wanted) and not self.liveness and not self.leads_to and \
             self.wanted == len(self.invariants) + len(self.deadlock)
         self.por = None
         if por:
@@ -325,6 +327,16 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
                 stopped = interrupt_reason(stop)
                 complete, reason = False, stopped.then(f"{stopped} in the liveness phase")
                 result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")
+        elif i in plan.bounds:
+            result = PropertyResult(prop.name, prop.doc, None, note="a bound is a sup of time: the untimed checker "
+                                    "does not decide it (add --timed)", not_decided_by="the untimed checker")
+        elif i in plan.leads_to:
+            try:
+                result = _leads_to(ts, prop, limits, exhausted)
+            except STOPPED as stop:
+                stopped = interrupt_reason(stop)
+                complete, reason = False, stopped.then(f"{stopped} in the response phase")
+                result = PropertyResult(prop.name, prop.doc, None, note=f"undecided: {reason}")
         elif i in outcome.failed:
             result = PropertyResult(prop.name, prop.doc, False, plan.real_path(outcome.failed[i]()))
         else:
@@ -376,6 +388,24 @@ def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], lim
         path = found.stem + found.cycle
         return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(found.stem) - 1)
     return PropertyResult(prop.name, prop.doc, found.holds, note=found.reason)
+
+
+def _leads_to(ts: TransitionSystem, prop: Property, limits: Limits, exhausted: bool) -> PropertyResult:
+    """A response as "eventually, under weak fairness" on the full untimed graph (no symmetry)."""
+    from .leads_to import check_leads_to
+    deadline = " (its deadline needs --timed)" if prop.within is not None else ""
+    if not exhausted:
+        return PropertyResult(prop.name, prop.doc, None, note="undecided: the search was cut short")
+    found = check_leads_to(ts, prop, limits.max_states)
+    if found.holds is False:
+        where = f" (leg {found.leg})" if found.leg is not None else ""
+        what = "a fair cycle" if found.loop_start is not None else "a dead end"
+        return PropertyResult(prop.name, prop.doc, False, found.path, loop_start=found.loop_start,
+                              note=f"untimed: a trigger{where} is never answered ({what}){deadline}")
+    if found.holds:
+        return PropertyResult(prop.name, prop.doc, True, note=f"untimed: every trigger is eventually answered, "
+                              f"under weak fairness{deadline}")
+    return PropertyResult(prop.name, prop.doc, None, note=f"undecided: {found.reason}")
 
 
 def _worst_bump_response(ts: TransitionSystem, result: PropertyResult,

@@ -102,7 +102,24 @@ def _system_swap_ok(ts: TransitionSystem, a: int, b: int, properties: Sequence[P
     for p in properties:
         if p.expr is not None and repr(_normal(p.expr, perm)) != repr(_normal(p.expr)):
             return None
+        if p.episode is not None and not _episode_swap_ok(ts, p.episode, a, b, perm):
+            return None
     return perm
+
+
+def _episode_swap_ok(ts: TransitionSystem, episode, a: int, b: int, perm: Sequence[int]) -> bool:
+    """The swap maps a measured episode onto itself: leg a's episode onto leg b's and back (tag leg + 1),
+    every other tag onto itself, and the commands that begin it onto such commands."""
+    def twin(tag: int) -> int:
+        return b + 1 if tag == a + 1 else a + 1 if tag == b + 1 else tag
+
+    for exprs in (episode.during, episode.until or {}):
+        for tag, e in exprs.items():
+            other = exprs.get(twin(tag))
+            if other is None or repr(_normal(e, perm)) != repr(_normal(other)):
+                return False
+    names = {ts.commands[c].name for c in episode.after}
+    return {_rename(n, a, b) for n in names} == names
 
 
 @dataclass

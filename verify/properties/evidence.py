@@ -23,7 +23,7 @@ from .invariants import invariant
 
 # which kind of run each finder records, as the trace's policy names it
 POLICY_OF = {"check": "path", "check --timed": "scripted", "fuzz": "external"}
-CLAIM_KEYS = ("violates", "found_by", "invariant", "loop_starts_after_step")
+CLAIM_KEYS = ("violates", "found_by", "invariant", "loop_starts_after_step", "property")
 
 
 def _edited(why: str) -> ReplayMismatch:
@@ -45,9 +45,12 @@ class Claim:
     found_by: str
     invariant: bool = False
     loop_starts_after_step: int | None = None
+    spec: dict | None = None        # a property of the user's language: its text, as the file writes it
 
     def as_dict(self) -> dict:
         out: dict = {"violates": self.violates, "found_by": self.found_by}
+        if self.spec is not None:
+            out["property"] = self.spec
         if self.invariant:
             out["invariant"] = self.violates
         if self.loop_starts_after_step is not None:
@@ -56,9 +59,12 @@ class Claim:
 
     @classmethod
     def of_counterexample(cls, name: str, user_invariants: list[str], found_by: str,
-                          loop_start: int | None = None) -> "Claim":
-        """The claim a counterexample to ``name`` makes: the user's invariant when ``name`` is one of
-        theirs (and no library property of that name), a library property otherwise."""
+                          loop_start: int | None = None, spec=None) -> "Claim":
+        """The claim a counterexample to ``name`` makes: the user's property when ``spec`` (its
+        ``PropertySpec``) is given, the user's invariant when ``name`` is one of theirs (and no library
+        property of that name), a library property otherwise."""
+        if spec is not None:
+            return cls(name, found_by, False, loop_start, spec.to_document())
         return cls(name, found_by, name in user_invariants and name not in LIBRARY, loop_start)
 
     @classmethod
@@ -77,12 +83,16 @@ class Claim:
         text = raw.get("invariant")
         if text is not None and (not isinstance(text, str) or text != violates):
             raise _edited("names one property under 'violates' and another under 'invariant'")
-        if text is None and violates not in LIBRARY:
+        spec = raw.get("property")
+        if spec is not None:
+            if text is not None or not isinstance(spec, dict) or spec.get("name") != violates:
+                raise _edited("names one property under 'violates' and another under 'property'")
+        elif text is None and violates not in LIBRARY:
             raise _edited(f"names {violates[:60]!r}, which is no property gaitnet knows")
         loop = raw.get("loop_starts_after_step")
         if loop is not None and (isinstance(loop, bool) or not isinstance(loop, int)):
             raise _edited("gives a cycle start that is not a whole step number")
-        return cls(violates, found_by, text is not None, loop)
+        return cls(violates, found_by, text is not None, loop, spec)
 
 
 def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], policy: str | None = None) -> str:
@@ -94,12 +104,17 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
     claim = claim if isinstance(claim, Claim) else Claim.parse(claim)
     ts = run.system
     name = claim.violates
-    prop = invariant(name, network, ts, name=name) if claim.invariant else library_property(name, network, ts)
+    if claim.spec is not None:
+        prop = _users(claim.spec, network, ts)
+    else:
+        prop = invariant(name, network, ts, name=name) if claim.invariant else library_property(name, network, ts)
     if policy is not None and POLICY_OF.get(claim.found_by) != policy:
         raise _edited(f"says it was found by {claim.found_by}, whose runs are not {policy} runs")
     final = run.result.state
     wrong = lambda why: ReplayMismatch(f"the trace claims a counterexample to {name}, but {why}",
                                        entry="line 1: claim", fix="the trace was edited; re-record it")
+    if prop.kind == "leads-to":
+        return _confirm_unanswered(prop, run, claim.loop_starts_after_step, wrong)
     if (claim.loop_starts_after_step is not None) != (prop.kind == "liveness"):
         raise wrong("a cycle start belongs to a liveness counterexample only")
     if prop.kind == "deadlock":
@@ -130,3 +145,63 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
 def _event_lines(run: Run) -> list[dict]:
     import json
     return [json.loads(line) for line in run.lines[1:-1]]
+
+
+def _users(spec: dict, network, ts):
+    """A claimed property of the user's language, rebuilt from its text (a malformed text is an edit)."""
+    from ...network.errors import NetworkError
+    from ...network.property_specs import parse_entry
+    from ...semantics.errors import SemanticsError
+    from .language import from_spec
+    try:
+        return from_spec(parse_entry(spec, 0), network, ts)
+    except (NetworkError, SemanticsError) as err:
+        raise _edited(f"carries a property that does not read: {err}") from None
+
+
+def _confirm_unanswered(prop, run: Run, loop: int | None, wrong) -> str:
+    """A response's counterexample: a trigger, then no answer to the end of the run, and either a
+    wait longer than the deadline (timed), a cycle that closes (a lasso) or a dead end."""
+    ts = run.system
+    events = _event_lines(run)
+    commands = [ts.command_index[line["transition"]] for line in events]
+    states = [ts.initial]
+    for c in commands:
+        states.append(ts.effects[c](states[-1]))
+    times = [0] + [int(line.get("t", 0)) for line in events]
+    end = json_end(run)
+    episode = prop.episode
+    best = None
+    for tag in episode.during:
+        waits = [not evaluate(episode.until[tag], s) for s in states]
+        starts = [w and bool(evaluate(episode.during[tag], s)) for w, s in zip(waits, states)]
+        if not waits[-1]:
+            continue
+        first = len(states) - 1
+        while first >= 1 and waits[first - 1]:
+            first -= 1
+        begin = next((k for k in range(first, len(states)) if starts[k]), None)
+        if begin is not None and (best is None or begin < best[0]):
+            best = (begin, tag)
+    if best is None:
+        raise wrong("no trigger stays unanswered to its end")
+    begin, tag = best
+    leg = f" (leg {tag - 1})" if tag > 0 else ""
+    if loop is not None:
+        if not begin <= loop < len(states) - 1 or states[loop] != states[-1]:
+            raise wrong(f"the state after step {loop} is not its last state, or the trigger comes after it")
+        return (f"the trigger{leg} after step {begin} is never answered: steps {loop + 1}..{len(states) - 1} "
+                f"repeat forever without it (the cycle's weak fairness is the checker's verdict, not re-checked here)")
+    if prop.within is not None and end is not None and end - times[begin] > prop.within:
+        return (f"the trigger{leg} at t={times[begin]} is not answered by the end, t={end}: a wait of "
+                f"{end - times[begin]} ticks, more than the {prop.within} its deadline allows")
+    if not ts.successors(states[-1]):
+        return f"the trigger{leg} after step {begin} is never answered: the run ends where nothing can happen"
+    raise wrong("its trigger is answered, or within the deadline")
+
+
+def json_end(run: Run) -> int | None:
+    """The time a run ended at (its trace's last line)."""
+    import json
+    last = json.loads(run.lines[-1]).get("end", {})
+    return last.get("t") if isinstance(last.get("t"), int) else None

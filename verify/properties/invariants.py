@@ -14,6 +14,12 @@ from .property import Property
 
 def invariant(text: str, network: Network, ts: TransitionSystem, name: str | None = None) -> Property:
     """A user invariant in the condition language over variables and observables."""
+    expr = expression(text, ts, "--invariant")
+    return Property(name or text, f"user invariant: {text}", expr, symmetric=False)
+
+
+def expression(text: str, ts: TransitionSystem, entry: str) -> Expr:
+    """Text in the condition language over the system's variables and observables, as IR."""
     locations = {v.name[4:]: v for v in ts.variables if v.name.startswith("loc.")}
 
     def resolve(ident: str, args: tuple[str, ...]) -> Expr:
@@ -31,8 +37,7 @@ def invariant(text: str, network: Network, ts: TransitionSystem, name: str | Non
         close = difflib.get_close_matches(ident, list(ts.index) + list(ts.observables), n=1)
         raise KeyError(f"did you mean '{close[0]}'?" if close else "see gaitnet check --list-names")
 
-    expr = parse_condition(text, resolve, entry="--invariant")
-    return Property(name or text, f"user invariant: {text}", expr, symmetric=False)
+    return parse_condition(text, resolve, entry=entry)
 
 
 def names_for_invariants(ts: TransitionSystem) -> list[str]:

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 
 from ...semantics.errors import SemanticsError
 from ...semantics.expr import Const, Expr
+from ...network.property_specs import PropertySpec
+from .episode import Episode
 
 
 @dataclass(frozen=True)
@@ -25,11 +27,15 @@ class Property:
     doc: str
     expr: Expr | None = None       # None for structural properties (no-deadlock, walk-liveness)
     symmetric: bool = True         # invariant under swapping legs within a frame and the frames
-    kind: str = "invariant"        # invariant, deadlock, liveness or response
+    kind: str = "invariant"        # invariant, deadlock, liveness, response, leads-to or bound
     antecedent: Expr | None = None
     level: str = "controller"      # physical, controller or structural
     needs: str = ""                # what the network must have for the property to say anything
     about: str = ""                # the antecedent in words ("a frame commanded to move")
+    episode: Episode | None = None  # leads-to and bound: what the observer clock measures
+    within: int | None = None      # leads-to: the deadline in ticks (None: eventually)
+    source: str = ""               # where the user wrote it ("properties[2] (bump-clear)", "--response ...")
+    spec: PropertySpec | None = None  # the user's text, which a counterexample's claim carries
 
     def constant_reason(self) -> str | None:
         """Why the property is vacuous before any search, or None: its expression is a constant."""

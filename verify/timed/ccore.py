@@ -27,7 +27,7 @@ from ..runtime import cbuild
 from ..runtime.representable import Unrepresentable, require
 from ..runtime.budget import LimitReached
 from ..runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
-from .observers import Episode
+from ..properties.episode import Episode
 from .symmetry import LEG
 
 # the sentences core.c ends a search with (its protocol), and what each means
@@ -77,8 +77,8 @@ def _observer_source(episode: Episode | None, cap: int) -> list[str]:
         out += ["#define OBS_ON 1", f"#define OBS_BRANCH {int(episode.branch)}", f"#define OBS_CAP {cap}",
                 f"#define NOBS_TAGS {len(tags)}", c_array("int", "OBS_TAGS", tags)]
         out.append("static int obs_p(int tag, const V *s) {\n    switch (tag) {")
-        for tag, e in episode.during.items():
-            out.append(f"    case {tag}: return {c_expr(e)};")
+        for tag in episode.during:
+            out.append(f"    case {tag}: return {c_expr(episode.starts(tag))};")
         out.append("    }\n    return 0;\n}")
         after = sorted(episode.after)
         if after:
@@ -88,7 +88,13 @@ def _observer_source(episode: Episode | None, cap: int) -> list[str]:
         else:
             out.append("static int obs_start(int tag, int c, const V *b, const V *a) {\n"
                        "    (void)c; return obs_p(tag, a) && !obs_p(tag, b);\n}")
-        out.append("static int obs_ends(int tag, const V *a) { return !obs_p(tag, a); }")
+        if episode.until is None:
+            out.append("static int obs_ends(int tag, const V *a) { return !obs_p(tag, a); }")
+        else:       # a response's episode ends when its answer holds
+            out.append("static int obs_ends(int tag, const V *s) {\n    switch (tag) {")
+            for tag in episode.during:
+                out.append(f"    case {tag}: return {c_expr(episode.ends(tag))};")
+            out.append("    }\n    return 1;\n}")
     else:
         out += ["#define OBS_ON 0", "#define OBS_BRANCH 0", "#define OBS_CAP 0", "#define NOBS_TAGS 1",
                 "static const int OBS_TAGS[] = {0};",

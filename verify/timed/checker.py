@@ -43,7 +43,8 @@ from ..runtime.budget import STOPPED, Deadline, interrupt_reason, limit_passed
 from . import ccore
 from .modes import Mode
 from .concrete import Timed, concretize, longest
-from .observers import Episode, episodes
+from ..properties.episode import Episode
+from .observers import episodes, observer
 from .search import search
 from .symmetry import ZoneSymmetry
 from .zone_graph import TimedView
@@ -197,6 +198,8 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
                 _walk_liveness(lane, ts, p, found, start)
 
     plan = _bound_plan(network, ts, bounds)
+    users = [p for p in properties if p.kind in ("leads-to", "bound")]      # the property language's
+    plan += [(p.name, p.episode) for p in users]
     frame = frame_bound if frame_bound is not None else latency_bound(ts)
     workers = _lanes(run, limits, 1 + len(plan))
     if workers > 1:
@@ -221,10 +224,17 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         decide_properties(run)
         bound_results = [_bound_named(run, ts, name, episode, start) for name, episode in plan]
     results = found.results
-    ordered = [results[p.name] for p in properties if p.name in results]
+    measured = dict(zip([name for name, _ in plan], bound_results))
+    for p in users:
+        got = measured[p.name]
+        got.doc = p.doc
+        results[p.name] = _leads_to(p, got, ts.ticks_per_second) if p.kind == "leads-to" else got
+    bound_results = bound_results[:len(bound_results) - len(users)]
+    ordered = [results[p.name] for p in properties if p.name in results and p.kind != "bound"]
+    bound_results += [results[p.name] for p in users if p.kind == "bound"]
     sets = possible_values(ts)      # where the search could not tell: a sound over-approximation
     for p in properties:
-        if p.name in results and results[p.name].holds is not False:
+        if p.name in results and results[p.name].holds is not False and p.episode is None:
             seen = found.antecedent.get(p.name)
             reachable = p.antecedent is None or (seen if seen is not None else can_hold(p.antecedent, sets))
             results[p.name].vacuous = vacuity(p, reachable, exhausted=True)
@@ -464,30 +474,34 @@ def _candidates(ts, zsym, command: int) -> set[int]:
 
 def _episode_start(ts: TransitionSystem, episode: Episode, commands: list[int], states: list[tuple],
                    tag: int | None) -> int | None:
-    """The event that began the episode still running at the end of the path (0: the start)."""
-    tests = {g: guard_function(e, "episode") for g, e in episode.during.items()}
+    """The event that began the episode still running at the end of the path (0: the start): within
+    the last stretch of states the episode runs through, the first rise of its start predicate (a
+    response's trigger may rise again while it waits: the clock runs from the first), or for
+    ``after`` episodes the last of those commands fired with it true."""
     after = set(episode.after)
-    candidates = [tag] if tag else list(tests)
+    candidates = [tag] if tag else list(episode.during)
     best = None
     for g in candidates:
-        test = tests.get(g)
-        if test is None or not test(states[-1]):
+        if g not in episode.during:
             continue
-        j = len(states) - 1
+        runs = guard_function(episode.running(g), "episode")
+        starts = guard_function(episode.starts(g), "episode")
+        if not runs(states[-1]):
+            continue
+        first = len(states) - 1
+        while first >= 1 and runs(states[first - 1]):
+            first -= 1
         begin = None
-        while j >= 1:
-            if after:
-                if commands[j - 1] in after and test(states[j]):
+        if after:
+            for j in range(len(states) - 1, max(first, 1) - 1, -1):
+                if commands[j - 1] in after and starts(states[j]):
                     begin = j
                     break
-            elif test(states[j]) and not test(states[j - 1]):
-                begin = j
-                break
-            if not test(states[j - 1]):
-                break
-            j -= 1
-        if begin is None and test(states[0]) and not after:
-            begin = 0
+        else:
+            for j in range(first, len(states)):
+                if starts(states[j]) and (j == 0 or not starts(states[j - 1])):
+                    begin = j
+                    break
         if begin is not None and (best is None or begin < best):
             best = begin
     return best
@@ -569,7 +583,7 @@ def _with_fewer_faults(run: _Runner, ts: TransitionSystem, episode: Episode, sta
 
 def _bound_python(run: _Runner, ts: TransitionSystem, episode: Episode, cap: int) -> PropertyResult:
     """A bound by the Python search of the exact zone graph (no compiled core)."""
-    view = TimedView(ts, episode.observer(ts, cap))
+    view = TimedView(ts, observer(episode, ts, cap))
     res = search(view, (), symmetry=run.zsym, max_states=run.limits.max_states, timeout=run.limits.timeout)
     run.searches.append({"search": "exact zone graph (inclusion), Python", "for": episode.name,
                          "zones": len(res.nodes), "discrete_states": res.discrete, "seconds": res.seconds,
@@ -613,6 +627,34 @@ def _witness(ts: TransitionSystem, episode: Episode, commands: list[int], tag: i
     if timed is not None:
         timed.start = begin
     return timed
+
+
+def _leads_to(p: Property, wait: PropertyResult, ticks_per_second: int) -> PropertyResult:
+    """A response's verdict from the sup of its wait (the episode "triggered, not yet answered"):
+    it holds when every timed run's wait is at most the deadline, fails when a timed run waits
+    longer (that run is the counterexample), and is undecided when the bound is a range across it."""
+    cap = 3_600 * ticks_per_second
+    hi, lo = wait.value_ticks, wait.lower_ticks
+    common = dict(kind="property", value_ticks=hi, lower_ticks=lo, level=p.level)
+    if wait.never_happens:
+        return _result(p.name, p.doc, True, "exhaustive: the trigger never holds unanswered in any timed run",
+                       vacuous="its trigger never holds without its answer in any timed run", **common)
+    if p.within is None:
+        if hi is not None and lo is None and hi < cap:
+            return _result(p.name, p.doc, True, f"exhaustive: every trigger is answered, after at most {hi} ticks "
+                           f"({wait.how})", wait.run, **common)
+        return _result(p.name, p.doc, None, f"undecided: {wait.how} (without a deadline the timed check "
+                       "decides only waits shorter than its one-hour observer; the untimed check decides "
+                       "'eventually')", wait.run, **common)
+    if hi is not None and hi <= p.within:
+        return _result(p.name, p.doc, True, f"exhaustive: the longest wait is {hi} ticks, within {p.within} "
+                       f"({wait.how})", **common)
+    attained = lo if lo is not None else hi
+    if attained is not None and attained > p.within and wait.run is not None:
+        return _result(p.name, p.doc, False, f"exhaustive: a timed run waits {attained} ticks, more than "
+                       f"{p.within} ({wait.how})", wait.run, **common)
+    return _result(p.name, p.doc, None, f"undecided: the longest wait is between {lo} and {hi} ticks, across the "
+                   f"deadline of {p.within} ({wait.how})", wait.run, **common)
 
 
 def _timed_frame_safety(ts: TransitionSystem, unsafe: PropertyResult, bound: int) -> PropertyResult:

@@ -12,12 +12,11 @@ measured. docs/properties.md defines every bound in words.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Mapping
-
 from ...network import Network
 from ...semantics.expr import Expr, Var, eq, not_
 from ...semantics.system import TransitionSystem
+from ..properties.episode import WHOLE_ROBOT, Episode
+from ..properties.language import bound
 from ..properties.library import behaviors_playing, body_motion, frame_safety
 
 from .zone_graph import Observer
@@ -26,34 +25,27 @@ from .zone_graph import Observer
 BOUND_NAMES = ("bump-clear", "unsafe-motion", "slip-stop")     # every bound ``episodes`` can define
 
 
-@dataclass(frozen=True)
-class Episode:
-    name: str
-    doc: str
-    during: Mapping[int, Expr]        # tag -> predicate (tag -1: the whole robot; leg + 1: one leg)
-    after: tuple[int, ...] = ()       # commands that begin an episode (empty: the predicate rising)
-    branch: bool = False
-    speed: float | None = None        # metres a second of the motion the episode measures, if any
+def observer(episode: Episode, ts: TransitionSystem, cap: int) -> Observer:
+    """The Python search's observer for ``episode`` (the compiled core generates the same tests)."""
+    from ...semantics.expr import guard_function
+    starts = {tag: guard_function(episode.starts(tag), f"{episode.name}[{tag}]") for tag in episode.during}
+    ends = {tag: guard_function(episode.ends(tag), f"{episode.name}[{tag}]") for tag in episode.during}
+    after = frozenset(episode.after)
 
-    def observer(self, ts: TransitionSystem, cap: int) -> Observer:
-        from ...semantics.expr import guard_function
-        tests = {tag: guard_function(e, f"{self.name}[{tag}]") for tag, e in self.during.items()}
-        after = frozenset(self.after)
-
-        def start(before: tuple, command: int, now: tuple) -> list[int]:
-            out = []
-            for tag, test in tests.items():
-                if after:
-                    if command in after and test(now):
-                        out.append(tag)
-                elif test(now) and not test(before):
+    def start(before: tuple, command: int, now: tuple) -> list[int]:
+        out = []
+        for tag, test in starts.items():
+            if after:
+                if command in after and test(now):
                     out.append(tag)
-            return out
+            elif test(now) and not test(before):
+                out.append(tag)
+        return out
 
-        def ends(tag: int, now: tuple) -> bool:
-            return not tests[tag](now)
+    def over(tag: int, now: tuple) -> bool:
+        return ends[tag](now)
 
-        return Observer(self.name, start, ends, self.branch, cap)
+    return Observer(episode.name, start, over, episode.branch, cap)
 
 
 def hazard(network: Network, ts: TransitionSystem) -> Expr:
@@ -63,21 +55,27 @@ def hazard(network: Network, ts: TransitionSystem) -> Expr:
 
 
 def episodes(network: Network, ts: TransitionSystem) -> dict[str, Episode]:
-    """The built-in bounds for a network whose plant is the abstract framewalker."""
+    """The built-in bounds for a network whose plant is the abstract framewalker: each made by the
+    property language's ``bound`` from the library's expressions, as a user's ``bound:`` would be."""
     out: dict[str, Episode] = {}
     legs = network.robot.legs
     bumps = {leg + 1: eq(Var(var, ts.variables[var].name), 1) for leg, var, _ in sorted(ts.facts.bumps) if leg in legs}
     if bumps and any(c.fault and c.fault[0] == "bump" for c in ts.commands):
-        out["bump-clear"] = Episode("bump-clear", "worst time from a bump to the leg clearing it", bumps,
-                                    branch=True)
+        out["bump-clear"] = _episode(bound("bump-clear", "worst time from a bump to the leg clearing it", bumps))
     speed = None
     for mf in behaviors_playing(network, "frame-drive"):
         speed = float(network.params_of(mf.name).get("speed", 0.019))
-    out["unsafe-motion"] = Episode(
+    out["unsafe-motion"] = _episode(bound(
         "unsafe-motion", "longest time the body is commanded to move while a supporting foot is unloaded "
-        "or a free foot is freeing", {-1: hazard(network, ts)}, speed=speed)
+        "or a free foot is freeing", {WHOLE_ROBOT: hazard(network, ts)}, speed=speed))
     slips = tuple(i for i, c in enumerate(ts.commands) if c.fault and c.fault[0] in ("slip", "crumble"))
     if slips:
-        out["slip-stop"] = Episode("slip-stop", "worst time from a slip (or crumble) under a moving body to "
-                                   "the drive stopping", {-1: body_motion(network, ts)}, after=slips, speed=speed)
+        out["slip-stop"] = _episode(bound("slip-stop", "worst time from a slip (or crumble) under a moving body to "
+                                          "the drive stopping", {WHOLE_ROBOT: body_motion(network, ts)}, slips,
+                                          speed=speed))
     return out
+
+
+def _episode(p) -> Episode:
+    assert p.episode is not None
+    return p.episode
