@@ -26,6 +26,7 @@ from gaitnet.loading import add_network_arguments
 from gaitnet.network_commands import run_export, run_render, run_validate
 from gaitnet.check_command import add_check_arguments, run_check
 from gaitnet.cosim_command import add_cosim_arguments, run_cosim
+from gaitnet.margins_command import add_margins_arguments, run_margins_command
 from gaitnet.fuzz_command import add_fuzz_arguments, run_fuzz
 from gaitnet.regress_command import add_regress_arguments, run_regress
 from gaitnet.sweep_command import add_sweep_arguments, run_sweep
@@ -195,6 +196,8 @@ def build_parser() -> argparse.ArgumentParser:
         ("simulate", "run the network against the abstract framewalker and record a trace", run_simulate,
          add_simulate_arguments),
         ("check", "model-check safety properties over every reachable state", run_check, add_check_arguments),
+        ("margins", "find how much link latency and motion jitter each property survives (timed model)",
+         run_margins_command, add_margins_arguments),
         ("fuzz", "throw hypothesis-chosen schedules (tie-breaks, faults, delays) at the engine", run_fuzz,
          add_fuzz_arguments),
         ("cosim", "co-simulate the network driving the pybullet framewalker", run_cosim, add_cosim_arguments),

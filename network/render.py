@@ -20,6 +20,7 @@ to install Graphviz.
 
 from __future__ import annotations
 
+from typing import Mapping
 import shutil
 from pathlib import Path
 
@@ -60,8 +61,12 @@ def _colour(layer: str, index: int) -> str:
     return LAYER_COLOURS.get(layer, FALLBACK_COLOURS[index % len(FALLBACK_COLOURS)])
 
 
-def diagram(network: Network, focus: str | None = None, io: bool = False) -> graphviz.Digraph:
-    """The wiring diagram as a ``graphviz.Digraph`` (whole network, or ``focus`` and neighbours)."""
+def diagram(network: Network, focus: str | None = None, io: bool = False,
+            marks: Mapping[tuple, tuple[str, str]] | None = None) -> graphviz.Digraph:
+    """The wiring diagram as a ``graphviz.Digraph`` (whole network, or ``focus`` and neighbours).
+
+    ``marks``: a colour and a label for some links (by ``Link.key``), drawn over the usual ones,
+    e.g. each link's timing margin."""
     if focus is not None and focus not in network:
         hint = suggest(focus, [n.name for n in network.nodes()])
         raise ValidationError(f"no node named '{focus}' to focus on", entry="--focus",
@@ -88,7 +93,7 @@ def diagram(network: Network, focus: str | None = None, io: bool = False) -> gra
     )
 
     _behavior_layers(dot, network, shown, ids, focus)
-    _links(dot, network, shown_set, ids, focus)
+    _links(dot, network, shown_set, ids, focus, marks or {})
     return dot
 
 
@@ -139,7 +144,7 @@ def _behavior_layers(dot: graphviz.Digraph, network: Network, shown: list[str], 
 
 
 def _links(dot: graphviz.Digraph, network: Network, shown_set: frozenset[str], ids: dict[str, str],
-           focus: str | None) -> None:
+           focus: str | None, marks: Mapping[tuple, tuple[str, str]]) -> None:
     """Every link between shown nodes, in the paper's notation (open circle exhibit, filled inhibit)."""
     text = graphviz.escape
     for link in network.links():
@@ -155,6 +160,10 @@ def _links(dot: graphviz.Digraph, network: Network, shown_set: frozenset[str], i
                          arrowsize="0.5")
         if focus is not None and link.port:
             attrs["label"] = text(link.port)
+        if link.key in marks:
+            colour, label = marks[link.key]
+            attrs.update(color=colour, fontcolor=colour, penwidth="2.4", label=text(label),
+                         tooltip=text(f"{link.describe()}: {label}"))
         dot.edge(ids[link.source], ids[link.target], **attrs)
 
 
@@ -170,7 +179,8 @@ def svg_text(network: Network, focus: str | None = None) -> str | None:
 
 
 def render(network: Network, out: str | Path, format: str | None = None,
-           focus: str | None = None, io: bool = False) -> tuple[Path, str | None]:
+           focus: str | None = None, io: bool = False,
+           marks: Mapping[tuple, tuple[str, str]] | None = None) -> tuple[Path, str | None]:
     """Write the diagram to ``out``; return the path written and a warning, if any.
 
     The format comes from ``format`` or the suffix of ``out``. When Graphviz is
@@ -182,7 +192,7 @@ def render(network: Network, out: str | Path, format: str | None = None,
     if format not in FORMATS:
         raise ValidationError(f"unknown diagram format '{format}'", entry="--format",
                               fix=f"use one of: {', '.join(FORMATS)}")
-    graph = diagram(network, focus, io)
+    graph = diagram(network, focus, io, marks)
     if format == "dot":
         write_atomic(out, graph.source)
         return out, None

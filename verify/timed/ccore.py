@@ -39,8 +39,12 @@ CORE = Path(__file__).with_name("core.c")
 
 
 def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Episode | None, cap: int,
-                 symmetry, step_commands: Sequence[int] = ()) -> str:
-    """model.h for ``core.c``: every part generated from the IR of ``ts``."""
+                 symmetry, step_commands: Sequence[int] = (), windows_at_run: bool = False) -> str:
+    """model.h for ``core.c``: every part generated from the IR of ``ts``.
+
+    ``windows_at_run``: the commands' windows are read when the core starts (``run``'s
+    ``windows``) instead of being compiled in, so models that differ only in their windows
+    (a margin search's probes) share one binary."""
     n, w = len(ts.commands), len(ts.variables)
     refuse(ts, invariants, symmetry)
     widest = max((v.domain for v in ts.variables), default=1)
@@ -49,8 +53,11 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
            c_definitions()]
     out.append(c_array("int", "INIT", ts.initial))
     out.append(f"#define BUDGET {-1 if ts.facts.budget is None else ts.facts.budget}")
-    out.append(c_array("int", "LO", [c.window[0] for c in ts.commands]))
-    out.append(c_array("int", "HI", [c.window[1] for c in ts.commands]))
+    if windows_at_run:
+        out += ["#define WINDOWS_AT_RUN 1", "static int LO[NC > 0 ? NC : 1], HI[NC > 0 ? NC : 1];"]
+    else:
+        out += ["#define WINDOWS_AT_RUN 0", c_array("int", "LO", [c.window[0] for c in ts.commands]),
+                c_array("int", "HI", [c.window[1] for c in ts.commands])]
     urgent = list(ts.urgent)
     out.append(c_array("unsigned char", "URG", urgent))
     out.append(c_array("unsigned char", "CLK", [not urgent[i] and c.klass != FAULT for i, c in enumerate(ts.commands)]))
@@ -214,11 +221,25 @@ def _path(fields: list[str]) -> CorePath:
 
 def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None, max_memory_mb: int | None,
         symmetry: bool, sup_threshold: int | None = None, stop_when_found: bool = False,
-        progress=None, budget_floor: int | None = None) -> CoreResult:
+        progress=None, budget_floor: int | None = None,
+        windows: Sequence[tuple[int, int]] | None = None) -> CoreResult:
+    """Run a built core; ``windows`` (every command's [lo, hi]) for a core built with ``windows_at_run``."""
     args = [str(binary), str(int(mode)), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
             str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found)),
             str(-1 if budget_floor is None else budget_floor)]
-    out, err, status, cut = cbuild.run_core(args, progress)
+    held = None
+    if windows is not None:
+        import os
+        import tempfile
+        fd, held = tempfile.mkstemp(prefix="windows-", suffix=".txt", dir=binary.parent)
+        with os.fdopen(fd, "w") as f:
+            f.write(" ".join(f"{lo} {hi}" for lo, hi in windows) + "\n")
+        args.append(held)
+    try:
+        out, err, status, cut = cbuild.run_core(args, progress)
+    finally:
+        if held is not None:
+            Path(held).unlink(missing_ok=True)
     result = None
     for line in out.splitlines():
         parts = line.split()

@@ -121,7 +121,7 @@ class _Runner:
         user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds."""
         cap = 3_600 * self.ts.ticks_per_second
         sym = self.zsym if use_sym else None
-        source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps)
+        source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True)
         try:
             binary = ccore.build(source)
         except STOPPED as stop:     # stopped while compiling: this search and every later one report it
@@ -140,7 +140,8 @@ class _Runner:
             result = ccore.CoreResult(0, 0, 0, 0.0, False, passed)
         else:
             result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
-                               sym is not None, threshold, stop, self.progress, budget_floor)
+                               sym is not None, threshold, stop, self.progress, budget_floor,
+                               [c.window for c in self.ts.commands])
         passed = limit_passed()
         if passed is not None and not result.complete and self.stopped is None:
             self.stopped = passed   # the command's limit or Ctrl-C: the whole report says so

@@ -282,6 +282,14 @@ int main(int argc, char **argv) {
     /* with a floor, no firing takes the fault budget below it: the sub-model of runs that use at
        most (budget - floor) faults, each of them a run of the whole model */
     int budget_floor = argc > 8 ? atoi(argv[8]) : -1;
+    if (WINDOWS_AT_RUN) {   /* every command's window, read from the file argv[9] names */
+        FILE *wf = argc > 9 ? fopen(argv[9], "r") : NULL;
+        if (!wf) { printf("error windows: no window file given\n"); return 2; }
+        for (int c = 0; c < NC; c++)
+            if (fscanf(wf, "%d %d", &LO[c], &HI[c]) != 2 || LO[c] < 0 || HI[c] < LO[c]) {
+                printf("error windows: command %d has no valid window\n", c); fclose(wf); return 2; }
+        fclose(wf);
+    }
     signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
     clock_t t0 = clock();
     setvbuf(stdout, NULL, _IOFBF, 1 << 16);
