@@ -1,0 +1,87 @@
+"""Timing margins on planted properties whose margins are known by construction, and on the CLI."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from gaitnet.network import dante2, dumps, loads
+from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+from gaitnet.semantics.compile import CompileOptions
+from gaitnet.verify.timed import ccore
+from gaitnet.verify.timed.margins import counterexample_run, run_margins
+
+needs_cc = pytest.mark.skipif(not ccore.available(), reason="no C compiler for the compiled timed core")
+
+# the delivery of raise_legs' 'free' to free_foot[0] takes [1 tick, L]: this response's wait is L, so its latency
+# margin is its deadline, 7 ticks; a raise takes its nominal 900 ticks +-J rounded outwards, so a deadline of
+# 1035 ticks is met up to J = 15 % (ceil(900 * 1.15) = 1035) and missed at 16 % (1044)
+PLANTED = """
+properties:
+- name: free-within-7t
+  response: {when: "at(raise_legs, raising_inner)", then: "exhibits.free_foot[0]", within: 7t}
+- name: raise-within-1035t
+  response: {when: "commands.leg[*].up and leg.h[*] == 0", then: "leg.h[*] > 0", within: 1035t}
+"""
+
+
+def _plant(net):
+    return AbstractFramewalker(net, FramewalkerParameters())
+
+
+def _planted():
+    return loads(dumps(dante2()) + PLANTED)
+
+
+@needs_cc
+@pytest.mark.slow
+def test_planted_margins_are_found_exactly_with_a_proof_and_a_replayable_counterexample(tmp_path):
+    net = _planted()
+    options = CompileOptions(links="delayed", latency=5 / 600, latency_min=1 / 600, jitter=0.1, faults=0)
+    result = run_margins(net, options, _plant, ["frame-safety"], max_latency=12, max_jitter=30)
+    by = {(m.property, m.parameter.name): m for m in result.margins}
+    free = by[("free-within-7t", "latency")]
+    assert (free.holds_up_to, free.fails_from, free.monotone) == (7, 8, True)
+    assert free.proof.verdict("free-within-7t") == "holds" and free.counterexample.verdict("free-within-7t") == "fails"
+    raise_ = by[("raise-within-1035t", "jitter")]
+    assert (raise_.holds_up_to, raise_.fails_from) == (15, 16)
+    assert by[("raise-within-1035t", "latency")].fails_from is None        # no link in a raise's wait
+    assert by[("frame-safety", "latency")].holds_up_to == 12 and by[("frame-safety", "latency")].fails_from is None
+    # the counterexample one step past the margin is a run of that model, and replays with its claim confirmed
+    run = counterexample_run(free, _plant, "0.1.0")
+    trace = tmp_path / "free.jsonl"
+    trace.write_text(run.text)
+    got = subprocess.run([sys.executable, "-m", "gaitnet", "replay", str(trace)], capture_output=True, text=True)
+    assert got.returncode == 0 and "claim confirmed" in got.stdout and "more than the 7" in got.stdout, got.stdout
+
+
+@needs_cc
+@pytest.mark.slow
+def test_per_link_margins_single_out_the_one_link_in_the_planted_wait(tmp_path):
+    net = _planted()
+    options = CompileOptions(links="delayed", latency=5 / 600, latency_min=1 / 600, jitter=0.1, faults=0)
+    result = run_margins(net, options, _plant, ["frame-safety"], max_latency=9, max_jitter=10, per_link=True)
+    broken = [m for m in result.links if m.fails_from is not None]
+    assert [(m.parameter.name, m.property, m.holds_up_to) for m in broken] == [
+        ("link:raise_legs.free->free_foot[0]", "free-within-7t", 7)]
+
+
+@needs_cc
+def test_the_margins_command_prints_json_and_draws_the_diagram(tmp_path):
+    src = tmp_path / "planted.yaml"
+    src.write_text(dumps(dante2()) + PLANTED.replace("raise-within-1035t", "r").replace(
+        "within: 1035t", "within: 1035t"))
+    svg = tmp_path / "margins.svg"
+    got = subprocess.run([sys.executable, "-m", "gaitnet", "margins", str(src), "--faults", "0", "--property",
+                          "frame-safety", "--max-latency", "8t", "--max-jitter", "0.2", "--json"],
+                         capture_output=True, text=True)
+    assert got.returncode == 0, got.stderr
+    out = json.loads(got.stdout)
+    free = next(m for m in out["margins"] if m["property"] == "free-within-7t" and m["parameter"] == "latency")
+    assert (free["holds_up_to"], free["fails_from"]) == (7, 8)
+    bad = subprocess.run([sys.executable, "-m", "gaitnet", "margins", "--diagram", str(svg)],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "--per-link" in bad.stderr
