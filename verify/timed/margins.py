@@ -104,7 +104,7 @@ class Margin:
                 "checked": [[v, verdict] for v, verdict in self.checked]}
 
 
-Checker = Callable[[Network, CompileOptions], tuple[Report, TransitionSystem]]
+Checker = Callable[[Network, CompileOptions, "Sequence[str] | None"], tuple[Report, TransitionSystem]]
 
 
 class MarginSearch:
@@ -113,6 +113,7 @@ class MarginSearch:
     def __init__(self, network: Network, options: CompileOptions, checker: Checker) -> None:
         self.network, self.options, self.checker = network, options, checker
         self.probes: dict[tuple[str, int], Probe] = {}
+        self.asked: list[str] | None = None     # the properties every later probe checks (None: all)
 
     def model_at(self, parameter: Parameter, value: int) -> tuple[Network, CompileOptions]:
         """The network and options of the model at ``value`` of ``parameter``."""
@@ -135,10 +136,11 @@ class MarginSearch:
         return net, self.options
 
     def probe(self, parameter: Parameter, value: int) -> Probe:
-        key = (parameter.name, value)
+        # every parameter's default value is the one default model, checked once with every property
+        key = ("default", 0) if value == parameter.default else (parameter.name, value)
         if key not in self.probes:
             network, options = self.model_at(parameter, value)
-            report, ts = self.checker(network, options)
+            report, ts = self.checker(network, options, self.asked)
             self.probes[key] = Probe(value, report, ts, network, options)
         return self.probes[key]
 
@@ -194,8 +196,8 @@ class MarginSearch:
 
     def _check_nesting(self, margin: Margin) -> None:
         """Every probe of this parameter agrees with one threshold, or the margin says it does not."""
-        seen = sorted((v, p.verdict(margin.property)) for (name, v), p in self.probes.items()
-                      if name == margin.parameter.name)
+        seen = sorted((margin.parameter.default if name == "default" else v, p.verdict(margin.property))
+                      for (name, v), p in self.probes.items() if name in (margin.parameter.name, "default"))
         failed_below = None
         for value, verdict in seen:
             if verdict == "fails" and failed_below is None:
@@ -250,10 +252,13 @@ def compiled_checker(plant_factory, property_names: Sequence[str], frame_bound: 
     from ..properties.library import library_property
     from .checker import check_timed
 
-    def check(network: Network, options: CompileOptions) -> tuple[Report, TransitionSystem]:
+    def check(network: Network, options: CompileOptions, asked: Sequence[str] | None) -> tuple[Report, TransitionSystem]:
         ts = compile_network(network, plant_factory(network), options)
-        properties = [library_property(n, network, ts) for n in property_names]
-        properties += [from_spec(spec, network, ts) for spec in network.properties]
+        keep = set(asked) if asked is not None else None
+        if keep is not None and "timed-frame-safety" in keep:
+            keep.add("frame-safety")        # timed-frame-safety is decided with frame-safety
+        properties = [library_property(n, network, ts) for n in property_names if keep is None or n in keep]
+        properties += [from_spec(spec, network, ts) for spec in network.properties if keep is None or spec.name in keep]
         symmetry = leg_symmetry(network, ts, properties)
         report = check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
                              bounds=["unsafe-motion"], frame_bound=frame_bound)
@@ -283,7 +288,11 @@ def run_margins(network: Network, options: CompileOptions, plant_factory, proper
     latency = Parameter("latency", max(lo, 1), max(max_latency, d_latency), d_latency, "ticks")
     jitter = Parameter("jitter", 0, max(max_jitter, round(options.jitter * 100)), round(options.jitter * 100),
                        "percent")
-    names = [r.name for r in search.probe(latency, latency.default).report.properties]
+    default = search.probe(latency, latency.default)
+    names = [r.name for r in default.report.properties]
+    # a property undecided or vacuous at the default is not searched: later probes leave it out, so a
+    # search that needs the whole graph (a liveness refinement cut at its limit) is not rerun at each value
+    search.asked = [n for n in names if default.verdict(n) in ("holds", "fails")]
     margins = search.margins(latency, names) + search.margins(jitter, names)
     per = link_margins(search, network, ts, names, latency) if per_link else []
     return MarginsResult(network, options, margins, per, frame, len(search.probes), time.perf_counter() - start)
