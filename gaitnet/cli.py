@@ -315,9 +315,12 @@ def planned_properties(args: argparse.Namespace) -> list[str]:
         return []
     from gaitnet.verify.properties.library import DEFAULT
     names = list(getattr(args, "property", []) or [])
-    if getattr(args, "all", False) or (not names and not getattr(args, "invariant", [])):
+    given = any(getattr(args, kind, None) for kind in ("always", "never", "response", "bound"))
+    if getattr(args, "all", False) or (not names and not getattr(args, "invariant", []) and not given):
         names = [n for n in DEFAULT if n not in names] + names
-    return list(dict.fromkeys(names)) + list(getattr(args, "invariant", []) or [])
+    own = [f"{kind}-{k}" for kind in ("always", "never", "response", "bound")
+           for k, _ in enumerate(getattr(args, kind, []) or [], 1)]
+    return list(dict.fromkeys(names)) + list(getattr(args, "invariant", []) or []) + own
 
 
 def _say(line: str) -> None:

@@ -100,6 +100,12 @@ def _write_traces(result: MarginsResult, plant, folder: str) -> dict[int, str]:
 
 def _diagram(result: MarginsResult, out: str) -> None:
     from gaitnet.network import render
+    render(result.network, out, marks=link_marks(result))
+
+
+def link_marks(result: MarginsResult) -> dict:
+    """Each searched link's colour and label for the wiring diagram: green keeps every property up to
+    the top searched, amber breaks at four times the default or more, red below."""
     from gaitnet.verify.timed.margins import link_parts
     marks = {}
     for m in result.links:
@@ -110,7 +116,12 @@ def _diagram(result: MarginsResult, out: str) -> None:
         label = (f">= {m.parameter.text(m.holds_up_to)}" if m.fails_from is None else
                  f"{m.parameter.text(m.holds_up_to)}: {m.property}")
         marks[link.key] = (colour, label)
-    render(result.network, out, marks=marks)
+    return marks
+
+
+def margin_text(m: Margin) -> str:
+    """A margin in words, for the terminal and the report."""
+    return _row(m)
 
 
 def _row(m: Margin) -> str:

@@ -122,12 +122,29 @@ def timed_text(network, args: argparse.Namespace) -> tuple[str, str | None]:
         head = ("# walk-liveness fails if an accepting cycle exists: "
                 "tck-liveness -a couvscc -l nostep,tick FILE\n")
         return head + to_tchecker(ts, name=network.name, steps=list(ts.facts.steps)), None
-    chosen = [p for p in (library_property(n, network, ts) for n in names) if p.expr is not None]
+    own = {spec.name: spec for spec in network.properties}
+    library = [n for n in names if n not in own]
+    chosen = [p for p in (library_property(n, network, ts) for n in library) if p.expr is not None]
+    from gaitnet.verify.properties.language import from_spec
+    from gaitnet.verify.timed.automata import Watch
+    users = [from_spec(spec, network, ts) for spec in ([own[n] for n in names if n in own] if args.property
+                                                        else network.properties)]
+    chosen += [p for p in users if p.expr is not None]
+    watches = [Watch(f"{p.name}" + (f" (leg {tag - 1})" if tag > 0 else ""), p.episode.during[tag],
+                     (p.episode.until or {}).get(tag), p.within)
+               for p in users if p.episode is not None for tag in p.episode.during]
+    if args.format == "tchecker":
+        for p in users:
+            if p.episode is not None and p.within is None:
+                raise SemanticsError(f"{p.name} has no deadline, and TChecker decides reachability only",
+                                     entry=f"--property {p.name}", fix="export it for UPPAAL (--format uppaal: "
+                                     "'-->' and 'sup' queries), or give the response a deadline")
     exprs, titles = [p.expr for p in chosen], [p.name for p in chosen]
     if args.format == "tchecker":
         head = "".join(f"# bad_{k}: {n} fails\n" for k, n in enumerate(titles))
-        return head + to_tchecker(ts, exprs, name=network.name), None
-    return to_uppaal(ts, exprs, network.name, titles)
+        head += "".join(f"# late_{k}: {w.title} waits longer than {w.deadline} ticks\n" for k, w in enumerate(watches))
+        return head + to_tchecker(ts, exprs, name=network.name, watches=watches), None
+    return to_uppaal(ts, exprs, network.name, titles, watches)
 
 
 def promela_text(network, args: argparse.Namespace) -> str:

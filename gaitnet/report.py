@@ -123,6 +123,59 @@ def _verdicts(r: _Report) -> None:
         summary["counterexamples"] = figures
 
 
+def _margins(r: _Report) -> None:
+    """How much latency and jitter each property survives; the full report also draws each link's margin."""
+    from gaitnet.margins_command import margin_text
+    from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
+    from gaitnet.semantics.compile import CompileOptions
+    from gaitnet.verify.properties.library import DEFAULT
+    from gaitnet.verify.results import Limits
+    from gaitnet.verify.timed.margins import run_margins
+    network, out, quick, summary, sections = r.network, r.out, r.quick, r.summary, r.sections
+    faults = 0 if quick else 1
+    options = CompileOptions(links="delayed", latency=5 / 600, latency_min=1 / 600, jitter=0.1, faults=faults)
+    result = run_margins(network, options, lambda n: AbstractFramewalker(n, FramewalkerParameters()), DEFAULT,
+                         max_latency=60 if quick else 120, max_jitter=90, per_link=not quick,
+                         limits=Limits(timeout=60 if quick else 300))
+    summary["margins"] = result.as_dict()
+    rows = []
+    for name in dict.fromkeys(m.property for m in result.margins):
+        cells = [next(m for m in result.margins if m.property == name and m.parameter.name == kind)
+                 for kind in ("latency", "jitter")]
+        rows.append(f"<tr><td><code>{html.escape(name)}</code></td>"
+                    + "".join(f"<td class='{_cell_class(margin_text(m))}'>{html.escape(margin_text(m))}</td>"
+                              for m in cells) + "</tr>")
+    parts = [f"<h2>Timing margins</h2><p class='note'>Fault budget {faults}. For each property, the largest link "
+             "latency (every delayed link [1 tick, L], motions +-10 %) and the largest motion jitter (links at "
+             "their default) at which it still holds: a binary search over exhaustive timed checks, sound "
+             "because a wider window only adds runs (docs/timed.md, 'Timing margins'). timed-frame-safety is "
+             f"held to {result.frame_bound} ticks throughout. {result.probes} checks, {result.seconds:.0f} s.</p>"
+             f"<table id='margins'><tr><th>property</th><th>link latency</th><th>motion jitter</th></tr>"
+             f"{''.join(rows)}</table>"]
+    tfs = next((m for m in result.margins if m.property == "timed-frame-safety" and m.parameter.name == "latency"),
+               None)
+    if tfs is not None and tfs.holds_up_to is not None:
+        parts.append(f"<p>For the robot: the body is never driven for longer than {result.frame_bound} ticks "
+                     f"({result.frame_bound / 0.6:.1f} ms) on an unloaded or freeing foot while every link delivers "
+                     f"within {tfs.parameter.text(tfs.holds_up_to)}"
+                     + (f"; from {tfs.parameter.text(tfs.fails_from)} on it can be" if tfs.fails_from else "")
+                     + ". The paper's 120 Hz sensing is one period, 8.3 ms (5 ticks).</p>")
+    if result.links:
+        from gaitnet.margins_command import link_marks
+        diagram, _ = render(network, out / "margins.svg", marks=link_marks(result))
+        broken = sorted((m for m in result.links if m.fails_from is not None), key=lambda m: m.holds_up_to or 0)
+        rows = "".join(f"<tr><td><code>{html.escape(m.parameter.name[5:])}</code></td>"
+                       f"<td>{html.escape(margin_text(m))}</td><td><code>{html.escape(m.property)}</code></td></tr>"
+                       for m in broken)
+        parts.append(f"<h3>Each link alone</h3><p class='note'>One link's latency raised, every other at its "
+                     f"default; {len(result.links) - len(broken)} of {len(result.links)} links keep every property "
+                     f"up to {result.links[0].parameter.text(result.links[0].parameter.high)}. Links drawn red "
+                     "break below 4x the default latency.</p>"
+                     f"<table id='link-margins'><tr><th>link</th><th>margin</th><th>first to break</th></tr>{rows}"
+                     f"</table><img id='margins-diagram' src='{diagram.name}' alt='links coloured by margin'>")
+    sections.append("".join(parts))
+
+
 def _deadlocks(r: _Report) -> None:
     """Where deadlock freedom ends: atomic budgets breadth-first, delayed ones depth-first, drawn."""
     network, out, quick, log, summary, sections = r.network, r.out, r.quick, r.log, r.summary, r.sections
@@ -251,7 +304,8 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
     is_dante = ({"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
                 and [list(v) for v in network.robot.frames.values()] == [[0, 1, 2, 3], [4, 5, 6, 7]])
     r = _Report(network, out, quick, log, summary, sections)
-    stages = [("rendering the wiring diagram", _wiring), ("checking every property", _verdicts)]
+    stages = [("rendering the wiring diagram", _wiring), ("checking every property", _verdicts),
+              ("searching the timing margins", _margins)]
     if len(network.robot.frames) == 2:
         stages += [("simulating ten minutes with a slip and a bump", _simulation), ("fuzzing", _fuzzing)]
     if is_dante and has_pybullet():

@@ -207,3 +207,41 @@ def test_vacuity_is_the_same_whichever_checker_searched():
     if shutil.which("spin") and cbuild.available():
         from gaitnet.verify.spin.backend import SpinOptions, check_spin
         assert check_spin(ts, [prop], options=SpinOptions(optimize="-O0")).results[0].verdict == "vacuous"
+
+
+@st.composite
+def small_condition(draw, ts: TransitionSystem):
+    """A comparison of one small variable with a value of its domain."""
+    small = [i for i, v in enumerate(ts.variables) if v.name.startswith("small")]
+    i = draw(st.sampled_from(small))
+    return Cmp(draw(st.sampled_from(["==", "!=", ">", "<"])), Var(i, ts.variables[i].name),
+               Const(draw(st.integers(0, ts.variables[i].domain - 1))))
+
+
+@needs_cc
+@pytest.mark.slow
+@settings(max_examples=150, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_the_timed_core_measures_a_response_and_a_bound_as_the_python_reference(data):
+    """The property language's episodes (a response's wait, a bound's stretch) measured by the timed
+    core, built with its windows compiled in and read at run time, equal the Python zone search's sup."""
+    from gaitnet.verify.properties.language import bound, response
+    from gaitnet.verify.timed.modes import Mode
+    from gaitnet.verify.timed.observers import observer
+    ts = data.draw(models())
+    trigger, answer = data.draw(small_condition(ts)), data.draw(small_condition(ts))
+    cap = 500
+    for prop in (response("r", "", {-1: trigger}, {-1: answer}), bound("b", "", {-1: trigger})):
+        reference = search(TimedView(ts, observer(prop.episode, ts, cap)), ())
+        assert reference.complete
+        source = ccore.model_source(ts, [], prop.episode, cap, None)
+        at_run = ccore.model_source(ts, [], prop.episode, cap, None, windows_at_run=True)
+        got = _answered(ts, [], "timed", lambda: ccore.run(ccore.build(source), Mode.EXACT_INCLUSION, None, None,
+                                                           None, False))
+        if got is None:
+            continue
+        late = ccore.run(ccore.build(at_run), Mode.EXACT_INCLUSION, None, None, None, False,
+                         windows=[c.window for c in ts.commands])
+        assert got.sup == reference.sup == late.sup, prop.kind
+        assert (got.nodes, late.nodes) == (len(reference.nodes), len(reference.nodes))

@@ -284,9 +284,11 @@ class _SpinSearch:
             if p.expr is not None or p.kind == "deadlock":
                 self.open.append(i)
             else:
-                self.results[i] = PropertyResult(p.name, p.doc, None,
-                                                 note="not decided by the SPIN back end (use --backend gaitnet)",
-                                                 not_decided_by="the SPIN back end")
+                why = {"leads-to": "a response needs weak fairness per command, and SPIN's is per process "
+                                   "(the export is one process); use --backend gaitnet",
+                       "bound": "a bound is a sup of time (add --timed)"}.get(
+                    p.kind, "not decided by the SPIN back end (use --backend gaitnet)")
+                self.results[i] = PropertyResult(p.name, p.doc, None, note=why, not_decided_by="the SPIN back end")
         # the export does not assert the initial state: gaitnet does
         for i in list(self.open):
             p = properties[i]

@@ -102,9 +102,10 @@ def print_tchecker(net: Automata) -> str:
 
 
 def to_tchecker(ts: TransitionSystem, invariants: Sequence[Expr] = (), deadlock: bool = True,
-                name: str = "gaitnet", steps: Sequence[int] | None = None) -> str:
-    """The TChecker model of ``ts`` (``automata.automata`` says what it holds)."""
-    return print_tchecker(automata(ts, invariants, deadlock, name, steps))
+                name: str = "gaitnet", steps: Sequence[int] | None = None, watches: Sequence = ()) -> str:
+    """The TChecker model of ``ts`` (``automata.automata`` says what it holds); a watch with a
+    deadline is the reachability of its ``late_K`` label."""
+    return print_tchecker(automata(ts, invariants, deadlock, name, steps, watches=watches))
 
 
 def tck_reach() -> str | None:

@@ -117,10 +117,20 @@ def print_uppaal(net: Automata) -> tuple[str, str]:
             if loc.labels:
                 queries.append(f"// {loc.labels[0]}: {net.labels.get(loc.labels[0], '')}")
                 queries.append(f"A[] not P_mon.{loc.name}")
+    for k, w in enumerate(net.watches):
+        if w.deadline is not None:
+            queries.append(f"// {w.title}: every wait at most {w.deadline} ticks")
+            queries.append(f"A[] not P_w{k}.late")
+        if w.answer is not None:
+            queries.append(f"// {w.title}: every trigger eventually answered")
+            queries.append(f"({c.truth(w.trigger)}) --> ({c.truth(w.answer)})")
+        queries.append(f"// {w.title}: the longest {'wait' if w.answer is not None else 'stretch'}, in ticks")
+        queries.append(f"sup{{P_w{k}.wait}}: r{k}")
     return "\n".join(xml) + "\n", "\n".join(queries) + "\n"
 
 
 def to_uppaal(ts: TransitionSystem, invariants: Sequence[Expr] = (), name: str = "gaitnet",
-              titles: Sequence[str] = ()) -> tuple[str, str]:
-    """(model XML, queries text): ``automata.automata``'s network in UPPAAL's format."""
-    return print_uppaal(automata(ts, invariants, name=name, titles=titles))
+              titles: Sequence[str] = (), watches: Sequence = ()) -> tuple[str, str]:
+    """(model XML, queries text): ``automata.automata``'s network in UPPAAL's format; each watch
+    adds ``A[] not P_wK.late`` (a deadline), ``P --> Q`` (a response) and ``sup{P_wK.wait}: rK``."""
+    return print_uppaal(automata(ts, invariants, name=name, titles=titles, watches=watches))
