@@ -37,6 +37,8 @@ def report_timed(args: argparse.Namespace, network: Network, plant, ts: Transiti
         samples = [(0, ts.initial)]
         claim = Claim.of_counterexample(first.name, args.invariant, "check --timed", None,
                                         (specs or {}).get(first.name))
+        if first.name == "timed-frame-safety":
+            claim = Claim(first.name, "check --timed", frame_bound=report.bound_ticks)
         run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__, claim=claim.as_dict(),
                           on_event=lambda e, s: samples.append((e.time, s)) and None)
         if run.result.state != first.run.states[-1]:

@@ -245,3 +245,33 @@ def test_the_timed_core_measures_a_response_and_a_bound_as_the_python_reference(
                          windows=[c.window for c in ts.commands])
         assert got.sup == reference.sup == late.sup, prop.kind
         assert (got.nodes, late.nodes) == (len(reference.nodes), len(reference.nodes))
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(shutil.which("tck-reach") is None or not cbuild.available(),
+                    reason="tck-reach (TChecker) and a C compiler needed")
+@settings(max_examples=120, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_tchecker_reaches_a_late_wait_exactly_when_the_timed_core_measures_one(data):
+    """The export's watcher (a process in every update chain, ``late_K`` past the deadline) against the
+    timed core's sup of the same response: tck-reach reaches ``late_0`` iff the longest wait exceeds it."""
+    from gaitnet.verify.properties.language import response
+    from gaitnet.verify.timed.automata import Watch
+    from gaitnet.verify.timed.modes import Mode
+    from gaitnet.verify.timed.tchecker import reach, to_tchecker
+    ts = data.draw(models())
+    trigger, answer = data.draw(small_condition(ts)), data.draw(small_condition(ts))
+    prop = response("r", "", {-1: trigger}, {-1: answer})
+    cap = 500
+    got = _answered(ts, [], "timed", lambda: ccore.run(ccore.build(ccore.model_source(ts, [], prop.episode, cap, None)),
+                                                       Mode.EXACT_INCLUSION, None, None, None, False))
+    if got is None or got.sup is None or got.sup >= cap:
+        return      # no wait, or one without end (the core's cap): nothing finite to compare
+    starts_at_once = bool(guard_function(prop.episode.starts(-1))(ts.initial))
+    if starts_at_once:
+        return      # the core measures waits from the first firing on; the export also from the start
+    for deadline in sorted({max(got.sup - 1, 0), got.sup}):
+        model = to_tchecker(ts, [], False, watches=[Watch("r", trigger, answer, deadline)])
+        late, _ = reach(model, ["late_0"], timeout=120)
+        assert late == (got.sup > deadline), (deadline, got.sup)

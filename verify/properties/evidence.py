@@ -23,7 +23,8 @@ from .invariants import invariant
 
 # which kind of run each finder records, as the trace's policy names it
 POLICY_OF = {"check": "path", "check --timed": "scripted", "fuzz": "external"}
-CLAIM_KEYS = ("violates", "found_by", "invariant", "loop_starts_after_step", "property")
+CLAIM_KEYS = ("violates", "found_by", "invariant", "loop_starts_after_step", "property", "frame_bound_ticks")
+TIMED_FRAME_SAFETY = "timed-frame-safety"      # the timed checker's own: a duration, against a frame bound
 
 
 def _edited(why: str) -> ReplayMismatch:
@@ -46,9 +47,12 @@ class Claim:
     invariant: bool = False
     loop_starts_after_step: int | None = None
     spec: dict | None = None        # a property of the user's language: its text, as the file writes it
+    frame_bound: int | None = None  # timed-frame-safety: the ticks of unsafe motion it allows
 
     def as_dict(self) -> dict:
         out: dict = {"violates": self.violates, "found_by": self.found_by}
+        if self.frame_bound is not None:
+            out["frame_bound_ticks"] = self.frame_bound
         if self.spec is not None:
             out["property"] = self.spec
         if self.invariant:
@@ -87,12 +91,18 @@ class Claim:
         if spec is not None:
             if text is not None or not isinstance(spec, dict) or spec.get("name") != violates:
                 raise _edited("names one property under 'violates' and another under 'property'")
+        elif violates == TIMED_FRAME_SAFETY:
+            bound = raw.get("frame_bound_ticks")
+            if isinstance(bound, bool) or not isinstance(bound, int) or bound < 0 or text is not None:
+                raise _edited("names timed-frame-safety without the frame bound it was checked against")
         elif text is None and violates not in LIBRARY:
             raise _edited(f"names {violates[:60]!r}, which is no property gaitnet knows")
+        if raw.get("frame_bound_ticks") is not None and violates != TIMED_FRAME_SAFETY:
+            raise _edited("gives a frame bound to a property that has none")
         loop = raw.get("loop_starts_after_step")
         if loop is not None and (isinstance(loop, bool) or not isinstance(loop, int)):
             raise _edited("gives a cycle start that is not a whole step number")
-        return cls(violates, found_by, text is not None, loop, spec)
+        return cls(violates, found_by, text is not None, loop, spec, raw.get("frame_bound_ticks"))
 
 
 def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], policy: str | None = None) -> str:
@@ -104,6 +114,10 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
     claim = claim if isinstance(claim, Claim) else Claim.parse(claim)
     ts = run.system
     name = claim.violates
+    if claim.violates == TIMED_FRAME_SAFETY:
+        if policy is not None and POLICY_OF.get(claim.found_by) != policy:
+            raise _edited(f"says it was found by {claim.found_by}, whose runs are not {policy} runs")
+        return _confirm_unsafe_motion(network, run, claim.frame_bound)
     if claim.spec is not None:
         prop = _users(claim.spec, network, ts)
     else:
@@ -198,6 +212,38 @@ def _confirm_unanswered(prop, run: Run, loop: int | None, wrong) -> str:
     if not ts.successors(states[-1]):
         return f"the trigger{leg} after step {begin} is never answered: the run ends where nothing can happen"
     raise wrong("its trigger is answered, or within the deadline")
+
+
+def _timeline(run: Run) -> tuple[list, list[int], int | None]:
+    """The replayed run's states, the time each began, and the time the run ended."""
+    ts = run.system
+    events = _event_lines(run)
+    states = [ts.initial]
+    for line in events:
+        states.append(ts.effects[ts.command_index[line["transition"]]](states[-1]))
+    return states, [0] + [int(line.get("t", 0)) for line in events], json_end(run)
+
+
+def _confirm_unsafe_motion(network, run: Run, frame_bound: int) -> str:
+    """timed-frame-safety's counterexample: frame-safety's hazard (the body driven while a supporting
+    foot is unloaded or a free foot freeing) holds without a break for longer than the frame bound."""
+    from ...semantics.expr import not_
+    from .library import frame_safety
+    hazard = not_(frame_safety(network, run.system))
+    states, times, end = _timeline(run)
+    if end is None or not evaluate(hazard, states[-1]):
+        raise ReplayMismatch("the trace claims a counterexample to timed-frame-safety, but its last state is "
+                             "not unsafe motion", entry="line 1: claim", fix="the trace was edited; re-record it")
+    first = len(states) - 1
+    while first >= 1 and evaluate(hazard, states[first - 1]):
+        first -= 1
+    lasted = end - times[first]
+    if lasted <= frame_bound:
+        raise ReplayMismatch(f"the trace claims a counterexample to timed-frame-safety, but its unsafe motion lasts "
+                             f"{lasted} ticks, within the frame bound of {frame_bound}", entry="line 1: claim",
+                             fix="the trace was edited; re-record it")
+    return (f"the body is driven on an unloaded or freeing foot from t={times[first]} to t={end}: {lasted} ticks, "
+            f"more than the frame bound of {frame_bound}: timed-frame-safety fails")
 
 
 def json_end(run: Run) -> int | None:

@@ -331,7 +331,7 @@ def counterexample_run(margin: Margin, plant_factory, version: str):
     spec = next((s for s in probe.network.properties if s.name == margin.property), None)
     claim = Claim.of_counterexample(margin.property, [], "check --timed", None, spec)
     if margin.property == "timed-frame-safety":
-        return None     # its claim is a duration over the whole run: the bound's witness stands for it
+        claim = Claim(margin.property, "check --timed", frame_bound=probe.report.bound_ticks)
     firings = list(zip(result.run.commands, result.run.times))
     return timed_trace(probe.network, plant_factory(probe.network), probe.ts, probe.options, firings,
                        result.run.end, version, claim=claim.as_dict())

@@ -85,3 +85,18 @@ def test_the_margins_command_prints_json_and_draws_the_diagram(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "gaitnet", "margins", "--diagram", str(svg)],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "--per-link" in bad.stderr
+
+
+@needs_cc
+@pytest.mark.slow
+def test_timed_frame_safety_survives_exactly_one_latency_and_its_counterexample_replays(tmp_path):
+    """At fault budget 1 the unsafe motion lasts as long as the slowest link: held to the default's 5 ticks,
+    timed-frame-safety holds up to a 5-tick latency and fails at 6, with a run of 6 ticks of unsafe motion."""
+    options = CompileOptions(links="delayed", latency=5 / 600, latency_min=1 / 600, jitter=0.1, faults=1)
+    result = run_margins(dante2(), options, _plant, ["frame-safety"], max_latency=8, max_jitter=10)
+    tfs = next(m for m in result.margins if m.property == "timed-frame-safety" and m.parameter.name == "latency")
+    assert (tfs.holds_up_to, tfs.fails_from, result.frame_bound) == (5, 6, 5)
+    trace = tmp_path / "tfs.jsonl"
+    trace.write_text(counterexample_run(tfs, _plant, "0.1.0").text)
+    got = subprocess.run([sys.executable, "-m", "gaitnet", "replay", str(trace)], capture_output=True, text=True)
+    assert got.returncode == 0 and "6 ticks, more than the frame bound of 5" in got.stdout, got.stdout + got.stderr
