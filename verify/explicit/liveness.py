@@ -13,6 +13,10 @@ states labels some edge inside it: then a cycle through all of its edges is
 fair, and otherwise any cycle inside it leaves that command enabled forever and
 never takes it. The counterexample is a lasso: the shortest path to the
 component, then a cycle through its edges.
+
+Faults are the environment's choice and are exempt from fairness: a run may keep
+a fault unused for ever, so a fault enabled all around a cycle does not make it
+unfair (finitely many faults means any number up to the budget, including none).
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 
-from ...semantics.system import TransitionSystem
+from ...semantics.system import FAULT, TransitionSystem
 
 from ..results import state_limit
 from ..runtime.budget import poll
@@ -43,13 +47,14 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
         return graph
     states, parent, edges = graph
     n = len(states)
+    faults = {i for i, c in enumerate(ts.commands) if c.klass == FAULT}     # the environment's: not fair
     comp, components = _stepless_components(edges, step_commands)
     for c, members in enumerate(components):
         inside = [(v, cmd, w) for v in members for cmd, w in edges[v]
                   if comp[w] == c and cmd not in step_commands]
         if not inside:
             continue
-        always = set(cmd for cmd, _ in edges[members[0]])
+        always = set(cmd for cmd, _ in edges[members[0]]) - faults
         for v in members[1:]:
             always &= {cmd for cmd, _ in edges[v]}
         taken = {cmd for _, cmd, _ in inside}

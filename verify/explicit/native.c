@@ -278,7 +278,7 @@ static int liveness(unsigned long long max_states, double timeout, long max_mb, 
                 if (u < entry) entry = u;
                 memset(here, 0, sizeof here);
                 for (uint32_t e = edge_start[u]; e < edge_start[u + 1]; e++) {
-                    here[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
+                    if (FAIR[edge_cmd[e]]) here[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
                     if (comp[edge_to[e]] == ncomp && !STEP[edge_cmd[e]]) {
                         inner = 1;
                         taken[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);

@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Sequence
 
 from ...semantics.expr import Expr
-from ...semantics.system import TransitionSystem
+from ...semantics.system import FAULT, TransitionSystem
 
 from ..results import ALL_FAILED, EXHAUSTED, Stop, StopReason, memory_limit, state_limit, time_limit
 from ..runtime import cbuild, representable
@@ -64,7 +64,9 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequ
            f"#define NINV {len(invariants)}", f"#define NWATCH {len(watches)}",
            cbuild.c_array("V", "INIT", ts.initial or (0,)),
            cbuild.c_array("uint32_t", "DOM", [v.domain for v in ts.variables] or (1,)),
-           cbuild.c_array("unsigned char", "STEP", [k in set(steps) for k in range(len(ts.commands))] or (0,))]
+           cbuild.c_array("unsigned char", "STEP", [k in set(steps) for k in range(len(ts.commands))] or (0,)),
+           # faults are the environment's: exempt from weak fairness (a run may keep one unused for ever)
+           cbuild.c_array("unsigned char", "FAIR", [c.klass != FAULT for c in ts.commands] or (0,))]
     out.append("static inline void pack(const V *s, uint64_t *p) {")
     for k in range(words):
         parts = [f"((uint64_t)s[{i}] << {off})" for i, (word, off, _) in enumerate(layout) if word == k]
