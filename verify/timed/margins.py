@@ -303,15 +303,26 @@ def link_margins(search: MarginSearch, network: Network, ts: TransitionSystem, n
     """For each signal link alone: the largest latency at which every property that holds at the default
     still holds, and which property breaks first past it (binary search on "all of them hold")."""
     at_default = search.probe(latency, latency.default)
+    at_top = search.probe(latency, latency.high)
     holding = [n for n in names if at_default.verdict(n) == "holds"]
+    # one link's window at L lies inside every link's at L: a property that holds with every link at the top
+    # holds with any one of them there, so only those that fail at the top are searched link by link
+    searched = [n for n in holding if at_top.verdict(n) != "holds"]
+    search.asked = list(searched)           # each link's probes check only what they search
     out = []
     for link in network.links():
         if not link.kind.is_signal:
             continue
         parameter = Parameter(link_name(link.source, link.port, link.target), latency.low, latency.high,
                               latency.default, "ticks")
+        if not searched:
+            implied = Margin(holding[0] if holding else "-", parameter, latency.high, None,
+                             checked=[(latency.high, "holds")])
+            implied.proof = at_top
+            out.append(implied)
+            continue
         worst: Margin | None = None
-        for margin in search.margins(parameter, holding):
+        for margin in search.margins(parameter, searched):
             if worst is None or (margin.fails_from is not None and
                                  (worst.fails_from is None or margin.fails_from < worst.fails_from)):
                 worst = margin
