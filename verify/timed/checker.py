@@ -157,13 +157,18 @@ class _Runner:
 
 def check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Property], limits,
                 symmetry=None, step_commands: Sequence[int] = (), progress=None,
-                bounds: Sequence[str] | None = None, frame_bound: int | None = None) -> Report:
+                bounds: Sequence[str] | None = None, frame_bound: int | None = None,
+                verdicts_only: bool = False) -> Report:
     """Decide every property on the zone graph; the time and memory limits bound every phase
-    (each core search stops itself with a partial result; the watchdog is the backstop)."""
+    (each core search stops itself with a partial result; the watchdog is the backstop).
+
+    ``verdicts_only``: a bound that a verdict is drawn from (unsafe-motion for timed-frame-safety, a
+    response's wait) stops refining once its range settles the verdict, and says so; the margin
+    search asks for this, since it needs verdicts at many timings, not exact numbers."""
     from ..runtime.budget import Deadline
     with Deadline(limits.timeout, limits.max_memory_mb):
         return _check_timed(network, ts, properties, limits, symmetry, step_commands, progress, bounds,
-                            frame_bound)
+                            frame_bound, verdicts_only)
 
 
 @dataclass
@@ -184,7 +189,7 @@ class _Found:
 
 def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Property], limits,
                  symmetry, step_commands: Sequence[int], progress,
-                 bounds: Sequence[str] | None, frame_bound: int | None) -> Report:
+                 bounds: Sequence[str] | None, frame_bound: int | None, verdicts_only: bool = False) -> Report:
     start = time.perf_counter()
     run = _Runner(ts, properties, symmetry, limits, progress, step_commands)
     found = _Found()
@@ -202,6 +207,11 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     users = [p for p in properties if p.kind in ("leads-to", "bound")]      # the property language's
     plan += [(p.name, p.episode) for p in users]
     frame = frame_bound if frame_bound is not None else latency_bound(ts)
+    enough: dict[str, int] = {}         # the threshold each bound's verdict is drawn against
+    if verdicts_only:
+        if "frame-safety" in [p.name for p in properties]:
+            enough["unsafe-motion"] = frame
+        enough.update({p.name: p.within for p in users if p.kind == "leads-to" and p.within is not None})
     workers = _lanes(run, limits, 1 + len(plan))
     if workers > 1:
         # the properties and each bound are independent chains of searches, each search a process of
@@ -210,7 +220,7 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         with Deadline() as lanes_stop, ThreadPoolExecutor(workers, thread_name_prefix="timed-lane") as pool:
             try:
                 futures = [pool.submit(decide_properties, lanes[0])]
-                futures += [pool.submit(_bound_named, lane, ts, name, episode, start)
+                futures += [pool.submit(_bound_named, lane, ts, name, episode, start, enough.get(name))
                             for lane, (name, episode) in zip(lanes[1:], plan)]
                 outcomes = [future.result() for future in futures]
             except BaseException:
@@ -223,7 +233,7 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         bound_results = outcomes[1:]
     else:
         decide_properties(run)
-        bound_results = [_bound_named(run, ts, name, episode, start) for name, episode in plan]
+        bound_results = [_bound_named(run, ts, name, episode, start, enough.get(name)) for name, episode in plan]
     results = found.results
     measured = dict(zip([name for name, _ in plan], bound_results))
     for p in users:
@@ -428,11 +438,11 @@ def _bound_plan(network: Network, ts: TransitionSystem,
 
 
 def _bound_named(run: _Runner, ts: TransitionSystem, name: str, episode: Episode | None,
-                 start: float) -> PropertyResult:
+                 start: float, enough: int | None = None) -> PropertyResult:
     if episode is None:
         return _result(name, "", None, "not defined for this network", kind="bound",
                        note="the network has no such episode")
-    return _bound(run, ts, episode, start)
+    return _bound(run, ts, episode, start, enough)
 
 
 def _lanes(run: _Runner, limits, chains: int) -> int:
@@ -508,7 +518,18 @@ def _episode_start(ts: TransitionSystem, episode: Episode, commands: list[int], 
     return best
 
 
-def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -> PropertyResult:
+def _settled(episode: Episode, enough: int | None, lower: int | None, upper: int, timed) -> PropertyResult | None:
+    """A range that already settles the verdict against ``enough`` (verdicts_only), or None."""
+    if enough is None or not (upper <= enough or (lower is not None and lower > enough)):
+        return None
+    side = f"at most {upper}" if upper <= enough else f"at least {lower}"
+    return _result(episode.name, episode.doc, None, f"{side} ticks, which settles it against {enough} (between "
+                   f"{lower or 0} and {upper}; the exact value was not asked for)", timed if lower else None,
+                   value_ticks=upper, lower_ticks=lower or 0, kind="bound", speed=episode.speed)
+
+
+def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
+           enough: int | None = None) -> PropertyResult:
     tps = ts.ticks_per_second
     cap = 3_600 * tps
     if run.backend != "compiled":
@@ -530,6 +551,9 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
     if timed is not None and lower is not None and lower >= upper and hull.complete:
         return _result(episode.name, episode.doc, None, "exact: the convex-hull zone graph's bound is "
                        "attained by a timed run", timed, value_ticks=upper, kind="bound", speed=episode.speed)
+    settled = _settled(episode, enough, lower, upper, timed)
+    if settled is not None:
+        return settled
     # the hull before the episode, exact zones while it lasts: still an over-approximation
     # (so its bound is an upper bound), usually as tight as the exact graph at a fraction of its size
     hybrid = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True)
@@ -542,6 +566,9 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float) -
                            value_ticks=upper, kind="bound", speed=episode.speed)
         if got is not None and (lower is None or got > lower):
             timed, lower = attempt, got
+        settled = _settled(episode, enough, lower, upper, timed)
+        if settled is not None:
+            return settled
     exact_by_fewer, attempt, got = _with_fewer_faults(run, ts, episode, start, upper)
     if exact_by_fewer is not None:
         return exact_by_fewer
@@ -673,5 +700,6 @@ def _timed_frame_safety(ts: TransitionSystem, unsafe: PropertyResult, bound: int
         return _result("timed-frame-safety", doc, True, f"exhaustive: the hazard lasts at most "
                        f"{unsafe.value_ticks} ticks in every timed run ({unsafe.how})",
                        value_ticks=unsafe.value_ticks)
+    held = unsafe.lower_ticks if unsafe.lower_ticks else unsafe.value_ticks
     return _result("timed-frame-safety", doc, False, f"exhaustive: a timed run keeps the hazard for "
-                   f"{unsafe.value_ticks} ticks", unsafe.run, value_ticks=unsafe.value_ticks)
+                   f"{held} ticks", unsafe.run, value_ticks=unsafe.value_ticks)

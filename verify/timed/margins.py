@@ -261,7 +261,7 @@ def compiled_checker(plant_factory, property_names: Sequence[str], frame_bound: 
         properties += [from_spec(spec, network, ts) for spec in network.properties if keep is None or spec.name in keep]
         symmetry = leg_symmetry(network, ts, properties)
         report = check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
-                             bounds=["unsafe-motion"], frame_bound=frame_bound)
+                             bounds=["unsafe-motion"], frame_bound=frame_bound, verdicts_only=True)
         return report, ts
     return check
 
