@@ -135,7 +135,7 @@ def _margins(r: _Report) -> None:
     faults = 0 if quick else 1
     options = CompileOptions(links="delayed", latency=5 / 600, latency_min=1 / 600, jitter=0.1, faults=faults)
     result = run_margins(network, options, lambda n: AbstractFramewalker(n, FramewalkerParameters()), DEFAULT,
-                         max_latency=60 if quick else 120, max_jitter=90, per_link=not quick,
+                         max_latency=60 if quick else 120, max_jitter=90, per_link=quick,
                          limits=Limits(timeout=60 if quick else 300))
     summary["margins"] = result.as_dict()
     rows = []
