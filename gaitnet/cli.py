@@ -84,7 +84,16 @@ examples:
   gaitnet check --links delayed --property no-deadlock --search dfs --plot dl.png   # a deep bug, depth-first
   gaitnet check --faults 6 --property frame-safety   # 4.5 million states: the compiled core, seconds
   gaitnet check --faults 4 --backend spin --counterexample cex.jsonl   # SPIN decides; its trail replays
+  gaitnet check --timed --links delayed --response 'leg.bump[*] == 1 --> leg.bump[*] == 0 within 0.5s'
+  gaitnet check --never 'leg.h[0] > 0 and leg.h[4] > 0' --response 'leg.h[*] > 0 --> leg.h[*] == 0'
 exit status: 0 every property holds, 1 one fails, 2 bad input, 3 search cut short (no failure found).""",
+    "margins": """\
+examples:
+  gaitnet margins --faults 0                      # every property's latency and jitter margin, fast
+  gaitnet margins --faults 1 --traces out/        # at one fault; counterexamples past each margin replay
+  gaitnet margins mine.yaml --property frame-safety --max-latency 40t --json
+  gaitnet margins --faults 0 --per-link --diagram margins.svg   # each link alone, drawn by margin
+exit status: 0 every margin was searched, 2 bad input, 3 a check was cut short (its margin is an interval).""",
     "fuzz": """\
 examples:
   gaitnet fuzz --seconds 60                       # a one-minute campaign on Dante II
