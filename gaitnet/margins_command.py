@@ -121,10 +121,6 @@ def link_marks(result: MarginsResult) -> dict:
 
 def margin_text(m: Margin) -> str:
     """A margin in words, for the terminal and the report."""
-    return _row(m)
-
-
-def _row(m: Margin) -> str:
     p = m.parameter
     if m.note:
         return m.note
@@ -143,7 +139,7 @@ def _print(result: MarginsResult, traces: dict[int, str], diagram: str | None) -
     for kind in ("latency", "jitter"):
         print(f"  {kind} (every {'delayed link' if kind == 'latency' else 'plant motion'}):")
         for m in (m for m in result.margins if m.parameter.name == kind):
-            print(f"    {m.property:<22} {_row(m)}")
+            print(f"    {m.property:<22} {margin_text(m)}")
             evidence = []
             if m.proof is not None and m.holds_up_to is not None and not m.note:
                 evidence.append(f"proof: exhaustive check at {m.parameter.text(m.holds_up_to)}")
@@ -154,7 +150,7 @@ def _print(result: MarginsResult, traces: dict[int, str], diagram: str | None) -
     if result.links:
         print("  each signal link alone (the first property to break past its margin):")
         for m in sorted(result.links, key=lambda m: (m.holds_up_to if m.fails_from is not None else 10**9)):
-            print(f"    {m.parameter.name[5:]:<48} {_row(m)}" + (f" ({m.property})" if m.fails_from is not None else ""))
+            print(f"    {m.parameter.name[5:]:<48} {margin_text(m)}" + (f" ({m.property})" if m.fails_from is not None else ""))
     if diagram:
         print(f"  diagram {diagram}: links coloured by margin (red: breaks below 4x the default latency)")
     print(f"  {result.probes} checks, {result.seconds:.1f} s")

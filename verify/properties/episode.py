@@ -21,7 +21,7 @@ it watches (``branch``), so each is measured.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Mapping
+from typing import Callable, Mapping, Sequence
 
 from ...semantics.expr import Expr, and_, not_
 
@@ -51,3 +51,36 @@ class Episode:
     def running(self, tag: int) -> Expr:
         """What holds in every state of the episode but its last (the witness keeps it)."""
         return self.starts(tag) if self.until is None else not_(self.until[tag])
+
+    def began(self, states: Sequence[tuple], commands: Sequence[int] = (), tag: int | None = None,
+              test: Callable[[Expr], Callable[[tuple], object]] | None = None) -> tuple[int, int] | None:
+        """(index of the state that began the episode still running in the last state, its tag), or None.
+
+        Within the last stretch of states the episode runs through, the first rise of its start
+        predicate (a response's trigger may rise again while it waits: the clock runs from the first);
+        for ``after`` episodes, the last of those commands fired with it true. ``test`` compiles a
+        predicate (the checker's ``guard_function``); by default the IR is evaluated."""
+        if test is None:
+            from ...semantics.expr import evaluate
+            test = lambda e: (lambda s: evaluate(e, s))      # noqa: E731
+        after = set(self.after)
+        best = None
+        for g in [tag] if tag else list(self.during):
+            if g not in self.during:
+                continue
+            runs, starts = test(self.running(g)), test(self.starts(g))
+            if not runs(states[-1]):
+                continue
+            first = len(states) - 1
+            while first >= 1 and runs(states[first - 1]):
+                first -= 1
+            begin = None
+            if after:
+                begin = next((j for j in range(len(states) - 1, max(first, 1) - 1, -1)
+                              if commands[j - 1] in after and starts(states[j])), None)
+            else:
+                begin = next((j for j in range(first, len(states))
+                              if starts(states[j]) and (j == 0 or not starts(states[j - 1]))), None)
+            if begin is not None and (best is None or begin < best[0]):
+                best = (begin, g)
+        return best

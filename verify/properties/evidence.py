@@ -177,26 +177,9 @@ def _confirm_unanswered(prop, run: Run, loop: int | None, wrong) -> str:
     """A response's counterexample: a trigger, then no answer to the end of the run, and either a
     wait longer than the deadline (timed), a cycle that closes (a lasso) or a dead end."""
     ts = run.system
-    events = _event_lines(run)
-    commands = [ts.command_index[line["transition"]] for line in events]
-    states = [ts.initial]
-    for c in commands:
-        states.append(ts.effects[c](states[-1]))
-    times = [0] + [int(line.get("t", 0)) for line in events]
-    end = json_end(run)
+    states, times, end = _timeline(run)
     episode = prop.episode
-    best = None
-    for tag in episode.during:
-        waits = [not evaluate(episode.until[tag], s) for s in states]
-        starts = [w and bool(evaluate(episode.during[tag], s)) for w, s in zip(waits, states)]
-        if not waits[-1]:
-            continue
-        first = len(states) - 1
-        while first >= 1 and waits[first - 1]:
-            first -= 1
-        begin = next((k for k in range(first, len(states)) if starts[k]), None)
-        if begin is not None and (best is None or begin < best[0]):
-            best = (begin, tag)
+    best = episode.began(states)
     if best is None:
         raise wrong("no trigger stays unanswered to its end")
     begin, tag = best
@@ -234,9 +217,8 @@ def _confirm_unsafe_motion(network, run: Run, frame_bound: int) -> str:
     if end is None or not evaluate(hazard, states[-1]):
         raise ReplayMismatch("the trace claims a counterexample to timed-frame-safety, but its last state is "
                              "not unsafe motion", entry="line 1: claim", fix="the trace was edited; re-record it")
-    first = len(states) - 1
-    while first >= 1 and evaluate(hazard, states[first - 1]):
-        first -= 1
+    from .episode import WHOLE_ROBOT, Episode
+    first = Episode("unsafe-motion", "", {WHOLE_ROBOT: hazard}).began(states)[0]
     lasted = end - times[first]
     if lasted <= frame_bound:
         raise ReplayMismatch(f"the trace claims a counterexample to timed-frame-safety, but its unsafe motion lasts "

@@ -485,37 +485,9 @@ def _candidates(ts, zsym, command: int) -> set[int]:
 
 def _episode_start(ts: TransitionSystem, episode: Episode, commands: list[int], states: list[tuple],
                    tag: int | None) -> int | None:
-    """The event that began the episode still running at the end of the path (0: the start): within
-    the last stretch of states the episode runs through, the first rise of its start predicate (a
-    response's trigger may rise again while it waits: the clock runs from the first), or for
-    ``after`` episodes the last of those commands fired with it true."""
-    after = set(episode.after)
-    candidates = [tag] if tag else list(episode.during)
-    best = None
-    for g in candidates:
-        if g not in episode.during:
-            continue
-        runs = guard_function(episode.running(g), "episode")
-        starts = guard_function(episode.starts(g), "episode")
-        if not runs(states[-1]):
-            continue
-        first = len(states) - 1
-        while first >= 1 and runs(states[first - 1]):
-            first -= 1
-        begin = None
-        if after:
-            for j in range(len(states) - 1, max(first, 1) - 1, -1):
-                if commands[j - 1] in after and starts(states[j]):
-                    begin = j
-                    break
-        else:
-            for j in range(first, len(states)):
-                if starts(states[j]) and (j == 0 or not starts(states[j - 1])):
-                    begin = j
-                    break
-        if begin is not None and (best is None or begin < best):
-            best = begin
-    return best
+    """The event that began the episode still running at the end of the path (0: the start)."""
+    found = episode.began(states, commands, tag, lambda e: guard_function(e, "episode"))
+    return None if found is None else found[0]
 
 
 def _settled(episode: Episode, enough: int | None, lower: int | None, upper: int, timed) -> PropertyResult | None:

@@ -38,7 +38,6 @@ from ...semantics.system import TransitionSystem
 from ..results import Limits, PropertyResult, Report
 
 TPS = 600
-SEARCHED = ("invariant", "deadlock", "liveness", "response", "leads-to")
 
 
 @dataclass(frozen=True)
@@ -90,10 +89,6 @@ class Margin:
     checked: list[tuple[int, str]] = field(default_factory=list)   # (value, verdict) of every probe used
     proof: Probe | None = None              # the check at the margin
     counterexample: Probe | None = None     # the check one past it (its failing run)
-
-    @property
-    def searched(self) -> bool:
-        return not self.note
 
     def as_dict(self) -> dict:
         p = self.parameter
@@ -221,10 +216,6 @@ def link_parts(name: str) -> tuple[str, str | None, str]:
     return source, port or None, target
 
 
-def default_limits() -> Limits:
-    return Limits()
-
-
 # --- the whole job: every property's margin in latency and jitter (and each link's, if asked) --------
 @dataclass
 class MarginsResult:
@@ -294,11 +285,11 @@ def run_margins(network: Network, options: CompileOptions, plant_factory, proper
     # search that needs the whole graph (a liveness refinement cut at its limit) is not rerun at each value
     search.asked = [n for n in names if default.verdict(n) in ("holds", "fails")]
     margins = search.margins(latency, names) + search.margins(jitter, names)
-    per = link_margins(search, network, ts, names, latency) if per_link else []
+    per = link_margins(search, network, names, latency) if per_link else []
     return MarginsResult(network, options, margins, per, frame, len(search.probes), time.perf_counter() - start)
 
 
-def link_margins(search: MarginSearch, network: Network, ts: TransitionSystem, names: Sequence[str],
+def link_margins(search: MarginSearch, network: Network, names: Sequence[str],
                  latency: Parameter) -> list[Margin]:
     """For each signal link alone: the largest latency at which every property that holds at the default
     still holds, and which property breaks first past it (binary search on "all of them hold")."""
