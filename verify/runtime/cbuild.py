@@ -27,7 +27,24 @@ from . import processes
 from .budget import LimitReached
 
 
-OPTIMIZE = "-O2"        # the cores' optimisation; tests that build hundreds of tiny models use -O0
+OPTIMIZE = "-O3"        # the cores' optimisation; tests that build hundreds of tiny models use -O0
+# this machine's instruction set: the zone loops (closure, inclusion, the hull's join) vectorize, a
+# third off the timed search (47 s to 31 s on one pass of Dante II at fault budget 2). The binary is
+# cached under a digest that names the host's processor, so a shared cache never runs it elsewhere;
+# a compiler without the flag builds without it.
+TUNE = "-march=native"
+
+
+def host() -> str:
+    """What the tuned binary depends on: the machine and its processor's instruction-set flags."""
+    import platform
+    flags = ""
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as info:
+            flags = next((line for line in info if line.startswith(("flags", "Features"))), "")
+    except OSError:
+        flags = platform.processor()
+    return platform.machine() + "\0" + flags
 
 
 def compiler() -> str | None:
@@ -186,7 +203,8 @@ def build(core: Path, source: str, kind: str) -> Path:
     """Compile ``core`` with ``source`` as its model.h; cached under the cache root by both hashes.
     A cached binary that fails ``trusted`` is built again."""
     text = core.read_text()
-    digest = hashlib.sha256((text + "\0" + source + "\0" + OPTIMIZE).encode()).hexdigest()[:24]
+    digest = hashlib.sha256((text + "\0" + source + "\0" + OPTIMIZE + "\0" + TUNE + "\0" + host())
+                            .encode()).hexdigest()[:24]
     root = private_dir(private_dir(cache_root()) / kind)
     binary = root / f"core-{digest}"
     if trusted(binary):
@@ -198,7 +216,13 @@ def build(core: Path, source: str, kind: str) -> Path:
         Path(work, "model.h").write_text(source)
         Path(work, core.name).write_text(text)
         out = Path(work, "core")
-        compile_c([cc, OPTIMIZE, "-std=c99", "-o", str(out), str(Path(work, core.name))], f"the {kind} core")
+        args = [cc, OPTIMIZE, "-std=c99", "-o", str(out), str(Path(work, core.name))]
+        try:
+            compile_c(args[:2] + ([TUNE] if TUNE else []) + args[2:], f"the {kind} core")
+        except ToolchainError:
+            if not TUNE:
+                raise
+            compile_c(args, f"the {kind} core")     # a compiler that does not know the flag
         install(out, binary)
     return binary
 

@@ -30,11 +30,12 @@ from ..runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 
 from ..properties.episode import Episode
 from .symmetry import LEG
 
+SPLIT = "zones split past the limit"       # a search given up by design (``run``'s split_limit)
 # the sentences core.c ends a search with (its protocol), and what each means
 CORE_REASONS = {"zone graph exhausted": StopReason.EXHAUSTED, "interrupted (Ctrl-C)": StopReason.INTERRUPTED,
                 "every watched property failed; search stopped": StopReason.ALL_FAILED,
                 "state limit reached": StopReason.STATE_LIMIT, "time limit reached": StopReason.TIME_LIMIT,
-                "memory limit reached": StopReason.MEMORY_LIMIT}
+                "memory limit reached": StopReason.MEMORY_LIMIT, SPLIT: StopReason.OTHER}
 CORE = Path(__file__).with_name("core.c")
 
 
@@ -222,8 +223,11 @@ def _path(fields: list[str]) -> CorePath:
 def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None, max_memory_mb: int | None,
         symmetry: bool, sup_threshold: int | None = None, stop_when_found: bool = False,
         progress=None, budget_floor: int | None = None,
-        windows: Sequence[tuple[int, int]] | None = None) -> CoreResult:
-    """Run a built core; ``windows`` (every command's [lo, hi]) for a core built with ``windows_at_run``."""
+        windows: Sequence[tuple[int, int]] | None = None, split_limit: int | None = None) -> CoreResult:
+    """Run a built core; ``windows`` (every command's [lo, hi]) for a core built with ``windows_at_run``.
+
+    ``split_limit`` K: the search gives up (reason ``SPLIT``) once it has K % more zones than
+    discrete states, past a quarter million zones; a caller with a cheaper way to the answer asks."""
     args = [str(binary), str(int(mode)), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
             str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found)),
             str(-1 if budget_floor is None else budget_floor)]
@@ -235,6 +239,9 @@ def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None,
         with os.fdopen(fd, "w") as f:
             f.write(" ".join(f"{lo} {hi}" for lo, hi in windows) + "\n")
         args.append(held)
+    if split_limit:
+        args += [] if windows is not None else ["-"]
+        args.append(str(split_limit))
     try:
         out, err, status, cut = cbuild.run_core(args, progress)
     finally:

@@ -116,9 +116,10 @@ class _Runner:
 
     def core(self, mode: Mode, invariants: Sequence[Expr], episode: Episode | None, start: float,
              threshold: int | None = None, stop: bool = False, use_sym: bool = True, fallback: bool = False,
-             budget_floor: int | None = None):
+             budget_floor: int | None = None, split: int | None = None):
         """``fallback``: an exact search that refines a hull result; it runs within the
-        user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds."""
+        user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds.
+        ``split``: the search gives up once it has this many per cent more zones than discrete states."""
         cap = 3_600 * self.ts.ticks_per_second
         sym = self.zsym if use_sym else None
         source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True)
@@ -141,7 +142,7 @@ class _Runner:
         else:
             result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
                                sym is not None, threshold, stop, self.progress, budget_floor,
-                               [c.window for c in self.ts.commands])
+                               [c.window for c in self.ts.commands], split)
         passed = limit_passed()
         if passed is not None and not result.complete and self.stopped is None:
             self.stopped = passed   # the command's limit or Ctrl-C: the whole report says so
@@ -500,52 +501,79 @@ def _settled(episode: Episode, enough: int | None, lower: int | None, upper: int
                    value_ticks=upper, lower_ticks=lower or 0, kind="bound", speed=episode.speed)
 
 
+# per cent more zones than discrete states past which the exact-during-episode search is put off: where
+# the episode's exact part hardly splits (unsafe-motion, slip-stop: 0.2 %) it costs what the hull does;
+# where it splits (bump-clear at fault budget 2: 25 % at 0.66 M zones, 6.6 times at 5.5 M, past 8 GB)
+# the hull and the runs with fewer faults come first
+SPLIT_LIMIT = 25
+
+
 def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
            enough: int | None = None) -> PropertyResult:
+    """The sup of an episode's clock, exact where a timed run attains an upper bound.
+
+    The upper bounds come from over-approximations, cheapest-to-exact first: the zone graph exact
+    during the episode and convex hull before it (usually as tight as the exact graph, and where
+    the episode's exact part splits few zones about as cheap as the hull alone, so it runs first);
+    if its zones split past SPLIT_LIMIT, the hull gives the bound instead and the
+    split search waits until the runs with fewer faults have been tried. Lower bounds are witness
+    runs, each a sup path timed to hold the episode as long as it can."""
     tps = ts.ticks_per_second
     cap = 3_600 * tps
     if run.backend != "compiled":
         return _bound_python(run, ts, episode, cap)
+    first = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True, split=SPLIT_LIMIT)
+    if first.complete:
+        return _refine(run, ts, episode, start, enough, first, "the zone graph that is exact during the episode "
+                       "(convex hull before it)", hybrid_done=True)
     hull = run.core(Mode.HULL, [], episode, start)
-    if hull.sup is None:
+    if not hull.complete and hull.sup is None:
+        return _result(episode.name, episode.doc, None, f"cut short: {hull.reason}", kind="bound",
+                       speed=episode.speed, note=hull.reason)
+    return _refine(run, ts, episode, start, enough, hull, "the convex-hull zone graph", hybrid_done=False)
+
+
+def _refine(run: _Runner, ts: TransitionSystem, episode: Episode, start: float, enough: int | None,
+            over: ccore.CoreResult, graph: str, hybrid_done: bool) -> PropertyResult:
+    """From an over-approximation's bound to an exact one: its own witness, then (unless it was the
+    exact-during-episode search) that search's, then the runs with fewer faults, then the exact graph."""
+    if over.sup is None:
         return _result(episode.name, episode.doc, None, "exhaustive: the episode never happens in any timed "
-                       "run" if hull.complete else f"cut short: {hull.reason}", kind="bound",
-                       speed=episode.speed, note="never happens" if hull.complete else hull.reason,
-                       never_happens=hull.complete)
-    upper = hull.sup
-    commands = _real_path(ts, run.zsym, hull.sup_path)
-    timed = _witness(ts, episode, commands, None, upper)
+                       "run", kind="bound", speed=episode.speed, note="never happens", never_happens=True)
+    upper = over.sup
+    timed = _witness(ts, episode, _real_path(ts, run.zsym, over.sup_path), None, upper)
     lower = _held(timed)
-    if not hull.complete:
+    if not over.complete:
         return _result(episode.name, episode.doc, None, f"undecided: the search was cut short "
-                       f"({hull.reason}); a timed run attains {lower or 0} ticks", timed, value_ticks=None,
-                       lower_ticks=lower or 0, kind="bound", speed=episode.speed, note=hull.reason)
-    if timed is not None and lower is not None and lower >= upper and hull.complete:
-        return _result(episode.name, episode.doc, None, "exact: the convex-hull zone graph's bound is "
-                       "attained by a timed run", timed, value_ticks=upper, kind="bound", speed=episode.speed)
+                       f"({over.reason}); a timed run attains {lower or 0} ticks", timed, value_ticks=None,
+                       lower_ticks=lower or 0, kind="bound", speed=episode.speed, note=over.reason)
+    if timed is not None and lower is not None and lower >= upper:
+        return _result(episode.name, episode.doc, None, f"exact: the bound of {graph} is attained by a timed run",
+                       timed, value_ticks=upper, kind="bound", speed=episode.speed)
     settled = _settled(episode, enough, lower, upper, timed)
     if settled is not None:
         return settled
-    # the hull before the episode, exact zones while it lasts: still an over-approximation
-    # (so its bound is an upper bound), usually as tight as the exact graph at a fraction of its size
-    hybrid = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True)
-    if hybrid.complete and hybrid.sup is not None and hybrid.sup <= upper:
-        upper = hybrid.sup
-        attempt, got = _attempt(run, ts, episode, hybrid.sup_path, upper)
-        if got is not None and got >= upper:
-            return _result(episode.name, episode.doc, None, "exact: the bound of the zone graph that is exact "
-                           "during the episode (convex hull before it) is attained by a timed run", attempt,
-                           value_ticks=upper, kind="bound", speed=episode.speed)
-        if got is not None and (lower is None or got > lower):
-            timed, lower = attempt, got
-        settled = _settled(episode, enough, lower, upper, timed)
-        if settled is not None:
-            return settled
     exact_by_fewer, attempt, got = _with_fewer_faults(run, ts, episode, start, upper)
     if exact_by_fewer is not None:
         return exact_by_fewer
     if got is not None and (lower is None or got > lower):
         timed, lower = attempt, got
+    if not hybrid_done:
+        # the hull before the episode, exact zones while it lasts: still an over-approximation
+        # (so its bound is an upper bound), usually as tight as the exact graph at a fraction of its size
+        hybrid = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True)
+        if hybrid.complete and hybrid.sup is not None and hybrid.sup <= upper:
+            upper = hybrid.sup
+            attempt, got = _attempt(run, ts, episode, hybrid.sup_path, upper)
+            if got is not None and got >= upper:
+                return _result(episode.name, episode.doc, None, "exact: the bound of the zone graph that is exact "
+                               "during the episode (convex hull before it) is attained by a timed run", attempt,
+                               value_ticks=upper, kind="bound", speed=episode.speed)
+            if got is not None and (lower is None or got > lower):
+                timed, lower = attempt, got
+        settled = _settled(episode, enough, lower, upper, timed)
+        if settled is not None:
+            return settled
     exact = run.core(Mode.EXACT_INCLUSION, [], episode, start, fallback=True)
     if exact.complete and exact.sup is not None:
         commands = _real_path(ts, run.zsym, exact.sup_path)
@@ -553,8 +581,8 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
                        _witness(ts, episode, commands, None, exact.sup), value_ticks=exact.sup,
                        kind="bound", speed=episode.speed)
     if lower is None:
-        return _result(episode.name, episode.doc, None, f"at most {upper} ticks (the convex-hull zone graph's "
-                       f"bound; the exact search that would attain it was cut short: {exact.reason})", None,
+        return _result(episode.name, episode.doc, None, f"at most {upper} ticks ({graph}'s bound; the exact "
+                       f"search that would attain it was cut short: {exact.reason})", None,
                        value_ticks=upper, lower_ticks=0, kind="bound", speed=episode.speed)
     return _result(episode.name, episode.doc, None, f"between {lower} and {upper} ticks: the exact search "
                    f"was cut short ({exact.reason})", timed, value_ticks=upper, lower_ticks=lower,

@@ -56,12 +56,21 @@ static int32_t *queue; static size_t queue_cap, queue_len;
 static uint8_t *queued; static size_t queued_cap;
 static void enqueue(int32_t id) { GROW(queue, queue_cap, queue_len + 1, int32_t); queue[queue_len++] = id; GROW(queued, queued_cap, nodes, uint8_t); queued[id] = 1; }
 
-static int32_t *table; static size_t table_size, table_used;
+static int32_t *table; static uint32_t *table_fp; static size_t table_size, table_used;
 
+/* a state's key hashed eight bytes at a time (the variables are bytes or shorts: a byte-wise
+   hash cost a tenth of the whole search); its high half is kept beside the slot, so a probe
+   reads a stored state only when the fingerprints agree */
 static uint64_t hash_key(const V *s, int tag) {
-    uint64_t h = 1469598103934665603ULL ^ (uint64_t)(tag + 7);
-    for (int i = 0; i < W; i++) { h ^= s[i]; h *= 1099511628211ULL; }
-    return h ^ (h >> 29);
+    const unsigned char *b = (const unsigned char *)s;
+    size_t len = sizeof(V) * W, i = 0;
+    uint64_t h = 0x9E3779B97F4A7C15ULL ^ (uint64_t)(tag + 7);
+    for (; i + 8 <= len; i += 8) {
+        uint64_t w; memcpy(&w, b + i, 8);
+        h = (h ^ w) * 0xFF51AFD7ED558CCDULL; h ^= h >> 32;
+    }
+    if (i < len) { uint64_t w = 0; memcpy(&w, b + i, len - i); h = (h ^ w) * 0xC4CEB9FE1A85EC53ULL; }
+    h ^= h >> 29; h *= 0xFF51AFD7ED558CCDULL; return h ^ (h >> 32);
 }
 
 static int same_key(size_t node, const V *s, int tag) {
@@ -72,27 +81,43 @@ static void table_grow(void);
 
 /* find the first node with this key, or -1; *slot gets the table slot */
 static int32_t table_find(const V *s, int tag, size_t *slot) {
-    size_t mask = table_size - 1, i = hash_key(s, tag) & mask;
+    uint64_t h = hash_key(s, tag);
+    uint32_t fp = (uint32_t)(h >> 32);
+    size_t mask = table_size - 1, i = h & mask;
     while (table[i] >= 0) {
-        if (same_key((size_t)table[i], s, tag)) { *slot = i; return table[i]; }
+        if (table_fp[i] == fp && same_key((size_t)table[i], s, tag)) { *slot = i; return table[i]; }
         i = (i + 1) & mask;
     }
     *slot = i;
+    table_fp[i] = fp;       /* the slot a new node with this key will take */
     return -1;
 }
 
 static void table_grow(void) {
-    size_t old = table_size; int32_t *t = table;
+    size_t old = table_size; int32_t *t = table; uint32_t *f = table_fp;
     table_size = old ? old * 2 : 1 << 16;
     table = (int32_t *)malloc(table_size * sizeof(int32_t));
-    if (!table) { printf("error out of memory\n"); exit(3); }
+    table_fp = (uint32_t *)malloc(table_size * sizeof(uint32_t));
+    if (!table || !table_fp) { printf("error out of memory\n"); exit(3); }
     for (size_t i = 0; i < table_size; i++) table[i] = -1;
     for (size_t i = 0; i < old; i++) if (t[i] >= 0) {
         size_t slot; int32_t n = t[i];
         table_find(st + (size_t)n * W, tagv[n], &slot);
         table[slot] = n;
     }
-    free(t);
+    free(t); free(f);
+}
+
+/* ---------------------------------------------------------------- enabled commands */
+/* the enabled commands in increasing order, read eight guard bytes at a time: a state enables a
+   few of the model's commands, and a test per command cost a tenth of the search */
+static int enabled_list(const unsigned char *en, int16_t *out) {
+    int k = 0;
+    for (int base = 0; base < NC; base += 8) {
+        uint64_t w = 0; memcpy(&w, en + base, NC - base < 8 ? (size_t)(NC - base) : 8);
+        while (w) { int b = __builtin_ctzll(w) >> 3; out[k++] = (int16_t)(base + b); w &= ~(0xFFULL << (b * 8)); }
+    }
+    return k;
 }
 
 /* ---------------------------------------------------------------- zones */
@@ -282,6 +307,9 @@ int main(int argc, char **argv) {
     /* with a floor, no firing takes the fault budget below it: the sub-model of runs that use at
        most (budget - floor) faults, each of them a run of the whole model */
     int budget_floor = argc > 8 ? atoi(argv[8]) : -1;
+    /* a split limit K > 0 gives up once there are K % more zones than discrete states (past a
+       quarter million zones): a search whose exact part splits that much would rather not be run */
+    long split_limit = argc > 10 ? atol(argv[10]) : 0;
     if (WINDOWS_AT_RUN) {   /* every command's window, read from the file argv[9] names */
         FILE *wf = argc > 9 ? fopen(argv[9], "r") : NULL;
         if (!wf) { printf("error windows: no window file given\n"); return 2; }
@@ -345,20 +373,27 @@ int main(int argc, char **argv) {
         int n = na + (tag ? 1 : 0), m = n + 1;
         memcpy(z, zones + z_off[id], sizeof(B) * m * m);
         guards(s, en);
-        int urg = 0, nen = 0;
-        for (int c = 0; c < NC; c++) if (en[c]) { nen++; if (URG[c]) urg = 1; }
+        int16_t on[NC > 0 ? NC : 1], ton[NC > 0 ? NC : 1];
+        int urg = 0, nen = enabled_list(en, on);
+        for (int i = 0; i < nen; i++) if (URG[on[i]]) urg = 1;
         if (!nen && deadlock < 0) deadlock = (int32_t)id;
-        int pos[NC]; for (int c = 0; c < NC; c++) pos[c] = 0;
+        int pos[NC > 0 ? NC : 1]; memset(pos, 0, sizeof(pos));     /* 0: no clock (a command enabled only after the firing) */
         for (int i = 0; i < na; i++) pos[act[i]] = i + 1;
-        for (int c = 0; c < NC; c++) {
-            if (!en[c] || (urg && !URG[c])) continue;
-            memcpy(z2, z, sizeof(B) * m * m);
-            if (pos[c] && LO[c]) { constrain(z2, n, 0, pos[c], -LO[c]); if (empty(z2)) continue; }
+        for (int ci = 0; ci < nen; ci++) {
+            int c = on[ci];
+            if (urg && !URG[c]) continue;
+            const B *zc = z;        /* the zone the firing leaves from: a copy only when its lo constrains it */
+            if (pos[c] && LO[c]) {
+                memcpy(z2, z, sizeof(B) * m * m);
+                constrain(z2, n, 0, pos[c], -LO[c]); if (empty(z2)) continue;
+                zc = z2;
+            }
             effect(c, s, t);
             if (budget_floor >= 0 && BUDGET >= 0 && (int)t[BUDGET] < budget_floor) continue;
             guards(t, ent);
             int tna = 0, turg = 0;
-            for (int d = 0; d < NC; d++) if (ent[d]) { if (CLK[d] && tna < MAXACT) tact[tna++] = (uint16_t)d; else if (CLK[d]) tna = MAXACT + 1; if (URG[d]) turg = 1; }
+            int tnen = enabled_list(ent, ton);
+            for (int di = 0; di < tnen; di++) { int d = ton[di]; if (CLK[d] && tna < MAXACT) tact[tna++] = (uint16_t)d; else if (CLK[d]) tna = MAXACT + 1; if (URG[d]) turg = 1; }
             if (tna > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
             int tags[NOBS_TAGS + 2], ntags = 0;
             int cur = tag;
@@ -376,7 +411,7 @@ int main(int argc, char **argv) {
                 int src[66], k = 1; src[0] = 0;
                 for (int i = 0; i < tna; i++) src[k++] = (tact[i] != c) ? pos[tact[i]] : 0;
                 if (ntag) src[k++] = (tag && ntag == tag) ? n : 0;
-                rebuild(z2, n, src, k, z3);
+                rebuild(zc, n, src, k, z3);
                 int tn = k - 1;
                 if (!turg) {
                     B bnd[66];
@@ -434,6 +469,8 @@ int main(int argc, char **argv) {
             double secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
             if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %d %.1f\n", nodes, depth[id], secs); fflush(stderr); }
             if (max_states && (long)nodes >= max_states) { complete = 0; reason = "state limit reached"; break; }
+            if (split_limit > 0 && nodes >= (1 << 18) && nodes * 100 > (size_t)(100 + split_limit) * table_used) {
+                complete = 0; reason = "zones split past the limit"; break; }
             if (timeout > 0 && secs > timeout) { complete = 0; reason = "time limit reached"; break; }
             if (max_bytes && (long long)(zones_cap * sizeof(B) + st_cap + acts_cap * 2 + nodes * 24 + e_cap1 * 10) > max_bytes) {
                 complete = 0; reason = "memory limit reached"; break;

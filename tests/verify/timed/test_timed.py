@@ -183,21 +183,29 @@ def test_built_in_network_timed_verdicts_and_bounds_at_fault_budget_one():
 @pytest.mark.slow
 def test_a_bound_the_hull_overestimates_is_made_exact_by_the_episode_exact_search():
     """Two slips: the convex hull lets the second slip's delivery ages mix with the first's and
-    bounds the hazard above one latency; exact zones while the hazard lasts give 5 ticks, attained."""
+    bounds the hazard above one latency; exact zones while the hazard lasts give 5 ticks, attained.
+    The episode-exact search hardly splits a zone here, so the checker runs it first and alone."""
+    from gaitnet.verify.timed.modes import Mode
+    from gaitnet.verify.timed.observers import episodes
+    from gaitnet.verify.timed.symmetry import ZoneSymmetry
     net = dante2()
     options = CompileOptions(links="delayed", latency_min=1 / 600, jitter=0.1, faults=2, fault_kinds=("slip",))
     ts = compile_network(net, AbstractFramewalker(net, FramewalkerParameters()), options)
     props = [library_property("frame-safety", net, ts)]
-    report = check_timed(net, ts, props, Limits(), leg_symmetry(net, ts, props), list(ts.facts.steps),
-                         bounds=["unsafe-motion"])
+    symmetry = leg_symmetry(net, ts, props)
+    report = check_timed(net, ts, props, Limits(), symmetry, list(ts.facts.steps), bounds=["unsafe-motion"])
     unsafe = next(r for r in report.results if r.name == "unsafe-motion")
-    hull, hybrid = [s for s in report.searches if s["for"] == "unsafe-motion"]
-    assert hull["search"] == "convex-hull zone graph" and hull["sup_ticks"] > 5
+    [hybrid] = [s for s in report.searches if s["for"] == "unsafe-motion"]
     assert hybrid["search"].startswith("zone graph exact during the episode") and hybrid["sup_ticks"] == 5
     assert unsafe.value_ticks == 5 and unsafe.lower_ticks is None and unsafe.how.startswith("exact")
     held = unsafe.run.end - unsafe.run.times[unsafe.run.start - 1]
     assert held == 5                                  # the witness run keeps the hazard for the bound
     assert next(r for r in report.results if r.name == "timed-frame-safety").holds is True
+    episode = episodes(net, ts)["unsafe-motion"]      # the hull alone overestimates it
+    source = ccore.model_source(ts, [], episode, 3_600 * ts.ticks_per_second, ZoneSymmetry(ts, symmetry),
+                                list(ts.facts.steps))
+    hull = ccore.run(ccore.build(source), Mode.HULL, None, None, None, True)
+    assert hull.complete and hull.sup > 5
 
 
 @needs_cc
