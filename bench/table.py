@@ -8,6 +8,7 @@ pybullet, one Dask worker) and prints one row per ratio:
   heap, 120 and 240 Hz; goal >= 0.9);
 * a Dask sweep on two workers against one (goal >= 1.8);
 * the timed core against tck-reach where tck-reach finishes (goal >= 0.5: within 2x);
+* the whole timed check of fault budget 2, delayed links (goal <= 60 s; tck-reach does not finish it);
 * the untimed compiled core against SPIN: states per second (goal >= 0.5) and
   time to verdict (goal > 1);
 * the engine against SimPy (goal >= 1.0);
@@ -61,6 +62,16 @@ def rows(quick: bool) -> list[dict]:
             r["time_to_verdict_ratio"], ">= 0.5", r["time_to_verdict_ratio"] >= 0.5, "tck-reach on the export")
     if timed is None:
         row("timed core / tck-reach", None, ">= 0.5", None, "tck-reach", why)
+    budget = 1 if quick else 2
+    whole, why = _run("timed_check.py", "--faults", str(budget))
+    if whole is not None:
+        goal = whole["goal_seconds"]
+        row(f"timed check, delayed links, {budget} fault{'s' if budget != 1 else ''}, wall seconds",
+            whole["wall_seconds"], f"<= {goal:g}" if goal else "-", whole["wall_seconds"] <= goal if goal else None,
+            "none finishes (tck-reach does not)", f"{whole['cpu_seconds_in_searches']} s in {len(whole['searches'])} "
+            "searches on two cores")
+    else:
+        row("timed check, delayed links", None, "<= 60", None, "-", why)
     checker, why = _run("checker.py", "--faults", "1", "2", "--core-faults", "3", "4", "--python-up-to", "0")
     if checker is not None:
         for r in checker["core"]:

@@ -98,7 +98,7 @@ def _verdicts(r: _Report) -> None:
                     "delayed-link searches are bounded and say 'undecided' where they stop; the timed columns "
                     "decide the delayed-link model under its real timing. See docs/verification.md.</p>"
                     f"<table id='verdicts'><tr><th>property</th>{head}</tr>{rows}</table>")
-    timed_budgets = (0,) if quick else (0, 1)
+    timed_budgets = (0,) if quick else (0, 1, 2)
     t_columns, t_cells, t_bounds = timed_grid(network, log, timed_budgets, bounds=("unsafe-motion", "slip-stop"))
     summary["timed_verdicts"] = {"columns": t_columns, "cells": t_cells, "bounds": t_bounds}
     t_head = "".join(f"<th>{html.escape(c)}</th>" for c in t_columns)

@@ -32,6 +32,7 @@ class StopReason(enum.Enum):
     TIME_LIMIT = "time-limit"
     MEMORY_LIMIT = "memory-limit"
     INTERRUPTED = "interrupted"         # Ctrl-C
+    SPLIT = "split"                     # given up by design: its zones split past a limit (a cheaper search follows)
     OTHER = "other"                     # a back end's own reason, in its words
 
     @property

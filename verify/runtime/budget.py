@@ -65,6 +65,18 @@ def resident_mb() -> float:
         return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+def available_mb() -> float | None:
+    """Memory the machine can still give (MemAvailable, MB), or None where /proc/meminfo is missing."""
+    try:
+        with open("/proc/meminfo", encoding="ascii", errors="replace") as handle:
+            for line in handle:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) / 1024.0
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
 class Deadline:
     """A command's time and memory limits, counted from when it is opened.
 

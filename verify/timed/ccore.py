@@ -35,13 +35,15 @@ SPLIT = "zones split past the limit"       # a search given up by design (``run`
 CORE_REASONS = {"zone graph exhausted": StopReason.EXHAUSTED, "interrupted (Ctrl-C)": StopReason.INTERRUPTED,
                 "every watched property failed; search stopped": StopReason.ALL_FAILED,
                 "state limit reached": StopReason.STATE_LIMIT, "time limit reached": StopReason.TIME_LIMIT,
-                "memory limit reached": StopReason.MEMORY_LIMIT, SPLIT: StopReason.OTHER}
+                "memory limit reached": StopReason.MEMORY_LIMIT, SPLIT: StopReason.SPLIT}
 CORE = Path(__file__).with_name("core.c")
 
 
-def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Episode | None, cap: int,
-                 symmetry, step_commands: Sequence[int] = (), windows_at_run: bool = False) -> str:
+def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Episode | Sequence[Episode] | None,
+                 cap: int, symmetry, step_commands: Sequence[int] = (), windows_at_run: bool = False) -> str:
     """model.h for ``core.c``: every part generated from the IR of ``ts``.
+
+    ``episode``: one episode to observe, or several (one search then measures each: ``CoreResult.sups``).
 
     ``windows_at_run``: the commands' windows are read when the core starts (``run``'s
     ``windows``) instead of being compiled in, so models that differ only in their windows
@@ -70,44 +72,56 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     out.append("}")
     out.append(cbuild.c_effect(ts))
     out.append(cbuild.c_cases("invariant", invariants, 1))
-    out += _observer_source(episode, cap)
+    observed = [] if episode is None else [episode] if isinstance(episode, Episode) else list(episode)
+    if len(observed) > MAX_EPISODES:
+        raise ValueError(f"one timed search observes at most {MAX_EPISODES} episodes, not {len(observed)}")
+    wide = [tag for e in observed for tag in e.during if not -128 <= tag <= 127]
+    if wide:        # a node stores each episode's tag (leg + 1) in a signed byte
+        raise Unrepresentable(f"the compiled timed core cannot represent this model: an episode of leg {wide[0] - 1} "
+                              "(tags are stored in a byte: legs up to 126)", entry="--timed",
+                              fix="number the legs from 0 (the Python timed search decides it)")
+    out += _observer_source(observed, cap)
     legs = list(ts_legs(ts))
     out.append(f"#define NLEGS {max(legs) + 1 if legs else 0}")
     out += _symmetry_source(symmetry, legs)
     return "\n".join(out) + "\n"
 
 
-def _observer_source(episode: Episode | None, cap: int) -> list[str]:
-    """The episode observer: which tags are running, when one starts and ends (none without one)."""
-    out: list[str] = []
-    if episode is not None:
-        tags = list(episode.during)
-        out += ["#define OBS_ON 1", f"#define OBS_BRANCH {int(episode.branch)}", f"#define OBS_CAP {cap}",
-                f"#define NOBS_TAGS {len(tags)}", c_array("int", "OBS_TAGS", tags)]
-        out.append("static int obs_p(int tag, const V *s) {\n    switch (tag) {")
+MAX_EPISODES = 8          # episodes one search observes at once (their legs are a bit each in a byte)
+
+
+def _observer_source(episodes: Sequence[Episode], cap: int) -> list[str]:
+    """The episode observers: for each episode, which tags it has, when one starts and ends."""
+    width = max([len(e.during) for e in episodes] + [1])
+    out = [f"#define NEP {len(episodes)}", f"#define MAXTAGS {width}", f"#define OBS_CAP {cap}"]
+    rows = [list(e.during) + [0] * (width - len(e.during)) for e in episodes] or [[0] * width]
+    out.append(c_array("int", "NOBS_TAGS", [len(e.during) for e in episodes] or [0]))
+    out.append(f"static const int OBS_TAGS[][{width}] = {{"
+               + ", ".join("{" + ", ".join(str(x) for x in r) + "}" for r in rows) + "};")
+    out.append(c_array("int", "OBS_BRANCH", [int(e.branch) for e in episodes] or [0]))
+    starts, ends = [], []
+    for k, episode in enumerate(episodes):
         for tag in episode.during:
-            out.append(f"    case {tag}: return {c_expr(episode.starts(tag))};")
-        out.append("    }\n    return 0;\n}")
+            starts.append(f"    case {k * 1024 + tag + 512}: return {c_expr(episode.starts(tag), 'a')};")
+            ends.append(f"    case {k * 1024 + tag + 512}: return {c_expr(episode.ends(tag), 'a')};")
+    # the predicate whose rising begins an episode, and the one whose truth ends it (for an
+    # ``until`` episode, its answer), by (episode, tag)
+    out.append("static int obs_p(int e, int tag, const V *a) {\n    (void)a; switch (e * 1024 + tag + 512) {")
+    out += starts
+    out.append("    }\n    return 0;\n}")
+    out.append("static int obs_ends(int e, int tag, const V *a) {\n    (void)a; switch (e * 1024 + tag + 512) {")
+    out += ends
+    out.append("    }\n    return 1;\n}")
+    out.append("static int obs_start(int e, int tag, int c, const V *b, const V *a) {\n"
+               "    (void)e; (void)tag; (void)c; (void)b; (void)a;\n    switch (e) {")
+    for k, episode in enumerate(episodes):
         after = sorted(episode.after)
         if after:
             cases = " ".join(f"case {c}:" for c in after)
-            out.append("static int obs_start(int tag, int c, const V *b, const V *a) {\n"
-                       f"    (void)b; switch (c) {{ {cases} return obs_p(tag, a); }}\n    return 0;\n}}")
+            out.append(f"    case {k}: switch (c) {{ {cases} return obs_p(e, tag, a); }} return 0;")
         else:
-            out.append("static int obs_start(int tag, int c, const V *b, const V *a) {\n"
-                       "    (void)c; return obs_p(tag, a) && !obs_p(tag, b);\n}")
-        if episode.until is None:
-            out.append("static int obs_ends(int tag, const V *a) { return !obs_p(tag, a); }")
-        else:       # a response's episode ends when its answer holds
-            out.append("static int obs_ends(int tag, const V *s) {\n    switch (tag) {")
-            for tag in episode.during:
-                out.append(f"    case {tag}: return {c_expr(episode.ends(tag))};")
-            out.append("    }\n    return 1;\n}")
-    else:
-        out += ["#define OBS_ON 0", "#define OBS_BRANCH 0", "#define OBS_CAP 0", "#define NOBS_TAGS 1",
-                "static const int OBS_TAGS[] = {0};",
-                "static int obs_start(int t, int c, const V *b, const V *a) { (void)t; (void)c; (void)b; (void)a; return 0; }",
-                "static int obs_ends(int t, const V *a) { (void)t; (void)a; return 1; }"]
+            out.append(f"    case {k}: return obs_p(e, tag, a) && !obs_p(e, tag, b);")
+    out.append("    }\n    return 0;\n}")
     return out
 
 
@@ -145,7 +159,7 @@ def _symmetry_source(symmetry, legs: list[int]) -> list[str]:
 
 
 MAX_COMMANDS = 32_000      # commands are numbered in 16 bits
-MAX_LEGS = 255             # leg permutations are stored a byte per leg
+MAX_LEGS = 127             # an episode of a leg is tagged leg + 1 in a signed byte (permutations: a byte a leg)
 MAX_FRAME_LEGS = 6         # symmetry tables hold k! permutations per frame of k legs
 
 
@@ -205,8 +219,9 @@ class CoreResult:
     reason: str
     found: dict[int, CorePath] = field(default_factory=dict)
     deadlock: CorePath | None = None
-    sup: int | None = None
+    sup: int | None = None              # the first (or only) episode's bound and the path to it
     sup_path: CorePath | None = None
+    sups: dict[int, tuple[int, CorePath]] = field(default_factory=dict)   # every episode's, by its index
     live: bool | None = None
     stem: CorePath | None = None
     cycle: list[int] | None = None
@@ -265,8 +280,10 @@ def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None,
             result.found[int(parts[1])] = _path(parts[2:])
         elif parts[0] == "deadlock":
             result.deadlock = _path(parts[2:])
-        elif parts[0] == "sup":
-            result.sup, result.sup_path = int(parts[1]), _path(parts[2:])
+        elif parts[0] == "sup":             # sup EPISODE VALUE PATH
+            result.sups[int(parts[1])] = (int(parts[2]), _path(parts[3:]))
+            if parts[1] == "0":
+                result.sup, result.sup_path = result.sups[0]
         elif parts[0] == "stem":
             result.stem = _path(parts[2:])
         elif parts[0] == "cycle":

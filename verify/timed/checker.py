@@ -29,17 +29,17 @@ import copy
 import os
 import time
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 from ...network import Network
 from ...semantics.expr import Expr, guard_function, not_
 from ...semantics.system import TransitionSystem
-from ..results import INTERRUPTED, PropertyResult, Report, Stop, StopReason, vacuity
+from ..results import INTERRUPTED, PropertyResult, Report, Stop, StopReason, reason_of, vacuity
 from ..properties.property import Property
 from ..properties.value_sets import can_hold, possible_values
 
-from ..runtime.budget import STOPPED, Deadline, interrupt_reason, limit_passed
+from ..runtime.budget import STOPPED, Deadline, available_mb, interrupt_reason, limit_passed
 from . import ccore
 from .modes import Mode
 from .concrete import Timed, concretize, longest
@@ -78,6 +78,7 @@ def _real_path(ts: TransitionSystem, zsym: ZoneSymmetry | None, path: ccore.Core
 
 
 FALLBACK_MB = 8_000     # an exact refinement never takes more than this much memory unless asked
+MEMORY_SHARE = 0.8      # of the memory available at the start, what the searches side by side may take together
 FALLBACK_S = 300.0      # nor longer than this
 LANES = 2               # chains of searches side by side at most (each search one process; 2 × FALLBACK_MB fits)
 
@@ -95,6 +96,7 @@ class _Runner:
         self.searches: list[dict] = []
         self.hull_edges = None              # the properties' hull pass when it kept its edges (liveness reuses it)
         self.stopped: str | None = None     # the limit or Ctrl-C that cut a search, once one did
+        self.share_mb: int | None = None    # memory a search may take when the user gave no limit
 
     def lane(self) -> "_Runner":
         """A runner for searches that run beside this one's (their own process each): the same model,
@@ -114,12 +116,14 @@ class _Runner:
             return None
         return max(1.0, self.limits.timeout - (time.perf_counter() - start))
 
-    def core(self, mode: Mode, invariants: Sequence[Expr], episode: Episode | None, start: float,
+    def core(self, mode: Mode, invariants: Sequence[Expr], episode: Episode | Sequence[Episode] | None, start: float,
              threshold: int | None = None, stop: bool = False, use_sym: bool = True, fallback: bool = False,
              budget_floor: int | None = None, split: int | None = None):
         """``fallback``: an exact search that refines a hull result; it runs within the
         user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds.
-        ``split``: the search gives up once it has this many per cent more zones than discrete states."""
+        ``split``: the search gives up once it has this many per cent more zones than discrete states.
+        ``episode``: one, or several measured by the one search (``CoreResult.sups``)."""
+        watched = _names(episode)
         cap = 3_600 * self.ts.ticks_per_second
         sym = self.zsym if use_sym else None
         source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True)
@@ -128,14 +132,14 @@ class _Runner:
         except STOPPED as stop:     # stopped while compiling: this search and every later one report it
             self.stopped = self.stopped or interrupt_reason(stop)
             result = ccore.CoreResult(0, 0, 0, 0.0, False, interrupt_reason(stop))
-            self.searches.append({"search": "compiling the model", "for": episode.name if episode else
-                                  "properties", "zones": 0, "discrete_states": 0, "seconds": 0.0,
-                                  "complete": False, "stopped": result.reason, "sup_ticks": None})
+            self.searches.append({"search": "compiling the model", "for": watched, "zones": 0, "discrete_states": 0,
+                                  "seconds": 0.0, "complete": False, "stopped": result.reason, "sup_ticks": None})
             return result
         timeout, memory = self.remaining(start), self.limits.max_memory_mb
         if fallback:
             timeout = min(timeout, FALLBACK_S) if timeout is not None else FALLBACK_S
-            memory = memory or FALLBACK_MB
+            memory = memory or min(FALLBACK_MB, self.share_mb or FALLBACK_MB)
+        memory = memory or self.share_mb
         passed = limit_passed()
         if passed is not None:      # a limit has passed: no further search starts (each would get 1 s more)
             result = ccore.CoreResult(0, 0, 0, 0.0, False, passed)
@@ -149,10 +153,14 @@ class _Runner:
         what = mode.description
         if budget_floor is not None:
             what += f", runs leaving at least {budget_floor} of the fault budget"
-        self.searches.append({"search": what,
-                              "for": episode.name if episode else "properties", "zones": result.nodes,
-                              "discrete_states": result.discrete, "seconds": result.seconds,
-                              "complete": result.complete, "stopped": result.reason, "sup_ticks": result.sup})
+        record = {"search": what, "for": watched, "zones": result.nodes,
+                  "discrete_states": result.discrete, "seconds": result.seconds,
+                  "complete": result.complete, "stopped": result.reason, "sup_ticks": result.sup}
+        if isinstance(episode, (list, tuple)):      # one search, several bounds: each one's
+            record["sup_ticks"] = None
+            record["each_sup_ticks"] = {e.name: result.sups[k][0] if k in result.sups else None
+                                        for k, e in enumerate(episode)}
+        self.searches.append(record)
         return result
 
 
@@ -213,17 +221,28 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         if "frame-safety" in [p.name for p in properties]:
             enough["unsafe-motion"] = frame
         enough.update({p.name: p.within for p in users if p.kind == "leads-to" and p.within is not None})
-    workers = _lanes(run, limits, 1 + len(plan))
+    groups = _groups(plan)
+    workers = _lanes(run, limits, 1 + len(groups))
+    free = available_mb()
+    if limits.max_memory_mb is None and free is not None:
+        # no limit given: each search side by side may take its share of what the machine has, so one
+        # that would exhaust it stops with its partial result instead of the whole command running out
+        run.share_mb = max(256, int(free * MEMORY_SHARE / workers))
     if workers > 1:
-        # the properties and each bound are independent chains of searches, each search a process of
-        # its own: side by side on the machine's cores, every search and its result exactly as one by one
-        lanes = [run.lane() for _ in range(1 + len(plan))]
+        # the properties and each group of bounds are independent chains of searches, each search a
+        # process of its own: side by side on the machine's cores, every search and its result exactly
+        # as one by one. The chains are started longest-first as far as that is known: branching
+        # episodes (a leg's, each leg watched in turn) split the most zones
+        lanes = [run.lane() for _ in range(1 + len(groups))]
+        branching = [1 + g for g, group in enumerate(groups) if any(e is not None and e.branch for _, e in group)]
+        order = branching + [0] + [1 + g for g in range(len(groups)) if 1 + g not in branching]
         with Deadline() as lanes_stop, ThreadPoolExecutor(workers, thread_name_prefix="timed-lane") as pool:
             try:
-                futures = [pool.submit(decide_properties, lanes[0])]
-                futures += [pool.submit(_bound_named, lane, ts, name, episode, start, enough.get(name))
-                            for lane, (name, episode) in zip(lanes[1:], plan)]
-                outcomes = [future.result() for future in futures]
+                futures: dict[int, object] = {}
+                for chain in order:
+                    futures[chain] = pool.submit(decide_properties, lanes[0]) if chain == 0 else \
+                        pool.submit(_bound_group, lanes[chain], ts, groups[chain - 1], start, enough)
+                outcomes = [futures[chain].result() for chain in range(1 + len(groups))]
             except BaseException:
                 # a KeyboardInterrupt (a library caller's Ctrl-C, wherever it lands, submitting
                 # included) or a lane's error: every lane's search stops as at a limit, and no
@@ -231,14 +250,15 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
                 lanes_stop.reason = INTERRUPTED
                 raise
         run.absorb(lanes)
-        bound_results = outcomes[1:]
+        grouped = outcomes[1:]
     else:
         decide_properties(run)
-        bound_results = [_bound_named(run, ts, name, episode, start, enough.get(name)) for name, episode in plan]
+        grouped = [_bound_group(run, ts, group, start, enough) for group in groups]
+    by_name = {name: result for group, results in zip(groups, grouped) for (name, _), result in zip(group, results)}
+    bound_results = [by_name[name] for name, _ in plan]
     results = found.results
-    measured = dict(zip([name for name, _ in plan], bound_results))
     for p in users:
-        got = measured[p.name]
+        got = by_name[p.name]
         got.doc = p.doc
         results[p.name] = _leads_to(p, got, ts.ticks_per_second) if p.kind == "leads-to" else got
     bound_results = bound_results[:len(bound_results) - len(users)]
@@ -438,6 +458,40 @@ def _bound_plan(network: Network, ts: TransitionSystem,
     return [(name, found_bounds.get(name)) for name in names]
 
 
+def _names(episode: Episode | Sequence[Episode] | None) -> str:
+    """Whom a search is for, as its record says."""
+    if episode is None:
+        return "properties"
+    return episode.name if isinstance(episode, Episode) else ", ".join(e.name for e in episode)
+
+
+def _groups(plan: list[tuple[str, Episode | None]]) -> list[list[tuple[str, Episode | None]]]:
+    """The bounds that one search measures together, in plan order: every episode that does not branch
+    on a leg (a whole-robot episode adds one clock and splits hardly a zone, so measuring several at
+    once costs what one costs), up to the core's MAX_EPISODES a search; each other bound alone."""
+    joint = [(name, e) for name, e in plan if e is not None and not e.branch]
+    groups = [joint[i:i + ccore.MAX_EPISODES] for i in range(0, len(joint), ccore.MAX_EPISODES)]
+    return groups + [[(name, e)] for name, e in plan if e is None or e.branch]
+
+
+def _bound_group(run: _Runner, ts: TransitionSystem, group: list[tuple[str, Episode | None]], start: float,
+                 enough: dict[str, int]) -> list[PropertyResult]:
+    """Each bound of ``group``: one episode-exact search measures them all, and each is then made exact
+    on its own from its share of it; if its zones split, each bound is searched alone, as if never
+    grouped (a search cut by a limit is each one's answer: alone, each would be as large)."""
+    if len(group) < 2 or run.backend != "compiled":
+        return [_bound_named(run, ts, name, episode, start, enough.get(name)) for name, episode in group]
+    joint = run.core(Mode.EXACT_IN_EPISODE, [], [e for _, e in group], start, fallback=True, split=SPLIT_LIMIT)
+    if not joint.complete and reason_of(joint.reason) is StopReason.SPLIT:
+        return [_bound_named(run, ts, name, episode, start, enough.get(name)) for name, episode in group]
+    out = []
+    for k, (name, episode) in enumerate(group):
+        value, path = joint.sups.get(k, (None, None))
+        out.append(_refine(run, ts, episode, start, enough.get(name), replace(joint, sup=value, sup_path=path),
+                           EPISODE_EXACT, hybrid_done=True))
+    return out
+
+
 def _bound_named(run: _Runner, ts: TransitionSystem, name: str, episode: Episode | None,
                  start: float, enough: int | None = None) -> PropertyResult:
     if episode is None:
@@ -506,6 +560,7 @@ def _settled(episode: Episode, enough: int | None, lower: int | None, upper: int
 # where it splits (bump-clear at fault budget 2: 25 % at 0.66 M zones, 6.6 times at 5.5 M, past 8 GB)
 # the hull and the runs with fewer faults come first
 SPLIT_LIMIT = 25
+EPISODE_EXACT = "the zone graph that is exact during the episode (convex hull before it)"
 
 
 def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
@@ -523,13 +578,10 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
     if run.backend != "compiled":
         return _bound_python(run, ts, episode, cap)
     first = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True, split=SPLIT_LIMIT)
-    if first.complete:
-        return _refine(run, ts, episode, start, enough, first, "the zone graph that is exact during the episode "
-                       "(convex hull before it)", hybrid_done=True)
+    if first.complete or reason_of(first.reason) is not StopReason.SPLIT:
+        # complete, or cut by a limit while it hardly split: the hull is nearly as large, so no hull
+        return _refine(run, ts, episode, start, enough, first, EPISODE_EXACT, hybrid_done=True)
     hull = run.core(Mode.HULL, [], episode, start)
-    if not hull.complete and hull.sup is None:
-        return _result(episode.name, episode.doc, None, f"cut short: {hull.reason}", kind="bound",
-                       speed=episode.speed, note=hull.reason)
     return _refine(run, ts, episode, start, enough, hull, "the convex-hull zone graph", hybrid_done=False)
 
 
@@ -537,6 +589,9 @@ def _refine(run: _Runner, ts: TransitionSystem, episode: Episode, start: float, 
             over: ccore.CoreResult, graph: str, hybrid_done: bool) -> PropertyResult:
     """From an over-approximation's bound to an exact one: its own witness, then (unless it was the
     exact-during-episode search) that search's, then the runs with fewer faults, then the exact graph."""
+    if over.sup is None and not over.complete:
+        return _result(episode.name, episode.doc, None, f"cut short: {over.reason}", kind="bound",
+                       speed=episode.speed, note=over.reason)
     if over.sup is None:
         return _result(episode.name, episode.doc, None, "exhaustive: the episode never happens in any timed "
                        "run", kind="bound", speed=episode.speed, note="never happens", never_happens=True)

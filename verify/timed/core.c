@@ -14,6 +14,11 @@
  *        4 = hull outside an observed episode, zone inclusion inside it: the hull
  *            before an episode covers every way into it, and the exact zones while
  *            it lasts keep the clock differences that decide how long it can last.
+ *
+ * Episodes: NEP observed at once, each with its own tag (0: not running; leg + 1 or -1: which
+ * episode runs) and, while it runs, its own observer clock after the commands' clocks, in
+ * episode order. One search so measures several bounds; a state's key is its variables and
+ * every episode's tag, and in mode 4 the zones are exact while any of them runs.
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -29,6 +34,7 @@ typedef int32_t B;
 #define MAXACT 62      /* active clocks a zone holds at most: the zone matrices are 64 x 64 */
 
 #include "model.h"
+#define NEPS (NEP > 0 ? NEP : 1)    /* tags stored per node */
 
 static volatile sig_atomic_t interrupted = 0;
 static void on_signal(int sig) { (void)sig; interrupted = 1; }
@@ -39,7 +45,7 @@ static void on_signal(int sig) { (void)sig; interrupted = 1; }
     if (!ptr) { printf("error out of memory\n"); exit(3); } cap = nc; } } while (0)
 
 static V *st; static size_t st_cap;                 /* W values per node */
-static int8_t *tagv; static size_t tag_cap;
+static int8_t *tagv; static size_t tag_cap;         /* NEPS tags per node */
 static uint8_t *nact; static size_t nact_cap;
 static uint64_t *act_off; static size_t act_off_cap;
 static uint16_t *acts; static size_t acts_cap, acts_len;
@@ -61,10 +67,12 @@ static int32_t *table; static uint32_t *table_fp; static size_t table_size, tabl
 /* a state's key hashed eight bytes at a time (the variables are bytes or shorts: a byte-wise
    hash cost a tenth of the whole search); its high half is kept beside the slot, so a probe
    reads a stored state only when the fingerprints agree */
-static uint64_t hash_key(const V *s, int tag) {
+static uint64_t hash_key(const V *s, const int8_t *tg) {
     const unsigned char *b = (const unsigned char *)s;
     size_t len = sizeof(V) * W, i = 0;
-    uint64_t h = 0x9E3779B97F4A7C15ULL ^ (uint64_t)(tag + 7);
+    uint64_t seed = 7;
+    for (int e = 0; e < NEPS; e++) seed = seed * 131 + (uint8_t)tg[e];
+    uint64_t h = 0x9E3779B97F4A7C15ULL ^ seed;
     for (; i + 8 <= len; i += 8) {
         uint64_t w; memcpy(&w, b + i, 8);
         h = (h ^ w) * 0xFF51AFD7ED558CCDULL; h ^= h >> 32;
@@ -73,19 +81,22 @@ static uint64_t hash_key(const V *s, int tag) {
     h ^= h >> 29; h *= 0xFF51AFD7ED558CCDULL; return h ^ (h >> 32);
 }
 
-static int same_key(size_t node, const V *s, int tag) {
-    return tagv[node] == tag && memcmp(st + node * W, s, sizeof(V) * W) == 0;
+static int same_key(size_t node, const V *s, const int8_t *tg) {
+    return memcmp(tagv + node * NEPS, tg, NEPS) == 0 && memcmp(st + node * W, s, sizeof(V) * W) == 0;
 }
+
+/* how many episodes run (each has an observer clock) */
+static int nrun(const int8_t *tg) { int k = 0; for (int e = 0; e < NEP; e++) k += tg[e] != 0; return k; }
 
 static void table_grow(void);
 
 /* find the first node with this key, or -1; *slot gets the table slot */
-static int32_t table_find(const V *s, int tag, size_t *slot) {
-    uint64_t h = hash_key(s, tag);
+static int32_t table_find(const V *s, const int8_t *tg, size_t *slot) {
+    uint64_t h = hash_key(s, tg);
     uint32_t fp = (uint32_t)(h >> 32);
     size_t mask = table_size - 1, i = h & mask;
     while (table[i] >= 0) {
-        if (table_fp[i] == fp && same_key((size_t)table[i], s, tag)) { *slot = i; return table[i]; }
+        if (table_fp[i] == fp && same_key((size_t)table[i], s, tg)) { *slot = i; return table[i]; }
         i = (i + 1) & mask;
     }
     *slot = i;
@@ -102,7 +113,7 @@ static void table_grow(void) {
     for (size_t i = 0; i < table_size; i++) table[i] = -1;
     for (size_t i = 0; i < old; i++) if (t[i] >= 0) {
         size_t slot; int32_t n = t[i];
-        table_find(st + (size_t)n * W, tagv[n], &slot);
+        table_find(st + (size_t)n * W, tagv + (size_t)n * NEPS, &slot);
         table[slot] = n;
     }
     free(t); free(f);
@@ -183,23 +194,39 @@ static int perm_index(const int *order, int k) {   /* Lehmer code of a permutati
     return idx;
 }
 
-/* canonical form: sort each frame's leg blocks (with the watched flag), rename clocks */
-static void canonical(V *s, int *tag, int *n, uint16_t *act, B *z, uint8_t *legmap) {
-    int watched = *tag > 0 ? *tag - 1 : -1;
-    int cp[NC]; for (int c = 0; c < NC; c++) cp[c] = c;
+/* a leg's sort key: its block's values packed most significant first, then the episodes watching
+   it (a bit each), so legs compare as a few integers instead of value by value */
+#define VPW (8 / (int)sizeof(V))                 /* values a key word holds */
+#define KW ((BLOCKLEN + VPW - 1) / VPW + 1)
+static int key_cmp(const uint64_t *a, const uint64_t *b) {
+    for (int w = 0; w < KW; w++) if (a[w] != b[w]) return a[w] < b[w] ? -1 : 1;
+    return 0;
+}
+
+/* canonical form: sort each frame's leg blocks (with which episodes watch the leg), rename clocks */
+static void canonical(V *s, int8_t *tg, int *n, uint16_t *act, B *z, uint8_t *legmap) {
+    int watch[NLEGS > 0 ? NLEGS : 1];   /* per leg: the episodes watching it, a bit each */
+    for (int l = 0; l < NLEGS; l++) watch[l] = 0;
+    for (int e = 0; e < NEP; e++) if (tg[e] > 0) watch[tg[e] - 1] |= 1 << e;
+    const int16_t *applied[NFRAMES]; int napplied = 0;   /* the frames' command permutations, in order */
     int moved = 0;
     for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
     V copy[W]; memcpy(copy, s, sizeof(V) * W);
     for (int f = 0; f < NFRAMES; f++) {
         int k = FRAME_K[f], order[16];
+        uint64_t key[16][KW];
+        for (int i = 0; i < k; i++) {
+            int leg = FRAME_LEGS[f][i];
+            for (int w = 0; w < KW; w++) key[i][w] = 0;
+            for (int q = 0; q < BLOCKLEN; q++)
+                key[i][q / VPW] |= (uint64_t)copy[BLOCK[leg][q]] << (8 * sizeof(V) * (VPW - 1 - q % VPW));
+            key[i][KW - 1] = (uint64_t)watch[leg];
+        }
         for (int i = 0; i < k; i++) order[i] = i;
         for (int i = 1; i < k; i++) {            /* insertion sort of legs by (block, watched) */
             int cur = order[i], j = i - 1;
             while (j >= 0) {
-                int a = FRAME_LEGS[f][order[j]], b = FRAME_LEGS[f][cur], cmpv = 0;
-                for (int q = 0; q < BLOCKLEN && !cmpv; q++)
-                    cmpv = (int)copy[BLOCK[a][q]] - (int)copy[BLOCK[b][q]];
-                if (!cmpv) cmpv = (a == watched) - (b == watched);
+                int cmpv = key_cmp(key[order[j]], key[cur]);
                 if (cmpv <= 0) break;
                 order[j + 1] = order[j]; j--;
             }
@@ -217,16 +244,18 @@ static void canonical(V *s, int *tag, int *n, uint16_t *act, B *z, uint8_t *legm
             for (int q = 0; q < BLOCKLEN; q++) s[BLOCK[to][q]] = copy[BLOCK[from][q]];
             legmap[from] = (uint8_t)to;
         }
-        int p = perm_index(pos_of, k);
-        const int16_t *tab = CPERM[f] + (size_t)p * NC;
-        for (int c = 0; c < NC; c++) cp[c] = tab[cp[c]];
+        applied[napplied++] = CPERM[f] + (size_t)perm_index(pos_of, k) * NC;
     }
     if (!moved) return;
-    if (watched >= 0) *tag = legmap[watched] + 1;
-    int na = *n - (*tag ? 1 : 0);
+    for (int e = 0; e < NEP; e++) if (tg[e] > 0) tg[e] = (int8_t)(legmap[tg[e] - 1] + 1);
+    int running = nrun(tg), na = *n - running;
     int src[64], order2[64];
     uint16_t newc[64];
-    for (int i = 0; i < na; i++) { newc[i] = (uint16_t)cp[act[i]]; order2[i] = i; }
+    for (int i = 0; i < na; i++) {              /* each clock's command, renamed by every frame's permutation */
+        int c = act[i];
+        for (int a = 0; a < napplied; a++) c = applied[a][c];
+        newc[i] = (uint16_t)c; order2[i] = i;
+    }
     for (int i = 1; i < na; i++) {              /* sort renamed clocks by command index */
         int cur = order2[i], j = i - 1;
         while (j >= 0 && newc[order2[j]] > newc[cur]) { order2[j + 1] = order2[j]; j--; }
@@ -235,7 +264,7 @@ static void canonical(V *s, int *tag, int *n, uint16_t *act, B *z, uint8_t *legm
     int ident = 1;
     src[0] = 0;
     for (int i = 0; i < na; i++) { src[i + 1] = order2[i] + 1; if (order2[i] != i) ident = 0; }
-    if (*tag) src[na + 1] = na + 1;
+    for (int j = 1; j <= running; j++) src[na + j] = na + j;    /* observer clocks stay in episode order */
     uint16_t sorted_c[64];
     for (int i = 0; i < na; i++) sorted_c[i] = newc[order2[i]];
     memcpy(act, sorted_c, sizeof(uint16_t) * na);
@@ -248,11 +277,11 @@ static void canonical(V *s, int *tag, int *n, uint16_t *act, B *z, uint8_t *legm
 #endif
 
 /* ---------------------------------------------------------------- nodes */
-static size_t add_node(const V *s, int tag, int na_total, const uint16_t *act, int nclocks, const B *z,
+static size_t add_node(const V *s, const int8_t *tg, int na_total, const uint16_t *act, int nclocks, const B *z,
                        int32_t par, int cmd, int32_t dep, const uint8_t *legmap) {
     size_t id = nodes++;
     GROW(st, st_cap, nodes * W, V); memcpy(st + id * W, s, sizeof(V) * W);
-    GROW(tagv, tag_cap, nodes, int8_t); tagv[id] = (int8_t)tag;
+    GROW(tagv, tag_cap, nodes * NEPS, int8_t); memcpy(tagv + id * NEPS, tg, NEPS);
     GROW(nact, nact_cap, nodes, uint8_t); nact[id] = (uint8_t)nclocks;
     GROW(act_off, act_off_cap, nodes, uint64_t); act_off[id] = acts_len;
     GROW(acts, acts_cap, acts_len + nclocks + 1, uint16_t); memcpy(acts + acts_len, act, sizeof(uint16_t) * nclocks);
@@ -271,7 +300,7 @@ static size_t add_node(const V *s, int tag, int na_total, const uint16_t *act, i
     return id;
 }
 
-static int zone_dim(size_t node) { return nact[node] + (tagv[node] ? 1 : 0); }
+static int zone_dim(size_t node) { return nact[node] + nrun(tagv + node * NEPS); }
 
 /* edges of the graph, kept by MODE_EXACT_EQUALITY and MODE_HULL_EDGES (for cycles) */
 static int32_t *e_from, *e_to; static int16_t *e_cmd; static size_t e_cap1, e_cap2, e_cap3, e_len;
@@ -333,17 +362,19 @@ int main(int argc, char **argv) {
     if (na > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
     for (int i = 0; i < (na + 1) * (na + 1); i++) z[i] = 0;
     if (!anyurg) { B bnd[64]; for (int i = 0; i < na; i++) bnd[i] = HI[act[i]]; up(z, na); upper_bounds(z, na, bnd); }
-    int tag = 0, nn = na;
+    int8_t tg[NEPS]; memset(tg, 0, NEPS);
+    int nn = na;
     for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
 #if NFRAMES > 0
-    if (use_sym) canonical(s, &tag, &nn, act, z, legmap);
+    if (use_sym) canonical(s, tg, &nn, act, z, legmap);
 #endif
-    add_node(s, tag, nn, act, na, z, -1, -1, 0, legmap);
+    add_node(s, tg, nn, act, na, z, -1, -1, 0, legmap);
     enqueue(0);
-    { size_t slot; table_find(s, tag, &slot); table[slot] = 0; table_used = 1; }
+    { size_t slot; table_find(s, tg, &slot); table[slot] = 0; table_used = 1; }
 
     int32_t found[NINV + 2]; for (int k = 0; k < NINV + 2; k++) found[k] = -1;
-    int32_t deadlock = -1; long sup = -1; int32_t sup_node = -1;
+    int32_t deadlock = -1; long sup[NEPS]; int32_t sup_node[NEPS];
+    for (int e = 0; e < NEPS; e++) { sup[e] = -1; sup_node[e] = -1; }
     long transitions = 0; size_t head = 0; int complete = 1; const char *reason = "zone graph exhausted";
     int watches = NINV + (sup_threshold >= 0 ? 1 : 0);
     int nfound = 0;
@@ -351,8 +382,9 @@ int main(int argc, char **argv) {
 #define LOOK(id) do { \
         const V *ls = st + (size_t)(id) * W; \
         for (int k = 0; k < NINV; k++) if (found[k] < 0 && !invariant(k, ls)) { found[k] = (int32_t)(id); nfound++; } \
-        if (tagv[id]) { int dd = zone_dim(id); B top = zones[z_off[id] + (size_t)dd * (dd + 1)]; \
-            if (top > sup) { sup = top; sup_node = (int32_t)(id); } \
+        const int8_t *lt = tagv + (size_t)(id) * NEPS; int dd = zone_dim(id), row = nact[id]; \
+        for (int e = 0; e < NEP; e++) if (lt[e]) { B top = zones[z_off[id] + (size_t)(++row) * (dd + 1)]; \
+            if (top > sup[e]) { sup[e] = top; sup_node[e] = (int32_t)(id); } \
             if (sup_threshold >= 0 && top > sup_threshold && found[NINV] < 0) { found[NINV] = (int32_t)(id); nfound++; } } \
     } while (0)
     LOOK(0);
@@ -367,10 +399,12 @@ int main(int argc, char **argv) {
         queued[id] = 0;
         if (!alive[id] && inclusion) continue;
         memcpy(s, st + id * W, sizeof(V) * W);
-        tag = tagv[id];
+        memcpy(tg, tagv + id * NEPS, NEPS);
         na = nact[id];
         memcpy(act, acts + act_off[id], sizeof(uint16_t) * na);
-        int n = na + (tag ? 1 : 0), m = n + 1;
+        int n = na + nrun(tg), m = n + 1;
+        int opos[NEPS];             /* each running episode's clock in this zone */
+        for (int e = 0, p = na; e < NEPS; e++) opos[e] = (e < NEP && tg[e]) ? ++p : 0;
         memcpy(z, zones + z_off[id], sizeof(B) * m * m);
         guards(s, en);
         int16_t on[NC > 0 ? NC : 1], ton[NC > 0 ? NC : 1];
@@ -395,45 +429,56 @@ int main(int argc, char **argv) {
             int tnen = enabled_list(ent, ton);
             for (int di = 0; di < tnen; di++) { int d = ton[di]; if (CLK[d] && tna < MAXACT) tact[tna++] = (uint16_t)d; else if (CLK[d]) tna = MAXACT + 1; if (URG[d]) turg = 1; }
             if (tna > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
-            int tags[NOBS_TAGS + 2], ntags = 0;
-            int cur = tag;
-            if (OBS_ON) {
-                if (cur && obs_ends(cur, t)) cur = 0;
-                int started[NOBS_TAGS + 1], ns = 0;
-                for (int q = 0; q < NOBS_TAGS; q++) if (obs_start(OBS_TAGS[q], c, s, t)) started[ns++] = OBS_TAGS[q];
-                if (ns && cur == 0) {
-                    if (OBS_BRANCH) { tags[ntags++] = 0; for (int q = 0; q < ns; q++) tags[ntags++] = started[q]; }
-                    else tags[ntags++] = started[0];
-                } else tags[ntags++] = cur;
-            } else tags[ntags++] = 0;
-            for (int q = 0; q < ntags; q++) {
-                int ntag = tags[q];
-                int src[66], k = 1; src[0] = 0;
+            /* each episode's tags after the firing: its running one unless it ends; else the ones that
+               start (all of them and none, when it branches on which to watch) */
+            int8_t choice[NEPS][MAXTAGS + 1]; int nchoice[NEPS], at[NEPS];
+            for (int e = 0; e < NEPS; e++) {
+                int cur = e < NEP ? tg[e] : 0;
+                nchoice[e] = 0; at[e] = 0;
+                if (e < NEP && cur && obs_ends(e, cur, t)) cur = 0;
+                if (e < NEP && cur == 0) {
+                    int8_t started[MAXTAGS]; int ns = 0;
+                    for (int q = 0; q < NOBS_TAGS[e]; q++) if (obs_start(e, OBS_TAGS[e][q], c, s, t)) started[ns++] = (int8_t)OBS_TAGS[e][q];
+                    if (ns && OBS_BRANCH[e]) { choice[e][nchoice[e]++] = 0; for (int q = 0; q < ns; q++) choice[e][nchoice[e]++] = started[q]; }
+                    else if (ns) choice[e][nchoice[e]++] = started[0];
+                }
+                if (!nchoice[e]) choice[e][nchoice[e]++] = (int8_t)cur;
+            }
+            for (int more = 1; more; ) {
+                int8_t ntg[NEPS];
+                for (int e = 0; e < NEPS; e++) ntg[e] = choice[e][at[e]];
+                for (int e = NEPS - 1; ; e--) {         /* the next combination (the last episode fastest) */
+                    if (e < 0) { more = 0; break; }
+                    if (++at[e] < nchoice[e]) break;
+                    at[e] = 0;
+                }
+                int src[66 + NEPS], k = 1; src[0] = 0;
                 for (int i = 0; i < tna; i++) src[k++] = (tact[i] != c) ? pos[tact[i]] : 0;
-                if (ntag) src[k++] = (tag && ntag == tag) ? n : 0;
+                for (int e = 0; e < NEP; e++) if (ntg[e]) src[k++] = (tg[e] && ntg[e] == tg[e]) ? opos[e] : 0;
                 rebuild(zc, n, src, k, z3);
                 int tn = k - 1;
                 if (!turg) {
-                    B bnd[66];
+                    B bnd[66 + NEPS];
                     for (int i = 0; i < tna; i++) bnd[i] = HI[tact[i]];
-                    if (ntag) bnd[tna] = OBS_CAP;
+                    for (int i = tna; i < tn; i++) bnd[i] = OBS_CAP;
                     up(z3, tn); upper_bounds(z3, tn, bnd);
                     if (empty(z3)) continue;
                 }
                 transitions++;
                 V cs[W]; memcpy(cs, t, sizeof(V) * W);
                 uint16_t cact[64]; memcpy(cact, tact, sizeof(uint16_t) * tna);
-                int ctag = ntag, cn = tn;
+                int8_t ctg[NEPS]; memcpy(ctg, ntg, NEPS);
+                int cn = tn;
                 for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
 #if NFRAMES > 0
-                if (use_sym) canonical(cs, &ctag, &cn, cact, z3, legmap);
+                if (use_sym) canonical(cs, ctg, &cn, cact, z3, legmap);
 #endif
-                size_t slot; int32_t first = table_find(cs, ctag, &slot);
+                size_t slot; int32_t first = table_find(cs, ctg, &slot);
                 int len = (cn + 1) * (cn + 1);
                 int32_t target = -1;
                 if (first >= 0) {
                     int covered = 0;
-                    if (hull && (mode != MODE_EXACT_IN_EPISODE || ctag == 0)) {     /* one zone per discrete state: widen to the hull */
+                    if (hull && (mode != MODE_EXACT_IN_EPISODE || nrun(ctg) == 0)) {     /* one zone per discrete state: widen to the hull */
                         B *old = zones + z_off[first];
                         int grew = 0;
                         for (int i = 0; i < len; i++) if (z3[i] > old[i]) { old[i] = z3[i]; grew = 1; }
@@ -454,7 +499,7 @@ int main(int argc, char **argv) {
                         for (int32_t o = first; o >= 0; o = same_next[o])
                             if (alive[o] && includes(z3, zones + z_off[o], len)) alive[o] = 0;
                 }
-                size_t nid = add_node(cs, ctag, cn, cact, tna, z3, (int32_t)id, c, depth[id] + 1, legmap);
+                size_t nid = add_node(cs, ctg, cn, cact, tna, z3, (int32_t)id, c, depth[id] + 1, legmap);
                 if (first >= 0) { same_next[nid] = same_next[first]; same_next[first] = (int32_t)nid; }
                 else {
                     table[slot] = (int32_t)nid;
@@ -481,7 +526,7 @@ int main(int argc, char **argv) {
     printf("stats %zu %zu %ld %.3f %d %s\n", nodes, table_used, transitions, secs, complete, reason);
     for (int k = 0; k < NINV + 1; k++) if (found[k] >= 0) print_path("found", k, (size_t)found[k]);
     if (deadlock >= 0) print_path("deadlock", 0, (size_t)deadlock);
-    if (sup_node >= 0) print_path("sup", sup, (size_t)sup_node);
+    for (int e = 0; e < NEP; e++) if (sup_node[e] >= 0) { char what[32]; snprintf(what, sizeof what, "sup %d", e); print_path(what, sup[e], (size_t)sup_node[e]); }
 
     if (keep_edges && complete) {
         /* liveness: Tarjan's SCCs over non-step edges; an SCC with an edge whose command has

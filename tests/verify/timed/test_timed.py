@@ -530,3 +530,54 @@ def test_a_library_callers_ctrl_c_stops_every_side_by_side_search_at_once():
     waited = time.monotonic() - pressed
     assert "interrupted" in out and proc.returncode == 0
     assert waited < 20, f"the lanes took {waited:.0f} s to stop"
+
+
+@needs_cc
+@pytest.mark.slow
+def test_one_search_measures_several_episodes_as_each_alone():
+    """bump-clear (a leg's, branching on which leg it watches), unsafe-motion and slip-stop in one
+    search: on the exact zone graph each episode's sup equals its own search's, with the leg symmetry
+    on (the watched legs are part of the canonical form) and off; and the joint episode-exact search,
+    exact wherever any of them runs, bounds each at most as loosely as its own."""
+    from gaitnet.verify.timed.modes import Mode
+    from gaitnet.verify.timed.observers import episodes
+    from gaitnet.verify.timed.symmetry import ZoneSymmetry
+    net = quick(dante())
+    _, _, ts = compiled(net, links="delayed", faults=1, fault_kinds=("bump", "slip"), latency=(1, 1), jitter=0.0)
+    found = episodes(net, ts)
+    names = ["bump-clear", "unsafe-motion", "slip-stop"]
+    assert found["bump-clear"].branch and not found["unsafe-motion"].branch
+    cap = 3_600 * ts.ticks_per_second
+    for zsym in (ZoneSymmetry(ts, leg_symmetry(net, ts, [])), None):
+        def measure(observed, mode):
+            source = ccore.model_source(ts, [], observed, cap, zsym, list(ts.facts.steps))
+            result = ccore.run(ccore.build(source), mode, None, None, None, zsym is not None)
+            assert result.complete
+            return result
+        joint = measure([found[n] for n in names], Mode.EXACT_INCLUSION)
+        for k, name in enumerate(names):
+            alone = measure(found[name], Mode.EXACT_INCLUSION)
+            assert joint.sups[k][0] == alone.sup is not None, name
+        hybrid = measure([found[n] for n in names], Mode.EXACT_IN_EPISODE)
+        for k, name in enumerate(names):
+            alone = measure(found[name], Mode.EXACT_IN_EPISODE)
+            assert joint.sups[k][0] <= hybrid.sups[k][0] <= alone.sup, name
+
+
+@needs_cc
+def test_the_checker_measures_the_whole_robot_bounds_in_one_search():
+    """unsafe-motion and slip-stop (whole-robot episodes) share one search and give the bounds each
+    gives alone; bump-clear, a leg's, is searched on its own."""
+    net = quick(dante())
+    _, _, ts = compiled(net, links="delayed", faults=1, fault_kinds=("bump", "slip"), latency=(1, 1), jitter=0.0)
+    props = [library_property("frame-safety", net, ts)]
+    symmetry = leg_symmetry(net, ts, props)
+    together = check_timed(net, ts, props, Limits(), symmetry, list(ts.facts.steps))
+    joint = [s for s in together.searches if s["for"] == "unsafe-motion, slip-stop"]
+    assert len(joint) == 1 and set(joint[0]["each_sup_ticks"]) == {"unsafe-motion", "slip-stop"}
+    assert not [s for s in together.searches if s["for"] in ("unsafe-motion", "slip-stop")]
+    for name in ("unsafe-motion", "slip-stop", "bump-clear"):
+        alone = check_timed(net, ts, props, Limits(), symmetry, list(ts.facts.steps), bounds=[name])
+        mine = next(r for r in together.results if r.name == name)
+        theirs = next(r for r in alone.results if r.name == name)
+        assert (mine.value_ticks, mine.lower_ticks, mine.how) == (theirs.value_ticks, theirs.lower_ticks, theirs.how)
