@@ -225,34 +225,26 @@ def small_condition(draw, ts: TransitionSystem):
 @given(st.data())
 def test_the_timed_core_measures_a_response_and_a_bound_as_the_python_reference(data):
     """The property language's episodes (a response's wait, a bound's stretch) measured by the timed
-    core, built with its windows compiled in and read at run time, equal the Python zone search's sup;
-    so does each one's share of one search that measures both at once."""
+    core, built with its windows compiled in and read at run time, equal the Python zone search's sup."""
     from gaitnet.verify.properties.language import bound, response
     from gaitnet.verify.timed.modes import Mode
     from gaitnet.verify.timed.observers import observer
     ts = data.draw(models())
     trigger, answer = data.draw(small_condition(ts)), data.draw(small_condition(ts))
     cap = 500
-    props = (response("r", "", {-1: trigger}, {-1: answer}), bound("b", "", {-1: trigger}))
-    references = []
-    for prop in props:
+    for prop in (response("r", "", {-1: trigger}, {-1: answer}), bound("b", "", {-1: trigger})):
         reference = search(TimedView(ts, observer(prop.episode, ts, cap)), ())
         assert reference.complete
-        references.append(reference.sup)
         source = ccore.model_source(ts, [], prop.episode, cap, None)
         at_run = ccore.model_source(ts, [], prop.episode, cap, None, windows_at_run=True)
         got = _answered(ts, [], "timed", lambda: ccore.run(ccore.build(source), Mode.EXACT_INCLUSION, None, None,
                                                            None, False))
         if got is None:
-            return
+            continue
         late = ccore.run(ccore.build(at_run), Mode.EXACT_INCLUSION, None, None, None, False,
                          windows=[c.window for c in ts.commands])
         assert got.sup == reference.sup == late.sup, prop.kind
         assert (got.nodes, late.nodes) == (len(reference.nodes), len(reference.nodes))
-    joint = ccore.run(ccore.build(ccore.model_source(ts, [], [p.episode for p in props], cap, None)),
-                      Mode.EXACT_INCLUSION, None, None, None, False)
-    assert joint.complete
-    assert [joint.sups.get(k, (None,))[0] for k in range(2)] == references
 
 
 @pytest.mark.slow

@@ -482,7 +482,11 @@ def _bound_group(run: _Runner, ts: TransitionSystem, group: list[tuple[str, Epis
     if len(group) < 2 or run.backend != "compiled":
         return [_bound_named(run, ts, name, episode, start, enough.get(name)) for name, episode in group]
     joint = run.core(Mode.EXACT_IN_EPISODE, [], [e for _, e in group], start, fallback=True, split=SPLIT_LIMIT)
-    if not joint.complete and reason_of(joint.reason) is StopReason.SPLIT:
+    capped = any(value >= 3_600 * ts.ticks_per_second for value, _ in joint.sups.values())
+    if capped or (not joint.complete and reason_of(joint.reason) is StopReason.SPLIT):
+        # an observer at its cap (an hour) stops time for every clock of the search, so the others'
+        # shares could fall short: with no observer at its cap, the cap never cut a delay and each
+        # share is the episode's own search's
         return [_bound_named(run, ts, name, episode, start, enough.get(name)) for name, episode in group]
     out = []
     for k, (name, episode) in enumerate(group):
