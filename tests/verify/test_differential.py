@@ -21,7 +21,7 @@ from gaitnet.semantics.expr import Arith, Cmp, Const, Var, and_, guard_function,
 from gaitnet.semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
 from gaitnet.verify.runtime import cbuild, representable
 from gaitnet.verify.explicit import native
-from gaitnet.verify.results import Limits
+from gaitnet.verify.results import Limits, StopReason
 from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.properties.property import Property
 from gaitnet.verify.runtime.representable import Unrepresentable
@@ -245,6 +245,50 @@ def test_the_timed_core_measures_a_response_and_a_bound_as_the_python_reference(
                          windows=[c.window for c in ts.commands])
         assert got.sup == reference.sup == late.sup, prop.kind
         assert (got.nodes, late.nodes) == (len(reference.nodes), len(reference.nodes))
+
+
+JOINT_STATES = 20_000     # a joint search past this is cut; the core polls its limits every 4096 units of work
+POLL_EVERY = 4096
+
+
+@needs_cc
+@pytest.mark.slow
+@settings(max_examples=100, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_one_search_measuring_a_response_and_a_bound_gives_each_the_python_references_sup(data):
+    """The joint search (one observer clock per episode, the key holding every tag) against the Python
+    reference's search of each episode alone: where no observer reaches its cap (which stops time for
+    every clock, and the checker then searches each bound alone), each share is the episode's own sup;
+    where one does, it reaches the cap alone too, and no share exceeds its own.
+    The state limit stops the search within one poll of it even where chains of zones grow long."""
+    from gaitnet.verify.properties.language import bound, response
+    from gaitnet.verify.timed.modes import Mode
+    from gaitnet.verify.timed.observers import observer
+    ts = data.draw(models())
+    trigger, answer = data.draw(small_condition(ts)), data.draw(small_condition(ts))
+    other = data.draw(small_condition(ts))
+    cap = 500
+    props = (response("r", "", {-1: trigger}, {-1: answer}), bound("b", "", {-1: other}))
+    source = ccore.model_source(ts, [], [p.episode for p in props], cap, None)
+    joint = _answered(ts, [], "timed", lambda: ccore.run(ccore.build(source), Mode.EXACT_INCLUSION, JOINT_STATES,
+                                                         None, None, False))
+    if joint is None:
+        return
+    if not joint.complete:
+        assert joint.reason.reason is StopReason.STATE_LIMIT
+        assert joint.nodes <= JOINT_STATES + POLL_EVERY
+        return
+    shares = [joint.sups.get(k, (None,))[0] for k in range(len(props))]
+    capped = any(share is not None and share >= cap for share in shares)
+    for prop, share in zip(props, shares):
+        reference = search(TimedView(ts, observer(prop.episode, ts, cap)), ())
+        assert reference.complete
+        if not capped:
+            assert share == reference.sup, prop.kind
+        elif share is not None:     # at a cap time stops for every clock: the others may fall short, never over
+            assert reference.sup is not None and share <= reference.sup, prop.kind
+            assert share < cap or reference.sup == cap, prop.kind
 
 
 @pytest.mark.slow

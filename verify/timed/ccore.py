@@ -236,7 +236,7 @@ def _path(fields: list[str]) -> CorePath:
 
 
 def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None, max_memory_mb: int | None,
-        symmetry: bool, sup_threshold: int | None = None, stop_when_found: bool = False,
+        symmetry: bool, stop_when_found: bool = False,
         progress=None, budget_floor: int | None = None,
         windows: Sequence[tuple[int, int]] | None = None, split_limit: int | None = None) -> CoreResult:
     """Run a built core; ``windows`` (every command's [lo, hi]) for a core built with ``windows_at_run``.
@@ -244,7 +244,7 @@ def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None,
     ``split_limit`` K: the search gives up (reason ``SPLIT``) once it has K % more zones than
     discrete states, past a quarter million zones; a caller with a cheaper way to the answer asks."""
     args = [str(binary), str(int(mode)), str(max_states or 0), str(timeout or 0), str(max_memory_mb or 0),
-            str(int(symmetry)), str(-1 if sup_threshold is None else sup_threshold), str(int(stop_when_found)),
+            str(int(symmetry)), str(int(stop_when_found)),
             str(-1 if budget_floor is None else budget_floor)]
     held = None
     if windows is not None:

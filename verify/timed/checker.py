@@ -117,7 +117,7 @@ class _Runner:
         return max(1.0, self.limits.timeout - (time.perf_counter() - start))
 
     def core(self, mode: Mode, invariants: Sequence[Expr], episode: Episode | Sequence[Episode] | None, start: float,
-             threshold: int | None = None, stop: bool = False, use_sym: bool = True, fallback: bool = False,
+             stop: bool = False, use_sym: bool = True, fallback: bool = False,
              budget_floor: int | None = None, split: int | None = None):
         """``fallback``: an exact search that refines a hull result; it runs within the
         user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds.
@@ -145,7 +145,7 @@ class _Runner:
             result = ccore.CoreResult(0, 0, 0, 0.0, False, passed)
         else:
             result = ccore.run(binary, mode, self.limits.max_states, timeout, memory,
-                               sym is not None, threshold, stop, self.progress, budget_floor,
+                               sym is not None, stop, self.progress, budget_floor,
                                [c.window for c in self.ts.commands], split)
         passed = limit_passed()
         if passed is not None and not result.complete and self.stopped is None:

@@ -20,6 +20,7 @@
  * episode order. One search so measures several bounds; a state's key is its variables and
  * every episode's tag, and in mode 4 the zones are exact while any of them runs.
  */
+#define _POSIX_C_SOURCE 199309L   /* clock_gettime under -std=c99 */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -325,22 +326,45 @@ static void print_path(const char *what, long extra, size_t node) {
     free(p);
 }
 
+/* ---------------------------------------------------------------- limits
+   Polled by units of work (an expansion, a successor, a step along a chain of zones with one key)
+   rather than by expansions: one expansion can scan chains of any length, and a limit must still
+   stop it in time. The time limit is wall time, as the caller's deadline is. */
+#define POLL_EVERY 4096
+static struct { long max_states; double timeout; long long max_bytes; long split; } lim;
+static double t0;
+static double now(void) { struct timespec ts; clock_gettime(CLOCK_MONOTONIC, &ts); return ts.tv_sec + ts.tv_nsec * 1e-9; }
+static size_t bytes_held(void) {     /* every growable array at its capacity: what the process holds */
+    return zones_cap * sizeof(B) + st_cap * sizeof(V) + tag_cap + acts_cap * sizeof(uint16_t)
+        + nact_cap + (act_off_cap + z_off_cap) * sizeof(uint64_t) + (parent_cap + depth_cap + same_cap) * sizeof(int32_t)
+        + cmd_cap * sizeof(int16_t) + alive_cap + perm_cap + queue_cap * sizeof(int32_t) + queued_cap
+        + table_size * (sizeof(int32_t) + sizeof(uint32_t)) + (e_cap1 + e_cap2) * sizeof(int32_t) + e_cap3 * sizeof(int16_t);
+}
+static const char *limit_passed(void) {
+    if (interrupted) return "interrupted (Ctrl-C)";
+    if (lim.max_states && (long)nodes >= lim.max_states) return "state limit reached";
+    if (lim.split > 0 && nodes >= (1 << 18) && nodes * 100 > (size_t)(100 + lim.split) * table_used)
+        return "zones split past the limit";
+    if (lim.timeout > 0 && now() - t0 > lim.timeout) return "time limit reached";
+    if (lim.max_bytes && (long long)bytes_held() > lim.max_bytes) return "memory limit reached";
+    return NULL;
+}
+
 int main(int argc, char **argv) {
     int mode = argc > 1 ? atoi(argv[1]) : MODE_EXACT_INCLUSION;
     long max_states = argc > 2 ? atol(argv[2]) : 0;
     double timeout = argc > 3 ? atof(argv[3]) : 0;
     long long max_bytes = argc > 4 ? atoll(argv[4]) * 1024LL * 1024LL : 0;
     int use_sym = argc > 5 ? atoi(argv[5]) : 1;
-    long sup_threshold = argc > 6 ? atol(argv[6]) : -1;
-    int stop_when_found = argc > 7 ? atoi(argv[7]) : 0;
+    int stop_when_found = argc > 6 ? atoi(argv[6]) : 0;
     /* with a floor, no firing takes the fault budget below it: the sub-model of runs that use at
        most (budget - floor) faults, each of them a run of the whole model */
-    int budget_floor = argc > 8 ? atoi(argv[8]) : -1;
+    int budget_floor = argc > 7 ? atoi(argv[7]) : -1;
     /* a split limit K > 0 gives up once there are K % more zones than discrete states (past a
        quarter million zones): a search whose exact part splits that much would rather not be run */
-    long split_limit = argc > 10 ? atol(argv[10]) : 0;
-    if (WINDOWS_AT_RUN) {   /* every command's window, read from the file argv[9] names */
-        FILE *wf = argc > 9 ? fopen(argv[9], "r") : NULL;
+    long split_limit = argc > 9 ? atol(argv[9]) : 0;
+    if (WINDOWS_AT_RUN) {   /* every command's window, read from the file argv[8] names */
+        FILE *wf = argc > 8 ? fopen(argv[8], "r") : NULL;
         if (!wf) { printf("error windows: no window file given\n"); return 2; }
         for (int c = 0; c < NC; c++)
             if (fscanf(wf, "%d %d", &LO[c], &HI[c]) != 2 || LO[c] < 0 || HI[c] < LO[c]) {
@@ -348,7 +372,8 @@ int main(int argc, char **argv) {
         fclose(wf);
     }
     signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
-    clock_t t0 = clock();
+    t0 = now();
+    lim.max_states = max_states; lim.timeout = timeout; lim.max_bytes = max_bytes; lim.split = split_limit;
     setvbuf(stdout, NULL, _IOFBF, 1 << 16);
     table_grow();
 
@@ -372,20 +397,23 @@ int main(int argc, char **argv) {
     enqueue(0);
     { size_t slot; table_find(s, tg, &slot); table[slot] = 0; table_used = 1; }
 
-    int32_t found[NINV + 2]; for (int k = 0; k < NINV + 2; k++) found[k] = -1;
+    int32_t found[NINV + 1]; for (int k = 0; k < NINV + 1; k++) found[k] = -1;
     int32_t deadlock = -1; long sup[NEPS]; int32_t sup_node[NEPS];
     for (int e = 0; e < NEPS; e++) { sup[e] = -1; sup_node[e] = -1; }
     long transitions = 0; size_t head = 0; int complete = 1; const char *reason = "zone graph exhausted";
-    int watches = NINV + (sup_threshold >= 0 ? 1 : 0);
+    int watches = NINV;
+    unsigned long work = 0, next_poll = POLL_EVERY;   /* successors and chain steps: what a limit is polled by */
     int nfound = 0;
 
+/* a limit passed: the search stops where it is, even inside an expansion, and says which */
+#define POLL() do { if (++work >= next_poll) { next_poll = work + POLL_EVERY; \
+        const char *why = limit_passed(); if (why) { complete = 0; reason = why; goto stopped; } } } while (0)
 #define LOOK(id) do { \
         const V *ls = st + (size_t)(id) * W; \
         for (int k = 0; k < NINV; k++) if (found[k] < 0 && !invariant(k, ls)) { found[k] = (int32_t)(id); nfound++; } \
         const int8_t *lt = tagv + (size_t)(id) * NEPS; int dd = zone_dim(id), row = nact[id]; \
         for (int e = 0; e < NEP; e++) if (lt[e]) { B top = zones[z_off[id] + (size_t)(++row) * (dd + 1)]; \
-            if (top > sup[e]) { sup[e] = top; sup_node[e] = (int32_t)(id); } \
-            if (sup_threshold >= 0 && top > sup_threshold && found[NINV] < 0) { found[NINV] = (int32_t)(id); nfound++; } } \
+            if (top > sup[e]) { sup[e] = top; sup_node[e] = (int32_t)(id); } } \
     } while (0)
     LOOK(0);
 
@@ -393,7 +421,6 @@ int main(int argc, char **argv) {
     int keep_edges = (mode == MODE_EXACT_EQUALITY || mode == MODE_HULL_EDGES);
     int inclusion = (mode == MODE_EXACT_INCLUSION || mode == MODE_EXACT_IN_EPISODE);
     while (head < queue_len) {
-        if (interrupted) { complete = 0; reason = "interrupted (Ctrl-C)"; break; }
         if (stop_when_found && watches && nfound == watches) { complete = 0; reason = "every watched property failed; search stopped"; break; }
         size_t id = (size_t)queue[head++];
         queued[id] = 0;
@@ -465,6 +492,7 @@ int main(int argc, char **argv) {
                     if (empty(z3)) continue;
                 }
                 transitions++;
+                POLL();
                 V cs[W]; memcpy(cs, t, sizeof(V) * W);
                 uint16_t cact[64]; memcpy(cact, tact, sizeof(uint16_t) * tna);
                 int8_t ctg[NEPS]; memcpy(ctg, ntg, NEPS);
@@ -487,6 +515,7 @@ int main(int argc, char **argv) {
                         continue;
                     }
                     for (int32_t o = first; o >= 0; o = same_next[o]) {
+                        POLL();
                         if (inclusion) {
                             if (alive[o] && includes(zones + z_off[o], z3, len)) { covered = 1; target = o; break; }
                         } else if (memcmp(zones + z_off[o], z3, sizeof(B) * len) == 0) { covered = 1; target = o; break; }
@@ -496,8 +525,10 @@ int main(int argc, char **argv) {
                         continue;
                     }
                     if (inclusion)
-                        for (int32_t o = first; o >= 0; o = same_next[o])
+                        for (int32_t o = first; o >= 0; o = same_next[o]) {
+                            POLL();
                             if (alive[o] && includes(z3, zones + z_off[o], len)) alive[o] = 0;
+                        }
                 }
                 size_t nid = add_node(cs, ctg, cn, cact, tna, z3, (int32_t)id, c, depth[id] + 1, legmap);
                 if (first >= 0) { same_next[nid] = same_next[first]; same_next[first] = (int32_t)nid; }
@@ -510,21 +541,13 @@ int main(int argc, char **argv) {
                 LOOK(nid);
             }
         }
-        if ((head & 4095) == 0 || head == queue_len) {
-            double secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
-            if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %d %.1f\n", nodes, depth[id], secs); fflush(stderr); }
-            if (max_states && (long)nodes >= max_states) { complete = 0; reason = "state limit reached"; break; }
-            if (split_limit > 0 && nodes >= (1 << 18) && nodes * 100 > (size_t)(100 + split_limit) * table_used) {
-                complete = 0; reason = "zones split past the limit"; break; }
-            if (timeout > 0 && secs > timeout) { complete = 0; reason = "time limit reached"; break; }
-            if (max_bytes && (long long)(zones_cap * sizeof(B) + st_cap + acts_cap * 2 + nodes * 24 + e_cap1 * 10) > max_bytes) {
-                complete = 0; reason = "memory limit reached"; break;
-            }
-        }
+        if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %d %.1f\n", nodes, depth[id], now() - t0); fflush(stderr); }
+        POLL();
     }
-    double secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
+stopped:
+    double secs = now() - t0;
     printf("stats %zu %zu %ld %.3f %d %s\n", nodes, table_used, transitions, secs, complete, reason);
-    for (int k = 0; k < NINV + 1; k++) if (found[k] >= 0) print_path("found", k, (size_t)found[k]);
+    for (int k = 0; k < NINV; k++) if (found[k] >= 0) print_path("found", k, (size_t)found[k]);
     if (deadlock >= 0) print_path("deadlock", 0, (size_t)deadlock);
     for (int e = 0; e < NEP; e++) if (sup_node[e] >= 0) { char what[32]; snprintf(what, sizeof what, "sup %d", e); print_path(what, sup[e], (size_t)sup_node[e]); }
 

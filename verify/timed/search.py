@@ -65,10 +65,10 @@ def _initial_node(view: TimedView, symmetry) -> Node:
     return Node(s0, tag0, active0, zone0, -1, None, 0)
 
 
-def _looker(view: TimedView, nodes: list, invariants: Sequence[Callable[[tuple], bool]], result: "SearchResult",
-            sup_threshold: int | None) -> Callable[[int], None]:
+def _looker(view: TimedView, nodes: list, invariants: Sequence[Callable[[tuple], bool]],
+            result: "SearchResult") -> Callable[[int], None]:
     """``look(index)``: record in ``result`` what a new node shows (the invariants it violates, the
-    observer clock's largest value, the first node past ``sup_threshold``)."""
+    observer clock's largest value)."""
     found = result.found
 
     def look(index: int) -> None:
@@ -80,8 +80,6 @@ def _looker(view: TimedView, nodes: list, invariants: Sequence[Callable[[tuple],
             top = dbm.clock_max(node.zone, len(node.active) + 1, len(node.active) + 1)
             if result.sup is None or top > result.sup:
                 result.sup, result.sup_node = top, index
-            if sup_threshold is not None and top > sup_threshold and len(invariants) not in found:
-                found[len(invariants)] = index
     return look
 
 
@@ -128,22 +126,19 @@ def _limit(count: int, start: float, max_states: int | None, timeout: float | No
 
 def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), deadlock: bool = False,
            symmetry=None, max_states: int | None = None, timeout: float | None = None,
-           max_memory_mb: int | None = None, progress=None, stop_when_found: bool = False,
-           sup_threshold: int | None = None) -> SearchResult:
+           max_memory_mb: int | None = None, progress=None, stop_when_found: bool = False) -> SearchResult:
     """Explore the zone graph; test ``invariants`` on every discrete state reached.
 
-    With an observer in ``view``, the largest value its clock reaches is recorded; with
-    ``sup_threshold`` the first state where it can exceed the threshold is a violation
-    (reported under index ``len(invariants)``).
+    With an observer in ``view``, the largest value its clock reaches is recorded.
     """
     start = time.perf_counter()
     nodes = [_initial_node(view, symmetry)]
     passed: dict[tuple, list[int]] = {(nodes[0].state, nodes[0].tag): [0]}
     found: dict[int, int] = {}
     result = SearchResult(nodes, 0, True, Stop("zone graph exhausted", StopReason.EXHAUSTED), 0.0, 0, found)
-    watches = len(invariants) + (1 if sup_threshold is not None else 0)
+    watches = len(invariants)
 
-    look = _looker(view, nodes, invariants, result, sup_threshold)
+    look = _looker(view, nodes, invariants, result)
     look(0)
     frontier = [0]
     head = 0
