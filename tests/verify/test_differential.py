@@ -291,6 +291,53 @@ def test_one_search_measuring_a_response_and_a_bound_gives_each_the_python_refer
             assert share < cap or reference.sup == cap, prop.kind
 
 
+@needs_cc
+@pytest.mark.slow
+@settings(max_examples=60, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_a_timed_check_cut_by_its_state_limit_never_decides_against_the_complete_one(data):
+    """Both timed back ends (the compiled core, the Python zone search) under a state limit drawn small
+    enough to cut them: a response's verdict is undecided or the complete check's, never the other;
+    a bound's (and a wait's) upper value is never below the episode's sup, its attained value never above."""
+    from gaitnet.verify.properties.language import bound, response
+    from gaitnet.verify.timed.checker import check_timed
+    from gaitnet.verify.timed.observers import observer
+    ts = data.draw(models())
+    trigger, answer, other = (data.draw(small_condition(ts)) for _ in range(3))
+    within = data.draw(st.integers(0, 8))
+    props = [response("r", "", {-1: trigger}, {-1: answer}, within=within), bound("b", "", {-1: other})]
+    cap = 3_600 * ts.ticks_per_second
+    truth = {}
+    for prop in props:
+        reference = search(TimedView(ts, observer(prop.episode, ts, cap)), (), max_states=3_000)
+        if not reference.complete:
+            return      # an hour's observer over drifting clocks: too large a reference for one example
+        truth[prop.name] = reference
+    complete = check_timed(None, ts, props, Limits(), bounds=())
+    decided = {r.name: r.holds for r in complete.results if r.kind == "property"}
+    assert None not in decided.values()
+    states = data.draw(st.integers(1, max(len(t.nodes) for t in truth.values())))
+    for backend in ("compiled", "python"):
+        with pytest.MonkeyPatch.context() as patch:
+            if backend == "python":
+                patch.setattr(ccore, "available", lambda: False)
+            cut = check_timed(None, ts, props, Limits(max_states=states), bounds=())
+        for r in cut.results:
+            if r.name not in truth:
+                continue
+            if r.kind == "property":
+                assert r.holds is None or r.holds == decided[r.name], (backend, states, r.how)
+            sup = truth[r.name].sup
+            if sup is None:
+                assert r.value_ticks is None and not r.lower_ticks, (backend, states, r.how)
+                continue
+            if r.value_ticks is not None:
+                assert r.value_ticks >= sup, (backend, states, r.how)
+            if r.lower_ticks is not None:
+                assert r.lower_ticks <= sup, (backend, states, r.how)
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(shutil.which("tck-reach") is None or not cbuild.available(),
                     reason="tck-reach (TChecker) and a C compiler needed")
@@ -312,9 +359,6 @@ def test_tchecker_reaches_a_late_wait_exactly_when_the_timed_core_measures_one(d
                                                        Mode.EXACT_INCLUSION, None, None, None, False))
     if got is None or got.sup is None or got.sup >= cap:
         return      # no wait, or one without end (the core's cap): nothing finite to compare
-    starts_at_once = bool(guard_function(prop.episode.starts(-1))(ts.initial))
-    if starts_at_once:
-        return      # the core measures waits from the first firing on; the export also from the start
     for deadline in sorted({max(got.sup - 1, 0), got.sup}):
         model = to_tchecker(ts, [], False, watches=[Watch("r", trigger, answer, deadline)])
         late, _ = reach(model, ["late_0"], timeout=120)

@@ -201,8 +201,9 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
                         look(nxt, d + 1)
             n = len(parents)
             popped += 1
-            if n & 1023 == 0 or popped & 255 == 0:  # time, memory and Ctrl-C even while no state is new
-                if n & 1023 == 0 and handoff is not None and n >= handoff:
+            # time, memory and Ctrl-C even while no state is new; the state limit after every expansion
+            if n & 1023 == 0 or popped & 255 == 0 or (limits.max_states is not None and n >= limits.max_states):
+                if handoff is not None and n >= handoff:
                     return None
                 passed = _checkpoint(progress, limits, n, depth, start, popped)
                 if passed:
@@ -217,15 +218,12 @@ def _search_python(plan: _Plan, limits: Limits, progress: Progress, handoff: int
 
 
 def _checkpoint(progress: Progress, limits: Limits, n: int, depth: int, start: float, popped: int):
-    """Every 1,024 stored states: progress, and the limits counting states; every 256 popped
-    ones: the time, memory and Ctrl-C limits alone. The limit passed, or None."""
-    passed = None
+    """Progress every 1,024 stored states; every limit. An expansion stores any number of states, so a
+    count of stored states can step over every multiple of 1,024: the caller polls by popped states
+    and checks the state limit after each expansion. The limit passed, or None."""
     if n & 1023 == 0:
         progress.update(n, depth)
-        passed = limit_check(limits, n, start)
-    if not passed and popped & 255 == 0:
-        passed = limit_check(limits, 0, start)
-    return passed
+    return limit_check(limits, n, start)
 
 
 def _looker(plan: _Plan, failed: dict, reached: dict, first_bump: list):

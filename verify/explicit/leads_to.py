@@ -73,9 +73,11 @@ def _unanswered(states, parent, edges, trigger: Callable, answer: Callable, faul
     # the states a trigger leads to without an answer, breadth-first from the triggers
     came: dict[int, tuple[int, int] | None] = {v: None for v in seeds}
     queue = deque(seeds)
+    popped = 0
     while queue:
         v = queue.popleft()
-        if len(came) & 4095 == 0:
+        popped += 1
+        if popped & 4095 == 0:      # by states taken, not stored: stored ones step over multiples
             poll()
         if not edges[v]:                                 # a dead end before any answer
             return _path(states, parent, came, v), None

@@ -386,8 +386,10 @@ int main(int argc, char **argv) {
             }
         }
         head++;
-        if ((n & 1023) == 0) {
-            if (max_states && n >= max_states) { why = "states"; exhausted = 0; break; }
+        /* the state limit after every expansion, the others every 1024: an expansion stores any
+           number of states, so the count can step over every multiple of 1024 */
+        if (max_states && n >= max_states) { why = "states"; exhausted = 0; break; }
+        if ((head & 1023) == 0) {
             clock_gettime(CLOCK_MONOTONIC, &t1);
             double secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
             if (timeout > 0 && secs > timeout) { why = "time"; exhausted = 0; break; }

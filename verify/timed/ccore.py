@@ -122,6 +122,11 @@ def _observer_source(episodes: Sequence[Episode], cap: int) -> list[str]:
         else:
             out.append(f"    case {k}: return obs_p(e, tag, a) && !obs_p(e, tag, b);")
     out.append("    }\n    return 0;\n}")
+    # an episode under way in the initial state: its start holds there (one begun by a command never is)
+    out.append("static int obs_init(int e, int tag, const V *a) {\n    (void)tag; (void)a; switch (e) {")
+    for k, episode in enumerate(episodes):
+        out.append(f"    case {k}: return {'0' if episode.after else 'obs_p(e, tag, a)'};")
+    out.append("    }\n    return 0;\n}")
     return out
 
 

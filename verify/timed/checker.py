@@ -549,14 +549,35 @@ def _episode_start(ts: TransitionSystem, episode: Episode, commands: list[int], 
     return None if found is None else found[0]
 
 
+def _measured(episode: Episode, how: str, run: Timed | None = None, upper: int | None = None,
+              lower: int | None = None, **more) -> PropertyResult:
+    """A bound's result. ``upper``: what no timed run exceeds (None: not known, as when the search that
+    would show it was cut); ``lower``: what a timed run is known to attain, when below ``upper``
+    (None with an upper: the upper is attained, the bound exact). Every verdict drawn from a bound
+    reads these two, so a cut search's largest value is a lower bound here, never an upper one."""
+    return _result(episode.name, episode.doc, None, how, run, value_ticks=upper, lower_ticks=lower,
+                   kind="bound", speed=episode.speed, **more)
+
+
+def _cut(episode: Episode, reason: str, run: Timed | None, attained: int | None) -> PropertyResult:
+    """A bound whose search was cut before it showed an upper bound: what a timed run attains."""
+    return _measured(episode, f"undecided: the search was cut short ({reason}); a timed run attains "
+                     f"{attained or 0} ticks", run, None, attained or 0, note=reason)
+
+
+def _range(episode: Episode, lower: int | None, upper: int, why: str, run: Timed | None) -> PropertyResult:
+    """A bound known between a witness's value and an over-approximation's."""
+    span = f"at most {upper}" if not lower else f"between {lower} and {upper}"
+    return _measured(episode, f"{span} ticks{why}", run if lower else None, upper, lower or 0)
+
+
 def _settled(episode: Episode, enough: int | None, lower: int | None, upper: int, timed) -> PropertyResult | None:
     """A range that already settles the verdict against ``enough`` (verdicts_only), or None."""
     if enough is None or not (upper <= enough or (lower is not None and lower > enough)):
         return None
     side = f"at most {upper}" if upper <= enough else f"at least {lower}"
-    return _result(episode.name, episode.doc, None, f"{side} ticks, which settles it against {enough} (between "
-                   f"{lower or 0} and {upper}; the exact value was not asked for)", timed if lower else None,
-                   value_ticks=upper, lower_ticks=lower or 0, kind="bound", speed=episode.speed)
+    return _measured(episode, f"{side} ticks, which settles it against {enough} (between {lower or 0} and "
+                     f"{upper}; the exact value was not asked for)", timed if lower else None, upper, lower or 0)
 
 
 # per cent more zones than discrete states past which the exact-during-episode search is put off: where
@@ -594,21 +615,17 @@ def _refine(run: _Runner, ts: TransitionSystem, episode: Episode, start: float, 
     """From an over-approximation's bound to an exact one: its own witness, then (unless it was the
     exact-during-episode search) that search's, then the runs with fewer faults, then the exact graph."""
     if over.sup is None and not over.complete:
-        return _result(episode.name, episode.doc, None, f"cut short: {over.reason}", kind="bound",
-                       speed=episode.speed, note=over.reason)
+        return _measured(episode, f"cut short: {over.reason}", note=over.reason)
     if over.sup is None:
-        return _result(episode.name, episode.doc, None, "exhaustive: the episode never happens in any timed "
-                       "run", kind="bound", speed=episode.speed, note="never happens", never_happens=True)
+        return _measured(episode, "exhaustive: the episode never happens in any timed run", note="never happens",
+                         never_happens=True)
     upper = over.sup
     timed = _witness(ts, episode, _real_path(ts, run.zsym, over.sup_path), None, upper)
     lower = _held(timed)
     if not over.complete:
-        return _result(episode.name, episode.doc, None, f"undecided: the search was cut short "
-                       f"({over.reason}); a timed run attains {lower or 0} ticks", timed, value_ticks=None,
-                       lower_ticks=lower or 0, kind="bound", speed=episode.speed, note=over.reason)
+        return _cut(episode, over.reason, timed, lower)
     if timed is not None and lower is not None and lower >= upper:
-        return _result(episode.name, episode.doc, None, f"exact: the bound of {graph} is attained by a timed run",
-                       timed, value_ticks=upper, kind="bound", speed=episode.speed)
+        return _measured(episode, f"exact: the bound of {graph} is attained by a timed run", timed, upper)
     settled = _settled(episode, enough, lower, upper, timed)
     if settled is not None:
         return settled
@@ -625,9 +642,8 @@ def _refine(run: _Runner, ts: TransitionSystem, episode: Episode, start: float, 
             upper = hybrid.sup
             attempt, got = _attempt(run, ts, episode, hybrid.sup_path, upper)
             if got is not None and got >= upper:
-                return _result(episode.name, episode.doc, None, "exact: the bound of the zone graph that is exact "
-                               "during the episode (convex hull before it) is attained by a timed run", attempt,
-                               value_ticks=upper, kind="bound", speed=episode.speed)
+                return _measured(episode, f"exact: the bound of {EPISODE_EXACT} is attained by a timed run",
+                                 attempt, upper)
             if got is not None and (lower is None or got > lower):
                 timed, lower = attempt, got
         settled = _settled(episode, enough, lower, upper, timed)
@@ -636,16 +652,11 @@ def _refine(run: _Runner, ts: TransitionSystem, episode: Episode, start: float, 
     exact = run.core(Mode.EXACT_INCLUSION, [], episode, start, fallback=True)
     if exact.complete and exact.sup is not None:
         commands = _real_path(ts, run.zsym, exact.sup_path)
-        return _result(episode.name, episode.doc, None, "exact zone graph",
-                       _witness(ts, episode, commands, None, exact.sup), value_ticks=exact.sup,
-                       kind="bound", speed=episode.speed)
+        return _measured(episode, "exact zone graph", _witness(ts, episode, commands, None, exact.sup), exact.sup)
     if lower is None:
-        return _result(episode.name, episode.doc, None, f"at most {upper} ticks ({graph}'s bound; the exact "
-                       f"search that would attain it was cut short: {exact.reason})", None,
-                       value_ticks=upper, lower_ticks=0, kind="bound", speed=episode.speed)
-    return _result(episode.name, episode.doc, None, f"between {lower} and {upper} ticks: the exact search "
-                   f"was cut short ({exact.reason})", timed, value_ticks=upper, lower_ticks=lower,
-                   kind="bound", speed=episode.speed)
+        return _range(episode, None, upper, f" ({graph}'s bound; the exact search that would attain it was cut "
+                      f"short: {exact.reason})", None)
+    return _range(episode, lower, upper, f": the exact search was cut short ({exact.reason})", timed)
 
 
 def _with_fewer_faults(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
@@ -661,9 +672,8 @@ def _with_fewer_faults(run: _Runner, ts: TransitionSystem, episode: Episode, sta
         attempt, got = _attempt(run, ts, episode, sub.sup_path, upper)
         if got is not None and got >= upper:
             used = ts.initial[budget] - floor
-            return _result(episode.name, episode.doc, None, f"exact: the upper bound is attained by a timed run "
-                           f"that uses {used} fault{'s' if used != 1 else ''}", attempt, value_ticks=upper,
-                           kind="bound", speed=episode.speed), None, None
+            return _measured(episode, f"exact: the upper bound is attained by a timed run that uses {used} "
+                             f"fault{'s' if used != 1 else ''}", attempt, upper), None, None
         return None, attempt, got   # the largest sub-model that fits gives the best lower bound
     return None, None, None
 
@@ -676,14 +686,15 @@ def _bound_python(run: _Runner, ts: TransitionSystem, episode: Episode, cap: int
                          "zones": len(res.nodes), "discrete_states": res.discrete, "seconds": res.seconds,
                          "complete": res.complete, "stopped": res.reason})
     if res.sup is None:
-        return _result(episode.name, episode.doc, None, "exhaustive: the episode never happens"
-                       if res.complete else f"cut short: {res.reason}", kind="bound", speed=episode.speed,
-                       note="never happens" if res.complete else res.reason, never_happens=res.complete)
+        if res.complete:
+            return _measured(episode, "exhaustive: the episode never happens", note="never happens",
+                             never_happens=True)
+        return _measured(episode, f"cut short: {res.reason}", note=res.reason)
     commands = _python_real_path(ts, run.zsym, res, res.sup_node)
     timed = _witness(ts, episode, commands, res.nodes[res.sup_node].tag, res.sup)
-    return _result(episode.name, episode.doc, None, "exact zone graph" if res.complete else
-                   f"at least, search cut short ({res.reason})", timed, value_ticks=res.sup,
-                   kind="bound", speed=episode.speed)
+    if not res.complete:        # the largest value so far: what a run attains, not what none exceeds
+        return _cut(episode, res.reason, timed, _held(timed))
+    return _measured(episode, "exact zone graph", timed, res.sup)
 
 
 def _attempt(run: _Runner, ts: TransitionSystem, episode: Episode, path: ccore.CorePath,
@@ -738,8 +749,13 @@ def _leads_to(p: Property, wait: PropertyResult, ticks_per_second: int) -> Prope
                        f"({wait.how})", **common)
     attained = lo if lo is not None else hi
     if attained is not None and attained > p.within and wait.run is not None:
-        return _result(p.name, p.doc, False, f"exhaustive: a timed run waits {attained} ticks, more than "
+        # a counterexample is one run: a search cut before its end still found it, and says so
+        how = "exhaustive" if hi is not None else "found before the search was cut"
+        return _result(p.name, p.doc, False, f"{how}: a timed run waits {attained} ticks, more than "
                        f"{p.within} ({wait.how})", wait.run, **common)
+    if hi is None:
+        return _result(p.name, p.doc, None, f"undecided: a timed run waits {lo or 0} ticks, within the deadline of "
+                       f"{p.within}, and no longest wait is known ({wait.how})", wait.run, **common)
     return _result(p.name, p.doc, None, f"undecided: the longest wait is between {lo} and {hi} ticks, across the "
                    f"deadline of {p.within} ({wait.how})", wait.run, **common)
 

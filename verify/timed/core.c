@@ -32,10 +32,12 @@
    unsigned type that holds every domain) */
 typedef int32_t B;
 #define INF 1000000000
-#define MAXACT 62      /* active clocks a zone holds at most: the zone matrices are 64 x 64 */
+#define MAXACT 62      /* command clocks a zone holds at most */
 
 #include "model.h"
 #define NEPS (NEP > 0 ? NEP : 1)    /* tags stored per node */
+#define MAXDIM (MAXACT + NEPS)      /* clocks a zone holds at most: its commands' and one an episode running */
+#define ZCELLS ((MAXDIM + 1) * (MAXDIM + 1))
 
 static volatile sig_atomic_t interrupted = 0;
 static void on_signal(int sig) { (void)sig; interrupted = 1; }
@@ -141,7 +143,7 @@ static void constrain(B *z, int n, int i, int j, B c) {
     int m = n + 1;
     if (z[i * m + j] <= c) return;
     if (z[j * m + i] < INF && z[j * m + i] + c < 0) { z[0] = -1; return; }
-    B coli[64], rowj[64];
+    B coli[MAXDIM + 1], rowj[MAXDIM + 1];
     for (int k = 0; k < m; k++) { coli[k] = z[k * m + i]; rowj[k] = z[j * m + k]; }
     for (int k = 0; k < m; k++) {
         B a = coli[k];
@@ -154,7 +156,7 @@ static void constrain(B *z, int n, int i, int j, B c) {
 
 static void upper_bounds(B *z, int n, const B *bounds) {
     int m = n + 1;
-    B col[64];
+    B col[MAXDIM + 1];
     for (int k = 0; k < m; k++) {
         B best = k == 0 ? z[0] : INF;
         const B *row = z + k * m;
@@ -250,7 +252,7 @@ static void canonical(V *s, int8_t *tg, int *n, uint16_t *act, B *z, uint8_t *le
     if (!moved) return;
     for (int e = 0; e < NEP; e++) if (tg[e] > 0) tg[e] = (int8_t)(legmap[tg[e] - 1] + 1);
     int running = nrun(tg), na = *n - running;
-    int src[64], order2[64];
+    int src[MAXDIM + 1], order2[MAXDIM + 1];
     uint16_t newc[64];
     for (int i = 0; i < na; i++) {              /* each clock's command, renamed by every frame's permutation */
         int c = act[i];
@@ -270,7 +272,7 @@ static void canonical(V *s, int8_t *tg, int *n, uint16_t *act, B *z, uint8_t *le
     for (int i = 0; i < na; i++) sorted_c[i] = newc[order2[i]];
     memcpy(act, sorted_c, sizeof(uint16_t) * na);
     if (!ident) {
-        int m = *n + 1; B tmp[64 * 64];
+        int m = *n + 1; B tmp[ZCELLS];
         rebuild(z, *n, src, m, tmp);
         memcpy(z, tmp, sizeof(B) * m * m);
     }
@@ -378,24 +380,54 @@ int main(int argc, char **argv) {
     table_grow();
 
     V s[W], t[W]; unsigned char en[NC + 1], ent[NC + 1];
-    uint16_t act[64], tact[64]; B z[64 * 64], z2[64 * 64], z3[64 * 64];
+    uint16_t act[64], tact[64]; B z[ZCELLS], z2[ZCELLS], z3[ZCELLS];
     uint8_t legmap[NLEGS > 0 ? NLEGS : 1];
     for (int i = 0; i < W; i++) s[i] = INIT[i];
     guards(s, en);
     int na = 0, anyurg = 0;
     for (int c = 0; c < NC; c++) if (en[c]) { if (CLK[c] && na < MAXACT) act[na++] = (uint16_t)c; else if (CLK[c]) na = MAXACT + 1; if (URG[c]) anyurg = 1; }
     if (na > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
-    for (int i = 0; i < (na + 1) * (na + 1); i++) z[i] = 0;
-    if (!anyurg) { B bnd[64]; for (int i = 0; i < na; i++) bnd[i] = HI[act[i]]; up(z, na); upper_bounds(z, na, bnd); }
+    /* the initial nodes: an episode whose start holds in the initial state runs from time 0 (as the
+       witness and the exported watchers take it), one node per combination of the episodes' tags */
     int8_t tg[NEPS]; memset(tg, 0, NEPS);
-    int nn = na;
-    for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
+    {
+        int8_t choice[NEPS][MAXTAGS + 1]; int nchoice[NEPS], at[NEPS];
+        for (int e = 0; e < NEPS; e++) {
+            nchoice[e] = 0; at[e] = 0;
+            int8_t started[MAXTAGS]; int ns = 0;
+            if (e < NEP) for (int q = 0; q < NOBS_TAGS[e]; q++) if (obs_init(e, OBS_TAGS[e][q], s)) started[ns++] = (int8_t)OBS_TAGS[e][q];
+            if (ns && OBS_BRANCH[e]) { choice[e][nchoice[e]++] = 0; for (int q = 0; q < ns; q++) choice[e][nchoice[e]++] = started[q]; }
+            else if (ns) choice[e][nchoice[e]++] = started[0];
+            else choice[e][nchoice[e]++] = 0;
+        }
+        for (int more = 1; more; ) {
+            int8_t itg[NEPS];
+            for (int e = 0; e < NEPS; e++) itg[e] = choice[e][at[e]];
+            for (int e = NEPS - 1; ; e--) {
+                if (e < 0) { more = 0; break; }
+                if (++at[e] < nchoice[e]) break;
+                at[e] = 0;
+            }
+            int n0 = na + nrun(itg), nn = n0;
+            for (int i = 0; i < (n0 + 1) * (n0 + 1); i++) z[i] = 0;
+            if (!anyurg) {
+                B bnd[MAXDIM]; for (int i = 0; i < n0; i++) bnd[i] = i < na ? HI[act[i]] : OBS_CAP;
+                up(z, n0); upper_bounds(z, n0, bnd);
+            }
+            V s0[W]; memcpy(s0, s, sizeof(V) * W);
+            uint16_t a0[64]; memcpy(a0, act, sizeof(uint16_t) * na);
+            for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
 #if NFRAMES > 0
-    if (use_sym) canonical(s, tg, &nn, act, z, legmap);
+            if (use_sym) canonical(s0, itg, &nn, a0, z, legmap);
 #endif
-    add_node(s, tg, nn, act, na, z, -1, -1, 0, legmap);
-    enqueue(0);
-    { size_t slot; table_find(s, tg, &slot); table[slot] = 0; table_used = 1; }
+            size_t slot;
+            if (table_find(s0, itg, &slot) >= 0) continue;     /* the same node by the symmetry */
+            size_t nid = add_node(s0, itg, nn, a0, na, z, -1, -1, 0, legmap);
+            table[slot] = (int32_t)nid;
+            if (++table_used * 2 > table_size) table_grow();
+            enqueue((int32_t)nid);
+        }
+    }
 
     int32_t found[NINV + 1]; for (int k = 0; k < NINV + 1; k++) found[k] = -1;
     int32_t deadlock = -1; long sup[NEPS]; int32_t sup_node[NEPS];
@@ -405,8 +437,9 @@ int main(int argc, char **argv) {
     unsigned long work = 0, next_poll = POLL_EVERY;   /* successors and chain steps: what a limit is polled by */
     int nfound = 0;
 
-/* a limit passed: the search stops where it is, even inside an expansion, and says which */
-#define POLL() do { if (++work >= next_poll) { next_poll = work + POLL_EVERY; \
+/* a limit passed: the search stops where it is, even inside an expansion, and says which (the state
+   limit, a compare, at every unit of work) */
+#define POLL() do { if (++work >= next_poll || (lim.max_states && (long)nodes >= lim.max_states)) { next_poll = work + POLL_EVERY; \
         const char *why = limit_passed(); if (why) { complete = 0; reason = why; goto stopped; } } } while (0)
 #define LOOK(id) do { \
         const V *ls = st + (size_t)(id) * W; \
@@ -415,7 +448,7 @@ int main(int argc, char **argv) {
         for (int e = 0; e < NEP; e++) if (lt[e]) { B top = zones[z_off[id] + (size_t)(++row) * (dd + 1)]; \
             if (top > sup[e]) { sup[e] = top; sup_node[e] = (int32_t)(id); } } \
     } while (0)
-    LOOK(0);
+    for (size_t i = 0; i < nodes; i++) LOOK(i);
 
     int hull = (mode == MODE_HULL || mode == MODE_HULL_EDGES || mode == MODE_EXACT_IN_EPISODE);
     int keep_edges = (mode == MODE_EXACT_EQUALITY || mode == MODE_HULL_EDGES);

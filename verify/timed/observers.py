@@ -45,7 +45,10 @@ def observer(episode: Episode, ts: TransitionSystem, cap: int) -> Observer:
     def over(tag: int, now: tuple) -> bool:
         return ends[tag](now)
 
-    return Observer(episode.name, start, over, episode.branch, cap)
+    def initial(now: tuple) -> list[int]:
+        return [] if after else [tag for tag, test in starts.items() if test(now)]
+
+    return Observer(episode.name, start, over, episode.branch, cap, initial)
 
 
 def hazard(network: Network, ts: TransitionSystem) -> Expr:

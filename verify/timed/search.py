@@ -58,11 +58,16 @@ class SearchResult:
         return out
 
 
-def _initial_node(view: TimedView, symmetry) -> Node:
-    s0, tag0, active0, zone0 = view.initial()
-    if symmetry is not None:
-        s0, tag0, active0, zone0 = symmetry.canonical(s0, tag0, active0, zone0)
-    return Node(s0, tag0, active0, zone0, -1, None, 0)
+def _initial_nodes(view: TimedView, symmetry) -> list[Node]:
+    """One node per initial symbolic state, each once under the symmetry."""
+    out, seen = [], set()
+    for s0, tag0, active0, zone0 in view.initial():
+        if symmetry is not None:
+            s0, tag0, active0, zone0 = symmetry.canonical(s0, tag0, active0, zone0)
+        if (s0, tag0) not in seen:
+            seen.add((s0, tag0))
+            out.append(Node(s0, tag0, active0, zone0, -1, None, 0))
+    return out
 
 
 def _looker(view: TimedView, nodes: list, invariants: Sequence[Callable[[tuple], bool]],
@@ -132,15 +137,16 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
     With an observer in ``view``, the largest value its clock reaches is recorded.
     """
     start = time.perf_counter()
-    nodes = [_initial_node(view, symmetry)]
-    passed: dict[tuple, list[int]] = {(nodes[0].state, nodes[0].tag): [0]}
+    nodes = _initial_nodes(view, symmetry)
+    passed: dict[tuple, list[int]] = {(node.state, node.tag): [k] for k, node in enumerate(nodes)}
     found: dict[int, int] = {}
     result = SearchResult(nodes, 0, True, Stop("zone graph exhausted", StopReason.EXHAUSTED), 0.0, 0, found)
     watches = len(invariants)
 
     look = _looker(view, nodes, invariants, result)
-    look(0)
-    frontier = [0]
+    for k in range(len(nodes)):
+        look(k)
+    frontier = list(range(len(nodes)))
     head = 0
     successors = view.successors
     canon = symmetry.canonical if symmetry is not None else None
@@ -174,7 +180,9 @@ def search(view: TimedView, invariants: Sequence[Callable[[tuple], bool]] = (), 
                 frontier.append(new)
                 look(new)
             count = len(nodes)
-            if count & 1023 == 0:
+            # an expansion adds any number of nodes, so the count can step over every multiple of
+            # 256: the limits are polled by expansions, and the state limit after each one
+            if head & 255 == 0 or (max_states is not None and count >= max_states):
                 if progress is not None:
                     progress.update(count, node.depth)
                 stopped = _limit(count, start, max_states, timeout, max_memory_mb)

@@ -39,7 +39,8 @@ class Observer:
 
     ``start(before, command, after)`` gives the tags of episodes that begin with this firing
     (a tag is -1 for an episode of the whole robot, or a leg + 1; 0 means none); ``ends(tag, after)`` says
-    whether the watched episode is over in ``after``. When several episodes may overlap
+    whether the watched episode is over in ``after``; ``initial(state)`` the tags of episodes
+    already under way in the initial state (they run from time 0). When several episodes may overlap
     (``branch``), the search branches on whether to watch a new one, so every episode is
     measured; otherwise the episode running keeps its clock. ``cap`` ticks bound the clock:
     an episode that lasts longer is reported as lasting at least ``cap``.
@@ -50,6 +51,7 @@ class Observer:
     ends: Callable[[int, tuple], bool]
     branch: bool = False
     cap: int = 3_600 * 600
+    initial: Callable[[tuple], Sequence[int]] = lambda state: ()     # tags of episodes under way at the start
 
 
 class TimedView:
@@ -86,12 +88,21 @@ class TimedView:
             bounds.append(self.observer.cap)
         return dbm.upper_bounds(zone, n, bounds)
 
-    def initial(self) -> tuple[tuple, int, tuple[int, ...], dbm.Zone]:
+    def initial(self) -> list[tuple[tuple, int, tuple[int, ...], dbm.Zone]]:
+        """The initial symbolic states: one, or one per way to watch the episodes under way at the
+        start (an episode whose start holds in the initial state runs from time 0)."""
         s = self.ts.initial
         enabled = self.enabled(s)
         active = self.active(enabled)
         n = len(active)
-        return s, 0, active, self.settle(s, enabled, dbm.zero(n), n, 0, active)
+        obs = self.observer
+        started = [g for g in obs.initial(s) if g] if obs is not None else []
+        tags = ([0] if obs.branch else []) + started[: (len(started) if obs.branch else 1)] if started else [0]
+        out = []
+        for tag in tags:
+            m = n + (1 if tag else 0)
+            out.append((s, tag, active, self.settle(s, enabled, dbm.zero(m), m, tag, active)))
+        return out
 
     def successors(self, s: tuple, tag: int, active: tuple[int, ...], zone: dbm.Zone,
                    enabled: Sequence[int] | None = None):
