@@ -363,3 +363,51 @@ def test_tchecker_reaches_a_late_wait_exactly_when_the_timed_core_measures_one(d
         model = to_tchecker(ts, [], False, watches=[Watch("r", trigger, answer, deadline)])
         late, _ = reach(model, ["late_0"], timeout=120)
         assert late == (got.sup > deadline), (deadline, got.sup)
+
+
+@needs_cc
+def test_a_window_past_what_the_zones_hold_is_refused_by_the_timed_core_and_decided_in_python():
+    """A delay window of 2^29 ticks (a timeout of days at a fine tick rate) would wrap the core's
+    32-bit zones: the core refuses the model, and the check answers from the Python zone search: a
+    deadline under the observer's hour fails; one past it is undecided (the observer stops at an hour)."""
+    from dataclasses import replace
+    from gaitnet.verify.properties.language import response
+    from gaitnet.verify.timed.checker import check_timed
+    from gaitnet.verify.timed.modes import Mode
+    x = Var(0, "x")
+    long = 2**29
+    ts = TransitionSystem((Variable("x", 2, 0, "p"),),
+                          (Command("finish", "p", BEHAVIOR, Cmp("==", x, Const(0)), ((0, Const(1)),), long, None,
+                                   long),), {}, {}, "long", "none", 10)
+    assert representable.problem(ts, [], "timed") is not None
+    with pytest.raises(Unrepresentable, match="delay window"):
+        ccore.model_source(ts, [], None, 0, None)
+    short = replace(ts, commands=tuple(replace(c, delay=1, hi=None) for c in ts.commands))
+    binary = ccore.build(ccore.model_source(short, [], None, 0, None, windows_at_run=True))
+    with pytest.raises(Unrepresentable, match="windows"):     # a margin probe's windows, given at run time
+        ccore.run(binary, Mode.EXACT_INCLUSION, None, None, None, False, windows=[(long, long)])
+    soon = response("soon", "", {-1: Cmp("==", x, Const(0))}, {-1: Cmp("==", x, Const(1))}, within=100)
+    late = response("late", "", {-1: Cmp("==", x, Const(0))}, {-1: Cmp("==", x, Const(1))}, within=long - 1)
+    report = check_timed(None, ts, [soon, late], Limits(), bounds=())
+    got = {r.name: r for r in report.results}
+    assert got["soon"].holds is False, got["soon"].how
+    # past the observer's hour no timed back end measures: undecided, never "within the deadline"
+    assert got["late"].holds is None and got["late"].value_ticks is None, got["late"].how
+    assert got["late"].lower_ticks == 36_000, got["late"].how
+
+
+@needs_cc
+def test_a_zone_with_every_command_clock_and_eight_episodes_fits_the_core():
+    """62 command clocks (the most a zone holds) and eight episodes under way from the start: a
+    zone of 70 clocks, which the core's buffers hold; the search runs to its state limit."""
+    from gaitnet.verify.properties.language import bound
+    from gaitnet.verify.timed.modes import Mode
+    variables = tuple(Variable(f"v{i}", 2, 0, "p") for i in range(62))
+    commands = tuple(Command(f"flip{i}", "p", BEHAVIOR, Cmp("==", Var(i, f"v{i}"), Const(0)), ((i, Const(1)),), 1,
+                             None, 3) for i in range(62))
+    ts = TransitionSystem(variables, commands, {}, {}, "wide", "none", 10)
+    episodes = [bound(f"b{k}", "", {-1: Cmp("==", Var(k, f"v{k}"), Const(0))}).episode for k in range(8)]
+    got = ccore.run(ccore.build(ccore.model_source(ts, [], episodes, 500, None)), Mode.EXACT_INCLUSION, 2_000,
+                    None, None, False)
+    assert got.nodes >= 2_000 and not got.complete
+    assert sorted(got.sups) == list(range(8)) and all(value <= 3 for value, _ in got.sups.values())

@@ -32,6 +32,19 @@ NAMES = {"compiled": "the compiled core (--core compiled)", "timed": "the compil
 WHO_CAN = {"compiled": "--core python decides it", "timed": "the Python timed search decides it",
            "spin": "--backend gaitnet decides it"}
 MAX_DOMAIN = {"compiled": 2**31, "timed": 2**31, "spin": 2**31}
+# ticks a delay window or the timed core's one-hour observer may reach: its zones hold 32-bit entries
+# with 10^9 as infinity, and a sum of two bounds plus infinity must stay inside 32 bits
+TIMED_MAX_TICKS = 2**28
+
+
+def window_problem(windows: Sequence[tuple[int, int]], cap: int = 0) -> str | None:
+    """Why the timed core's zones could not hold these windows or an observer's ``cap``, or None."""
+    widest = max((hi for _, hi in windows), default=0)
+    if widest > TIMED_MAX_TICKS:
+        return f"a delay window reaching {widest:,} ticks (at most {TIMED_MAX_TICKS:,})"
+    if cap > TIMED_MAX_TICKS:
+        return f"an observer reaching {cap:,} ticks, an hour at this tick rate (at most {TIMED_MAX_TICKS:,})"
+    return None
 
 
 class Unrepresentable(NetworkError):
@@ -89,6 +102,10 @@ def problem(ts: TransitionSystem, exprs: Sequence[Expr], backend: str) -> str | 
     for v in ts.variables:
         if v.domain > MAX_DOMAIN[backend]:
             return f"variable {v.name} has {v.domain:,} values, more than {NAMES[backend]} stores"
+    if backend == "timed":
+        why = window_problem([c.window for c in ts.commands], 3_600 * ts.ticks_per_second)
+        if why is not None:
+            return why
     for k, e in enumerate(exprs):
         yield_ = _outside(e, domains, lo, hi)
         if yield_ is not None:

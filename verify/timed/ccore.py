@@ -24,7 +24,7 @@ from ...semantics.system import FAULT, TransitionSystem
 from ..results import Stop, StopReason
 from .modes import Mode, c_definitions
 from ..runtime import cbuild
-from ..runtime.representable import Unrepresentable, require
+from ..runtime.representable import Unrepresentable, require, window_problem
 from ..runtime.budget import LimitReached
 from ..runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
 from ..properties.episode import Episode
@@ -253,6 +253,10 @@ def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None,
             str(-1 if budget_floor is None else budget_floor)]
     held = None
     if windows is not None:
+        too_long = window_problem(windows)
+        if too_long is not None:        # a probe's windows (a margin search) past what the zones hold
+            raise Unrepresentable(f"the compiled timed core cannot represent these windows: {too_long}",
+                                  entry="--timed", fix="shorter delay windows")
         import os
         import tempfile
         fd, held = tempfile.mkstemp(prefix="windows-", suffix=".txt", dir=binary.parent)

@@ -254,7 +254,9 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     else:
         decide_properties(run)
         grouped = [_bound_group(run, ts, group, start, enough) for group in groups]
-    by_name = {name: result for group, results in zip(groups, grouped) for (name, _), result in zip(group, results)}
+    cap = 3_600 * ts.ticks_per_second
+    by_name = {name: _within_cap(result, cap)
+               for group, results in zip(groups, grouped) for (name, _), result in zip(group, results)}
     bound_results = [by_name[name] for name, _ in plan]
     results = found.results
     for p in users:
@@ -494,6 +496,18 @@ def _bound_group(run: _Runner, ts: TransitionSystem, group: list[tuple[str, Epis
         out.append(_refine(run, ts, episode, start, enough.get(name), replace(joint, sup=value, sup_path=path),
                            EPISODE_EXACT, hybrid_done=True))
     return out
+
+
+def _within_cap(result: PropertyResult, cap: int) -> PropertyResult:
+    """A bound at the observer's cap is not a value: the clock stops there (an hour), so every run that
+    keeps the episode longer was measured as lasting exactly the cap. It says "at least the cap", an
+    attained value with no upper bound, so no deadline past an hour is ever said to be met."""
+    if result.value_ticks is None or result.value_ticks < cap:
+        return result
+    attained = cap if result.lower_ticks is None else result.lower_ticks     # exact: the cap is attained
+    return replace(result, how=f"at least {attained} ticks; no upper bound (an hour, where the observer's clock "
+                   f"stops, was reached): {result.how}", value_ticks=None, lower_ticks=attained,
+                   note=result.note or "reaches the observer's one-hour cap")
 
 
 def _bound_named(run: _Runner, ts: TransitionSystem, name: str, episode: Episode | None,

@@ -369,7 +369,7 @@ int main(int argc, char **argv) {
         FILE *wf = argc > 8 ? fopen(argv[8], "r") : NULL;
         if (!wf) { printf("error windows: no window file given\n"); return 2; }
         for (int c = 0; c < NC; c++)
-            if (fscanf(wf, "%d %d", &LO[c], &HI[c]) != 2 || LO[c] < 0 || HI[c] < LO[c]) {
+            if (fscanf(wf, "%d %d", &LO[c], &HI[c]) != 2 || LO[c] < 0 || HI[c] < LO[c] || HI[c] > (1 << 28)) {
                 printf("error windows: command %d has no valid window\n", c); fclose(wf); return 2; }
         fclose(wf);
     }
