@@ -18,7 +18,7 @@ from itertools import permutations
 from pathlib import Path
 from typing import Sequence
 
-from ...semantics.expr import Expr
+from ...semantics.expr import Expr, reads
 from ...semantics.system import FAULT, TransitionSystem
 
 from ..results import Stop, StopReason
@@ -66,10 +66,17 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     out.append(c_array("unsigned char", "CLK", [not urgent[i] and c.klass != FAULT for i, c in enumerate(ts.commands)]))
     steps = set(step_commands)
     out.append(c_array("unsigned char", "STEP", [i in steps for i in range(n)]))
-    out.append("static void guards(const V *s, unsigned char *en) {")
+    # the enabled commands as bits, 64 a word: a state enables a few of the model's commands, and the
+    # list of them is read a word at a time
+    out.append("#define NCW ((NC + 63) / 64 > 0 ? (NC + 63) / 64 : 1)")
+    out.append("#define SETBIT(w, k, on) ((w)[(k) >> 6] = ((w)[(k) >> 6] & ~(1ULL << ((k) & 63))) "
+               "| ((uint64_t)((on) != 0) << ((k) & 63)))")
+    out.append("static void guards(const V *s, uint64_t *en) {")
+    out.append("    memset(en, 0, sizeof(uint64_t) * NCW);")
     for i, c in enumerate(ts.commands):
-        out.append(f"    en[{i}] = {c_expr(c.guard)};")
+        out.append(f"    SETBIT(en, {i}, {c_expr(c.guard)});")
     out.append("}")
+    out += _guards_after(ts)
     out.append(cbuild.c_effect(ts))
     out.append(cbuild.c_cases("invariant", invariants, 1))
     observed = [] if episode is None else [episode] if isinstance(episode, Episode) else list(episode)
@@ -83,8 +90,27 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     out += _observer_source(observed, cap)
     legs = list(ts_legs(ts))
     out.append(f"#define NLEGS {max(legs) + 1 if legs else 0}")
-    out += _symmetry_source(symmetry, legs)
+    out += _symmetry_source(symmetry, legs, ts)
     return "\n".join(out) + "\n"
+
+
+def _guards_after(ts: TransitionSystem) -> list[str]:
+    """``guards_after(c, t, en, ent)``: the guards after command ``c`` fired, from those before it (``en``)
+    by evaluating again only the guards that read a variable ``c`` assigns; a firing changes a few
+    variables, and evaluating every guard of every successor was a tenth of the search."""
+    readers: dict[int, list[int]] = {}
+    for k, c in enumerate(ts.commands):
+        for var in sorted(reads(c.guard)):
+            readers.setdefault(var, []).append(k)
+    out = ["static void guards_after(int c, const V *s, const uint64_t *en, uint64_t *ent) {",
+           "    memcpy(ent, en, sizeof(uint64_t) * NCW); (void)s;", "    switch (c) {"]
+    for i, c in enumerate(ts.commands):
+        again = sorted({k for var, _ in c.assign for k in readers.get(var, ())})
+        if again:
+            body = " ".join(f"SETBIT(ent, {k}, {c_expr(ts.commands[k].guard)});" for k in again)
+            out.append(f"    case {i}: {body} break;")
+    out.append("    }\n}")
+    return out
 
 
 MAX_EPISODES = 8          # episodes one search observes at once (their legs are a bit each in a byte)
@@ -130,8 +156,10 @@ def _observer_source(episodes: Sequence[Episode], cap: int) -> list[str]:
     return out
 
 
-def _symmetry_source(symmetry, legs: list[int]) -> list[str]:
-    """The leg symmetry's tables: frames, each leg's variable block, every command permutation."""
+def _symmetry_source(symmetry, legs: list[int], ts: TransitionSystem) -> list[str]:
+    """The leg symmetry's tables: frames, each leg's variable block, every command permutation, and
+    which frames each command can change (a frame it writes no variable of stays sorted: its legs
+    need no sorting after the firing)."""
     out: list[str] = []
     if symmetry is not None:
         frames = symmetry.frames
@@ -158,6 +186,21 @@ def _symmetry_source(symmetry, legs: list[int]) -> list[str]:
             tables.append(c_array("int16_t", f"CPERM_{len(tables)}", perms))
         out += tables
         out.append("static const int16_t *CPERM[] = {" + ", ".join(f"CPERM_{i}" for i in range(len(frames))) + "};")
+        frame_of = {leg: k for k, f in enumerate(frames) for leg in f}
+        var_frame = {var: frame_of[leg] for leg, block in symmetry.blocks.items() if leg in frame_of for var in block}
+        every = (1 << len(frames)) - 1 if len(frames) < 64 else (1 << 64) - 1
+        masks = []
+        for c in ts.commands:
+            if len(frames) >= 64:
+                masks.append(every)     # more frames than mask bits: every frame is sorted again
+                continue
+            mask = 0
+            for var, _ in c.assign:
+                if var in var_frame:
+                    mask |= 1 << var_frame[var]
+            masks.append(mask)
+        out.append("static const uint64_t FRAME_TOUCH[] = {" + ", ".join(f"{m}ULL" for m in masks or [0]) + "};")
+        out.append(c_array("int", "LEG_FRAME", [frame_of.get(leg, -1) for leg in range(nlegs)]))
     else:
         out.append("#define NFRAMES 0")
     return out

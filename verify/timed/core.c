@@ -123,14 +123,11 @@ static void table_grow(void) {
 }
 
 /* ---------------------------------------------------------------- enabled commands */
-/* the enabled commands in increasing order, read eight guard bytes at a time: a state enables a
-   few of the model's commands, and a test per command cost a tenth of the search */
-static int enabled_list(const unsigned char *en, int16_t *out) {
+/* the enabled commands in increasing order, from the guards' bits a word at a time */
+static int enabled_list(const uint64_t *en, int16_t *out) {
     int k = 0;
-    for (int base = 0; base < NC; base += 8) {
-        uint64_t w = 0; memcpy(&w, en + base, NC - base < 8 ? (size_t)(NC - base) : 8);
-        while (w) { int b = __builtin_ctzll(w) >> 3; out[k++] = (int16_t)(base + b); w &= ~(0xFFULL << (b * 8)); }
-    }
+    for (int w = 0; w < NCW; w++)
+        for (uint64_t x = en[w]; x; x &= x - 1) out[k++] = (int16_t)(w * 64 + __builtin_ctzll(x));
     return k;
 }
 
@@ -154,22 +151,25 @@ static void constrain(B *z, int n, int i, int j, B c) {
     }
 }
 
+/* delay's end: every clock x_i at most bounds[i - 1], then closed. Written without branches so that
+   the compiler vectorizes both loops: an INF entry plus a bound (at most 2^28, which ccore checks) stays
+   inside 32 bits and above every finite value, so it never wins a minimum; row 0 (the clocks' lower
+   bounds, each -lo <= 0) holds no INF in a non-empty zone */
 static void upper_bounds(B *z, int n, const B *bounds) {
     int m = n + 1;
     B col[MAXDIM + 1];
     for (int k = 0; k < m; k++) {
         B best = k == 0 ? z[0] : INF;
-        const B *row = z + k * m;
-        for (int i = 1; i < m; i++) { B v = row[i]; if (v < INF) { v += bounds[i - 1]; if (v < best) best = v; } }
+        const B *row = z + k * m + 1;
+        for (int i = 0; i < n; i++) { B v = row[i] + bounds[i]; best = v < best ? v : best; }
         col[k] = best;
     }
     if (col[0] < 0) { z[0] = -1; return; }
     for (int k = 0; k < m; k++) z[k * m] = col[k];
     for (int k = 1; k < m; k++) {
         B ck = col[k];
-        if (ck >= INF) continue;
         B *row = z + k * m;
-        for (int l = 1; l < m; l++) { B v = z[l]; if (v < INF && ck + v < row[l]) row[l] = ck + v; }
+        for (int l = 1; l < m; l++) { B v = ck + z[l]; row[l] = v < row[l] ? v : row[l]; }
     }
 }
 
@@ -207,7 +207,9 @@ static int key_cmp(const uint64_t *a, const uint64_t *b) {
 }
 
 /* canonical form: sort each frame's leg blocks (with which episodes watch the leg), rename clocks */
-static void canonical(V *s, int8_t *tg, int *n, uint16_t *act, B *z, uint8_t *legmap) {
+/* a leg's frame as a bit of a mask of frames (frames past the 64th are sorted at every firing) */
+#define FRAME_BIT(leg) (LEG_FRAME[leg] >= 0 && LEG_FRAME[leg] < 64 ? 1ULL << LEG_FRAME[leg] : 0ULL)
+static void canonical(V *s, int8_t *tg, int *n, uint16_t *act, B *z, uint8_t *legmap, uint64_t frames) {
     int watch[NLEGS > 0 ? NLEGS : 1];   /* per leg: the episodes watching it, a bit each */
     for (int l = 0; l < NLEGS; l++) watch[l] = 0;
     for (int e = 0; e < NEP; e++) if (tg[e] > 0) watch[tg[e] - 1] |= 1 << e;
@@ -216,6 +218,7 @@ static void canonical(V *s, int8_t *tg, int *n, uint16_t *act, B *z, uint8_t *le
     for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
     V copy[W]; memcpy(copy, s, sizeof(V) * W);
     for (int f = 0; f < NFRAMES; f++) {
+        if (f < 64 && !((frames >> f) & 1)) continue;     /* unchanged since it was sorted */
         int k = FRAME_K[f], order[16];
         uint64_t key[16][KW];
         for (int i = 0; i < k; i++) {
@@ -379,13 +382,13 @@ int main(int argc, char **argv) {
     setvbuf(stdout, NULL, _IOFBF, 1 << 16);
     table_grow();
 
-    V s[W], t[W]; unsigned char en[NC + 1], ent[NC + 1];
+    V s[W], t[W]; uint64_t en[NCW], ent[NCW];
     uint16_t act[64], tact[64]; B z[ZCELLS], z2[ZCELLS], z3[ZCELLS];
     uint8_t legmap[NLEGS > 0 ? NLEGS : 1];
     for (int i = 0; i < W; i++) s[i] = INIT[i];
     guards(s, en);
     int na = 0, anyurg = 0;
-    for (int c = 0; c < NC; c++) if (en[c]) { if (CLK[c] && na < MAXACT) act[na++] = (uint16_t)c; else if (CLK[c]) na = MAXACT + 1; if (URG[c]) anyurg = 1; }
+    for (int c = 0; c < NC; c++) if ((en[c >> 6] >> (c & 63)) & 1) { if (CLK[c] && na < MAXACT) act[na++] = (uint16_t)c; else if (CLK[c]) na = MAXACT + 1; if (URG[c]) anyurg = 1; }
     if (na > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
     /* the initial nodes: an episode whose start holds in the initial state runs from time 0 (as the
        witness and the exported watchers take it), one node per combination of the episodes' tags */
@@ -418,7 +421,7 @@ int main(int argc, char **argv) {
             uint16_t a0[64]; memcpy(a0, act, sizeof(uint16_t) * na);
             for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
 #if NFRAMES > 0
-            if (use_sym) canonical(s0, itg, &nn, a0, z, legmap);
+            if (use_sym) canonical(s0, itg, &nn, a0, z, legmap, ~0ULL);
 #endif
             size_t slot;
             if (table_find(s0, itg, &slot) >= 0) continue;     /* the same node by the symmetry */
@@ -484,7 +487,7 @@ int main(int argc, char **argv) {
             }
             effect(c, s, t);
             if (budget_floor >= 0 && BUDGET >= 0 && (int)t[BUDGET] < budget_floor) continue;
-            guards(t, ent);
+            guards_after(c, t, en, ent);
             int tna = 0, turg = 0;
             int tnen = enabled_list(ent, ton);
             for (int di = 0; di < tnen; di++) { int d = ton[di]; if (CLK[d] && tna < MAXACT) tact[tna++] = (uint16_t)d; else if (CLK[d]) tna = MAXACT + 1; if (URG[d]) turg = 1; }
@@ -532,7 +535,16 @@ int main(int argc, char **argv) {
                 int cn = tn;
                 for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
 #if NFRAMES > 0
-                if (use_sym) canonical(cs, ctg, &cn, cact, z3, legmap);
+                if (use_sym) {
+                    /* the frames the firing wrote to, and those of legs an episode began or stopped
+                       watching: every other frame is as sorted as in the stored node it came from */
+                    uint64_t frames = FRAME_TOUCH[c];
+                    for (int e = 0; e < NEP; e++) if (tg[e] != ctg[e]) {
+                        frames |= tg[e] > 0 ? FRAME_BIT(tg[e] - 1) : 0;
+                        frames |= ctg[e] > 0 ? FRAME_BIT(ctg[e] - 1) : 0;
+                    }
+                    canonical(cs, ctg, &cn, cact, z3, legmap, frames);
+                }
 #endif
                 size_t slot; int32_t first = table_find(cs, ctg, &slot);
                 int len = (cn + 1) * (cn + 1);
