@@ -76,6 +76,19 @@ def _run(args: list[str], env: dict, ctrl_c_at: float | None, timeout: float) ->
     return subprocess.CompletedProcess(process.args, process.returncode, out, err), time.monotonic() - start
 
 
+def _first_moment(env: dict) -> float:
+    """How long, under this load, the interpreter takes to start and run gaitnet's first statement
+    (``gaitnet.entry``, which makes Ctrl-C a mark), longest of three. A Ctrl-C before it lands in
+    Python's own start-up, where no program's handler is installed yet; the tests press it after,
+    at multiples of this, not at seconds a loaded machine may not have reached."""
+    took = []
+    for _ in range(3):
+        start = time.monotonic()
+        subprocess.run([sys.executable, "-c", "import gaitnet.entry"], cwd=ROOT, env=env, check=True)
+        took.append(time.monotonic() - start)
+    return max(took)
+
+
 @pytest.mark.slow
 def test_limits_and_ctrl_c_under_load_end_as_documented(load, tmp_path_factory):
     cache = tmp_path_factory.mktemp("stress-cache")
@@ -84,6 +97,7 @@ def test_limits_and_ctrl_c_under_load_end_as_documented(load, tmp_path_factory):
     rng = random.Random(20261217)
     # a baseline under the same load: how long gaitnet takes just to start and answer
     baseline = _run(["validate"], env, None, 120)[1]
+    first = 2 * _first_moment(env)
     failures = []
     for round_ in range(ROUNDS):
         label, args, has_timeout = commands[round_ % len(commands)]
@@ -92,7 +106,7 @@ def test_limits_and_ctrl_c_under_load_end_as_documented(load, tmp_path_factory):
             run_args, ctrl_c_at, how = args + ["--timeout", str(limit)], None, f"--timeout {limit}"
             allowed = limit + 30 * baseline + 30
         else:
-            ctrl_c_at = round(rng.uniform(0.15, 4.0), 3)
+            ctrl_c_at = round(rng.uniform(max(0.15, first), max(4.0, first + 1.0)), 3)
             run_args, limit, how = (args + (["--seconds", "600"] if label == "fuzz" else [])), None, \
                 f"Ctrl-C at {ctrl_c_at} s"
             allowed = ctrl_c_at + 30 * baseline + 30
@@ -126,7 +140,8 @@ def test_limits_and_ctrl_c_under_load_end_as_documented(load, tmp_path_factory):
 
 @pytest.mark.slow
 def test_ctrl_c_during_the_imports_exits_3_with_no_traceback(load):
-    for at in (0.15, 0.25, 0.35, 0.5):
+    first = _first_moment(dict(os.environ))
+    for at in (max(0.15, 1.5 * first), max(0.25, 2 * first), max(0.35, 3 * first), max(0.5, 4 * first)):
         result, _ = _run(["check", "--faults", "2"], dict(os.environ), at, 120)
         assert result.returncode == 3, (at, result.returncode, result.stderr[-300:])
         assert "Traceback" not in result.stderr
