@@ -124,7 +124,7 @@ class _Runner:
         ``split``: the search gives up once it has this many per cent more zones than discrete states.
         ``episode``: one, or several measured by the one search (``CoreResult.sups``)."""
         watched = _names(episode)
-        cap = 3_600 * self.ts.ticks_per_second
+        cap = observer_cap(self.ts)
         sym = self.zsym if use_sym else None
         source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True)
         try:
@@ -254,7 +254,7 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     else:
         decide_properties(run)
         grouped = [_bound_group(run, ts, group, start, enough) for group in groups]
-    cap = 3_600 * ts.ticks_per_second
+    cap = observer_cap(ts)
     by_name = {name: _within_cap(result, cap)
                for group, results in zip(groups, grouped) for (name, _), result in zip(group, results)}
     bound_results = [by_name[name] for name, _ in plan]
@@ -262,7 +262,7 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     for p in users:
         got = by_name[p.name]
         got.doc = p.doc
-        results[p.name] = _leads_to(p, got, ts.ticks_per_second) if p.kind == "leads-to" else got
+        results[p.name] = _leads_to(p, got) if p.kind == "leads-to" else got
     bound_results = bound_results[:len(bound_results) - len(users)]
     ordered = [results[p.name] for p in properties if p.name in results and p.kind != "bound"]
     bound_results += [results[p.name] for p in users if p.kind == "bound"]
@@ -484,7 +484,7 @@ def _bound_group(run: _Runner, ts: TransitionSystem, group: list[tuple[str, Epis
     if len(group) < 2 or run.backend != "compiled":
         return [_bound_named(run, ts, name, episode, start, enough.get(name)) for name, episode in group]
     joint = run.core(Mode.EXACT_IN_EPISODE, [], [e for _, e in group], start, fallback=True, split=SPLIT_LIMIT)
-    capped = any(value >= 3_600 * ts.ticks_per_second for value, _ in joint.sups.values())
+    capped = any(value >= observer_cap(ts) for value, _ in joint.sups.values())
     if capped or (not joint.complete and reason_of(joint.reason) is StopReason.SPLIT):
         # an observer at its cap (an hour) stops time for every clock of the search, so the others'
         # shares could fall short: with no observer at its cap, the cap never cut a delay and each
@@ -496,6 +496,11 @@ def _bound_group(run: _Runner, ts: TransitionSystem, group: list[tuple[str, Epis
         out.append(_refine(run, ts, episode, start, enough.get(name), replace(joint, sup=value, sup_path=path),
                            EPISODE_EXACT, hybrid_done=True))
     return out
+
+
+def observer_cap(ts: TransitionSystem) -> int:
+    """Where every observer clock stops: an hour of the model's ticks."""
+    return 3_600 * ts.ticks_per_second
 
 
 def _within_cap(result: PropertyResult, cap: int) -> PropertyResult:
@@ -612,10 +617,8 @@ def _bound(run: _Runner, ts: TransitionSystem, episode: Episode, start: float,
     if its zones split past SPLIT_LIMIT, the hull gives the bound instead and the
     split search waits until the runs with fewer faults have been tried. Lower bounds are witness
     runs, each a sup path timed to hold the episode as long as it can."""
-    tps = ts.ticks_per_second
-    cap = 3_600 * tps
     if run.backend != "compiled":
-        return _bound_python(run, ts, episode, cap)
+        return _bound_python(run, ts, episode, observer_cap(ts))
     first = run.core(Mode.EXACT_IN_EPISODE, [], episode, start, fallback=True, split=SPLIT_LIMIT)
     if first.complete or reason_of(first.reason) is not StopReason.SPLIT:
         # complete, or cut by a limit while it hardly split: the hull is nearly as large, so no hull
@@ -741,18 +744,18 @@ def _witness(ts: TransitionSystem, episode: Episode, commands: list[int], tag: i
     return timed
 
 
-def _leads_to(p: Property, wait: PropertyResult, ticks_per_second: int) -> PropertyResult:
+def _leads_to(p: Property, wait: PropertyResult) -> PropertyResult:
     """A response's verdict from the sup of its wait (the episode "triggered, not yet answered"):
     it holds when every timed run's wait is at most the deadline, fails when a timed run waits
-    longer (that run is the counterexample), and is undecided when the bound is a range across it."""
-    cap = 3_600 * ticks_per_second
+    longer (that run is the counterexample), and is undecided when the bound is a range across it.
+    A wait at the observer's cap has no upper bound here (``_within_cap``)."""
     hi, lo = wait.value_ticks, wait.lower_ticks
     common = dict(kind="property", value_ticks=hi, lower_ticks=lo, level=p.level)
     if wait.never_happens:
         return _result(p.name, p.doc, True, "exhaustive: the trigger never holds unanswered in any timed run",
                        vacuous="its trigger never holds without its answer in any timed run", **common)
     if p.within is None:
-        if hi is not None and lo is None and hi < cap:
+        if hi is not None and lo is None:
             return _result(p.name, p.doc, True, f"exhaustive: every trigger is answered, after at most {hi} ticks "
                            f"({wait.how})", wait.run, **common)
         return _result(p.name, p.doc, None, f"undecided: {wait.how} (without a deadline the timed check "
