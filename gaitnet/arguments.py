@@ -10,7 +10,6 @@ listed in docs/file-format.md ("Bounds").
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from typing import Callable
 
@@ -18,22 +17,24 @@ MAX_DIGITS = 40          # no option needs more digits than this; longer text is
 
 
 def bounded(kind: type, lo: float, hi: float, what: str, exclusive_lo: bool = False) -> Callable[[str], float]:
-    """An argparse type: ``kind`` (int or float) in ``[lo, hi]`` (``(lo, hi]`` with ``exclusive_lo``)."""
+    """An argparse type: ``kind`` (int or float) in ``[lo, hi]`` (``(lo, hi]`` with ``exclusive_lo``),
+    read by the one number reader every surface shares (``gaitnet.network.numbers``)."""
     def parse(text: str):
+        from gaitnet.network import numbers
         if len(text) > MAX_DIGITS:
             raise argparse.ArgumentTypeError(f"'{text[:20]}...' is too long to be {what}")
-        try:
-            value = kind(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"'{text}' is not {what}") from None
-        if isinstance(value, float) and not math.isfinite(value):
-            raise argparse.ArgumentTypeError(f"'{text}' is not a finite number; give {what}")
-        if value < lo or value > hi or (exclusive_lo and value == lo):
-            low = f"more than {lo:g}" if exclusive_lo else f"at least {lo:g}"
-            raise argparse.ArgumentTypeError(f"{text} is out of range: give {what}, {low} and at most {hi:g}")
-        return value
+        number = numbers.read(text, lo, hi, what=what, entry="", exclusive_lo=exclusive_lo,
+                              whole=kind is int, error=_UsageError)
+        return int(number) if kind is int else float(number)
     parse.__name__ = what
     return parse
+
+
+class _UsageError(argparse.ArgumentTypeError):
+    """The number reader's refusal, in argparse's form (one line; argparse adds the option)."""
+
+    def __init__(self, message: str, entry: str = "", fix: str = "") -> None:
+        super().__init__(message)
 
 
 DEPTH = bounded(int, 1, 10**8, "a depth bound (whole steps)")

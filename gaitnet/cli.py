@@ -20,7 +20,7 @@ from gaitnet.verify.runtime.budget import INTERRUPTED, CtrlCMarks, LimitReached,
 from gaitnet.verify.runtime.processes import kill_all
 
 from gaitnet import __version__
-from gaitnet.arguments import OneLineParser
+from gaitnet.arguments import FAULT_BUDGET, OneLineParser
 from gaitnet.exitcodes import BAD_INPUT, CUT_SHORT, INTERNAL
 from gaitnet.loading import add_network_arguments
 from gaitnet.network_commands import run_export, run_render, run_validate
@@ -178,7 +178,7 @@ def _network_commands(command: Callable[..., argparse.ArgumentParser]) -> None:
     from gaitnet.loading import TIMED_JITTER, TIMED_LATENCY, add_timing_arguments
     add_timing_arguments(p, TIMED_LATENCY, TIMED_JITTER)
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="promela: link mode")
-    p.add_argument("--faults", type=int, default=1, help="promela: fault budget (default 1)")
+    p.add_argument("--faults", type=FAULT_BUDGET, default=1, help="promela: fault budget (default 1)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", help="promela: fault kinds")
     p.add_argument("--property", action="append", default=[], metavar="NAME",
                    help="promela: properties to assert (default: the safety properties)")

@@ -16,7 +16,7 @@ from gaitnet.verify.properties.library import DEFAULT, LIBRARY
 from gaitnet.verify.results import Limits
 from gaitnet.verify.timed.margins import Margin, MarginsResult, counterexample_run, run_margins
 
-from gaitnet.arguments import FAULT_BUDGET, TIMEOUT
+from gaitnet.arguments import FAULT_BUDGET, JITTER, TIMEOUT
 from gaitnet.loading import TIMED_JITTER, TIMED_LATENCY, fault_kinds_from, network_from_arguments, timing_fields
 
 
@@ -28,7 +28,7 @@ def add_margins_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K", help="fault kinds (default all)")
     p.add_argument("--max-latency", default="0.2", metavar="S",
                    help="search link latencies up to S seconds (or ticks with t; default 0.2)")
-    p.add_argument("--max-jitter", type=float, default=0.9, metavar="F",
+    p.add_argument("--max-jitter", type=JITTER, default=0.9, metavar="F",
                    help="search motion jitter up to F, a fraction (default 0.9)")
     p.add_argument("--per-link", action="store_true",
                    help="also each signal link alone: the largest latency of that link at which every property "

@@ -27,10 +27,12 @@ from __future__ import annotations
 
 import math
 import re
+from fractions import Fraction
 from dataclasses import dataclass
 from typing import Any, Mapping
 
 from .errors import SchemaError
+from .numbers import split
 from .safe_text import printable, suggest
 
 KINDS = ("always", "never", "response", "bound")
@@ -40,9 +42,9 @@ ENTRY_KEYS = ("name", "doc", *KINDS)
 MAX_PROPERTIES = 256
 MAX_EXPR = 4_000
 MAX_DEADLINE_S = 3_600.0        # the timed core's observer clock stops counting at an hour
+MIN_DEADLINE_S = Fraction(1, 10**6)   # shorter is below any tick rate's resolution, and prints as 0
 NAME = re.compile(r"[a-z][a-z0-9_-]{0,63}")
 NAME_FIX = "use lower-case letters, digits, '-' and '_', starting with a letter, at most 64 characters"
-DURATION = re.compile(r"^\s*(?P<value>[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(?P<unit>ms|s|t)?\s*$")
 EACH_LEG = "[*]"
 ARROW = "-->"
 
@@ -108,28 +110,35 @@ class PropertySpec:
 
 
 def parse_deadline(value: object, entry: str, source: str | None = None) -> Deadline:
-    """``0.5s``, ``500ms``, ``300t`` (ticks) or a number of seconds; more than 0, at most an hour."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-        raise SchemaError(f"cannot read the deadline {printable(repr(value))}", entry=entry, source=source,
-                          fix="give a time: 0.5s, 500ms, or ticks as 300t")
-    m = DURATION.match(str(value))
-    if not m:
-        raise SchemaError(f"cannot read the deadline {printable(str(value))!r}", entry=entry, source=source,
-                          fix="give a time: 0.5s, 500ms, or ticks as 300t")
-    number, unit = float(m.group("value")), m.group("unit") or "s"
-    if unit == "t" and number != int(number):
-        raise SchemaError(f"'{value}' is not a whole number of ticks", entry=entry, source=source,
-                          fix="write ticks as whole numbers, e.g. 300t")
-    seconds = number / 1000 if unit == "ms" else number
-    if unit != "t" and not 0 < seconds <= MAX_DEADLINE_S:
-        raise SchemaError(f"the deadline {value!r} is outside (0, {MAX_DEADLINE_S:g} s]", entry=entry,
-                          source=source, fix="give a deadline of more than 0 and at most an hour")
+    """``0.5s``, ``500ms``, ``300t`` (ticks) or a number of seconds; more than 0, at most an hour.
+
+    Read exactly (``network.numbers``): ``1e400t`` is out of range, never an infinity."""
+    fix = "give a time: 0.5s, 500ms, or ticks as 300t"
+    if isinstance(value, str) and not value.strip():
+        raise SchemaError("cannot read the deadline ''", entry=entry, source=source, fix=fix)
+    if isinstance(value, str) and value.strip().startswith(("-", "+")):
+        raise SchemaError(f"cannot read the deadline '{printable(value)[:40]}'", entry=entry, source=source, fix=fix)
+    try:
+        number, unit = split(value, what="the deadline", entry=entry, source=source, units=("ms", "s", "t"), fix=fix)
+    except SchemaError:
+        raise SchemaError(f"cannot read the deadline '{printable(str(value))[:40]}' (a finite time is needed)",
+                          entry=entry, source=source, fix=fix) from None
+    unit = unit or "s"
+    shown = printable(str(value))[:40]
+    in_hour = "give a deadline of at least a microsecond (or 1t) and at most an hour"
     if unit == "t":
         if not 0 < number <= MAX_DEADLINE_S * 600:
-            raise SchemaError(f"the deadline {value!r} is outside (0, {MAX_DEADLINE_S * 600:g} ticks]", entry=entry,
-                              source=source, fix="give a deadline of more than 0 and at most an hour")
-        return Deadline(number / 600, int(number))
-    return Deadline(seconds)
+            raise SchemaError(f"the deadline '{shown}' is outside (0, {MAX_DEADLINE_S * 600:g} ticks]", entry=entry,
+                              source=source, fix=in_hour)
+        if number.denominator != 1:
+            raise SchemaError(f"'{shown}' is not a whole number of ticks", entry=entry, source=source,
+                              fix="write ticks as whole numbers, e.g. 300t")
+        return Deadline(int(number) / 600, int(number))
+    seconds = number / 1000 if unit == "ms" else number
+    if not MIN_DEADLINE_S <= seconds <= MAX_DEADLINE_S:
+        raise SchemaError(f"the deadline '{shown}' is outside (0, {MAX_DEADLINE_S:g} s]", entry=entry,
+                          source=source, fix=in_hour)
+    return Deadline(float(seconds))
 
 
 def _expression(value: object, entry: str, source: str | None) -> str:

@@ -9,13 +9,12 @@ semantics/timing.py says what a window means for a command.
 
 from __future__ import annotations
 
-import math
-import re
 from dataclasses import dataclass
 
 from .errors import SchemaError
+from .numbers import split
+from .safe_text import printable
 
-NUMBER = re.compile(r"^\s*(?P<value>[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(?P<unit>t|s)?\s*$")
 MAX_SECONDS = 86_400.0   # a window longer than a day is a mistake, not a latency
 
 
@@ -45,20 +44,19 @@ class Window:
 
 
 def _bound(text: str, entry: str, source: str | None, ticks_per_second: int) -> tuple[float, int | None]:
-    m = NUMBER.match(text)
-    if not m:
-        raise SchemaError(f"cannot read the time '{text}'", entry=entry, source=source,
-                             fix="give seconds (0.008), ticks with a t (1t), or LO:HI, e.g. 1t:0.008333")
-    value = float(m.group("value"))
-    if not math.isfinite(value) or value > MAX_SECONDS * (ticks_per_second if m.group("unit") == "t" else 1):
-        raise SchemaError(f"the time '{text}' is out of range", entry=entry, source=source,
-                             fix=f"give at most {MAX_SECONDS:g} seconds")
-    if m.group("unit") == "t":
-        if value != int(value):
-            raise SchemaError(f"'{text}' is not a whole number of ticks", entry=entry, source=source,
-                                 fix="write ticks as whole numbers, e.g. 1t")
-        return value / ticks_per_second, int(value)
-    return value, None
+    fix = "give seconds (0.008), ticks with a t (1t), or LO:HI, e.g. 1t:0.008333"
+    value, unit = split(text, what="a time (seconds, or ticks with a t)", entry=entry, source=source,
+                        units=("t", "s"), fix=fix)
+    top = MAX_SECONDS * (ticks_per_second if unit == "t" else 1)
+    if value < 0 or value > top:
+        raise SchemaError(f"the time '{printable(text)[:40]}' is out of range", entry=entry, source=source,
+                          fix=f"give at most {MAX_SECONDS:g} seconds")
+    if unit == "t":
+        if value.denominator != 1:
+            raise SchemaError(f"'{printable(text)[:40]}' is not a whole number of ticks", entry=entry,
+                              source=source, fix="write ticks as whole numbers, e.g. 1t")
+        return float(value) / ticks_per_second, int(value)
+    return float(value), None
 
 
 def parse_window(value: object, entry: str, source: str | None = None,

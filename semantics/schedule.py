@@ -9,15 +9,17 @@ docs/semantics.md defines it exactly.
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable
 
+from ..network import numbers
+from ..network.safe_text import printable
 from .errors import ScheduleError
 
-SPEC = re.compile(r"^(?P<kind>[a-z_]+)(?:@(?P<leg>-?\d+))?:(?P<time>\S+)$")
+SPEC = re.compile(r"^(?P<kind>[a-z_]+)(?:@(?P<leg>-?\d{1,6}))?:(?P<time>\S+)$")
+MAX_FAULT_SECONDS = 10**6    # as long as the longest run (simulate --seconds)
 
 
 @dataclass(frozen=True, order=True)
@@ -49,13 +51,15 @@ def check_fault(kind: Any, leg: Any, time: Any, kinds: tuple, legs: tuple, per_l
     if kind not in kinds:
         raise ScheduleError(f"unknown fault kind '{kind}'", entry=entry, fix=f"use one of: {', '.join(kinds)}")
     try:
-        seconds = float(time)
-    except (TypeError, ValueError):
-        raise ScheduleError(f"fault time '{time}' is not a number of seconds", entry=entry,
+        seconds = float(numbers.read(time, 0, MAX_FAULT_SECONDS, what="a fault time in seconds", entry=entry,
+                                     fix="give a time of 0 seconds or later, e.g. :30", error=ScheduleError))
+    except ScheduleError as err:
+        if "finite" in str(err) or "out of range" in str(err):
+            raise ScheduleError(f"fault time {printable(str(time))[:40]} is negative or not finite, or past "
+                                f"{MAX_FAULT_SECONDS:g} s", entry=entry,
+                                fix="give a time of 0 seconds or later") from None
+        raise ScheduleError(f"fault time '{printable(str(time))[:40]}' is not a number of seconds", entry=entry,
                             fix="give the time in seconds, e.g. :30") from None
-    if not math.isfinite(seconds) or seconds < 0:
-        raise ScheduleError(f"fault time {time} is negative or not finite", entry=entry,
-                            fix="give a time of 0 seconds or later")
     if kind in per_leg:
         if leg is None:
             raise ScheduleError(f"a {kind} strikes one leg; none given", entry=entry,

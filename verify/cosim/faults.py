@@ -14,6 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ...network.numbers import read
+from ...network.safe_text import printable
 from ...semantics.errors import SemanticsError
 
 __all__ = ["COSIM_FAULT_KINDS", "SLIDE_M", "TetherCut", "parse_fault"]
@@ -40,9 +42,14 @@ def parse_fault(text: str) -> TetherCut:
     if not at:
         raise SemanticsError(f"the fault {text!r} needs the time it strikes", entry="--fault", fix=fix)
     try:
-        seconds = float(when)
-    except ValueError:
-        raise SemanticsError(f"the time in {text!r} is not a number of seconds", entry="--fault", fix=fix) from None
-    if not 0 <= seconds < 36000 or seconds != seconds:
-        raise SemanticsError(f"the time in {text!r} must be between 0 and 36000 s", entry="--fault", fix=fix)
+        seconds = float(read(when, 0, 36000, what="a time in seconds", entry="--fault", fix=fix,
+                             error=SemanticsError))
+    except SemanticsError as err:
+        if "cannot read" in str(err):
+            raise SemanticsError(f"the time in {printable(text)[:60]!r} is not a number of seconds", entry="--fault",
+                                 fix=fix) from None
+        seconds = 36000
+    if seconds >= 36000:
+        raise SemanticsError(f"the time in {printable(text)[:60]!r} must be between 0 and 36000 s",
+                             entry="--fault", fix=fix)
     return TetherCut(seconds)

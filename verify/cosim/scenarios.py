@@ -16,6 +16,8 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass, replace
 
+from ...network.numbers import read
+from ...network.safe_text import printable
 from ...plant.terrain import Rock, Terrain
 from ...semantics.errors import SemanticsError
 
@@ -158,12 +160,18 @@ def parse_rock(text: str) -> Rock:
     """``X,Y,SIZE[,HEIGHT]`` in metres: a rock's centre across and along the path, its edge, its height."""
     fix = "write X,Y,SIZE or X,Y,SIZE,HEIGHT in metres, e.g. --rock=-0.3,1.75,0.9"
     parts = text.split(",")
+    if len(parts) not in (3, 4):
+        raise SemanticsError(f"the rock {printable(text)[:60]!r} needs three or four finite numbers", entry="--rock",
+                             fix=fix)
     try:
-        numbers = [float(p) for p in parts]
-    except ValueError:
-        raise SemanticsError(f"the rock {text!r} is not numbers", entry="--rock", fix=fix) from None
-    if len(numbers) not in (3, 4) or any(n != n or abs(n) > 1e4 for n in numbers):
-        raise SemanticsError(f"the rock {text!r} needs three or four finite numbers", entry="--rock", fix=fix)
+        numbers = [float(read(p, -10**4, 10**4, what="a finite length in metres", entry="--rock", fix=fix,
+                              error=SemanticsError)) for p in parts]
+    except SemanticsError as err:
+        if "cannot read" in str(err):
+            raise SemanticsError(f"the rock {printable(text)[:60]!r} is not numbers", entry="--rock", fix=fix) \
+                from None
+        raise SemanticsError(f"the rock {printable(text)[:60]!r} needs three or four finite numbers",
+                             entry="--rock", fix=fix) from None
     x, y, size, *height = numbers
     if not 0.01 <= size <= 20 or (height and not 0.01 <= height[0] <= 20):
         raise SemanticsError(f"the rock {text!r}: its edge and height must be between 0.01 and 20 m",
