@@ -21,6 +21,7 @@ from gaitnet.verify.runtime.processes import kill_all
 
 from gaitnet import __version__
 from gaitnet.arguments import FAULT_BUDGET, OneLineParser
+from gaitnet.terminal import guarded_output
 from gaitnet.exitcodes import BAD_INPUT, CUT_SHORT, INTERNAL
 from gaitnet.loading import add_network_arguments
 from gaitnet.network_commands import run_export, run_render, run_validate
@@ -229,7 +230,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None, early_mark: list[bool] | None = None) -> int:
     """Parse, run, and answer on every exit: one line on stderr (one JSON document on stdout with
     ``--json``) and a documented status. Every child process is gone when this returns."""
-    with CtrlCMarks(pressed_already=bool(early_mark and early_mark[0])):
+    with CtrlCMarks(pressed_already=bool(early_mark and early_mark[0])), guarded_output():
         words = list(sys.argv[1:] if argv is None else argv)
         try:
             parser = build_parser()

@@ -6,7 +6,7 @@ import argparse
 import json
 import time
 
-from gaitnet.network import write_atomic
+from gaitnet.network import printable, write_atomic
 from gaitnet.semantics.errors import SemanticsError
 
 from gaitnet.arguments import JOBS
@@ -69,7 +69,7 @@ def run_regress(args: argparse.Namespace) -> int:
         changed = remade(goldens, results, args.reason)
         write_atomic(GOLDEN_PATH, json.dumps(goldens, indent=2, sort_keys=True) + "\n")
         print(f"goldens updated in {GOLDEN_PATH}: {len(changed)} changed"
-              + (f" ({', '.join(changed)}), because: {args.reason}" if changed else ""))
+              + (f" ({', '.join(changed)}), because: {printable(args.reason)}" if changed else ""))
         return HOLDS
     if args.json:
         print(json.dumps({"scenarios": results, "drifts": drifts, "passed": not drifts and not interrupted,

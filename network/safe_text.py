@@ -16,6 +16,7 @@ import unicodedata
 from typing import Iterable
 
 SLUG_MAX = 64
+_MAYBE_UNSAFE = re.compile(r"[\x00-\x1f\x7f-\x9f]|[^\x00-\x7f]")     # ASCII text outside this is printable
 _SLUG_DROP = re.compile(r"[^A-Za-z0-9._-]+")
 
 
@@ -51,6 +52,14 @@ def printable(text: object) -> str:
         else:
             out.append(f"\\U{ord(ch):08x}")
     return "".join(out)
+
+
+def printable_lines(text: str, keep: str = "\n") -> str:
+    """``text`` with every control character escaped as ``printable`` does, except those in ``keep``
+    (the newlines that end a command's own lines): the last guard on what reaches a terminal."""
+    if text.isprintable():
+        return text
+    return _MAYBE_UNSAFE.sub(lambda m: m.group() if m.group() in keep else printable(m.group()), text)
 
 
 def suggest(word: str, known: Iterable[str]) -> str:

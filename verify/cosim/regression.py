@@ -18,6 +18,8 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
+from ...network.safe_text import printable
+
 GOLDEN_PATH = Path(__file__).with_name("data") / "cosim-goldens.json"
 VOLATILE = ("real_time_factor", "wall_seconds", "controller_share", "monitor_share", "trace_sha256", "events",
             "interrupted")
@@ -94,6 +96,9 @@ def compare(scenario: str, got: dict, golden: dict) -> list[str]:
     return drifts
 
 
+MAX_REASON = 500          # characters of a golden's reason that are kept
+
+
 def remade(goldens: dict, results: dict, reason: str | None) -> list[str]:
     """Store ``results`` as the goldens, in place: a new or changed golden (any stored metric differs)
     gets an entry in its ``record`` (the reason and what moved: the drifts beyond tolerance, or the
@@ -118,6 +123,6 @@ def remade(goldens: dict, results: dict, reason: str | None) -> list[str]:
     for name, info in results.items():
         record = list((goldens.get(name) or {}).get("record", []))
         if name in changed:
-            record.append({"reason": reason.strip(), "moved": changed[name]})
+            record.append({"reason": printable(reason.strip())[:MAX_REASON], "moved": changed[name]})
         goldens[name] = {**info, "record": record}
     return list(changed)
