@@ -144,25 +144,18 @@ def describe_step(ts, command, before, after) -> str:
     return f"{name}" + (f"  [{', '.join(changed)}]" if changed else "")
 
 
+def asked(args: argparse.Namespace):
+    """What the command line asks a check for (the rule that picks the properties is the library's)."""
+    from gaitnet.verify.properties.selection import Asked
+    return Asked(tuple(args.property), tuple(args.invariant),
+                 tuple((kind, text) for kind in ("always", "never", "response", "bound")
+                       for text in getattr(args, kind)), bool(args.all))
+
+
 def asked_properties(args: argparse.Namespace, network, ts) -> list:
-    """The library's properties asked for (all by default), the file's ``properties:`` (all, or the
-    ones --property names) and the command line's own, each resolved against ``ts``."""
-    from gaitnet.network.property_specs import parse_option
-    from gaitnet.verify.properties.language import from_spec
-    from gaitnet.verify.timed.observers import BOUND_NAMES
-    taken = (*LIBRARY, *BOUND_NAMES, "timed-frame-safety")
-    own = {spec.name: spec for spec in network.properties}
-    names = [n for n in args.property if n not in own]
-    chosen = [n for n in args.property if n in own]
-    given = [parse_option(kind, text, k) for kind in ("always", "never", "response", "bound")
-             for k, text in enumerate(getattr(args, kind), 1)]
-    if args.all or (not args.property and not args.invariant and not given):
-        names = [n for n in DEFAULT if n not in names] + names
-    properties = [library_property(n, network, ts) for n in dict.fromkeys(names)]
-    properties += [invariant(text, network, ts) for text in args.invariant]
-    specs = [own[n] for n in chosen] if args.property else list(network.properties)
-    properties += [from_spec(spec, network, ts, taken) for spec in specs + given]
-    return properties
+    """The properties the check runs, chosen and named by ``verify.properties.selection``."""
+    from gaitnet.verify.properties.selection import select
+    return select(network, ts, asked(args))
 
 
 def run_check(args: argparse.Namespace) -> int:

@@ -323,14 +323,12 @@ def planned_properties(args: argparse.Namespace) -> list[str]:
     """The properties a ``check`` was asked for, as names (for the JSON of a check stopped early)."""
     if args.command != "check" or getattr(args, "list_names", False):
         return []
-    from gaitnet.verify.properties.library import DEFAULT
-    names = list(getattr(args, "property", []) or [])
-    given = any(getattr(args, kind, None) for kind in ("always", "never", "response", "bound"))
-    if getattr(args, "all", False) or (not names and not getattr(args, "invariant", []) and not given):
-        names = [n for n in DEFAULT if n not in names] + names
-    own = [f"{kind}-{k}" for kind in ("always", "never", "response", "bound")
-           for k, _ in enumerate(getattr(args, kind, []) or [], 1)]
-    return list(dict.fromkeys(names)) + list(getattr(args, "invariant", []) or []) + own
+    from gaitnet.check_command import asked
+    from gaitnet.verify.properties.selection import planned_names
+    try:
+        return planned_names(asked(args))
+    except NetworkError:        # an option that does not parse has its own message; list none
+        return []
 
 
 def _say(line: str) -> None:

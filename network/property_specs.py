@@ -46,6 +46,12 @@ MIN_DEADLINE_S = Fraction(1, 10**6)   # shorter is below any tick rate's resolut
 NAME = re.compile(r"[a-z][a-z0-9_-]{0,63}")
 NAME_FIX = "use lower-case letters, digits, '-' and '_', starting with a letter, at most 64 characters"
 EACH_LEG = "[*]"
+# The names the property library and the timed checker give their own properties. The file format
+# reserves them, so a file's property can never share a name with one (verify's library asserts
+# that each of its names is listed here).
+RESERVED_NAMES = ("physical-frame-safety", "physical-leg-exclusion", "static-stability", "frame-safety",
+                  "leg-exclusion", "gait-order", "no-deadlock", "walk-liveness", "bump-response",
+                  "bump-clear", "unsafe-motion", "slip-stop", "timed-frame-safety")
 ARROW = "-->"
 
 
@@ -225,7 +231,8 @@ def _after(value: object, entry: str, source: str | None) -> tuple[str, ...]:
     return out
 
 
-def parse_properties(raw: object, source: str | None = None, taken: tuple[str, ...] = ()) -> tuple[PropertySpec, ...]:
+def parse_properties(raw: object, source: str | None = None,
+                     taken: tuple[str, ...] = RESERVED_NAMES) -> tuple[PropertySpec, ...]:
     """The whole ``properties:`` list: each entry checked, every name used once (and not one of
     ``taken``, the library's names)."""
     if raw is None:
@@ -240,8 +247,8 @@ def parse_properties(raw: object, source: str | None = None, taken: tuple[str, .
     seen: dict[str, str] = {}
     for spec in specs:
         if spec.name in taken:
-            raise SchemaError(f"'{spec.name}' is the name of a built-in property", entry=spec.entry, source=source,
-                              fix="give your property a name of its own")
+            raise SchemaError(f"'{spec.name}' is the name of a built-in property (the library's {spec.name})",
+                              entry=spec.entry, source=source, fix="give your property a name of its own")
         if spec.name in seen:
             raise SchemaError(f"the name '{spec.name}' is used by {seen[spec.name]}", entry=spec.entry,
                               source=source, fix="give every property its own name")

@@ -18,8 +18,10 @@ from ...semantics.errors import ReplayMismatch
 from ...semantics.expr import Const, evaluate
 from ...semantics.trace import FOUND_BY, Run
 
+from ...network.property_specs import RESERVED_NAMES
 from .library import LIBRARY, library_property
 from .invariants import invariant
+from .selection import COMMAND_LINE_NAME
 
 # which kind of run each finder records, as the trace's policy names it
 POLICY_OF = {"check": "path", "check --timed": "scripted", "fuzz": "external"}
@@ -87,10 +89,15 @@ class Claim:
         text = raw.get("invariant")
         if text is not None and (not isinstance(text, str) or text != violates):
             raise _edited("names one property under 'violates' and another under 'invariant'")
+        if text is not None and violates in RESERVED_NAMES:
+            raise _edited(f"names the library's {violates} as an invariant's text")
         spec = raw.get("property")
         if spec is not None:
             if text is not None or not isinstance(spec, dict) or spec.get("name") != violates:
                 raise _edited("names one property under 'violates' and another under 'property'")
+            if violates in RESERVED_NAMES:
+                raise _edited(f"names the library's {violates} but carries a text of the user's language "
+                              "(a library property's meaning is the library's, never a trace's)")
         elif violates == TIMED_FRAME_SAFETY:
             bound = raw.get("frame_bound_ticks")
             if isinstance(bound, bool) or not isinstance(bound, int) or bound < 0 or text is not None:
@@ -119,6 +126,7 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
             raise _edited(f"says it was found by {claim.found_by}, whose runs are not {policy} runs")
         return _confirm_unsafe_motion(network, run, claim.frame_bound)
     if claim.spec is not None:
+        _same_text_as_named(claim, network)
         prop = _users(claim.spec, network, ts)
     else:
         prop = invariant(name, network, ts, name=name) if claim.invariant else library_property(name, network, ts)
@@ -154,6 +162,21 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
     if evaluate(prop.expr, final):
         raise wrong("the property holds in its last state")
     return f"its last state violates {name}"
+
+
+def _same_text_as_named(claim: Claim, network) -> None:
+    """A claimed property of the file must carry the file's text for that name, word for word; one
+    of the command line's carries its own text, under a name of the command line's form and kind."""
+    own = {spec.name: spec for spec in network.properties}
+    named = own.get(claim.violates)
+    if named is not None:
+        if named.to_document() != claim.spec:
+            raise _edited(f"names the file's property {claim.violates} but carries another text than the file's")
+        return
+    form = COMMAND_LINE_NAME.match(claim.violates)
+    if form is None or form.group("kind") not in claim.spec:
+        raise _edited(f"names {claim.violates[:60]!r}, which is neither a property of the trace's network nor "
+                      "one of the command line's (always-N, never-N, response-N, bound-N) of its kind")
 
 
 def _event_lines(run: Run) -> list[dict]:
