@@ -295,6 +295,8 @@ class Engine:
             self._fire(entry[4], pick, among)
             if self._due:
                 self._strike_due()
+        if self._scripted:
+            self.delays.check_end(self.now, self._scheduled, [c.name for c in self.ts.commands])
         return RunResult(self.state, self.now, self.events, self.steps, reason, list(self._struck),
                          [f for f, _ in self._due] + [f for _, f in reversed(self._future)],
                          list(self.step_times))

@@ -88,11 +88,24 @@ class Scripted(DelaySource, External):
         self._enabled_at.pop(command, None)
 
     def check_deadlines(self, now: int, scheduled: Sequence[bool]) -> None:
-        for c, since in self._enabled_at.items():
+        for c, since in sorted(self._enabled_at.items()):
             if scheduled[c] and not self.fault[c] and now - since > self.windows[c][1]:
                 raise ReplayMismatch(f"command {c} has been enabled for {now - since} ticks, past its "
                                      f"window's hi {self.windows[c][1]}", entry=f"event {self.position}",
                                      fix="the run is not one of the timed model's")
+
+    def check_end(self, now: int, scheduled: Sequence[bool], names: Sequence[str]) -> None:
+        """The run ends at ``now``: time may pass only while no enabled command is forced to have
+        fired, so every command enabled since ``since`` needs ``now - since <= hi`` (idle time past
+        a window's end is a run the timed model's invariants do not allow)."""
+        for c in sorted(self._enabled_at):
+            since = self._enabled_at[c]
+            if scheduled[c] and not self.fault[c] and now - since > self.windows[c][1]:
+                raise ReplayMismatch(f"the run ends at t={now}, but {names[c]} has been enabled since t={since} "
+                                     f"and must fire by t={since + self.windows[c][1]} (its window is "
+                                     f"[{self.windows[c][0]}, {self.windows[c][1]}] ticks): time cannot pass "
+                                     "that far without it", entry="the last line: end",
+                                     fix="the trace was edited (its end moved past a forced firing); re-record it")
 
     # --- the tie-break: fire what the script names next ---------------------------------------
     def _pick(self, candidates: Sequence[str]) -> int:
