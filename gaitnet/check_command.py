@@ -103,6 +103,7 @@ def _limits_and_output(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-states", type=MAX_STATES, metavar="N", help="stop after N states (partial result)")
     p.add_argument("--max-memory", type=MAX_MEMORY, metavar="MB", help="stop when the process uses MB of memory")
     p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="stop after S seconds")
+    p.set_defaults(limits_bound_the_command=True)     # --timeout and --max-memory count from the start
     p.add_argument("--no-reduce", action="store_true",
                    help="explore without symmetry reduction (as SPIN does with -DNOREDUCE)")
     p.add_argument("--por", action="store_true",
@@ -238,7 +239,7 @@ def _json(report: Report, ts, options: CompileOptions, counterexample: str | Non
     return {"properties": results, "states": report.states, "transitions": report.transitions,
             "seconds": round(report.seconds, 4), "states_per_second": round(report.states / max(report.seconds, 1e-9)),
             "depth": report.depth, "complete": report.complete, "stopped": report.reason,
-            "reductions": report.reductions, "core": report.core,
+            "reductions": report.reductions, "core": report.core, "notes": report.notes,
             "store_bytes_per_state": (round(report.store_bytes / max(report.states, 1), 1)
                                       if report.store_bytes is not None else None),
             "options": options.as_dict(), "counterexample_trace": counterexample,
@@ -253,6 +254,8 @@ def _print(report: Report, ts, network, options: CompileOptions, counterexample:
     rate = report.states / max(report.seconds, 1e-9)
     print(f"  {report.states:,} states, {report.transitions:,} transitions, depth {report.depth}, "
           f"{report.seconds:.2f} s ({rate:,.0f} states/s); reductions: {', '.join(report.reductions) or 'none'}")
+    for note in report.notes:
+        print(f"  note: {note}")
     if report.core == "spin":
         print("  searched by SPIN; its trails were re-executed through the compiled system")
     if report.core == "compiled":

@@ -16,7 +16,7 @@ from typing import Callable, Sequence
 
 from gaitnet.network import NetworkError, printable
 from gaitnet.verify.results import StopReason, reason_of
-from gaitnet.verify.runtime.budget import INTERRUPTED, CtrlCMarks, LimitReached, ctrl_c_pending
+from gaitnet.verify.runtime.budget import INTERRUPTED, CtrlCMarks, Deadline, LimitReached, ctrl_c_pending
 from gaitnet.verify.runtime.processes import kill_all
 
 from gaitnet import __version__
@@ -249,11 +249,25 @@ def main(argv: Sequence[str] | None = None, early_mark: list[bool] | None = None
                 return BAD_INPUT
             if ctrl_c_pending():
                 raise LimitReached(INTERRUPTED)
-            return args.run(args)
+            with _command_limits(args):
+                return args.run(args)
         except BaseException as err:        # every way out is one line and a documented status
             return _failure(args, err)
         finally:
             kill_all()
+
+
+def _command_limits(args: argparse.Namespace) -> Deadline:
+    """The command's own --timeout and --max-memory, open around all of its work: every phase polls
+    them, and the time counts from the moment the process started running gaitnet."""
+    started = sys.modules.get("gaitnet.entry")
+    if not getattr(args, "limits_bound_the_command", False):
+        return Deadline()
+    timeout = getattr(args, "timeout", None)
+    memory = getattr(args, "max_memory", None)
+    return Deadline(timeout if isinstance(timeout, (int, float)) else None,
+                    memory if isinstance(memory, (int, float)) else None,
+                    getattr(started, "STARTED", None))
 
 
 def _failure(args: argparse.Namespace, err: BaseException) -> int:

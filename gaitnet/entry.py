@@ -10,8 +10,10 @@ one JSON document) like any other interrupted command.
 
 import signal
 import sys
+import time
 
 _EARLY = [False]
+STARTED = time.monotonic()      # a command's --timeout counts from here: start-up is part of its time
 
 
 def _early(signum, frame) -> None:

@@ -96,7 +96,7 @@ def _json(report: Report, ts, options: CompileOptions, trace: str | None, plot: 
     return {"timed": True, "properties": props, "sup": sups, "complete": report.complete,
             "stopped": report.reason, "zones": report.zones, "discrete_states": report.discrete,
             "transitions": report.transitions, "seconds": round(report.seconds, 3), "backend": report.backend,
-            "searches": report.searches, "reductions": report.reductions,
+            "searches": report.searches, "reductions": report.reductions, "notes": report.notes,
             "frame_bound_ticks": report.bound_ticks, "link_windows_ticks": [list(w) for w in windows],
             "options": options.as_dict(), "counterexample_trace": trace, "plot": plot}
 
@@ -110,6 +110,8 @@ def _print(report: Report, ts, network: Network, options: CompileOptions, trace:
           f"+-{options.jitter * 100:g} %, fault budget {options.faults}")
     print(f"  {report.zones:,} symbolic states ({report.discrete:,} discrete), {report.seconds:.1f} s, "
           f"{report.backend} core; reductions: {', '.join(report.reductions) or 'none'}")
+    for note in report.notes:
+        print(f"  note: {note}")
     if not report.complete:
         print(f"  not every verdict was decided: {report.reason}")
     for r in report.results:

@@ -92,15 +92,19 @@ def check(network: Network, ts: TransitionSystem, properties: Sequence[Property]
     each of its searches' stops itself.
     """
     from .explicit.symmetry import leg_symmetry
+    from .runtime.cbuild import take_notes
     from .runtime.progress import Progress
     limits = limits or Limits()
     options.validate(limits)
     progress = progress or Progress(False)
     symmetry = leg_symmetry(network, ts, properties) if options.reduce and not options.por else None
+    take_notes()                    # what earlier builds of this process said is theirs, not this check's
     if options.engine is Engine.TIMED:
         from .timed.checker import check_timed
-        return check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
-                           list(options.bounds) if options.bounds else None)
+        report = check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
+                             list(options.bounds) if options.bounds else None)
+        report.notes += take_notes()
+        return report
     try:
         report = _untimed(ts, properties, limits, options, symmetry, progress)
     except STOPPED as stop:
@@ -109,6 +113,7 @@ def check(network: Network, ts: TransitionSystem, properties: Sequence[Property]
         report.reductions.append("walk-liveness searched on the full graph")
     if options.engine is Engine.BFS and any(p.kind == "leads-to" for p in properties):
         report.reductions.append("responses searched on the full graph")
+    report.notes += take_notes()
     return report
 
 

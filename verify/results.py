@@ -179,6 +179,7 @@ class Report:
     searches: list[dict] = field(default_factory=list)
     bound_ticks: int | None = None
     ticks_per_second: int = 600
+    notes: list[str] = field(default_factory=list)      # how the work was done, where it matters (a cheaper compile)
 
     @property
     def stop(self) -> StopReason | None:

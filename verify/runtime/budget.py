@@ -85,9 +85,12 @@ class Deadline:
     and a library call's) all hold. A limit of None is not watched.
     """
 
-    def __init__(self, timeout: float | None = None, max_memory_mb: float | None = None) -> None:
+    def __init__(self, timeout: float | None = None, max_memory_mb: float | None = None,
+                 start: float | None = None) -> None:
+        """``start``: the ``time.monotonic()`` the limit counts from (now if None; the command line
+        passes the moment the process began running gaitnet, so start-up counts too)."""
         self.timeout, self.max_memory_mb = timeout, max_memory_mb
-        self.start = time.monotonic()
+        self.start = time.monotonic() if start is None else start
         self.reason: Stop | None = None
         self._memory_at = 0.0
 
@@ -125,6 +128,12 @@ def remaining() -> float | None:
     """Seconds left before the nearest open deadline (None: no time limit is open)."""
     left = [d.remaining() for d in _ACTIVE if d.timeout is not None]
     return min(left) if left else None
+
+
+def memory_budget_mb() -> float | None:
+    """The tightest memory limit of the open deadlines, in MB (None: no memory limit is open)."""
+    given = [d.max_memory_mb for d in _ACTIVE if d.max_memory_mb is not None]
+    return min(given) if given else None
 
 
 def limit_passed() -> Stop | None:

@@ -16,6 +16,7 @@ import shutil
 import signal
 import stat
 import tempfile
+import threading
 from pathlib import Path
 from typing import Sequence
 
@@ -199,11 +200,39 @@ def compile_c(args: Sequence[str], what: str, cwd: str | os.PathLike | None = No
                              fix="check that $CC names a working C compiler (unset it to use cc)")
 
 
+LARGE_SOURCE = 1 << 20      # bytes of model.h past which -O3 no longer compiles in seconds (docs/verification.md)
+CHEAP = "-O1"
+_NOTES: list[str] = []
+_NOTES_LOCK = threading.Lock()
+
+
+def optimisation(source: str) -> tuple[str, str | None]:
+    """The optimisation a model.h of this size is compiled with, and the sentence that says so when it
+    is the cheaper one (a large model compiled at -O3 can take longer than its search)."""
+    if len(source) <= LARGE_SOURCE or OPTIMIZE in ("-O0", CHEAP):
+        return OPTIMIZE, None
+    return CHEAP, (f"compiled at {CHEAP}, not {OPTIMIZE}: its generated C is {len(source) / 1e6:.1f} MB, past the "
+                   f"{LARGE_SOURCE / 1e6:.1f} MB that {OPTIMIZE} compiles in seconds")
+
+
+def take_notes() -> list[str]:
+    """The sentences builds left since the last call (each once): what a command prints about how its
+    cores were compiled."""
+    with _NOTES_LOCK:
+        notes = list(dict.fromkeys(_NOTES))
+        _NOTES.clear()
+    return notes
+
+
 def build(core: Path, source: str, kind: str) -> Path:
     """Compile ``core`` with ``source`` as its model.h; cached under the cache root by both hashes.
     A cached binary that fails ``trusted`` is built again."""
     text = core.read_text()
-    digest = hashlib.sha256((text + "\0" + source + "\0" + OPTIMIZE + "\0" + TUNE + "\0" + host())
+    optimize, note = optimisation(source)
+    if note is not None:
+        with _NOTES_LOCK:
+            _NOTES.append(f"the {kind} core was {note}")
+    digest = hashlib.sha256((text + "\0" + source + "\0" + optimize + "\0" + TUNE + "\0" + host())
                             .encode()).hexdigest()[:24]
     root = private_dir(private_dir(cache_root()) / kind)
     binary = root / f"core-{digest}"
@@ -216,7 +245,7 @@ def build(core: Path, source: str, kind: str) -> Path:
         Path(work, "model.h").write_text(source)
         Path(work, core.name).write_text(text)
         out = Path(work, "core")
-        args = [cc, OPTIMIZE, "-std=c99", "-o", str(out), str(Path(work, core.name))]
+        args = [cc, optimize, "-std=c99", "-o", str(out), str(Path(work, core.name))]
         try:
             compile_c(args[:2] + ([TUNE] if TUNE else []) + args[2:], f"the {kind} core")
         except ToolchainError:

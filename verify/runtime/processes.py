@@ -1,7 +1,9 @@
 """Child processes that a limit or Ctrl-C stops by process id, and that never outlive gaitnet.
 
 The C compiler, the compiled cores, SPIN and its ``pan``, and TChecker all run
-through ``run``. Each child starts in a process group of its own, so the
+through ``run``, each under ``watchdog.py``, which kills the child's whole group
+if gaitnet itself is killed first (SIGKILL, the OOM killer, a CI timeout: no
+``finally`` runs then). Each child starts in a process group of its own, so the
 terminal's Ctrl-C reaches only gaitnet (which decides what to do) and the whole
 group (``gcc`` with its ``cc1`` and ``as``) can be signalled at once. ``run``
 waits in short slices and polls the open deadlines (``verify.budget``) between
@@ -17,17 +19,21 @@ raises into the main thread from a thread or a signal handler.
 from __future__ import annotations
 
 import atexit
+import errno
 import os
 import queue
+import shutil
 import signal
 import subprocess
 import threading
+import sys
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
-from ..results import time_limit
-from .budget import limit_passed
+from ..results import memory_limit, time_limit
+from .budget import limit_passed, memory_budget_mb, resident_mb
 
 SLICE = 0.02            # seconds between polls while a child runs
 GRACE = 3.0             # seconds a child has to print its partial result after stop_signal
@@ -86,6 +92,23 @@ def _reader(stream, sink: "queue.Queue[tuple[str, str | None]]", name: str) -> N
         sink.put((name, None))
 
 
+WATCHDOG = Path(__file__).with_name("watchdog.py")
+
+
+def _watched(args: Sequence[str], cwd, env: Mapping[str, str] | None) -> list[str]:
+    """``args`` run under the watchdog, which kills the child's whole group if gaitnet dies first.
+    A program that cannot be found is an ``OSError`` here, as if it had been started directly."""
+    program = str(args[0])
+    path = (env or os.environ).get("PATH")
+    if os.sep in program:
+        found = program if os.path.isabs(program) or cwd is None else os.path.join(os.fspath(cwd), program)
+        if not os.access(found, os.X_OK):
+            raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), program)
+    elif shutil.which(program, path=path) is None:
+        raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), program)
+    return [sys.executable, "-S", "-E", "-s", str(WATCHDOG), str(os.getpid()), *map(str, args)]
+
+
 def run(args: Sequence[str], *, cwd: str | os.PathLike | None = None, env: Mapping[str, str] | None = None,
         timeout: float | None = None, on_stderr_line: Callable[[str], bool] | None = None,
         stop_signal: int = signal.SIGINT, grace: float = GRACE, merge_stderr: bool = False,
@@ -97,7 +120,7 @@ def run(args: Sequence[str], *, cwd: str | os.PathLike | None = None, env: Mappi
     only ``timeout`` stops the child (a short helper such as ``spin -V``). A second Ctrl-C
     (``KeyboardInterrupt``) kills the child and propagates.
     """
-    proc = subprocess.Popen(list(args), cwd=cwd, env=None if env is None else dict(env),
+    proc = subprocess.Popen(_watched(args, cwd, env), cwd=cwd, env=None if env is None else dict(env),
                             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT if merge_stderr else subprocess.PIPE,
                             text=True, errors="replace", start_new_session=True)
@@ -169,6 +192,44 @@ class _Output:
                 (self.out if name == "out" else self.err).append(line)
 
 
+MEMORY_EVERY = 0.2          # seconds between looks at a child group's memory
+_LOOKED: dict[int, float] = {}
+
+
+def _children_over_budget(proc: subprocess.Popen, now: float) -> str | None:
+    """The memory limit, if gaitnet and this child's whole group (a compiler's cc1, a verifier) now
+    hold more than it allows: a child's memory is the command's memory too."""
+    budget = memory_budget_mb()
+    if budget is None or now - _LOOKED.get(proc.pid, 0.0) < MEMORY_EVERY:
+        return None
+    _LOOKED[proc.pid] = now
+    if resident_mb() + group_resident_mb(proc.pid) > budget:
+        _LOOKED.pop(proc.pid, None)
+        return memory_limit(budget)
+    return None
+
+
+def group_resident_mb(group: int) -> float:
+    """The resident memory of every process in process group ``group``, in MB (0 where /proc is missing)."""
+    total = 0
+    page = os.sysconf("SC_PAGE_SIZE")
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        return 0.0
+    for entry in entries:
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat", "rb") as handle:
+                fields = handle.read().rsplit(b")", 1)[1].split()
+            if int(fields[2]) == group:          # fields after the name: state, ppid, pgrp, ...
+                total += int(fields[21]) * page   # rss, in pages
+        except (OSError, IndexError, ValueError):
+            continue
+    return total / 1e6
+
+
 def _supervise(proc: subprocess.Popen, output: _Output, timeout: float | None, watch_limits: bool,
                stop_signal: int, grace: float) -> str | None:
     """Poll the child until it and its pipes are done; at a limit signal its group, then kill it.
@@ -184,7 +245,7 @@ def _supervise(proc: subprocess.Popen, output: _Output, timeout: float | None, w
             if timeout is not None and now - start >= timeout:
                 stopped = time_limit(timeout)
             elif watch_limits:
-                stopped = limit_passed()
+                stopped = limit_passed() or _children_over_budget(proc, now)
             if stopped is not None:
                 signalled_at = now
                 _signal_group(proc, stop_signal)

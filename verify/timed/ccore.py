@@ -25,7 +25,7 @@ from ..results import Stop, StopReason
 from .modes import Mode, c_definitions
 from ..runtime import cbuild
 from ..runtime.representable import Unrepresentable, require, window_problem
-from ..runtime.budget import LimitReached
+from ..runtime.budget import LimitReached, poll
 from ..runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
 from ..properties.episode import Episode
 from .symmetry import LEG
@@ -71,11 +71,7 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     out.append("#define NCW ((NC + 63) / 64 > 0 ? (NC + 63) / 64 : 1)")
     out.append("#define SETBIT(w, k, on) ((w)[(k) >> 6] = ((w)[(k) >> 6] & ~(1ULL << ((k) & 63))) "
                "| ((uint64_t)((on) != 0) << ((k) & 63)))")
-    out.append("static void guards(const V *s, uint64_t *en) {")
-    out.append("    memset(en, 0, sizeof(uint64_t) * NCW);")
-    for i, c in enumerate(ts.commands):
-        out.append(f"    SETBIT(en, {i}, {c_expr(c.guard)});")
-    out.append("}")
+    out += _guards(ts)
     out += _guards_after(ts)
     out.append(cbuild.c_effect(ts))
     out.append(cbuild.c_cases("invariant", invariants, 1))
@@ -94,23 +90,48 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     return "\n".join(out) + "\n"
 
 
+def _guards(ts: TransitionSystem) -> list[str]:
+    """``guard(k, s)``, each command's guard written once (one case of one switch), and ``guards``,
+    every guard of a state. Each guard appears once in the source, so its size (and the compile's
+    time) grows with the model, never with the product of its commands and their readers."""
+    out = ["static int guard(int k, const V *s) {", "    (void)s;", "    switch (k) {"]
+    for i, c in enumerate(ts.commands):
+        poll()
+        out.append(f"    case {i}: return {c_expr(c.guard)};")
+    out += ["    }", "    return 0;", "}",
+            "static void guards(const V *s, uint64_t *en) {",
+            "    memset(en, 0, sizeof(uint64_t) * NCW);",
+            "    for (int k = 0; k < NC; k++) SETBIT(en, k, guard(k, s));", "}"]
+    return out
+
+
 def _guards_after(ts: TransitionSystem) -> list[str]:
-    """``guards_after(c, t, en, ent)``: the guards after command ``c`` fired, from those before it (``en``)
-    by evaluating again only the guards that read a variable ``c`` assigns; a firing changes a few
-    variables, and evaluating every guard of every successor was a tenth of the search."""
-    readers: dict[int, list[int]] = {}
+    """``guards_after(c, s, en, ent)``: the guards after command ``c`` fired, from those before it (``en``)
+    by evaluating again only the guards that read a variable ``c`` assigns (a firing changes a few
+    variables, and evaluating every guard of every successor was a tenth of the search). Two tables
+    say which: the variables each command assigns, and the guards that read each variable, so the
+    source grows with the model (a guard reading two assigned variables is evaluated twice, to the
+    same bit)."""
+    readers: list[list[int]] = [[] for _ in ts.variables]
     for k, c in enumerate(ts.commands):
         for var in sorted(reads(c.guard)):
-            readers.setdefault(var, []).append(k)
-    out = ["static void guards_after(int c, const V *s, const uint64_t *en, uint64_t *ent) {",
-           "    memcpy(ent, en, sizeof(uint64_t) * NCW); (void)s;", "    switch (c) {"]
-    for i, c in enumerate(ts.commands):
-        again = sorted({k for var, _ in c.assign for k in readers.get(var, ())})
-        if again:
-            body = " ".join(f"SETBIT(ent, {k}, {c_expr(ts.commands[k].guard)});" for k in again)
-            out.append(f"    case {i}: {body} break;")
-    out.append("    }\n}")
-    return out
+            readers[var].append(k)
+    assigns, assign_at, reader, reader_at = [], [0], [], [0]
+    for c in ts.commands:
+        poll()
+        assigns += sorted({var for var, _ in c.assign if readers[var]})
+        assign_at.append(len(assigns))
+    for guards in readers:
+        reader += guards
+        reader_at.append(len(reader))
+    return [c_array("int", "ASSIGNS", assigns or [0]), c_array("int", "ASSIGN_AT", assign_at),
+            c_array("int", "READERS", reader or [0]), c_array("int", "READER_AT", reader_at),
+            "static void guards_after(int c, const V *s, const uint64_t *en, uint64_t *ent) {",
+            "    memcpy(ent, en, sizeof(uint64_t) * NCW);",
+            "    for (int a = ASSIGN_AT[c]; a < ASSIGN_AT[c + 1]; a++)",
+            "        for (int j = READER_AT[ASSIGNS[a]]; j < READER_AT[ASSIGNS[a] + 1]; j++)",
+            "            SETBIT(ent, READERS[j], guard(READERS[j], s));",
+            "}"]
 
 
 MAX_EPISODES = 8          # episodes one search observes at once (their legs are a bit each in a byte)

@@ -126,8 +126,8 @@ class _Runner:
         watched = _names(episode)
         cap = observer_cap(self.ts)
         sym = self.zsym if use_sym else None
-        source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True)
         try:
+            source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True)
             binary = ccore.build(source)
         except STOPPED as stop:     # stopped while compiling: this search and every later one report it
             self.stopped = self.stopped or interrupt_reason(stop)
