@@ -114,6 +114,7 @@ def _limits_and_output(p: argparse.ArgumentParser) -> None:
                    help="write the first counterexample as a trace that gaitnet replay re-executes")
     p.add_argument("--promela", metavar="OUT.pml", help="also write the model as Promela for SPIN")
     p.add_argument("--plot", metavar="OUT.svg|png", help="draw the first counterexample as a timeline")
+    p.set_defaults(output_files=("counterexample", "promela", "plot"))   # checked before the work
     p.add_argument("--strict", action="store_true",
                    help="exit 1 when a property is vacuous (its expression is a constant, or the situation it is "
                         "about is never reached); without it a vacuous property is a warning")

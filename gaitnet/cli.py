@@ -170,6 +170,7 @@ def _network_commands(command: Callable[..., argparse.ArgumentParser]) -> None:
                    help="diagram format (default: from OUT's suffix, else svg)")
     p.add_argument("--focus", metavar="NODE", help="draw only NODE and its neighbours, links labelled")
     p.add_argument("--io", action="store_true", help="also draw sensors and actuators")
+    p.set_defaults(output_files=("output",))
 
     p = command("export", "write the network as YAML, JSON, networkx node-link data, Promela, or a timed "
                 "model for TChecker or UPPAAL", run_export)
@@ -184,6 +185,7 @@ def _network_commands(command: Callable[..., argparse.ArgumentParser]) -> None:
     p.add_argument("--property", action="append", default=[], metavar="NAME",
                    help="promela: properties to assert (default: the safety properties)")
     p.add_argument("-o", "--output", metavar="OUT", help="file to write (default stdout)")
+    p.set_defaults(output_files=("output",))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -249,12 +251,25 @@ def main(argv: Sequence[str] | None = None, early_mark: list[bool] | None = None
                 return BAD_INPUT
             if ctrl_c_pending():
                 raise LimitReached(INTERRUPTED)
+            _check_destinations(args)
             with _command_limits(args):
                 return args.run(args)
         except BaseException as err:        # every way out is one line and a documented status
             return _failure(args, err)
         finally:
             kill_all()
+
+
+def _check_destinations(args: argparse.Namespace) -> None:
+    """Every file and folder the command will write, checked before its work: an unwritable one
+    ends the command now with the path as given, not after a campaign or a search."""
+    from gaitnet.network.atomic import check_writable
+    for name in getattr(args, "output_files", ()):
+        if getattr(args, name, None):
+            check_writable(getattr(args, name))
+    for name in getattr(args, "output_folders", ()):
+        if getattr(args, name, None):
+            check_writable(getattr(args, name), folder=True)
 
 
 def _command_limits(args: argparse.Namespace) -> Deadline:

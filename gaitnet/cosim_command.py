@@ -41,6 +41,7 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gui", action="store_true", help="watch in pybullet's window (needs a display)")
     p.add_argument("--plot", metavar="OUT.png", help="leg extensions over time as in Figures 4 and 6, events marked")
     p.add_argument("--trace", metavar="OUT.jsonl", help="write the run's samples, events and metrics")
+    p.set_defaults(output_files=("plot", "trace"))
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
 
 

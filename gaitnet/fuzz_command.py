@@ -12,6 +12,8 @@ from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.verify.results import Limits
+
+DEFAULT_SECONDS = 60.0        # a campaign given neither --seconds nor --examples
 from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.fuzz.campaign import PROFILES, FuzzTarget, campaign
 from gaitnet.verify.properties.library import DEFAULT
@@ -29,12 +31,14 @@ def add_fuzz_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--property", action="append", default=[], metavar="NAME",
                    help=f"a property to monitor (repeatable): {', '.join(FUZZABLE)}")
     p.add_argument("--all", action="store_true", help="monitor every property above (the default)")
-    p.add_argument("--examples", type=COUNT, metavar="N", help="stop after N schedules")
-    p.add_argument("--seconds", type=TIMEOUT, default=60.0, metavar="T", help="stop after T seconds (default 60)")
+    p.add_argument("--examples", type=COUNT, metavar="N", help="stop after N schedules (or --seconds, if given, first)")
+    p.add_argument("--seconds", type=TIMEOUT, metavar="T",
+                   help="stop after T seconds (default 60 without --examples); bounds the whole campaign")
     p.add_argument("--profile", choices=list(PROFILES), default="dev",
                    help="dev: random batches; ci: derandomized, reproducible; nightly: larger batches")
     p.add_argument("--seed", type=SEED, default=0, help="seed of the campaign (default 0)")
     p.add_argument("--save", metavar="DIR", default="fuzz-findings", help="where a failing run's trace goes")
+    p.set_defaults(output_folders=("save",))
     p.add_argument("--faults", type=FAULT_BUDGET, default=2, metavar="N", help="at most N faults per schedule (default 2)")
     p.add_argument("--fault-kinds", default="slip,bump,crumble", metavar="K,K", help="fault kinds to draw from")
     p.add_argument("--horizon", type=HORIZON, default=150.0, metavar="S",
@@ -53,7 +57,8 @@ def run_fuzz(args: argparse.Namespace) -> int:
     report = _campaign(args, target, kinds)
     reachable = None
     if not args.no_coverage and args.links == "atomic":
-        full = check(target.ts, [], Limits(max_states=2_000_000))
+        seconds = campaign_seconds(args)
+        full = check(target.ts, [], Limits(max_states=2_000_000, timeout=seconds))
         reachable = full.states if full.complete else None
     info = {"schedules": report.runs, "seconds": round(report.seconds, 3),
             "schedules_per_second": round(report.rate), "distinct_states": len(report.visited),
@@ -103,7 +108,8 @@ def _campaign(args: argparse.Namespace, target: FuzzTarget, kinds: tuple[str, ..
     """Run the campaign with a progress bar on a terminal (never in a pipe or with --json)."""
     tty = sys.stderr.isatty() and not args.json
 
-    bar = ProgressBar("fuzz", args.seconds, "s", enabled=tty) if args.examples is None else None
+    seconds = campaign_seconds(args)
+    bar = ProgressBar("fuzz", seconds, "s", enabled=tty) if args.examples is None else None
 
     def progress(report) -> None:
         if bar is not None:
@@ -113,13 +119,21 @@ def _campaign(args: argparse.Namespace, target: FuzzTarget, kinds: tuple[str, ..
                              f"{len(report.visited):,} distinct states   ")
             sys.stderr.flush()
 
-    report = campaign(target, args.seconds if args.examples is None else None, args.examples, args.seed,
+    report = campaign(target, seconds, args.examples, args.seed,
                       args.profile, args.faults, kinds, progress=progress, include_urgent=args.slow_reactions)
     if bar is not None:
         bar.close()
     elif tty:
         sys.stderr.write("\n")
     return report
+
+
+def campaign_seconds(args: argparse.Namespace) -> float | None:
+    """The campaign's time: --seconds whenever given (with --examples too: whichever comes first),
+    else 60 s without --examples, and no time limit with --examples alone."""
+    if args.seconds is not None:
+        return args.seconds
+    return None if args.examples is not None else DEFAULT_SECONDS
 
 
 def _print(network, report, reachable: int | None, names: list[str], info: dict) -> None:

@@ -38,6 +38,7 @@ def add_margins_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--traces", metavar="DIR",
                    help="write each margin's counterexample (one step past it) as a trace gaitnet replay re-executes")
     p.add_argument("--timeout", type=TIMEOUT, metavar="S", help="limit each check to S seconds")
+    p.set_defaults(output_files=("diagram",), output_folders=("traces",))
     p.add_argument("--json", action="store_true", help="print the margins as JSON")
 
 

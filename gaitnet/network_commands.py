@@ -16,6 +16,8 @@ from gaitnet.exitcodes import BAD_INPUT, HOLDS
 from gaitnet.loading import network_from_arguments
 
 
+from gaitnet.network.plant_facts import BY_NAME, fault_kinds, stated
+
 def summary(network) -> dict:
     kinds = Counter(n.kind.value for n in network.nodes())
     links = Counter(l.kind.value for l in network.links())
@@ -27,6 +29,9 @@ def summary(network) -> dict:
         "nodes": {k.value: kinds.get(k.value, 0) for k in NodeKind},
         "links": {k.value: links.get(k.value, 0) for k in LinkKind},
         "behavior_types": sorted({n.type for n in network.behaviors()}),
+        "plant": {name: {"value": float(s.value), "unit": BY_NAME[name].unit, "source": s.source}
+                  for name, s in stated(network).items()},
+        "plant_faults": list(fault_kinds(network)),
     }
 
 
@@ -61,6 +66,12 @@ def run_validate(args: argparse.Namespace) -> int:
           f"{n['supervisor']} supervisor(s), {n['sensor']} sensors, {n['actuator']} actuators")
     print(f"  {l['exhibit']} exhibit and {l['inhibit']} inhibit links, "
           f"{l['senses']} senses and {l['commands']} commands links")
+    defaulted = [name for name, q in info["plant"].items() if q["source"] == "default"]
+    print(f"  plant: {len(info['plant']) - len(defaulted)} of {len(info['plant'])} quantities stated by the file"
+          + (f"; defaulted (docs/file-format.md, \"The plant\"): " +
+             ", ".join(f"{n} {info['plant'][n]['value']:g}{(' ' + info['plant'][n]['unit']) if info['plant'][n]['unit'] else ''}"
+                       for n in defaulted) if defaulted else ""))
+    print(f"  faults the environment may inject: {', '.join(info['plant_faults']) or 'none'}")
     print(f"  fingerprint {info['fingerprint'][:16]}")
     return HOLDS
 

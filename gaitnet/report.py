@@ -353,6 +353,7 @@ def _cosim_plot(network, result, path: Path, name: str) -> Path:
 
 def add_report_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("-o", "--output", default="report", metavar="DIR", help="folder to write (default report/)")
+    p.set_defaults(output_folders=("output",))
     p.add_argument("--quick", action="store_true", help="smaller budgets and shorter runs (about a minute)")
 
 

@@ -46,6 +46,7 @@ def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
                    help="trace file to write (default simulate.jsonl)")
     p.add_argument("--plot", metavar="OUT.png", help="draw leg heights and behavior activity over time")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(output_files=("output", "plot"))       # checked before the work
 
 
 def _check_number(value: float | int | None, name: str, minimum: float, fix: str) -> None:

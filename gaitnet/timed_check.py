@@ -35,7 +35,7 @@ def report_timed(args: argparse.Namespace, network: Network, plant, ts: Transiti
     if first is not None and (args.counterexample or args.plot):
         firings = list(zip(first.run.commands, first.run.times))
         samples = [(0, ts.initial)]
-        claim = Claim.of_counterexample(first.name, args.invariant, "check --timed", None,
+        claim = Claim.of_counterexample(first.name, args.invariant, "check --timed", first.loop_start,
                                         (specs or {}).get(first.name))
         if first.name == "timed-frame-safety":
             claim = Claim(first.name, "check --timed", frame_bound=report.bound_ticks)

@@ -53,8 +53,8 @@ BEHAVIOR_TYPES = (
         accepts=BOTH, senses=("load_cell", "leg_encoder"), commands=("leg_servo",),
         parameters=(
             Parameter("contact_force", 200.0, "N", 10.0, 5000.0,
-                      "vertical force above which the foot counts as loaded"),
-            Parameter("lower_speed", 0.1, "m/s", 0.005, 0.5, "leg speed while seeking contact"),
+                      "vertical force above which the foot counts as loaded", plant="support_force"),
+            Parameter("lower_speed", 0.1, "m/s", 0.005, 0.5, "leg speed while seeking contact", plant="lower_speed"),
         ),
     ),
     NodeType(
@@ -70,11 +70,11 @@ BEHAVIOR_TYPES = (
         commands=("leg_servo",),
         parameters=(
             Parameter("contact_force", 50.0, "N", 1.0, 5000.0,
-                      "vertical force that still counts as terrain contact"),
+                      "vertical force that still counts as terrain contact", plant="touch_force"),
             Parameter("bump_force", 4.4, "N", 0.5, 500.0,
-                      "lateral force that counts as a bump (the strain gauges resolve under a pound)"),
-            Parameter("lift_height", 0.15, "m", 0.01, 1.0, "clearance to raise the foot to"),
-            Parameter("raise_speed", 0.1, "m/s", 0.005, 0.5, "leg speed while freeing"),
+                      "lateral force that counts as a bump (the strain gauges resolve under a pound)", plant="bump_force"),
+            Parameter("lift_height", 0.15, "m", 0.01, 1.0, "clearance to raise the foot to", plant="lift_height"),
+            Parameter("raise_speed", 0.1, "m/s", 0.005, 0.5, "leg speed while freeing", plant="raise_speed"),
         ),
     ),
     NodeType(
@@ -93,8 +93,10 @@ BEHAVIOR_TYPES = (
         accepts=BOTH, senses=("stroke_encoder", "tether_tension"), commands=("drive", "winch"),
         parameters=(
             Parameter("stroke", 1.22, "m", 0.05, 2.0,
-                      "travel of the frames relative to each other per step; the body advances half of it"),
-            Parameter("speed", 0.019, "m/s", 0.001, 0.2, "drive speed (frames relative to each other)"),
+                      "travel of the frames relative to each other per step; the body advances half of it",
+                      plant="stroke"),
+            Parameter("speed", 0.019, "m/s", 0.001, 0.2, "drive speed (frames relative to each other)",
+                      plant="drive_speed"),
         ),
     ),
     NodeType(
@@ -103,8 +105,8 @@ BEHAVIOR_TYPES = (
         outputs=(OutputPort("done", (EX,), PULSE, "the turn is complete"),),
         accepts=BOTH, senses=("turn_encoder",), commands=("turn_drive",),
         parameters=(
-            Parameter("turn", 0.0, "deg", -7.5, 7.5, "heading change per step (mechanical limit 7.5)"),
-            Parameter("rate", 0.5, "deg/s", 0.01, 5.0, "turn speed"),
+            Parameter("turn", 0.0, "deg", -7.5, 7.5, "heading change per step (mechanical limit 7.5)", plant="turn"),
+            Parameter("rate", 0.5, "deg/s", 0.01, 5.0, "turn speed", plant="turn_rate"),
         ),
     ),
     NodeType(

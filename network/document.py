@@ -19,6 +19,7 @@ from .errors import SchemaError
 from .graph import Link, Network, Node, Robot
 from .kinds import LinkKind, NodeKind, SignalMode, choices
 from .names import IDENTIFIER_FIX, is_identifier
+from .plant_facts import BY_NAME as PLANT_QUANTITIES, parse_section as parse_plant_section
 from .property_specs import parse_properties
 from .safe_text import printable, suggest
 from .types import PER_LEG_ROLES, ROLES, NodeType, OutputPort, Parameter
@@ -32,8 +33,8 @@ NODE_SECTIONS = {
     "actuators": NodeKind.ACTUATOR,
     "supervisors": NodeKind.SUPERVISOR,
 }
-TOP_KEYS = ("gaitnet", "name", "description", "variant", "robot", "types", *NODE_SECTIONS, "links", "timing",
-            "properties")
+TOP_KEYS = ("gaitnet", "name", "description", "variant", "robot", "plant", "types", *NODE_SECTIONS, "links",
+            "timing", "properties")
 TIMING_KEYS = ("latency", "links")
 TIMING_LINK_KEYS = ("from", "to", "signal", "latency")
 NODE_KEYS = ("name", "type", "leg", "params")
@@ -41,7 +42,7 @@ LINK_KEYS = ("from", "to", "kind", "signal")
 TYPE_KEYS = ("name", "kind", "doc", "layer", "role", "per_leg", "accepts", "outputs", "senses",
              "commands", "parameters", "machine")
 PORT_KEYS = ("name", "kinds", "mode", "doc")
-PARAM_KEYS = ("name", "default", "unit", "min", "max", "doc")
+PARAM_KEYS = ("name", "default", "unit", "min", "max", "doc", "plant")
 MAX_NAME = 200
 MAX_LEGS = 64        # a walking robot with more legs than this is out of scope (and out of memory)
 MAX_NODES = 4096     # nodes of every section together
@@ -167,8 +168,13 @@ def _parse_type(raw: Any, entry: str) -> NodeType:
         if not lo <= default <= hi:
             raise SchemaError(f"default {default:g} lies outside [{lo:g}, {hi:g}]", entry=pentry,
                               fix="move the default inside the range or widen the range")
+        plant = prm.get("plant", "")
+        if plant not in ("", None) and plant not in PLANT_QUANTITIES:
+            hint = suggest(str(plant), tuple(PLANT_QUANTITIES))
+            raise SchemaError(f"unknown plant quantity {str(plant)[:40]!r}", entry=f"{pentry}.plant",
+                              fix=hint or f"use one of: {', '.join(PLANT_QUANTITIES)} (or leave plant out)")
         params.append(Parameter(_identifier(prm.get("name"), pentry, "name"), default,
-                                str(prm.get("unit", "")), lo, hi, str(prm.get("doc", ""))))
+                                str(prm.get("unit", "")), lo, hi, str(prm.get("doc", "")), plant or ""))
     accepts = tuple(_enum(k, LinkKind, entry, "link kind")
                     for k in _list(raw.get("accepts", ["exhibit", "inhibit"]), f"{entry}.accepts"))
     names = lambda key: tuple(_identifier(v, f"{entry}.{key}", key)
@@ -233,6 +239,8 @@ def _type_to_document(t: NodeType) -> dict:
                 entry["max"] = p.maximum
             if p.doc:
                 entry["doc"] = p.doc
+            if p.plant:
+                entry["plant"] = p.plant
             doc["parameters"].append(entry)
     if t.machine is not None:
         doc["machine"] = t.machine
@@ -253,7 +261,8 @@ def network_from_document(doc: Any) -> Network:
     network = Network(name, Robot(frames), types, nodes, links,
                       description=str(description or ""), declared_types=tuple(declared),
                       variant=variant, timing=_parse_timing(doc.get("timing"), links),
-                      properties=parse_properties(doc.get("properties")))
+                      properties=parse_properties(doc.get("properties")),
+                      plant=parse_plant_section(doc.get("plant")))
     return validate(network)
 
 
@@ -450,6 +459,8 @@ def network_to_document(network: Network) -> dict:
         if link.port:
             entry["signal"] = link.port
         doc["links"].append(entry)
+    if network.plant:
+        doc["plant"] = dict(network.plant)
     if network.timing:
         doc["timing"] = network.timing
     if network.properties:

@@ -80,8 +80,9 @@ class Network:
     def __init__(self, name: str, robot: Robot, types: Mapping[str, NodeType],
                  nodes: list[Node], links: list[Link], *, description: str = "",
                  declared_types: tuple[str, ...] = (), variant: str | None = None,
-                 timing: Mapping | None = None, properties: tuple = ()) -> None:
+                 timing: Mapping | None = None, properties: tuple = (), plant: Mapping | None = None) -> None:
         self.name = name
+        self.plant: dict = dict(plant or {})     # the file's plant: section (network/plant_facts.py)
         self.properties: tuple = tuple(properties)  # the file's properties: section (property_specs.PropertySpec)
         self.timing: dict = dict(timing or {})  # the file's timing: section (docs/file-format.md)
         self.description = description
@@ -162,7 +163,7 @@ class Network:
         nodes, parameters and links, in any order of declaration (the description is prose)."""
         return (self.name, self.variant, self.robot, sorted(self.types.items()),
                 sorted((n.name, n) for n in self.nodes()), sorted((l.key, l.source, l.target, l) for l in self._links),
-                sorted(self.timing.items()), self.properties)
+                sorted(self.timing.items()), self.properties, sorted(self.plant.items(), key=str))
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Network) and self._identity() == other._identity()

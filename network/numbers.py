@@ -106,3 +106,22 @@ def read(value: object, lo: Fraction | int | float, hi: Fraction | int | float, 
 def ticks_of(seconds: Fraction, ticks_per_second: int) -> Fraction:
     """Seconds as (possibly fractional) ticks, exactly."""
     return seconds * ticks_per_second
+
+
+def exact(value: int | float | Fraction) -> Fraction:
+    """A quantity gaitnet already holds, as the decimal it was written as: a float through its
+    shortest round-trip form (``0.15`` is 3/20, not the binary neighbour of 0.15), so that
+    ``0.15 / 0.1`` is exactly 3/2 and the windows derived from it are the ones the docs state."""
+    if isinstance(value, Fraction):
+        return value
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise ValueError(f"{value!r} is not a finite quantity")
+        return Fraction(repr(value))
+    return Fraction(value)
+
+
+def whole_ticks(seconds: int | float | Fraction, ticks_per_second: int) -> int:
+    """Seconds to the nearest whole tick (ties to even, as Python rounds), never below 0, computed
+    on the decimal value, never on a binary float product."""
+    return max(0, round(exact(seconds) * ticks_per_second))

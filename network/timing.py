@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .errors import SchemaError
-from .numbers import split
+from .numbers import split, whole_ticks
 from .safe_text import printable
 
 MAX_SECONDS = 86_400.0   # a window longer than a day is a mistake, not a latency
@@ -28,8 +28,8 @@ class Window:
     hi_ticks: int | None = None
 
     def ticks(self, ticks_per_second: int) -> tuple[int, int]:
-        lo = self.lo_ticks if self.lo_ticks is not None else max(0, round(self.lo * ticks_per_second))
-        hi = self.hi_ticks if self.hi_ticks is not None else max(0, round(self.hi * ticks_per_second))
+        lo = self.lo_ticks if self.lo_ticks is not None else whole_ticks(self.lo, ticks_per_second)
+        hi = self.hi_ticks if self.hi_ticks is not None else whole_ticks(self.hi, ticks_per_second)
         return lo, max(lo, hi)
 
     def text(self) -> str:

@@ -46,6 +46,7 @@ class Parameter:
     minimum: float = -math.inf
     maximum: float = math.inf
     doc: str = ""
+    plant: str = ""     # the plant quantity this parameter states (network/plant_facts.py), or ""
 
     def admits(self, value: float) -> bool:
         return self.minimum <= value <= self.maximum

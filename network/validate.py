@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from .errors import ValidationError
 from .graph import Link, Network, Node
+from .plant_facts import stated
 from .safe_text import suggest
 from .kinds import LinkKind, NodeKind
 from .names import NODE_NAME_FIX, is_node_name
@@ -182,6 +183,8 @@ def validate(network: Network) -> Network:
         if len(found) > 1:
             first.message += f" [{len(found) - 1} more problem(s) after this one]"
         raise first
+    stated(network)             # a plant quantity stated twice, or two ways, is refused here
     return Network(network.name, network.robot, network.types, network.nodes(), resolved,
                    description=network.description, declared_types=network.declared_types,
-                   variant=network.variant, timing=network.timing, properties=network.properties)
+                   variant=network.variant, timing=network.timing, properties=network.properties,
+                   plant=network.plant)

@@ -14,19 +14,24 @@ per stroke/speed/S; posture corrections clear their error. The inner frame
 recovering drives ``p`` up, the outer down, so each step the free frame moves
 forward by one stroke.
 
-Durations are parameters whose defaults give the paper's figures (section 4.1:
-111 m in 182 steps over 219 minutes, about 0.61 m and 72 s a step): a
-5 s sit, 1.5 s to free the feet, 64 s to run the 1.22 m stroke (the body
-advances half of it, 0.61 m), 1.5 s to place the feet. The faults (slip, crumble, bump, and the posture disturbances tilt,
-pitch, sink) are the environment's moves, bounded by the compile options'
-fault budget.
+Every number comes from the network's plant quantities (network/plant_facts.py: the file's
+``plant:`` section, or parameters whose types declare them), never from a type's name; their
+defaults give the paper's figures (section 4.1: 111 m in 182 steps over 219 minutes, about
+0.61 m and 72 s a step): 1.5 s to free the feet, 64 s to run the 1.22 m stroke (the body
+advances half of it, 0.61 m), 1.5 s to place the feet. Times are exact fractions of the decimals
+the file wrote. The faults (slip, crumble, bump, and the posture disturbances tilt, pitch, sink)
+are the environment's moves, bounded by the compile options' fault budget and by the kinds the
+plant section allows.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 
 from ..network import Network, Node
+from ..network.numbers import exact
+from ..network.plant_facts import fault_kinds, stated
 from ..semantics.context import CompileContext
 from ..semantics.errors import SemanticsError
 from ..semantics.expr import Const, Expr, Var, all_of, and_, any_of, arith, cmp, eq, ite, not_, or_
@@ -41,10 +46,11 @@ FAULT_KINDS = ("slip", "bump", "crumble", "tilt", "pitch", "sink")
 
 @dataclass(frozen=True)
 class FramewalkerParameters:
-    stroke_steps: int = 4          # resolution S of the stroke: drive motions per step
-    turn_steps: int = 1            # resolution K of the turn, when the turn parameter is not 0
-    posture_seconds: float = 2.0   # time for one posture correction
-    default_lift: float = 0.15     # metres, for legs whose behaviors give none
+    """What the command line may set over the network's own plant quantities (None: the network's)."""
+
+    stroke_steps: int | None = None     # resolution S of the stroke: drive motions per step
+    turn_steps: int | None = None       # resolution K of the turn, when the turn is not 0
+    posture_seconds: float | None = None
 
 
 class AbstractFramewalker:
@@ -60,45 +66,44 @@ class AbstractFramewalker:
                                  f"{len(frames)}", entry="robot.frames",
                                  fix="list two frames, e.g. inner: [0, 1, 2, 3] and outer: [4, 5, 6, 7]")
         self.network = network
-        self.p = parameters or FramewalkerParameters()
+        given = parameters or FramewalkerParameters()
+        self.stated = stated(network)
+        value = lambda name: self.stated[name].value
+        self.p = FramewalkerParameters(
+            int(value("stroke_steps")) if given.stroke_steps is None else given.stroke_steps,
+            int(value("turn_steps")) if given.turn_steps is None else given.turn_steps,
+            value("posture_seconds") if given.posture_seconds is None else exact(given.posture_seconds))
         self.frames = frames
+        self.fault_kinds = fault_kinds(network)     # the network's plant section may allow fewer
         self.legs = network.robot.legs
         self.vars: dict[str, Var] = {}
 
-    # --- parameters taken from the network ---------------------------------------------
-    def _param(self, type_name: str, key: str, leg: int | None = None, default: float = 0.0) -> float:
-        for node in self.network.behaviors():
-            if node.type == type_name and (leg is None or node.leg == leg):
-                return float(self.network.params_of(node.name).get(key, default))
-        return default
-
-    def timings(self) -> dict[str, float]:
-        """Seconds per motion, from the behaviors' parameters (docs/semantics.md, plant)."""
-        lift = self._param("free_foot", "lift_height", default=self.p.default_lift)
-        stroke, speed = self._param("move_frame", "stroke", default=1.22), self._param("move_frame", "speed", default=0.019)
-        turn, rate = self._param("turn_frame", "turn"), self._param("turn_frame", "rate", default=0.5)
+    # --- the plant's numbers, as the network states them ---------------------------------
+    def timings(self) -> dict[str, Fraction]:
+        """Seconds per motion, exactly, from the network's plant quantities (docs/semantics.md, plant)."""
+        q = {name: s.value for name, s in self.stated.items()}
         return {
-            "raise": lift / self._param("free_foot", "raise_speed", default=0.1),
-            "lower": lift / self._param("contact_foot", "lower_speed", default=0.1),
-            "stroke_unit": stroke / speed / self.p.stroke_steps,
-            "turn_unit": (abs(turn) / rate / self.p.turn_steps) if turn else 0.0,
+            "raise": q["lift_height"] / q["raise_speed"],
+            "lower": q["lift_height"] / q["lower_speed"],
+            "stroke_unit": q["stroke"] / q["drive_speed"] / self.p.stroke_steps,
+            "turn_unit": abs(q["turn"]) / q["turn_rate"] / self.p.turn_steps if q["turn"] else Fraction(0),
             "posture": self.p.posture_seconds,
-            "lift_height": lift,
+            "lift_height": q["lift_height"],
         }
 
     def config(self) -> dict[str, object]:
         """The constructor's parameters: what a trace records to rebuild this plant."""
         return {"stroke_steps": self.p.stroke_steps, "turn_steps": self.p.turn_steps,
-                "posture_seconds": self.p.posture_seconds, "default_lift": self.p.default_lift}
+                "posture_seconds": float(self.p.posture_seconds)}
 
     def parameters(self) -> dict[str, object]:
         return {"stroke_steps": self.p.stroke_steps, "turn_steps": self.turn_steps,
-                "posture_seconds": self.p.posture_seconds, **{f"seconds_{k}": round(v, 6)
-                                                             for k, v in self.timings().items()}}
+                "posture_seconds": float(self.p.posture_seconds),
+                **{f"seconds_{k}": round(float(v), 6) for k, v in self.timings().items()}}
 
     @property
     def turn_steps(self) -> int:
-        return self.p.turn_steps if self._param("turn_frame", "turn") else 0
+        return self.p.turn_steps if self.stated["turn"].value else 0
 
     def command_words(self, actuator_type: str) -> tuple[str, ...] | None:
         if actuator_type == "leg_servo":

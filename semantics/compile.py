@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from ..network import Link, LinkKind, Network, Node, NodeKind, SignalMode, fingerprint
 from .condition import parse_condition
+from ..network.numbers import whole_ticks
 from .context import BUDGET_VARIABLE, CompileContext, CompileOptions
 from .errors import SemanticsError
 from .expr import FALSE, TRUE, Const, Expr, Var, and_, any_of, arith, cmp, eq, evaluate, not_, or_
@@ -47,6 +48,7 @@ class _Compiler:
         self._exhibits: dict[str, Expr] = {}
         self._visiting: list[str] = []
         self._conditions: dict[tuple[str, str], Expr] = {}
+        self.marked_steps: list[int] = []        # commands of transitions marked step: true
 
     # --- setup ------------------------------------------------------------------------
     def machine_of(self, node: Node) -> Machine:
@@ -218,15 +220,17 @@ class _Compiler:
                 seconds = (self.net.params_of(node.name)[tr.delay] if isinstance(tr.delay, str)
                            else tr.delay)
                 label = tr.label or (f"{tr.source} -> {tr.target}" if tr.source != tr.target else tr.source)
-                self.ctx.add_command(f"{node.name}: {label}", node.name, BEHAVIOR, guard, assign,
-                                     self.ctx.ticks(seconds))
+                made = self.ctx.add_command(f"{node.name}: {label}", node.name, BEHAVIOR, guard, assign,
+                                            self.ctx.ticks(seconds))
+                if tr.step:
+                    self.marked_steps.append(made)
 
     def link_windows(self) -> dict[tuple, tuple[int, int]]:
         """Each delayed link's latency window in ticks: its own timing entry, else the default
         (``--latency``, else the file's ``timing.latency``, else the compile options)."""
         tps = self.opt.ticks_per_second
         lo_s, hi_s = self.opt.latency_window
-        default = (max(0, round(lo_s * tps)), max(0, round(hi_s * tps)))
+        default = (whole_ticks(lo_s, tps), whole_ticks(hi_s, tps))
         if self.net.timing.get("latency") is not None and not self.opt.latency_given:
             default = parse_window(self.net.timing["latency"], "timing.latency", ticks_per_second=tps).ticks(tps)
         windows = {}
@@ -260,8 +264,10 @@ class _Compiler:
             return
         unknown = [k for k in self.opt.fault_kinds if k not in self.plant.fault_kinds]
         if unknown:
-            raise SemanticsError(f"the plant has no fault kind '{unknown[0]}'", entry="fault kinds",
-                                 fix=f"use: {', '.join(self.plant.fault_kinds)}")
+            allowed = ",".join(self.plant.fault_kinds)
+            raise SemanticsError(f"the plant of {self.net.name} does not suffer the fault '{unknown[0]}' (it allows: "
+                                 f"{allowed or 'none'})", entry="--fault-kinds",
+                                 fix=f"give --fault-kinds {allowed}" if allowed else "give --faults 0")
         budget = self.ctx.declare(BUDGET_VARIABLE, self.opt.faults + 1, self.opt.faults, "environment")
         for spec in self.plant.faults(self.ctx, tuple(self.opt.fault_kinds)):
             assign = dict(spec.assign)
@@ -325,9 +331,14 @@ class _Compiler:
                      bumps=tuple(self.ctx.bump_sensors), budget=index.get(BUDGET_VARIABLE))
 
     def step_commands(self) -> list[int]:
-        """Commands that complete a step: a ``lower_legs`` behavior finishing (all feet down again),
-        which is the command of that behavior that clears its engagement latch."""
-        owners = {n.name for n in self.net.behaviors() if n.type == "lower_legs"}
+        """Commands that complete a step: the transitions a machine marks ``step: true``; in a
+        network that marks none, a behavior playing the role ``lower`` finishing (the command of
+        it that clears its engagement latch: all feet down again). Never a type's name: a design
+        says what its step is, and one that says nothing has no step (walk-liveness is then not
+        applicable, docs/properties.md)."""
+        if self.marked_steps:
+            return sorted(self.marked_steps)
+        owners = {n.name for n in self.net.behaviors() if self.net.type_of(n.name).role == "lower"}
         found = []
         for i, c in enumerate(self.ctx.commands):
             if c.owner in owners and c.klass == BEHAVIOR:

@@ -16,6 +16,7 @@ from ..network import Node, NodeKind, Network
 from .errors import SemanticsError
 from .expr import FALSE, Expr, Var, any_of
 from .system import Command, Variable
+from ..network.numbers import whole_ticks
 from .timing import jittered
 
 
@@ -103,7 +104,7 @@ class CompileContext:
     bump_sensors: list[tuple[int, int, int | None]] = field(default_factory=list)
 
     def ticks(self, seconds: float) -> int:
-        return max(0, round(seconds * self.options.ticks_per_second))
+        return whole_ticks(seconds, self.options.ticks_per_second)
 
     def motion(self, seconds: float) -> tuple[int, int]:
         """The window of a plant motion of nominal ``seconds``: servo-rounded, widened by the jitter."""

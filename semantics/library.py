@@ -91,7 +91,8 @@ def lower_legs(network: Network) -> dict:
         "locations": ["waiting", "lowering"],
         "transitions": [
             {"from": "waiting", "to": "lowering", "when": "step_done", "emit": ["release"]},
-            {"from": "lowering", "to": "waiting", "when": "all_loaded", "emit": ["done"], "consume": True},
+            {"from": "lowering", "to": "waiting", "when": "all_loaded", "emit": ["done"], "consume": True,
+             "step": True},
         ],
     }
 

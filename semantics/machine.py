@@ -28,7 +28,7 @@ from .errors import MachineError
 TABLE_KEYS = ("locations", "outputs", "actions", "transitions", "initially_engaged", "doc")
 OUTPUT_KEYS = ("signal", "in", "when")
 ACTION_KEYS = ("actuator", "command", "in", "when")
-TRANSITION_KEYS = ("from", "to", "when", "emit", "consume", "delay", "label")
+TRANSITION_KEYS = ("from", "to", "when", "emit", "consume", "delay", "label", "step")
 MAX_DELAY = 86_400.0   # seconds: a behavior that waits longer than a day is a typo
 
 
@@ -72,7 +72,9 @@ class Transition:
     """A move between locations, taken while exhibiting once ``when`` has held for ``delay``.
 
     ``delay`` is seconds, or the name of one of the behavior's parameters.
-    ``consume`` ends the behavior's engagement: its job is done.
+    ``consume`` ends the behavior's engagement: its job is done. ``step`` says that taking it
+    completes one step of the walk: walk-liveness, the step counts of simulate, fuzz and the
+    co-simulation, and the report's walking figures count these, whatever the design calls them.
     """
 
     source: str
@@ -82,6 +84,7 @@ class Transition:
     consume: bool = False
     delay: float | str = 0.0
     label: str = ""
+    step: bool = False
 
 
 @dataclass(frozen=True)
@@ -245,6 +248,10 @@ class _Table:
             raise MachineError(f"the label {printable(str(label))[:40]!r} is not words of identifier characters",
                                entry=where, fix=f"write words of ASCII letters, digits and '_' separated by "
                                                 f"single spaces, at most {IDENT_MAX} characters")
+        step = item.get("step", False)
+        if not isinstance(step, bool):
+            raise MachineError("'step' must be true or false", entry=where,
+                               fix="write step: true on the transition that completes a step of the walk")
         return Transition(source, target, _when(item.get("when"), where), tuple(emits),
                           consume, float(delay) if not isinstance(delay, str) else delay,
-                          str(item.get("label", "")))
+                          str(item.get("label", "")), step)

@@ -16,17 +16,24 @@ import math
 import random
 from typing import Sequence
 
+from fractions import Fraction
+
+from ..network.numbers import exact
 from ..network.timing import Window, parse_window
 
 __all__ = ["Window", "parse_window", "jittered", "DelaySource", "Nominal", "Drawn"]
 
 
-def jittered(nominal_ticks: int, seconds: float, jitter: float, ticks_per_second: int) -> tuple[int, int]:
+def jittered(nominal_ticks: int, seconds: float | Fraction, jitter: float | Fraction,
+             ticks_per_second: int) -> tuple[int, int]:
     """The window of a motion whose nominal time is ``seconds`` within a relative tolerance.
 
     The nominal (servo-rounded) time always lies inside; bounds are whole ticks, rounded
-    outwards, and a motion never takes less than one tick.
+    outwards, and a motion never takes less than one tick. The arithmetic is on the decimals
+    the file and the command line wrote (``exact``): 1.5 s at 10 % at 600 ticks a second is
+    [810, 990], never 991 from a binary product a hair above 990.
     """
+    seconds, jitter = exact(seconds), exact(jitter)
     if jitter <= 0:
         return nominal_ticks, nominal_ticks
     lo = max(1, math.floor(seconds * (1 - jitter) * ticks_per_second))

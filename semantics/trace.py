@@ -84,7 +84,7 @@ class Run:
     result: RunResult
     lines: list[str]
     system: TransitionSystem
-    states: list[tuple[int, ...]] | None = None     # a path trace's states, initial first
+    states: list[tuple[int, ...]] | None = None     # a replayed trace's states, initial first, one per event line
     interrupted: bool = False                        # Ctrl-C ended the run; the trace holds what ran
 
     @property
@@ -296,8 +296,11 @@ def replay(lines: list[dict], make_plant: Callable[[str, Network, dict], PlantMo
     except (KeyError, TypeError, ValueError, AttributeError) as err:
         raise SemanticsError(f"the trace header is incomplete or malformed ({err})", entry="line 1",
                              fix="give a trace written by gaitnet simulate") from None
+    visited: list[tuple[int, ...]] = []
     run = run_traced(network, plant, options, policy, schedule, until, events, steps,
-                     tool_version=version, extra_delays=extra, claim=claim, delays=delays)
+                     tool_version=version, extra_delays=extra, claim=claim, delays=delays,
+                     on_event=lambda event, state: visited.append(state) and None)
+    run.states = [run.system.initial, *visited]         # initial first, then after each event line
     again = [json.loads(line) for line in run.lines]
     if again[0]["system_sha256"] != head.get("system_sha256"):
         raise ReplayMismatch("this gaitnet compiles the trace's network to a different system",

@@ -21,7 +21,7 @@ from ..network import Network
 from ..semantics.errors import SemanticsError
 from ..semantics.system import TransitionSystem
 from .properties.property import Property
-from .results import Limits, Report, stopped_report
+from .results import Limits, PropertyResult, Report, Stop, StopReason, stopped_report
 from .runtime.budget import STOPPED, interrupt_reason
 
 MAX_FAULT_BUDGET = 16       # beyond this the state space is out of reach for an exhaustive check
@@ -99,6 +99,12 @@ def check(network: Network, ts: TransitionSystem, properties: Sequence[Property]
     progress = progress or Progress(False)
     symmetry = leg_symmetry(network, ts, properties) if options.reduce and not options.por else None
     take_notes()                    # what earlier builds of this process said is theirs, not this check's
+    answered = not_applicable(ts, properties)
+    if answered:
+        report = check(network, ts, [p for p in properties if p.name not in answered], limits, options, progress) \
+            if len(answered) < len(properties) else _empty_report(ts, options)
+        report.results = _in_order(properties, answered, report.results)
+        return report
     if options.engine is Engine.TIMED:
         from .timed.checker import check_timed
         report = check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
@@ -128,3 +134,30 @@ def _untimed(ts: TransitionSystem, properties: Sequence[Property], limits: Limit
     from .explicit import bfs
     return bfs.check(ts, properties, limits, progress, symmetry, set(ts.facts.steps), core=options.core,
                      por=options.por)
+
+
+NO_STEP = ("not applicable: the network declares no step (no machine transition is marked step: true and "
+           "no behavior plays the role lower), so no run can complete one (docs/properties.md, walk-liveness)")
+
+
+def not_applicable(ts: TransitionSystem, properties: Sequence[Property]) -> dict[str, PropertyResult]:
+    """Properties that ask about something the network does not have, answered before any back end
+    runs, so that every back end gives the same words and the same exit status: a liveness
+    property over steps on a network that declares none."""
+    return {p.name: PropertyResult(p.name, p.doc, None, vacuous=NO_STEP, level=p.level,
+                                   how="decided before the search, from the compiled system's facts")
+            for p in properties if p.kind == "liveness" and not ts.facts.steps}
+
+
+def _in_order(properties: Sequence[Property], answered: dict[str, PropertyResult],
+              searched: list[PropertyResult]) -> list[PropertyResult]:
+    by_name = {r.name: r for r in searched if r.kind == "property"}
+    ordered = [answered.get(p.name) or by_name[p.name] for p in properties if p.name in answered or p.name in by_name]
+    return ordered + [r for r in searched if r.kind != "property" or r.name not in {p.name for p in properties}]
+
+
+def _empty_report(ts: TransitionSystem, options: CheckOptions) -> Report:
+    """The report of a check with nothing left to search."""
+    return Report([], 0, 0, 0.0, 0, True, Stop("nothing to search: every property was decided from the "
+                                                 "network's facts", StopReason.EXHAUSTED),
+                  core="none", timed=options.engine is Engine.TIMED, ticks_per_second=ts.ticks_per_second)

@@ -54,18 +54,19 @@ def test_example_network_validates():
     assert result.returncode == 0 and "hexapod: valid" in result.stdout
 
 
-def test_a_counterexample_that_cannot_be_written_still_prints_the_verdict(tmp_path):
+def test_a_counterexample_that_cannot_be_written_is_refused_before_the_search(tmp_path):
     blocker = tmp_path / "a-file"
     blocker.write_text("")
     target = blocker / "cex.jsonl"                     # its folder is a file: the write must fail, even as root
     guide = ROOT / "examples" / "guide" / "shuffler.yaml"
-    result = run_gaitnet("check", str(guide), "--faults", "0", "--property", "static-stability",
-                         "--counterexample", str(target))
-    assert result.returncode == 2 and "FAILS" in result.stdout, result.stdout + result.stderr
-    assert "cannot write the counterexample" in result.stderr and "Traceback" not in result.stderr
+    for timed in ((), ("--timed",)):
+        result = run_gaitnet("check", str(guide), "--faults", "0", "--property", "static-stability",
+                             "--counterexample", str(target), *timed)
+        assert result.returncode == 2 and "FAILS" not in result.stdout, result.stdout + result.stderr
+        assert str(target) in result.stderr and "Traceback" not in result.stderr
     data = json.loads(run_gaitnet("check", str(guide), "--faults", "0", "--property", "static-stability",
                                   "--counterexample", str(target), "--json").stdout)
-    assert data["properties"][0]["verdict"] == "fails" and data["errors"]
+    assert data["exit"] == 2 and str(target) in json.dumps(data)
 
 
 def test_exporting_uppaal_into_a_folder_writes_nothing(tmp_path):

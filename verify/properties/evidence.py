@@ -137,8 +137,10 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
                                        entry="line 1: claim", fix="the trace was edited; re-record it")
     if prop.kind == "leads-to":
         return _confirm_unanswered(prop, run, claim.loop_starts_after_step, wrong)
-    if (claim.loop_starts_after_step is not None) != (prop.kind == "liveness"):
+    if claim.loop_starts_after_step is not None and prop.kind != "liveness":
         raise wrong("a cycle start belongs to a liveness counterexample only")
+    if claim.loop_starts_after_step is None and prop.kind == "liveness":
+        raise wrong("it does not say where its cycle starts (a liveness counterexample is a stem and a cycle)")
     if prop.kind == "deadlock":
         if ts.successors(final):
             raise wrong("its last state has successors (it is not a deadlock)")
