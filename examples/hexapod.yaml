@@ -9,6 +9,16 @@ robot:
   frames:
     tripod_a: [0, 2, 4]
     tripod_b: [1, 3, 5]
+# The plant's numbers (docs/file-format.md, "The plant"): the leg lift is up_leg's height parameter;
+# the rest is stated here. The paper gives no speeds; these are a small walker's, chosen so that a
+# lift takes 0.3 s and a stance stroke of 6 cm 1.2 s.
+plant:
+  raise_speed: 0.1
+  lower_speed: 0.1
+  stroke: 0.06
+  drive_speed: 0.05
+  stroke_steps: 2
+  faults: [slip, bump, crumble]
 types:
 - {name: hip_encoder, kind: sensor, per_leg: true, doc: fore-aft angle of one hip}
 - {name: ir_proximity, kind: sensor, doc: pyroelectric sensor that sees warm bodies ahead}
@@ -47,7 +57,7 @@ types:
   senses: [load_cell]
   commands: [leg_servo]
   parameters:
-  - {name: height, default: 0.03, unit: m, min: 0.005, max: 0.1}
+  - {name: height, default: 0.03, unit: m, min: 0.005, max: 0.1, plant: lift_height, doc: how far the foot is lifted}
   machine:
     locations: [lifting]
     outputs:
@@ -110,7 +120,7 @@ types:
       emit: [settle@tripod_a]
       consume: true
       label: tripod_a pushed
-    - {from: placing_tripod_a, to: start_tripod_b, when: all_loaded, label: tripod_a placed}
+    - {from: placing_tripod_a, to: start_tripod_b, when: all_loaded, label: tripod_a placed, step: true}
     - from: start_tripod_b
       to: lifting_tripod_b
       when: all_loaded
@@ -127,7 +137,7 @@ types:
       emit: [settle@tripod_b]
       consume: true
       label: tripod_b pushed
-    - {from: placing_tripod_b, to: start_tripod_a, when: all_loaded, label: tripod_b placed}
+    - {from: placing_tripod_b, to: start_tripod_a, when: all_loaded, label: tripod_b placed, step: true}
 - name: push_back
   kind: behavior
   layer: walk

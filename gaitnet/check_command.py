@@ -45,7 +45,7 @@ def _what_to_check(p: argparse.ArgumentParser) -> None:
     p.add_argument("--always", action="append", default=[], metavar="EXPR",
                    help="a property: EXPR holds in every reachable state (as --invariant); '[*]' is each leg")
     p.add_argument("--never", action="append", default=[], metavar="EXPR",
-                   help="a property: EXPR holds in no reachable state, e.g. 'moves[inner] and not loaded[4]'")
+                   help="a property: EXPR holds in no reachable state, e.g. 'exhibits.move_frame and not loaded[4]'")
     p.add_argument("--response", action="append", default=[], metavar="'P --> Q [within D]'",
                    help="a property: every state where P holds is followed by one where Q holds, within D "
                         "(0.5s, 500ms, 300t) with --timed, which also prints the longest wait; without "
@@ -214,7 +214,7 @@ def run_check(args: argparse.Namespace) -> int:
         return BAD_INPUT
     if report.any_fails or (args.strict and report.vacuous):
         return FAILS
-    return HOLDS if report.complete else CUT_SHORT
+    return HOLDS if report.complete and report.all_decided else CUT_SHORT
 
 
 def _json(report: Report, ts, options: CompileOptions, counterexample: str | None) -> dict:
@@ -275,7 +275,7 @@ def _print(report: Report, ts, network, options: CompileOptions, counterexample:
             print(f"    worst-case time from a bump to the leg clearing it: {r.worst_seconds:g} s "
                   f"(the body pauses in the same state); attained {len(r.witness or []) - 1} steps into a run")
         if r.path is not None:
-            what = ("a fair cycle that completes no step" if r.loop_start is not None
+            what = ("a stem, then a fair cycle that repeats forever" if r.loop_start is not None
                     else "shortest counterexample" if r.shortest else "counterexample (depth-first)")
             print(f"    {what}, {r.depth} steps:")
             steps = list(enumerate(zip(r.path[1:], r.path), 1))

@@ -54,9 +54,9 @@ def report_timed(args: argparse.Namespace, network: Network, plant, ts: Transiti
         print(json.dumps(_json(report, ts, options, trace_path, args.plot if first else None), indent=2))
     else:
         _print(report, ts, network, options, trace_path, args.plot if first else None)
-    if report.any_fails:
+    if report.any_fails or (getattr(args, "strict", False) and report.vacuous):
         return FAILS
-    return HOLDS if report.complete else CUT_SHORT
+    return HOLDS if report.complete and report.all_decided else CUT_SHORT
 
 
 def _json(report: Report, ts, options: CompileOptions, trace: str | None, plot: str | None) -> dict:

@@ -130,8 +130,8 @@ BEHAVIOR_TYPES = (
         doc="Corrects body roll about Y with a coordinated motion of all legs.",
         accepts=BOTH, senses=("inclinometer",), commands=("leg_servo",),
         parameters=(
-            Parameter("target", 0.0, "deg", -30.0, 30.0, "desired roll (lean) angle"),
-            Parameter("tolerance", 2.0, "deg", 0.1, 15.0, "roll error that triggers a correction"),
+            Parameter("target", 0.0, "deg", -30.0, 30.0, "desired roll (lean) angle", plant="roll_target"),
+            Parameter("tolerance", 2.0, "deg", 0.1, 15.0, "roll error that triggers a correction", plant="roll_tolerance"),
         ),
     ),
     NodeType(
@@ -139,9 +139,10 @@ BEHAVIOR_TYPES = (
         doc="Follows terrain pitch estimated from a plane fit of the supporting feet.",
         accepts=BOTH, senses=("leg_encoder", "load_cell", "inclinometer"), commands=("leg_servo",),
         parameters=(
-            Parameter("tolerance", 2.0, "deg", 0.1, 15.0, "pitch error that triggers a correction"),
+            Parameter("tolerance", 2.0, "deg", 0.1, 15.0, "pitch error that triggers a correction", plant="pitch_tolerance"),
             Parameter("max_correction", 20.0, "deg", 1.0, 45.0,
-                      "largest pitch change per step; more is harmful to the mechanism"),
+                      "largest pitch change per step; more is harmful to the mechanism",
+                      plant="pitch_max_correction"),
         ),
     ),
     NodeType(
@@ -151,8 +152,8 @@ BEHAVIOR_TYPES = (
                             "asserted while correcting clearance; holds roll and pitch"),),
         accepts=BOTH, senses=("leg_encoder", "load_cell"), commands=("leg_servo",),
         parameters=(
-            Parameter("minimum", 0.5, "m", 0.05, 3.0, "lowest acceptable mean extension of loaded legs"),
-            Parameter("maximum", 1.2, "m", 0.1, 3.0, "highest acceptable mean extension of loaded legs"),
+            Parameter("minimum", 0.5, "m", 0.05, 3.0, "lowest acceptable mean extension of loaded legs", plant="clearance_min"),
+            Parameter("maximum", 1.2, "m", 0.1, 3.0, "highest acceptable mean extension of loaded legs", plant="clearance_max"),
         ),
     ),
 )

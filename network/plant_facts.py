@@ -56,6 +56,12 @@ QUANTITIES: tuple[Quantity, ...] = (
     Quantity("support_force", 200.0, "N", 0.001, 1e6, "co-simulation: vertical load above which a foot supports"),
     Quantity("touch_force", 50.0, "N", 0.001, 1e6, "co-simulation: vertical load that is terrain contact"),
     Quantity("bump_force", 4.4, "N", 0.001, 1e6, "co-simulation: lateral load that is a bump"),
+    Quantity("roll_target", 0.0, "deg", -45.0, 45.0, "co-simulation: the body roll the posture sensing holds to"),
+    Quantity("roll_tolerance", 2.0, "deg", 0.01, 45.0, "co-simulation: roll error that is sensed as a roll error"),
+    Quantity("pitch_tolerance", 2.0, "deg", 0.01, 45.0, "co-simulation: pitch error that is sensed as a pitch error"),
+    Quantity("pitch_max_correction", 20.0, "deg", 0.01, 90.0, "co-simulation: largest pitch change per step"),
+    Quantity("clearance_min", 0.5, "m", 0.001, 10.0, "co-simulation: lowest acceptable mean extension of loaded legs"),
+    Quantity("clearance_max", 1.2, "m", 0.001, 10.0, "co-simulation: highest acceptable mean extension of loaded legs"),
 )
 BY_NAME: dict[str, Quantity] = {q.name: q for q in QUANTITIES}
 SECTION_KEYS = (*BY_NAME, "faults")
@@ -63,14 +69,37 @@ SECTION_KEYS = (*BY_NAME, "faults")
 
 @dataclass(frozen=True)
 class Stated:
-    """A plant quantity's value and where it was stated (``plant.stroke``, ``move_frame.speed``, ...)."""
+    """A plant quantity's value and where it was stated (``plant.stroke``, ``move_frame.speed``, ...).
 
-    value: Fraction
+    A per-leg quantity (``PER_LEG``) may differ between legs, as each leg's reflexes may be tuned
+    apart: ``by_leg`` then holds each leg's own value and ``value`` is None; ``at(leg)`` reads either."""
+
+    value: Fraction | None
     source: str
+    by_leg: tuple[tuple[int, Fraction], ...] = ()
 
     @property
     def defaulted(self) -> bool:
         return self.source == "default"
+
+    def at(self, leg: int) -> Fraction:
+        for one, value in self.by_leg:
+            if one == leg:
+                return value
+        if self.value is None:
+            raise KeyError(leg)
+        return self.value
+
+    def single(self, what: str) -> Fraction:
+        """The one value, where a consumer (the co-simulation's sensing) has one for all legs."""
+        if self.value is None:
+            raise ValidationError(f"{what} takes one value for every leg; the network gives the legs "
+                                  "different values", entry=self.source,
+                                  fix="give every leg's behaviors the same value, or state it in the plant section")
+        return self.value
+
+
+PER_LEG = ("lift_height", "raise_speed", "lower_speed", "support_force", "touch_force", "bump_force")
 
 
 def parse_section(raw: Any, source: str | None = None) -> dict:
@@ -106,20 +135,23 @@ def parse_section(raw: Any, source: str | None = None) -> dict:
 def stated(network) -> dict[str, Stated]:
     """Every plant quantity with its value and source; ``ValidationError`` where one is stated twice.
 
-    Precedence: the plant section; else the parameters behaviors set (all equal); else the
-    defaults of the parameters their types declare as the quantity (all equal); else ``default``.
-    A parameter a behavior sets and a plant entry for the same quantity is a conflict."""
-    given: dict[str, list[tuple[Fraction, str]]] = {}
-    typed: dict[str, list[tuple[Fraction, str]]] = {}
+    Precedence: the plant section; else the parameters behaviors set; else the defaults of the
+    parameters their types declare as the quantity; else ``default``. Values must agree, except that
+    a per-leg quantity may differ between legs (never within one). A parameter a behavior sets and a
+    plant entry for the same quantity is a conflict."""
+    given: dict[str, list[tuple[Fraction, str, int | None]]] = {}
+    typed: dict[str, list[tuple[Fraction, str, int | None]]] = {}
     for node in network.behaviors():
         for param in network.types[node.type].parameters:
             if not param.plant:
                 continue
+            leg = node.leg if param.plant in PER_LEG else None
             if param.name in node.params:
-                given.setdefault(param.plant, []).append((exact(node.params[param.name]), f"{node.name}.{param.name}"))
+                given.setdefault(param.plant, []).append((exact(node.params[param.name]),
+                                                          f"{node.name}.{param.name}", leg))
             else:
                 typed.setdefault(param.plant, []).append((exact(param.default),
-                                                          f"the default of {node.type}.{param.name}"))
+                                                          f"the default of {node.type}.{param.name}", leg))
     out: dict[str, Stated] = {}
     for quantity in QUANTITIES:
         section = network.plant.get(quantity.name)
@@ -129,24 +161,42 @@ def stated(network) -> dict[str, Stated]:
                                   fix="state it once: drop the plant entry, or the behavior's parameter")
         if section is not None:
             out[quantity.name] = Stated(exact(section), f"plant.{quantity.name}")
-        elif quantity.name in given:
-            out[quantity.name] = _one(quantity, given[quantity.name])
-        elif quantity.name in typed:
-            out[quantity.name] = _one(quantity, typed[quantity.name])
+        elif quantity.name in given or quantity.name in typed:
+            out[quantity.name] = _merged(quantity, given.get(quantity.name, []), typed.get(quantity.name, []))
         else:
             out[quantity.name] = Stated(exact(quantity.default), "default")
     return out
 
 
-def _one(quantity: Quantity, sources: list[tuple[Fraction, str]]) -> Stated:
-    values = sorted({v for v, _ in sources})
+def _merged(quantity: Quantity, given: list, typed: list) -> Stated:
+    """One value (or one per leg): what behaviors set, over their types' defaults for the legs they
+    leave; two values for one leg (or, for a quantity of the whole robot, two at all) are refused."""
+    legs = sorted({leg for _, _, leg in given + typed if leg is not None})
+    if not legs:
+        return _one(quantity, given or typed)
+    by_leg = []
+    for leg in legs:
+        mine = [g for g in given if g[2] in (leg, None)] or [t for t in typed if t[2] in (leg, None)]
+        by_leg.append((leg, _one(quantity, mine).value))
+    values = {v for _, v in by_leg}
+    source = (given or typed)[0][1]
+    more = len(given or typed) - 1
+    source += f" (and {more} more)" if more else ""
+    if len(values) == 1:
+        return Stated(values.pop(), source)
+    return Stated(None, source, tuple(by_leg))
+
+
+def _one(quantity: Quantity, sources: list) -> Stated:
+    values = sorted({v for v, _, _ in sources})
     if len(values) > 1:
-        first = next(s for v, s in sources if v == values[0])
-        other = next(s for v, s in sources if v == values[1])
+        first = next(s for v, s, _ in sources if v == values[0])
+        other = next(s for v, s, _ in sources if v == values[1])
         raise ValidationError(f"the plant's {quantity.name} is {float(values[0]):g} by {first} and "
-                              f"{float(values[1]):g} by {other}; the abstract plant has one value",
-                              entry=other, fix=f"give every behavior the same {quantity.name}, or state it once "
-                                               "in the plant section")
+                              f"{float(values[1]):g} by {other}; the abstract plant has one value"
+                              + (" per leg" if quantity.name in PER_LEG else ""),
+                              entry=other, fix=f"give them the same {quantity.name}, or state it once in the "
+                                               "plant section")
     more = f" (and {len(sources) - 1} more, equal)" if len(sources) > 1 else ""
     return Stated(values[0], sources[0][1] + more)
 

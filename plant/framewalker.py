@@ -79,9 +79,11 @@ class AbstractFramewalker:
         self.vars: dict[str, Var] = {}
 
     # --- the plant's numbers, as the network states them ---------------------------------
-    def timings(self) -> dict[str, Fraction]:
-        """Seconds per motion, exactly, from the network's plant quantities (docs/semantics.md, plant)."""
-        q = {name: s.value for name, s in self.stated.items()}
+    def timings(self, leg: int | None = None) -> dict[str, Fraction]:
+        """Seconds per motion, exactly, from the network's plant quantities (docs/semantics.md, plant);
+        a leg's own raise and lower where its behaviors are tuned apart (``leg``; else the first leg's)."""
+        leg = self.legs[0] if leg is None else leg
+        q = {name: s.value if s.value is not None else s.at(leg) for name, s in self.stated.items()}
         return {
             "raise": q["lift_height"] / q["raise_speed"],
             "lower": q["lift_height"] / q["lower_speed"],
@@ -99,7 +101,9 @@ class AbstractFramewalker:
     def parameters(self) -> dict[str, object]:
         return {"stroke_steps": self.p.stroke_steps, "turn_steps": self.turn_steps,
                 "posture_seconds": float(self.p.posture_seconds),
-                **{f"seconds_{k}": round(float(v), 6) for k, v in self.timings().items()}}
+                **{f"seconds_{k}": round(float(v), 6) for k, v in self.timings().items()},
+                **{f"seconds_{k}[{leg}]": round(float(v), 6) for leg in self.legs
+                   for k, v in self.timings(leg).items() if k in ("raise", "lower") and v != self.timings()[k]}}
 
     @property
     def turn_steps(self) -> int:
@@ -192,6 +196,7 @@ class AbstractFramewalker:
     def commands(self, ctx: CompileContext) -> None:
         t = self.timings()
         for leg in self.legs:
+            own = self.timings(leg)
             h, gap, bump = self.vars[f"h{leg}"], self.vars[f"gap{leg}"], self.vars[f"bump{leg}"]
             servo = ctx.actuators("leg_servo", leg)
             up = any_of(ctx.commanded(a.name, "up") for a in servo)
@@ -199,13 +204,13 @@ class AbstractFramewalker:
             raised = ctx.add_command(f"leg[{leg}]: raise", f"leg[{leg}]", PLANT,
                             and_(up, not_(down), cmp("<", h, Const(2))),
                             {h.index: arith("+", h, Const(1)), gap.index: ite(eq(h, 0), Const(0), gap),
-                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(t["raise"]))
+                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(own["raise"]))
             ctx.note_bump_sensor(leg, bump, raised)
             ctx.add_command(f"leg[{leg}]: lower", f"leg[{leg}]", PLANT,
                             and_(down, not_(up), not_(self.loaded(leg))),
                             {h.index: ite(cmp(">", h, Const(0)), arith("-", h, Const(1)), h),
                              gap.index: ite(eq(h, 0), arith("-", gap, Const(1)), gap),
-                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(t["lower"]))
+                             bump.index: ite(eq(h, 1), Const(0), bump)}, ctx.motion(own["lower"]))
         for actuator, frame, guard, value, unit in self._advances(ctx):
             ctx.add_command(f"{actuator}: advance {frame}", actuator, PLANT, guard, value, ctx.motion(t[unit]))
         for command, error, _ in POSTURE:

@@ -101,8 +101,9 @@ def check(network: Network, ts: TransitionSystem, properties: Sequence[Property]
     take_notes()                    # what earlier builds of this process said is theirs, not this check's
     answered = not_applicable(ts, properties)
     if answered:
-        report = check(network, ts, [p for p in properties if p.name not in answered], limits, options, progress) \
-            if len(answered) < len(properties) else _empty_report(ts, options)
+        rest = [p for p in properties if p.name not in answered]
+        searched = rest or (options.engine is Engine.TIMED and options.bounds != ())   # the sup bounds remain
+        report = check(network, ts, rest, limits, options, progress) if searched else _empty_report(ts, options)
         report.results = _in_order(properties, answered, report.results)
         return report
     if options.engine is Engine.TIMED:

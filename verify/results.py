@@ -194,6 +194,12 @@ class Report:
         return [r for r in self.results if r.kind == "bound"]
 
     @property
+    def all_decided(self) -> bool:
+        """Every property has a verdict (holds, fails or vacuous): none was left undecided, by a
+        limit or because the back end does not decide its kind. Only then may a check exit 0."""
+        return all(r.verdict != "undecided" for r in self.properties)
+
+    @property
     def all_hold(self) -> bool:
         return all(r.holds is True for r in self.properties)
 

@@ -70,6 +70,7 @@ def networks(draw):
     frames = {k: v for k, v in frames.items() if v}
     b = NetworkBuilder(draw(st.sampled_from(["n", "robot", "walker"])), frames)
     names = []
+    plant_values: dict = {}     # a plant quantity has one value (per leg): network/plant_facts.py
     for i in range(draw(st.integers(1, 8))):
         type_name = draw(st.sampled_from(BEHAVIOR_TYPES))
         t = BUILTIN_TYPES[type_name]
@@ -77,7 +78,12 @@ def networks(draw):
         params = {}
         for p in t.parameters:
             if draw(st.booleans()):
-                params[p.name] = draw(st.floats(p.minimum, p.maximum, allow_nan=False))
+                value = draw(st.floats(p.minimum, p.maximum, allow_nan=False))
+                if p.plant:
+                    value = plant_values.setdefault((p.plant, leg), value)
+                    if not p.minimum <= value <= p.maximum:
+                        continue
+                params[p.name] = value
         name = f"{type_name}[{i}]"
         b.behavior(name, type_name, leg, **params)
         names.append((name, t))

@@ -191,7 +191,7 @@ class CoSimulation:
         self.engine = Engine(self.ts, None, (), None, list(self.ts.facts.steps), controller_only=True)
         terrain = scenario.terrain_for(seed)
         self.robot = robot
-        roll_target = self.model._param("roll", "target", default=0.0)
+        roll_target = float(self.model.stated["roll_target"].value)
         self.world_start_roll = roll_target if scenario.start == "level" else None
         self.world = PhysicalFramewalker(terrain, robot, gui=gui, physics_hz=physics_hz,
                                          start_roll_deg=self.world_start_roll)
@@ -206,26 +206,24 @@ class CoSimulation:
         self.pitch_capped = False
 
     def _read_parameters(self) -> None:
-        """The behaviors' parameters the sensing map and the servos need (the network's own values)."""
-        timings = self.model.timings()
-        self.lift = timings["lift_height"]
-        params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
-        self.contact_force = params("contact_foot", "contact_force", 200.0)
-        self.bump_force = params("free_foot", "bump_force", 4.4)
-        self.touch_force = params("free_foot", "contact_force", 50.0)   # vertical force that is terrain contact
-        self.raise_speed = params("free_foot", "raise_speed", 0.1)
-        self.lower_speed = params("contact_foot", "lower_speed", 0.1)
-        self.drive_speed = params("move_frame", "speed", 0.019)
+        """The plant quantities the sensing map and the servos need, as the network states them
+        (network/plant_facts.py): never looked up by a behavior type's name."""
+        q = {name: float(s.single(f"the co-simulation's {name}")) for name, s in self.model.stated.items()}
+        self.lift = q["lift_height"]
+        self.contact_force = q["support_force"]
+        self.bump_force = q["bump_force"]
+        self.touch_force = q["touch_force"]     # vertical force that is terrain contact
+        self.raise_speed = q["raise_speed"]
+        self.lower_speed = q["lower_speed"]
+        self.drive_speed = q["drive_speed"]
         self.seek_force = 2 * self.contact_force    # N, the servo's limit while a leg seeks contact
         self.posture = PostureSensing(PostureSettings(
-            params("roll", "target", 0.0), params("roll", "tolerance", 2.0), params("pitch", "tolerance", 2.0),
-            params("pitch", "max_correction", 20.0), params("clearance", "minimum", 0.5),
-            params("clearance", "maximum", 1.2)))
+            q["roll_target"], q["roll_tolerance"], q["pitch_tolerance"], q["pitch_max_correction"],
+            q["clearance_min"], q["clearance_max"]))
 
     def _index_the_system(self, network: Network) -> None:
         """The compiled system's variables and command bits the master reads and writes each tick,
         looked up once, and the property monitors."""
-        params = lambda kind, key, default: self.model._param(kind, key, default=default)  # noqa: E731
         self.legs = list(network.robot.legs)
         self.frames = list(network.robot.frames)
         ix = self.ts.index
@@ -253,8 +251,8 @@ class CoSimulation:
         # turn_frame's rate, so the body's heading changes by ``turn`` every step and the joint's
         # ±7.5° is the parameter's limit, as the catalog says
         self.K = self.ts.variables[ix["frame.turn"]].domain - 1
-        self.turn_inner = math.radians(params("turn_frame", "turn", 0.0))   # the joint at the inner end
-        self.turn_rate = math.radians(params("turn_frame", "rate", 0.5))
+        self.turn_inner = math.radians(float(self.model.stated["turn"].value))   # the joint at the inner end
+        self.turn_rate = math.radians(float(self.model.stated["turn_rate"].value))
         self.q = 0
         self.monitors = [(n, guard_function(library_property(n, network, self.ts).expr, n)) for n in MONITORED]
         self.posture_vars = {bit: ix.get(f"posture.{bit}") for bit in ("roll_error", "pitch_error", "clearance_error")}
