@@ -357,7 +357,6 @@ def compile_network(network: Network, plant: PlantModel, options: CompileOptions
     return _Compiler(network, plant, options or CompileOptions()).run()
 
 
-MAX_LINT_ASSIGNMENTS = 1 << 16   # conditions over more combinations than this are not compared
 
 
 def machine_warnings(network: Network, plant: PlantModel, options: CompileOptions | None = None) -> list[str]:
@@ -370,7 +369,8 @@ def machine_warnings(network: Network, plant: PlantModel, options: CompileOption
 
     Each type is reported once, by its first behavior.
     """
-    from .expr import evaluate, reads
+    from .expr import reads
+    from .satisfiable import MAX_STEPS, satisfiable
     compiler = _Compiler(network, plant, options or CompileOptions())
     compiler.run()
     variables = compiler.ctx.variables
@@ -399,23 +399,13 @@ def machine_warnings(network: Network, plant: PlantModel, options: CompileOption
                 if first.source != second.source:
                     continue
                 both = and_(compiler.condition(node, first.when), compiler.condition(node, second.when))
-                names = sorted(reads(both))
-                combos = 1
-                for k in names:
-                    combos *= variables[k].domain
-                if combos > MAX_LINT_ASSIGNMENTS:
-                    continue
-                state = [v.initial for v in variables]
-                overlap = False
-                for combo in range(combos):
-                    rest = combo
-                    for k in names:
-                        state[k], rest = rest % variables[k].domain, rest // variables[k].domain
-                    if evaluate(both, tuple(state)):
-                        overlap = True
-                        break
+                overlap = satisfiable(both, [v.domain for v in variables])
                 if overlap:
                     out.append(f"{where}: transitions {i} and {j} both leave '{first.source}' and their "
                                f"conditions ('{first.when}', '{second.when}') can hold at once: which is taken "
                                "depends on delays and tie-breaks (nondeterministic)")
+                elif overlap is None:
+                    out.append(f"{where}: could not decide whether transitions {i} and {j} out of "
+                               f"'{first.source}' can both hold: their conditions read {len(reads(both))} "
+                               f"variables and the search passed its {MAX_STEPS:,} steps (check them by hand)")
     return out

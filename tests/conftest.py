@@ -85,3 +85,18 @@ def without(network, source, target, kind=None):
                                                     and l["kind"] == kind.value)]
     assert len(doc["links"]) == before - 1
     return loads(json.dumps(doc))
+
+
+def broken_dante(folder: Path) -> str:
+    """Dante II without the inhibit that pauses the drive while free_foot[5] frees its leg, saved in
+    ``folder``: the broken network of the help's examples (frame-safety fails on it)."""
+    from gaitnet.network import LinkKind
+    from gaitnet.network.dante2 import dante2
+    from gaitnet.network.edits import without_link
+    from gaitnet.network.fileformat import save_network
+    net = dante2()
+    link = next(l for l in net.links() if l.source == "free_foot[5]" and l.target == "move_frame"
+                and l.kind == LinkKind.INHIBIT)
+    path = folder / "broken.yaml"
+    save_network(without_link(net, link), path)
+    return str(path)

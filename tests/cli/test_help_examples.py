@@ -11,28 +11,13 @@ import sys
 
 import pytest
 
-from conftest import ROOT, run_gaitnet
+from conftest import ROOT, broken_dante, run_gaitnet
 
 COMMANDS = ("validate", "render", "export", "simulate", "replay", "check", "fuzz", "cosim", "regress", "sweep",
             "margins", "report")
 PHYSICS = ("cosim", "regress", "sweep", "report")       # minutes of pybullet a run: parsed, not run
 SLOW = re.compile(r"--faults [4-9]|fuzz|margins|--search dfs")
 FILES = {"my.yaml": ROOT / "examples" / "hexapod.yaml", "mine.yaml": ROOT / "examples" / "hexapod.yaml"}
-
-
-def _broken(tmp_path) -> str:
-    """Dante II without the inhibit that pauses the drive while free_foot[5] frees its leg: what the
-    examples call broken.yaml (frame-safety fails on it)."""
-    from gaitnet.network import LinkKind
-    from gaitnet.network.dante2 import dante2
-    from gaitnet.network.edits import without_link
-    from gaitnet.network.fileformat import save_network
-    net = dante2()
-    link = next(l for l in net.links() if l.source == "free_foot[5]" and l.target == "move_frame"
-                and l.kind == LinkKind.INHIBIT)
-    path = tmp_path / "broken.yaml"
-    save_network(without_link(net, link), path)
-    return str(path)
 
 
 def _examples() -> list[tuple[str, str]]:
@@ -58,7 +43,7 @@ def _words(example: str, tmp_path) -> list[list[str]]:
     for part in example.split("&&"):
         words = shlex.split(part.strip())[1:]
         words = words[:words.index(">")] if ">" in words else words     # a shell redirection
-        words = [_broken(tmp_path) if w == "broken.yaml" else
+        words = [broken_dante(tmp_path) if w == "broken.yaml" else
                  str(FILES.get(w, ROOT / w if w.startswith("examples/") else w)) for w in words]
         for i, w in enumerate(words):
             if i and words[i - 1] in ("-o", "--output", "--counterexample", "--plot", "--promela", "--save",

@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, broken_dante
 
 BACKENDS = {"bfs": (), "compiled": ("--core", "compiled"), "dfs": ("--search", "dfs"),
             "spin": ("--backend", "spin"), "timed": ("--timed",)}
@@ -26,22 +26,9 @@ def _stuck_hexapod(tmp_path) -> str:
     return str(path)
 
 
-def _broken_dante(tmp_path) -> str:
-    from gaitnet.network import LinkKind
-    from gaitnet.network.dante2 import dante2
-    from gaitnet.network.edits import without_link
-    from gaitnet.network.fileformat import save_network
-    net = dante2()
-    link = next(l for l in net.links() if l.source == "free_foot[5]" and l.target == "move_frame"
-                and l.kind == LinkKind.INHIBIT)
-    path = tmp_path / "broken.yaml"
-    save_network(without_link(net, link), path)
-    return str(path)
-
-
 CASES = {
-    "dante-library": (_broken_dante, ("--faults", "1", "--property", "frame-safety")),
-    "dante-never": (_broken_dante, ("--faults", "1", "--never", "exhibits.move_frame and not loaded[5]")),
+    "dante-library": (broken_dante, ("--faults", "1", "--property", "frame-safety")),
+    "dante-never": (broken_dante, ("--faults", "1", "--never", "exhibits.move_frame and not loaded[5]")),
     "shuffler-always": (lambda t: str(ROOT / "examples/guide/shuffler.yaml"), ("--faults", "0", "--always", "leg.h[0] == 0")),
     "shuffler-response": (lambda t: str(ROOT / "examples/guide/shuffler.yaml"),
                           ("--faults", "0", "--response", "leg.h[0] > 0 --> leg.h[0] == 0 within 0.1s")),
