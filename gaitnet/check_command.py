@@ -55,7 +55,8 @@ def _what_to_check(p: argparse.ArgumentParser) -> None:
                    help="with --timed: the longest time P holds without a break (a sup, with its witness run); "
                         "'after slip,crumble' measures only from such a fault striking with P true")
     p.add_argument("--list-names", action="store_true",
-                   help="list the names an invariant or property may use and exit")
+                   help="list the names an invariant or property may use, then (after a '#' line) the "
+                        "properties --property accepts, the library's and the file's, and exit")
     p.add_argument("--links", choices=["atomic", "delayed"], default="atomic", help="link mode (default atomic)")
     p.add_argument("--timed", action="store_true",
                    help="check the timed model: every delay a window (--latency, --jitter), decided on the "
@@ -169,6 +170,8 @@ def run_check(args: argparse.Namespace) -> int:
     ts = compile_network(network, plant, options)
     if args.list_names:
         print("\n".join(names_for_invariants(ts)))
+        print("# properties (--property NAME), the library's then the file's:")
+        print("\n".join([*LIBRARY, *(spec.name for spec in network.properties)]))
         return HOLDS
     properties = asked_properties(args, network, ts)
     specs = {p.name: p.spec for p in properties if p.spec is not None}

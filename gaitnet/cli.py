@@ -87,7 +87,8 @@ examples:
   gaitnet check --faults 4 --backend spin --counterexample cex.jsonl   # SPIN decides; its trail replays
   gaitnet check --timed --links delayed --response 'leg.bump[*] == 1 --> leg.bump[*] == 0 within 0.5s'
   gaitnet check --never 'leg.h[0] > 0 and leg.h[4] > 0' --response 'leg.h[*] > 0 --> leg.h[*] == 0'
-exit status: 0 every property holds, 1 one fails, 2 bad input, 3 search cut short (no failure found).""",
+exit status: 0 every property holds, 1 one fails, 2 bad input, 3 not every verdict decided (a limit,
+Ctrl-C, or a back end that does not decide a kind; no failure found).""",
     "margins": """\
 examples:
   gaitnet margins --faults 0                      # every property's latency and jitter margin, fast
@@ -188,14 +189,16 @@ def _network_commands(command: Callable[..., argparse.ArgumentParser]) -> None:
     p.set_defaults(output_files=("output",))
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(words: Sequence[str] = ()) -> argparse.ArgumentParser:
+    """The parser; with ``words`` asking for a command's ``--help`` and naming a network file, that
+    command's help ends with the file's own properties, which ``--property`` accepts like the library's."""
     parser = OneLineParser(prog="gaitnet", description=DESCRIPTION,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"gaitnet {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     def command(name: str, help: str, run: Callable[[argparse.Namespace], int]) -> argparse.ArgumentParser:
-        p = sub.add_parser(name, help=help, description=help, epilog=_epilog(name),
+        p = sub.add_parser(name, help=help, description=help, epilog=_epilog(name) + _file_properties(name, words),
                            formatter_class=argparse.RawDescriptionHelpFormatter)
         add_network_arguments(p)
         p.set_defaults(run=run)
@@ -229,13 +232,33 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _file_properties(name: str, words: Sequence[str]) -> str:
+    """The properties of the network file ``words`` name, for ``gaitnet CMD FILE --help`` (nothing if
+    help was not asked for, no file is named, or the file does not load: the command says why then)."""
+    if name not in ("check", "fuzz", "margins", "report", "export") or not words or words[0] != name or \
+            not ({"-h", "--help"} & set(words)):
+        return ""
+    files = [w for w in words[1:] if not w.startswith("-") and w.endswith((".yaml", ".yml", ".json"))]
+    if not files:
+        return ""
+    try:
+        from gaitnet.network.fileformat import load_network
+        network = load_network(files[0])
+    except Exception:               # the help is still printed; running the command reports the file
+        return ""
+    if not network.properties:
+        return f"\n\n{printable(files[0])} declares no properties of its own."
+    lines = [f"  {printable(spec.name):<24} {printable(spec.doc or spec.kind)}" for spec in network.properties]
+    return f"\n\nproperties of {printable(files[0])} (--property NAME accepts these too):\n" + "\n".join(lines)
+
+
 def main(argv: Sequence[str] | None = None, early_mark: list[bool] | None = None) -> int:
     """Parse, run, and answer on every exit: one line on stderr (one JSON document on stdout with
     ``--json``) and a documented status. Every child process is gone when this returns."""
     with CtrlCMarks(pressed_already=bool(early_mark and early_mark[0])), guarded_output():
         words = list(sys.argv[1:] if argv is None else argv)
         try:
-            parser = build_parser()
+            parser = build_parser(words)
             args = parser.parse_args(words)
         except KeyboardInterrupt:
             _say("gaitnet: interrupted")

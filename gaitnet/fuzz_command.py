@@ -29,7 +29,8 @@ FUZZABLE = tuple(n for n in DEFAULT if n != "walk-liveness")
 
 def add_fuzz_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--property", action="append", default=[], metavar="NAME",
-                   help=f"a property to monitor (repeatable): {', '.join(FUZZABLE)}")
+                   help=f"a property to monitor (repeatable): {', '.join(FUZZABLE)}, or a name from the "
+                        "file's properties: section (default: all of these and all of the file's)")
     p.add_argument("--all", action="store_true", help="monitor every property above (the default)")
     p.add_argument("--examples", type=COUNT, metavar="N", help="stop after N schedules (or --seconds, if given, first)")
     p.add_argument("--seconds", type=TIMEOUT, metavar="T",
@@ -64,7 +65,9 @@ def run_fuzz(args: argparse.Namespace) -> int:
             "schedules_per_second": round(report.rate), "distinct_states": len(report.visited),
             "reachable_states": reachable,
             "coverage": round(len(report.visited) / reachable, 4) if reachable else None,
-            "properties": names, "violated": report.violated, "interrupted": report.interrupted}
+            "properties": names, "violated": report.violated, "interrupted": report.interrupted,
+            "unmonitored": [{"name": n, "why": why} for n, why in target.unmonitored],
+            "vacuous": [{"name": n, "why": why} for n, why in target.vacuous]}
     if report.violated:
         path = Path(args.save) / f"{slug(network.name)}-{slug(report.violated, 'property')}-seed{args.seed}.jsonl"
         run = target.trace(report.schedule, report.outcome, __version__)
@@ -75,6 +78,9 @@ def run_fuzz(args: argparse.Namespace) -> int:
         print(json.dumps(info, indent=2))
     else:
         _print(network, report, reachable, names, info)
+        for key, word in (("vacuous", "vacuous on this network"), ("unmonitored", "not monitored by fuzzing")):
+            for item in info[key]:
+                print(printable(f"  {item['name']}: {word}: {item['why']}"))
     return FAILS if report.violated else (CUT_SHORT if report.interrupted else HOLDS)
 
 
@@ -93,7 +99,7 @@ def _checked_kinds(args: argparse.Namespace) -> tuple[str, ...]:
 
 def _target(args: argparse.Namespace, network, kinds: tuple[str, ...]) -> tuple[list[str], FuzzTarget]:
     """The properties to fuzz and the compiled target that monitors them."""
-    names = list(dict.fromkeys(args.property)) or list(FUZZABLE)
+    names = list(dict.fromkeys(args.property))
     for name in names:
         if name == "walk-liveness":
             raise SemanticsError("walk-liveness is decided by gaitnet check, not by fuzzing", entry="--property",
@@ -101,7 +107,7 @@ def _target(args: argparse.Namespace, network, kinds: tuple[str, ...]) -> tuple[
     options = CompileOptions(links=args.links, faults=args.faults, fault_kinds=kinds or ("slip",))
     plant = AbstractFramewalker(network)
     target = FuzzTarget.for_names(network, plant, options, names, args.horizon)
-    return names, target
+    return target.monitored, target
 
 
 def _campaign(args: argparse.Namespace, target: FuzzTarget, kinds: tuple[str, ...]):
@@ -149,5 +155,7 @@ def _print(network, report, reachable: int | None, names: list[str], info: dict)
         for d in devs:
             print(f"    - {d}")
         print(f"  trace saved: {info['trace']}; reproduce it with: {info['replay']}")
+    elif names:
+        print(printable(f"  no violation of {', '.join(names)} found"))
     else:
-        print(f"  no violation of {', '.join(names)} found")
+        print("  no property of this network can be monitored by a run")

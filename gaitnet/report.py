@@ -32,7 +32,7 @@ from gaitnet.exitcodes import CUT_SHORT, HOLDS
 from gaitnet.loading import has_pybullet, network_from_arguments
 from gaitnet.plots import plot_path, plot_run
 from gaitnet.progress import ProgressBar
-from gaitnet.verification_doc import MEANING, deadlock_grid, timed_grid, verdict_grid
+from gaitnet.verification_doc import deadlock_grid, is_builtin_dante, meaning, timed_grid, verdict_grid
 
 STYLE = """
 body { font-family: Helvetica, Arial, sans-serif; margin: 2em auto; max-width: 1150px; color: #222; }
@@ -90,7 +90,7 @@ def _verdicts(r: _Report) -> None:
     columns, cells, figures = verdict_grid(network, out, "images", 5_000 if quick else 20_000, log, budgets)
     summary["verdicts"] = {"columns": columns, "cells": cells}
     rows = "".join(f"<tr><td><code>{html.escape(name)}</code><br><span class='note'>"
-                   f"{html.escape(MEANING.get(name, ''))}</span></td>"
+                   f"{html.escape(meaning(network, name))}</span></td>"
                    + "".join(f"<td class='{_cell_class(t)}'>{html.escape(t)}</td>" for t in texts)
                    + "</tr>" for name, texts in cells.items())
     head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
@@ -159,7 +159,8 @@ def _margins(r: _Report) -> None:
                      f"({result.frame_bound / 0.6:.1f} ms) on an unloaded or freeing foot while every link delivers "
                      f"within {tfs.parameter.text(tfs.holds_up_to)}"
                      + (f"; from {tfs.parameter.text(tfs.fails_from)} on it can be" if tfs.fails_from else "")
-                     + ". The paper's 120 Hz sensing is one period, 8.3 ms (5 ticks).</p>")
+                     + "." + (" The paper's 120 Hz sensing is one period, 8.3 ms (5 ticks)." if is_builtin_dante(network)
+                              else "") + "</p>")
     if result.links:
         from gaitnet.margins_command import link_marks
         diagram, _ = render(network, out / "margins.svg", marks=link_marks(result))
@@ -224,8 +225,11 @@ def _simulation(r: _Report) -> None:
     period = run.result.step_period()
     summary["simulation"] = {"steps": run.result.steps, "seconds_per_step": period / 600 if period else None,
                              "trace": "simulation.jsonl", "trace_sha256": run.sha256}
-    sections.append(f"<h2>Simulation</h2><p>{run.result.steps} steps in 600 s"
-                    + (f", {period / 600:.1f} s a step (paper: 72 s)" if period else "")
+    stepless = "" if run.system.facts.steps else (" (the network declares no step, so none is counted: "
+                                                   "docs/file-format.md)")
+    sections.append(f"<h2>Simulation</h2><p>{run.result.steps} steps in 600 s{stepless}"
+                    + (f", {period / 600:.1f} s a step" + (" (paper: 72 s)" if is_builtin_dante(network) else "")
+                       if period else "")
                     + ". The trace is <code>simulation.jsonl</code>; <code>gaitnet replay simulation.jsonl"
                     "</code> re-executes it.</p><img src='simulation.png' alt='simulation'>")
 
@@ -234,7 +238,8 @@ def _fuzzing(r: _Report) -> None:
     network, quick, summary, sections = r.network, r.quick, r.summary, r.sections
     from gaitnet.verify.fuzz.campaign import FuzzTarget, campaign
     plant = AbstractFramewalker(network)
-    names = ("frame-safety", "leg-exclusion", "static-stability", "bump-response")
+    names = ("frame-safety", "leg-exclusion", "static-stability", "bump-response",   # the safety properties
+             *(spec.name for spec in network.properties))                           # and the file's own
     target = FuzzTarget.for_names(network, plant, CompileOptions(faults=2), names, 150.0)
     fz = campaign(target, seconds=5 if quick else 20, seed=0)
     summary["fuzzing"] = {"schedules": fz.runs, "schedules_per_second": round(fz.rate),
@@ -279,6 +284,9 @@ def _cosimulation(r: _Report) -> None:
     bump = results.get("leg-bump", {})
     paper = "".join(f"<tr><td>{key}</td><td>{(bump if key.startswith('bump') else slag).get(key, '—')}</td>"
                     f"<td>{html.escape(text)}</td></tr>" for key, text in PAPER.items())
+    against = ("<h3>Against the paper</h3><table id='paper'><tr><th>figure</th><th>simulated "
+               "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
+               if is_builtin_dante(network) else "")   # the paper's figures are Dante II's, of no other network
     sections.append("<h2>Co-simulation</h2><p class='note'>The checked network drives the pybullet "
                     "framewalker (docs/cosim.md). Roll is the inclinometer's; pitch is relative to the terrain "
                     "under the feet. Each property is monitored twice: on the controller's state (what it "
@@ -289,9 +297,7 @@ def _cosimulation(r: _Report) -> None:
                     "<th>tipped / stalled</th><th>tip warning s (lead s)</th><th>controller monitors</th>"
                     "<th>physics monitors</th><th>disagreements</th><th>findings (physics)</th>"
                     "<th>time out of each posture band</th></tr>" + "".join(rows) + "</table>"
-                    "<h3>Against the paper</h3><table id='paper'><tr><th>figure</th><th>simulated "
-                    "(slag-heap; bump: leg-bump)</th><th>paper</th></tr>" + paper + "</table>"
-                    + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))
+                    + against + "".join(f"<img src='{p.name}' alt='co-simulation'>" for p in plots))
 
 
 def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
@@ -301,17 +307,20 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
                      "gaitnet": __version__}
     sections: list[str] = []
 
-    is_dante = ({"move_frame", "free_foot", "contact_foot"} <= {b.type for b in network.behaviors()}
-                and [list(v) for v in network.robot.frames.values()] == [[0, 1, 2, 3], [4, 5, 6, 7]])
+    from gaitnet.verify.cosim.master import cosim_refusal
+    refusal = cosim_refusal(network)        # the physical framewalker's shape, asked of the co-simulation
     r = _Report(network, out, quick, log, summary, sections)
     stages = [("rendering the wiring diagram", _wiring), ("checking every property", _verdicts),
               ("searching the timing margins", _margins)]
     if len(network.robot.frames) == 2:
         stages += [("simulating ten minutes with a slip and a bump", _simulation), ("fuzzing", _fuzzing)]
-    if is_dante and has_pybullet():
+    not_run = None
+    if refusal is None and has_pybullet():
         stages.append(("co-simulating", _cosimulation))
-    elif is_dante:
-        sections.append("<h2>Co-simulation</h2><p>pybullet is not installed: pip install pybullet.</p>")
+    elif refusal is None:
+        not_run = "pybullet is not installed: pip install pybullet."
+    else:
+        not_run = summary["cosim_not_run"] = refusal
     interrupted = None
     for i, (words, stage) in enumerate(stages):
         log(words)
@@ -330,6 +339,8 @@ def build_report(network, out: Path, quick: bool, log, progress=None) -> dict:
         if ctrl_c_pending():            # its KeyboardInterrupt was lost in a callback: stop here all the same
             interrupted = words
             break
+    if not_run is not None and interrupted is None:
+        sections.append(f"<h2>Co-simulation</h2><p class='note'>Not run: {html.escape(not_run)}</p>")
     if progress is not None and interrupted is None:
         progress(len(stages), len(stages), "done")
     summary["interrupted"] = interrupted

@@ -20,9 +20,13 @@ from pathlib import Path
 from gaitnet.network import dante2, write_atomic
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.network import fingerprint
+from gaitnet.network.dante2 import VARIANTS
+from gaitnet.verify.front_door import CheckOptions, Engine, check as check_at_the_door
 from gaitnet.verify.results import Limits, StopReason
 from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.explicit.mutation import mutants
+from gaitnet.verify.properties.selection import Asked, select
 from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
 from gaitnet.verify.explicit.symmetry import leg_symmetry
 
@@ -85,22 +89,52 @@ def system(network, links: str, faults: int, timed: bool = False):
                            CompileOptions(links=links, faults=faults, fault_kinds=KINDS, **timing))
 
 
+def property_names(network) -> list[str]:
+    """The properties a report's tables have rows for: the library's defaults, then the file's own."""
+    return [*DEFAULT, *(spec.name for spec in network.properties)]
+
+
+def meaning(network, name: str) -> str:
+    """A property's one-line meaning: the library's words, or the file's own doc (or its text)."""
+    if name in MEANING:
+        return MEANING[name]
+    spec = next((s for s in network.properties if s.name == name), None)
+    return "" if spec is None else (spec.doc or spec.kind)
+
+
+def is_builtin_dante(network) -> bool:
+    """The built-in Dante II network in one of its variants (its fingerprint, not its names): the only
+    network the hand-written explanations below are about."""
+    return fingerprint(network) in {fingerprint(dante2(v)) for v in VARIANTS}
+
+
+def failure_meaning(network, ts, key: tuple[str, str], path) -> str:
+    """What a counterexample shows, in words about this network: the explanation written for Dante II
+    where the network is Dante II, else what the run's last firings were (its own nodes' commands)."""
+    if is_builtin_dante(network) and key in FAILURE_MEANING:
+        return FAILURE_MEANING[key]
+    steps = [ts.commands[c].name for c, _ in path[1:]]
+    last = "; ".join(steps[-4:])
+    return (f"A run of {len(steps)} steps with {key[1]} links ends in a state where {key[0]} does not hold; "
+            f"its last firings: {last}. The timeline shows every behavior's state along it.")
+
+
 def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, budgets=(0, 1, 2),
                  modes=("atomic", "delayed")) -> tuple[list[str], dict[str, list[str]], list[dict]]:
     """Every library property under each link mode and fault budget: column titles, one text per
     cell, and the first counterexample of each failing property drawn into ``out/image_dir``."""
     columns = [f"{links}, {f} fault{'s' if f != 1 else ''}" for links in modes for f in budgets]
-    cells: dict[str, list[str]] = {n: [] for n in DEFAULT}
+    cells: dict[str, list[str]] = {n: [] for n in property_names(network)}
     figures: list[dict] = []
     drawn = set()
     for links in modes:
         for faults in budgets:
             start = time.perf_counter()
             ts = system(network, links, faults)
-            props = [library_property(n, network, ts) for n in DEFAULT]
+            props = select(network, ts, Asked())          # the library's defaults and the file's own
             limit = None if links == "atomic" else delayed_states
             symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
-            report = check(ts, props, Limits(max_states=limit), None, symmetry, set(ts.facts.steps))
+            report = check_at_the_door(network, ts, props, Limits(max_states=limit), CheckOptions())
             if report.stop is StopReason.INTERRUPTED:
                 raise KeyboardInterrupt   # the checker kept its partial search; the grid stops here
             log(f"  {links} links, {faults} faults: {report.states:,} states, {time.perf_counter() - start:.1f} s")
@@ -118,7 +152,7 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
                         plot_path(network, ts, r.path, out / image,
                                   f"{r.name} fails, {links} links, fault budget {faults}", r.loop_start)
                         figures.append({"property": r.name, "links": links, "faults": faults, "image": image,
-                                        "meaning": FAILURE_MEANING.get(key, ""),
+                                        "meaning": failure_meaning(network, ts, key, r.path),
                                         "steps": [ts.commands[c].name for c, _ in r.path[1:]]})
                 elif links == "delayed" and r.name in DEEP:
                     text = _deep(network, ts, r, symmetry, faults, out, image_dir, drawn, figures)
@@ -135,17 +169,15 @@ BOUNDS = ("bump-clear", "unsafe-motion", "slip-stop")
 def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
     """The timed model (latency 1 tick to one sensing period, motions +-10 %) per fault budget:
     column titles, one text per property cell, one per bound cell."""
-    from gaitnet.verify.timed.checker import check_timed
     columns = [f"timed, {links}, {f} fault{'s' if f != 1 else ''}" for f in budgets]
-    cells: dict[str, list[str]] = {n: [] for n in TIMED_NAMES}
+    cells: dict[str, list[str]] = {n: [] for n in (*property_names(network), "timed-frame-safety")}
     wanted = list(bounds)
     bounds: dict[str, list[str]] = {n: [] for n in wanted}
     for faults in budgets:
         start = time.perf_counter()
         ts = system(network, links, faults, timed=True)
-        props = [library_property(n, network, ts) for n in DEFAULT]
-        symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
-        report = check_timed(network, ts, props, Limits(), symmetry, list(ts.facts.steps), bounds=wanted)
+        props = select(network, ts, Asked())
+        report = check_at_the_door(network, ts, props, Limits(), CheckOptions(engine=Engine.TIMED, bounds=tuple(wanted)))
         log(f"  timed, {links} links, {faults} faults: {report.zones:,} symbolic states, "
             f"{time.perf_counter() - start:.1f} s")
         tps = ts.ticks_per_second
@@ -278,7 +310,7 @@ def _deep(network, ts, r, symmetry, faults, out: Path, image_dir: str, drawn: se
                   f"{r.name} fails, delayed links, fault budget {faults} (depth-first search)")
         steps = [ts.commands[c].name for c, _ in found.path[1:]]
         figures.append({"property": r.name, "links": "delayed", "faults": faults, "image": image,
-                        "meaning": FAILURE_MEANING.get(key, ""),
+                        "meaning": failure_meaning(network, ts, key, found.path),
                         "steps": steps[:12] + [f"... {len(steps) - 24} steps ..."] + steps[-12:]})
     return f"fails ({found.depth} steps, found by depth-first search)"
 

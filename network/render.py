@@ -1,11 +1,16 @@
 """Wiring diagrams in the paper's notation, drawn by Graphviz.
 
 An exhibit link ends in an open circle (``arrowhead=odot``) and an inhibit link
-in a filled black circle (``arrowhead=dot``), as in the paper's Figures 3 and 5.
-Behaviors are grouped by layer (stand, step, walk, posture, or a file's own
-layers) and, inside a layer, by frame. The whole-network view shows behaviors
-and the supervisor; ``io=True`` adds sensors and actuators. A focused view
-shows one node with its neighbours and labels every link with its signal.
+in a filled black circle (``arrowhead=dot``), as in the paper's Figures 3 and 5;
+a level signal is a solid line, a pulse a dashed one. Behaviors are grouped by
+layer (stand, step, walk, posture, or a file's own layers), the layers ranked
+in the order the file first uses them, and, inside a layer, by frame. The
+whole-network view shows behaviors and the supervisor, whose enable and halt
+links are not drawn one by one (on a big network they would be most of the
+picture): each behavior a supervisor holds enabled carries a ``+`` after its
+name, each one it may halt a ``-``, and the supervisor's label says how many.
+``io=True`` adds sensors and actuators. A focused view shows one node with its
+neighbours, every link drawn and labelled with its signal.
 
 Nothing a network file says reaches DOT unquoted: nodes and clusters get
 generated identifiers (``n0``, ``cluster_1``), and every name, layer, label and
@@ -30,7 +35,7 @@ from .atomic import write_atomic
 from .errors import ValidationError
 from .graph import Network
 from .safe_text import suggest
-from .kinds import LinkKind, NodeKind
+from .kinds import LinkKind, NodeKind, SignalMode
 
 LAYER_COLOURS = {"stand": "#dbe9f6", "step": "#dcefd9", "walk": "#f6ead2", "posture": "#e7e0f3"}
 FALLBACK_COLOURS = ("#f3dede", "#dff3f1", "#eeeeee", "#f6f2cc")
@@ -92,17 +97,48 @@ def diagram(network: Network, focus: str | None = None, io: bool = False,
         edge_attr={"fontname": "Helvetica", "fontsize": "9", "arrowsize": "0.8", "penwidth": "1.1"},
     )
 
-    _behavior_layers(dot, network, shown, ids, focus)
-    _links(dot, network, shown_set, ids, focus, marks or {})
+    bundled = focus is None                 # supervisor links as marks on the nodes they reach
+    _behavior_layers(dot, network, shown, ids, focus, _supervised(network) if bundled else {})
+    _links(dot, network, shown_set, ids, focus, marks or {}, bundled)
+    _rank_layers(dot, network, shown, ids)
     return dot
 
 
-def _node_attrs(network: Network, name: str, focus: str | None) -> dict[str, str]:
-    """How a node is drawn: its kind's shape and colour, its type and leg as the tooltip."""
+def _supervised(network: Network) -> dict[str, str]:
+    """Each node a supervisor reaches, with its mark: '+' enabled, '-' may be halted, '±' both."""
+    marks: dict[str, set] = {}
+    for link in network.links():
+        if network.node(link.source).kind == NodeKind.SUPERVISOR and link.kind.is_signal:
+            marks.setdefault(link.target, set()).add("+" if link.kind == LinkKind.EXHIBIT else "-")
+    return {name: "±" if len(m) == 2 else next(iter(m)) for name, m in marks.items()}
+
+
+def _rank_layers(dot: graphviz.Digraph, network: Network, shown: list[str], ids: dict[str, str]) -> None:
+    """Layers left to right in the order the file first uses them (the lowest, level 0, first): an
+    invisible edge from each layer's first behavior to the next layer's keeps them in that order."""
+    firsts = []
+    for layer in _layers(network, shown):
+        first = next(n for n in shown if network.node(n).kind == NodeKind.BEHAVIOR
+                     and (network.layer_of(n) or "behaviors") == layer)
+        firsts.append(ids[first])
+    for a, b in zip(firsts, firsts[1:]):
+        dot.edge(a, b, style="invis", weight="10")
+
+
+def _node_attrs(network: Network, name: str, focus: str | None, supervised: Mapping[str, str] = {}) -> dict[str, str]:
+    """How a node is drawn: its kind's shape and colour, its type and leg as the tooltip, and the
+    mark of a supervisor's enable or halt link where those are bundled."""
     text = graphviz.escape
     node = network.node(name)
-    attrs = {"label": text(name),
-             "tooltip": text(f"{node.type}" + (f" (leg {node.leg})" if node.leg is not None else ""))}
+    mark = supervised.get(name, "")
+    label = name + (f" {mark}" if mark else "")
+    if node.kind == NodeKind.SUPERVISOR and supervised:
+        reached = [n for n, l in ((l.target, l) for l in network.links_from(name)) if l.kind.is_signal]
+        label += f"\n(+ enables, - halts: {len(set(reached))} behaviors)"
+    attrs = {"label": text(label),
+             "tooltip": text(f"{node.type}" + (f" (leg {node.leg})" if node.leg is not None else "")
+                             + {"+": "; enabled by a supervisor", "-": "; halted by a supervisor",
+                                "±": "; enabled and halted by a supervisor", "": ""}[mark])}
     if name == focus:
         attrs.update(penwidth="2.5")
     if node.kind == NodeKind.SENSOR:
@@ -115,7 +151,7 @@ def _node_attrs(network: Network, name: str, focus: str | None) -> dict[str, str
 
 
 def _behavior_layers(dot: graphviz.Digraph, network: Network, shown: list[str], ids: dict[str, str],
-                     focus: str | None) -> None:
+                     focus: str | None, supervised: Mapping[str, str]) -> None:
     """Behaviors in one cluster per layer (and per frame inside it); the other nodes outside."""
     text = graphviz.escape
     layers = _layers(network, shown)
@@ -131,26 +167,35 @@ def _behavior_layers(dot: graphviz.Digraph, network: Network, shown: list[str], 
             for f, (frame, names) in enumerate(by_frame.items()):
                 if frame is None:
                     for name in names:
-                        cluster.node(ids[name], **_node_attrs(network, name, focus))
+                        cluster.node(ids[name], **_node_attrs(network, name, focus, supervised))
                     continue
                 with cluster.subgraph(name=f"cluster_{index}_{f}") as sub:
                     sub.attr(label=text(f"{frame} frame"), style="rounded,dashed", color="#757575",
                              fontsize="10")
                     for name in names:
-                        sub.node(ids[name], **_node_attrs(network, name, focus))
+                        sub.node(ids[name], **_node_attrs(network, name, focus, supervised))
+            frame_firsts = [names[0] for frame, names in by_frame.items() if frame is not None]
+            for a, b in zip(frame_firsts, frame_firsts[1:]):    # frames side by side, not stacked
+                cluster.edge(ids[a], ids[b], style="invis", weight="5")
     for name in shown:
         if network.node(name).kind != NodeKind.BEHAVIOR:
-            dot.node(ids[name], **_node_attrs(network, name, focus))
+            dot.node(ids[name], **_node_attrs(network, name, focus, supervised))
 
 
 def _links(dot: graphviz.Digraph, network: Network, shown_set: frozenset[str], ids: dict[str, str],
-           focus: str | None, marks: Mapping[tuple, tuple[str, str]]) -> None:
-    """Every link between shown nodes, in the paper's notation (open circle exhibit, filled inhibit)."""
+           focus: str | None, marks: Mapping[tuple, tuple[str, str]], bundled: bool = False) -> None:
+    """Every link between shown nodes, in the paper's notation (open circle exhibit, filled inhibit;
+    solid level, dashed pulse); with ``bundled``, a supervisor's links are marks on their targets."""
     text = graphviz.escape
     for link in network.links():
         if link.source not in shown_set or link.target not in shown_set:
             continue
+        if bundled and link.kind.is_signal and network.node(link.source).kind == NodeKind.SUPERVISOR \
+                and link.key not in marks:
+            continue
         attrs = {"arrowhead": ARROWHEADS[link.kind], "tooltip": text(link.describe())}
+        if link.kind.is_signal and _mode(network, link) == SignalMode.PULSE:
+            attrs["style"] = "dashed"
         if link.kind == LinkKind.INHIBIT:
             attrs["color"] = "#b71c1c"
         elif link.kind == LinkKind.EXHIBIT:
@@ -165,6 +210,11 @@ def _links(dot: graphviz.Digraph, network: Network, shown_set: frozenset[str], i
             attrs.update(color=colour, fontcolor=colour, penwidth="2.4", label=text(label),
                          tooltip=text(f"{link.describe()}: {label}"))
         dot.edge(ids[link.source], ids[link.target], **attrs)
+
+
+def _mode(network: Network, link) -> SignalMode:
+    port = network.type_of(link.source).output(link.port) if link.port else None
+    return port.mode if port is not None else SignalMode.LEVEL
 
 
 def dot_text(network: Network, focus: str | None = None, io: bool = False) -> str:

@@ -26,16 +26,20 @@ def svg_edges(path: Path) -> Counter:
         if group.get("class") != "edge":
             continue
         source, target = group.find(f"{SVG}title").text.split("->")
+        if not list(group.iter(f"{SVG}path")):
+            continue                                    # an invisible ordering edge
         heads = [e.get("fill") for e in group.iter(f"{SVG}ellipse")]
         head = "none" if not heads else ("open" if heads[-1] == "none" else "filled")
         drawn[(names[source], names[target], head)] += 1
     return drawn
 
 
-def svg_labels(root) -> dict[str, str]:
-    """Node identifier (generated: n0, n1, ...) to the name drawn in the box."""
-    return {g.find(f"{SVG}title").text: "".join(t.text or "" for t in g.iter(f"{SVG}text"))
-            for g in root.iter(f"{SVG}g") if g.get("class") == "node"}
+def svg_labels(root, marks: bool = False) -> dict[str, str]:
+    """Node identifier (generated: n0, n1, ...) to the name drawn in the box (with ``marks``, as drawn:
+    a supervisor's '+' or '-' after the name; without, the name alone)."""
+    drawn = {g.find(f"{SVG}title").text: "".join(t.text or "" for t in g.iter(f"{SVG}text"))
+             for g in root.iter(f"{SVG}g") if g.get("class") == "node"}
+    return drawn if marks else {k: re.sub(r" [+\-±]$", "", v) for k, v in drawn.items()}
 
 
 def svg_nodes(path: Path) -> list[str]:
@@ -51,8 +55,13 @@ def test_every_signal_link_is_drawn_with_the_papers_arrowhead(tmp_path):
     behaviors = [n.name for n in net.behaviors()]
     assert sum(1 for n in svg_nodes(out) if n in behaviors) == 24
     expected = Counter((l.source, l.target, "open" if l.kind == LinkKind.EXHIBIT else "filled")
-                       for l in net.links() if l.kind.is_signal)
+                       for l in net.links() if l.kind.is_signal and l.source != "operator")
     assert svg_edges(out) == expected
+    # the operator's enable links are bundled: a '+' on every behavior it enables, and on no other
+    enabled = {l.target for l in net.links() if l.source == "operator"}
+    marked = {re.sub(r" \+$", "", v) for v in svg_labels(ET.parse(out).getroot(), marks=True).values()
+              if v.endswith(" +")}
+    assert marked == enabled
 
 
 def test_png_and_focused_view(tmp_path):

@@ -167,6 +167,16 @@ class CosimResult:
                 "events": len(self.events), "interrupted": self.interrupted, "trace_sha256": self.trace_hash}
 
 
+def cosim_refusal(network: Network) -> str | None:
+    """Why the pybullet framewalker cannot be this network's body, or None: its body is Dante II's, two
+    frames of four legs each, legs 0-3 inner and 4-7 outer."""
+    frames = [list(legs) for legs in network.robot.frames.values()]
+    if frames != [list(INNER_LEGS), list(OUTER_LEGS)]:
+        return (f"the pybullet framewalker is Dante II's body: an inner frame of legs {list(INNER_LEGS)} and an "
+                f"outer frame of legs {list(OUTER_LEGS)}; this network's robot has frames {frames}")
+    return None
+
+
 class CoSimulation:
     def __init__(self, network: Network, scenario: Scenario, seed: int = 0,
                  robot: RobotParameters = RobotParameters(), gui: bool = False,
@@ -178,14 +188,11 @@ class CoSimulation:
                 network = with_params(network, behavior, **{key: value})
         self.network, self.scenario, self.seed = network, scenario, seed
         self.faults = tuple(sorted(faults, key=lambda f: f.at_s))
-        frames = [list(legs) for legs in network.robot.frames.values()]
-        if frames != [list(INNER_LEGS), list(OUTER_LEGS)]:
-            raise SemanticsError(
-                f"the pybullet framewalker is Dante II's body: an inner frame of legs {list(INNER_LEGS)} and an "
-                f"outer frame of legs {list(OUTER_LEGS)}; this network's robot has frames {frames}",
-                entry="robot.frames",
-                fix="co-simulate a network of Dante II's shape, or check and fuzz this one against the abstract "
-                    "framewalker (gaitnet check / fuzz), which takes any two frames")
+        refusal = cosim_refusal(network)
+        if refusal is not None:
+            raise SemanticsError(refusal, entry="robot.frames",
+                                 fix="co-simulate a network of Dante II's shape, or check and fuzz this one against "
+                                     "the abstract framewalker (gaitnet check / fuzz), which takes any two frames")
         self.model = AbstractFramewalker(network)
         self.ts = compile_network(network, self.model, CompileOptions())
         self.engine = Engine(self.ts, None, (), None, list(self.ts.facts.steps), controller_only=True)

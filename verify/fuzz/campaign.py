@@ -73,18 +73,34 @@ class FuzzTarget:
         self.horizon = horizon
         self.until = round(horizon * self.ts.ticks_per_second)
         self.steps = list(self.ts.facts.steps)
+        self.unmonitored: list[tuple[str, str]] = []
+        self.vacuous: list[tuple[str, str]] = []
+        self.specs: dict = {}
 
     @classmethod
     def for_names(cls, network: Network, plant: PlantModel, options: CompileOptions, names: Sequence[str],
                   horizon: float) -> "FuzzTarget":
-        """A target monitoring the library properties ``names``, compiled once."""
-        from ..properties.library import library_property
+        """A target monitoring the properties ``names`` (the library's and the file's; none named:
+        the library's defaults and every property of the file), compiled once, by the one selection
+        rule a check uses (``properties.selection``). What a run cannot show violated is kept apart
+        with the reason (``unmonitored``), and so is what is vacuous on the network (``vacuous``):
+        neither is ever reported as "no violation found"."""
+        from ..properties.selection import Asked, select
         target = cls(network, plant, options, [], horizon)
-        target.properties = [library_property(n, network, target.ts) for n in names]
-        target.deadlock = any(p.kind == "deadlock" for p in target.properties)
-        target.properties = [p for p in target.properties if p.expr is not None]
+        chosen = select(network, target.ts, Asked(names=tuple(names)))
+        target.deadlock = any(p.kind == "deadlock" for p in chosen)
+        target.unmonitored = [(p.name, _why_unmonitored(p)) for p in chosen
+                              if p.expr is None and p.kind != "deadlock"]
+        target.vacuous = [(p.name, p.constant_reason()) for p in chosen
+                          if p.expr is not None and p.constant_reason()]
+        target.properties = [p for p in chosen if p.expr is not None and not p.constant_reason()]
         target.monitors = [(p.name, guard_function(p.expr, p.name)) for p in target.properties]
+        target.specs = {p.name: p.spec for p in chosen if p.spec is not None}
         return target
+
+    @property
+    def monitored(self) -> list[str]:
+        return [p.name for p in self.properties] + (["no-deadlock"] if self.deadlock else [])
 
     def _violation(self, state) -> str | None:
         for name, holds in self.monitors:
@@ -133,7 +149,12 @@ class FuzzTarget:
         return run_traced(self.network, self.plant, self.options, External(chooser), schedule.faults,
                           until=self.until, max_events=outcome.events, tool_version=tool_version,
                           system=self.ts, extra_delays=dict(schedule.delays),
-                          claim={"violates": outcome.violated, "found_by": "fuzz"})
+                          claim=self._claim(outcome.violated))
+
+    def _claim(self, name: str) -> dict:
+        """A file's property carries its text, so that replay re-checks the property that was monitored."""
+        from ..properties.evidence import Claim
+        return Claim.of_counterexample(name, [], "fuzz", None, self.specs.get(name)).as_dict()
 
 
 class _Found(Exception):
@@ -232,3 +253,14 @@ def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, 
             progress(report)
         if config["derandomize"]:
             break
+
+
+def _why_unmonitored(prop: Property) -> str:
+    """Why a run's states cannot show ``prop`` violated: a fuzzer sees finite runs, one state at a time."""
+    if prop.kind == "liveness":
+        return "a liveness property needs the whole state graph: gaitnet check decides it"
+    if prop.kind in ("leads-to", "response"):
+        return "a response is decided by gaitnet check (with its deadline, by check --timed)"
+    if prop.kind == "bound":
+        return "a bound is a sup over every timed run: gaitnet check --timed computes it"
+    return f"a {prop.kind} property is decided by gaitnet check"
