@@ -54,6 +54,10 @@ def _what_to_check(p: argparse.ArgumentParser) -> None:
     p.add_argument("--bound", action="append", default=[], metavar="'P [after K,K]'",
                    help="with --timed: the longest time P holds without a break (a sup, with its witness run); "
                         "'after slip,crumble' measures only from such a fault striking with P true")
+    p.add_argument("--recurs", action="append", default=[], metavar="EXPR",
+                   help="a property: on every weakly fair run (finitely many faults) EXPR holds infinitely "
+                        "often, e.g. 'leg.h[0] > 0' (leg 0 keeps stepping); walk-liveness is the library's "
+                        "recurrence of a step")
     p.add_argument("--list-names", action="store_true",
                    help="list the names an invariant or property may use, then (after a '#' line) the "
                         "properties --property accepts, the library's and the file's, and exit")
@@ -72,7 +76,8 @@ def _what_to_check(p: argparse.ArgumentParser) -> None:
 
 def _how_to_search(p: argparse.ArgumentParser) -> None:
     """The engine and its options: search order, core, back end, reductions."""
-    p.add_argument("--stroke-steps", type=STROKE_STEPS, default=4, metavar="N", help="resolution of the abstract stroke")
+    p.add_argument("--stroke-steps", type=STROKE_STEPS, default=None, metavar="N",
+                   help="resolution of the abstract stroke (default: the network's plant stroke_steps, 4 unless it says)")
     p.add_argument("--search", choices=["bfs", "dfs"], default="bfs",
                    help="bfs (default): breadth-first, shortest counterexamples, decides every property; dfs: "
                         "depth-first, for bugs too deep for bfs (invariants and no-deadlock; walk-liveness stays "
@@ -151,7 +156,7 @@ def asked(args: argparse.Namespace):
     """What the command line asks a check for (the rule that picks the properties is the library's)."""
     from gaitnet.verify.properties.selection import Asked
     return Asked(tuple(args.property), tuple(args.invariant),
-                 tuple((kind, text) for kind in ("always", "never", "response", "bound")
+                 tuple((kind, text) for kind in ("always", "never", "response", "bound", "recurs")
                        for text in getattr(args, kind)), bool(args.all))
 
 
@@ -164,7 +169,7 @@ def asked_properties(args: argparse.Namespace, network, ts) -> list:
 def run_check(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
     options = _options(args)
-    if not 1 <= args.stroke_steps <= 64:
+    if args.stroke_steps is not None and not 1 <= args.stroke_steps <= 64:
         raise SemanticsError("--stroke-steps must be between 1 and 64", entry="--stroke-steps", fix="try 4")
     plant = AbstractFramewalker(network, FramewalkerParameters(stroke_steps=args.stroke_steps))
     ts = compile_network(network, plant, options)

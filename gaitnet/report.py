@@ -58,6 +58,8 @@ def _cell_class(text: str) -> str:
     return "holds" if text.startswith("holds") else "fails" if text.startswith("fails") else "open"
 
 
+QUICK_DEEP_SECONDS = 10.0     # the quick report's depth-first search for a delayed-link deadlock, per cell
+
 PAPER = {"speed_m_per_min": "0.51 m/min on the slag heap (§4.1)", "step_period_s": "72 s (219 min / 182 steps)",
          "step_length_m": "0.61 m (111 m / 182 steps)", "max_abs_roll_deg": "within ±2° (§4.1)",
          "max_abs_pitch_deg": "within ±2° (§4.1)", "bump_reaction_s_max": "under 0.5 s (§3.3)"}
@@ -180,7 +182,7 @@ def _margins(r: _Report) -> None:
 def _deadlocks(r: _Report) -> None:
     """Where deadlock freedom ends: atomic budgets breadth-first, delayed ones depth-first, drawn."""
     network, out, quick, log, summary, sections = r.network, r.out, r.quick, r.log, r.summary, r.sections
-    cells = deadlock_grid(network, log, range(5), range(2 if quick else 3))
+    cells = deadlock_grid(network, log, range(5), range(2 if quick else 3), QUICK_DEEP_SECONDS if quick else None)
     summary["deadlocks"] = [{k: c[k] for k in ("links", "faults", "how", "verdict")} for c in cells]
     rows = "".join(f"<tr><td>{c['links']}</td><td>{c['faults']}</td><td>{html.escape(c['how'])}</td>"
                    f"<td class='{_cell_class(c['verdict'])}'>{html.escape(c['verdict'])}</td></tr>" for c in cells)

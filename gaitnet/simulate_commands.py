@@ -40,8 +40,9 @@ def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fault", action="append", default=[], metavar="KIND@LEG:TIME",
                    help=f"inject a fault (kinds: {', '.join(FAULT_KINDS)}); e.g. slip@5:30, tilt:12")
     p.add_argument("--faults-file", metavar="FILE", help="a YAML list of {kind, leg, time} faults")
-    p.add_argument("--stroke-steps", type=STROKE_STEPS, default=4, metavar="N",
-                   help="resolution of the abstract stroke: drive motions per step (default 4)")
+    p.add_argument("--stroke-steps", type=STROKE_STEPS, default=None, metavar="N",
+                   help="resolution of the abstract stroke: drive motions per step (default: the network's plant "
+                        "stroke_steps, 4 unless it says)")
     p.add_argument("-o", "--output", default="simulate.jsonl", metavar="TRACE",
                    help="trace file to write (default simulate.jsonl)")
     p.add_argument("--plot", metavar="OUT.png", help="draw leg heights and behavior activity over time")
@@ -58,7 +59,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     _check_number(args.seconds, "--seconds", 0, "give a simulated time in seconds, e.g. --seconds 600")
     _check_number(args.events, "--events", 0, "give a whole number of events")
     _check_number(args.steps, "--steps", 0, "give a whole number of steps")
-    if not 1 <= args.stroke_steps <= 64:
+    if args.stroke_steps is not None and not 1 <= args.stroke_steps <= 64:
         raise ScheduleError("--stroke-steps must be between 1 and 64", entry="--stroke-steps",
                             fix="give e.g. --stroke-steps 4")
     network = network_from_arguments(args)

@@ -238,7 +238,7 @@ def turning_table(out: Path, log) -> list[str]:
     return _rows(columns, cells, DEFAULT)
 
 
-def deadlock_grid(network, log, atomic=range(5), delayed=range(3)) -> list[dict]:
+def deadlock_grid(network, log, atomic=range(5), delayed=range(3), deep_seconds: float | None = None) -> list[dict]:
     """no-deadlock at each budget: atomic links breadth-first (shortest counterexamples, exhaustive
     where it holds), delayed links depth-first (the deadlocks lie far beyond breadth-first reach).
     One entry per cell: links, faults, how it was decided, the verdict in words, the system and
@@ -254,7 +254,8 @@ def deadlock_grid(network, log, atomic=range(5), delayed=range(3)) -> list[dict]
         if links == "atomic":
             report, how = check(ts, [prop], Limits(), None, symmetry), "breadth-first, exhaustive" + reduced
         else:
-            report, how = check_dfs(ts, [prop], Limits(timeout=DEEP_SECONDS), None, symmetry), "depth-first" + reduced
+            report, how = (check_dfs(ts, [prop], Limits(timeout=deep_seconds or DEEP_SECONDS), None, symmetry),
+                           "depth-first" + reduced)
         r = report.results[0]
         log(f"  no-deadlock, {links} links, {faults} faults: {r.verdict}, {time.perf_counter() - start:.1f} s")
         verdict = {"holds": f"holds ({report.states:,} states)", "fails": f"fails ({r.depth} steps)"}.get(

@@ -16,7 +16,9 @@ The four kinds (docs/properties.md, "Your own timed properties"):
   "eventually, under weak fairness");
 * ``bound: {while: P}``  the sup of how long P can hold without a break
   (``after: [slip, crumble]`` starts the measure only when one of those faults
-  strikes with P true, as the built-in ``slip-stop``).
+  strikes with P true, as the built-in ``slip-stop``);
+* ``recurs: EXPR``   on every weakly fair run with finitely many faults, EXPR holds
+  infinitely often (walk-liveness is the library's recurrence of a step).
 
 ``[*]`` in an expression stands for each leg of the robot in turn, the same leg
 in ``when`` and ``then``: ``leg.bump[*] --> not leg.bump[*]`` is one property
@@ -35,7 +37,8 @@ from .errors import SchemaError
 from .numbers import split
 from .safe_text import printable, suggest
 
-KINDS = ("always", "never", "response", "bound")
+KINDS = ("always", "never", "response", "bound", "recurs")
+STATE_KINDS = ("always", "never", "recurs")     # one state expression each
 RESPONSE_KEYS = ("when", "then", "within")
 BOUND_KEYS = ("while", "after")
 ENTRY_KEYS = ("name", "doc", *KINDS)
@@ -100,7 +103,7 @@ class PropertySpec:
         out: dict[str, Any] = {"name": self.name}
         if self.doc:
             out["doc"] = self.doc
-        if self.kind in ("always", "never"):
+        if self.kind in STATE_KINDS:
             out[self.kind] = self.expr
         elif self.kind == "response":
             body: dict[str, Any] = {"when": self.when, "then": self.then}
@@ -185,7 +188,7 @@ def parse_entry(raw: object, index: int, source: str | None = None) -> PropertyS
     _fields(raw, ENTRY_KEYS, entry, source)
     kinds = [k for k in KINDS if k in raw]
     if len(kinds) != 1:
-        raise SchemaError("a property has exactly one of always, never, response, bound"
+        raise SchemaError("a property has exactly one of always, never, response, bound, recurs"
                           + (f" (found {', '.join(kinds)})" if kinds else ""), entry=entry, source=source,
                           fix="write one kind per entry, e.g. '- always: EXPR'")
     kind = kinds[0]
@@ -195,7 +198,7 @@ def parse_entry(raw: object, index: int, source: str | None = None) -> PropertyS
     if not isinstance(doc, str):
         raise SchemaError("'doc' is text", entry=entry, source=source, fix="quote the description")
     body = raw[kind]
-    if kind in ("always", "never"):
+    if kind in STATE_KINDS:
         return PropertySpec(name, kind, expr=_expression(body, f"{entry}.{kind}", source), doc=doc, entry=entry)
     if kind == "response":
         body = _fields(body, RESPONSE_KEYS, f"{entry}.response", source)
@@ -263,7 +266,7 @@ def parse_option(kind: str, text: str, index: int) -> PropertySpec:
     name = f"{kind}-{index}"
     if not isinstance(text, str) or not text.strip():
         raise SchemaError("an empty property", entry=entry, fix="give an expression in quotes")
-    if kind in ("always", "never"):
+    if kind in STATE_KINDS:
         return PropertySpec(name, kind, expr=_expression(text, entry, None), entry=f"{entry} {printable(text)[:60]!r}")
     if kind == "response":
         if text.count(ARROW) != 1:

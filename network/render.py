@@ -67,11 +67,12 @@ def _colour(layer: str, index: int) -> str:
 
 
 def diagram(network: Network, focus: str | None = None, io: bool = False,
-            marks: Mapping[tuple, tuple[str, str]] | None = None) -> graphviz.Digraph:
+            marks: Mapping[tuple, tuple[str, str]] | None = None, hints: bool = True) -> graphviz.Digraph:
     """The wiring diagram as a ``graphviz.Digraph`` (whole network, or ``focus`` and neighbours).
 
     ``marks``: a colour and a label for some links (by ``Link.key``), drawn over the usual ones,
-    e.g. each link's timing margin."""
+    e.g. each link's timing margin. ``hints``: the invisible edges that order layers and put frames
+    side by side (``render`` drops them if Graphviz cannot rank a graph with them)."""
     if focus is not None and focus not in network:
         hint = suggest(focus, [n.name for n in network.nodes()])
         raise ValidationError(f"no node named '{focus}' to focus on", entry="--focus",
@@ -98,9 +99,10 @@ def diagram(network: Network, focus: str | None = None, io: bool = False,
     )
 
     bundled = focus is None                 # supervisor links as marks on the nodes they reach
-    _behavior_layers(dot, network, shown, ids, focus, _supervised(network) if bundled else {})
+    _behavior_layers(dot, network, shown, ids, focus, _supervised(network) if bundled else {}, hints)
     _links(dot, network, shown_set, ids, focus, marks or {}, bundled)
-    _rank_layers(dot, network, shown, ids)
+    if hints:
+        _rank_layers(dot, network, shown, ids)
     return dot
 
 
@@ -122,7 +124,7 @@ def _rank_layers(dot: graphviz.Digraph, network: Network, shown: list[str], ids:
                      and (network.layer_of(n) or "behaviors") == layer)
         firsts.append(ids[first])
     for a, b in zip(firsts, firsts[1:]):
-        dot.edge(a, b, style="invis", weight="10")
+        dot.edge(a, b, style="invis", weight="10", minlen="2")
 
 
 def _node_attrs(network: Network, name: str, focus: str | None, supervised: Mapping[str, str] = {}) -> dict[str, str]:
@@ -151,7 +153,7 @@ def _node_attrs(network: Network, name: str, focus: str | None, supervised: Mapp
 
 
 def _behavior_layers(dot: graphviz.Digraph, network: Network, shown: list[str], ids: dict[str, str],
-                     focus: str | None, supervised: Mapping[str, str]) -> None:
+                     focus: str | None, supervised: Mapping[str, str], hints: bool = True) -> None:
     """Behaviors in one cluster per layer (and per frame inside it); the other nodes outside."""
     text = graphviz.escape
     layers = _layers(network, shown)
@@ -174,7 +176,7 @@ def _behavior_layers(dot: graphviz.Digraph, network: Network, shown: list[str], 
                              fontsize="10")
                     for name in names:
                         sub.node(ids[name], **_node_attrs(network, name, focus, supervised))
-            frame_firsts = [names[0] for frame, names in by_frame.items() if frame is not None]
+            frame_firsts = [names[0] for frame, names in by_frame.items() if frame is not None and hints]
             for a, b in zip(frame_firsts, frame_firsts[1:]):    # frames side by side, not stacked
                 cluster.edge(ids[a], ids[b], style="invis", weight="5")
     for name in shown:
@@ -250,5 +252,19 @@ def render(network: Network, out: str | Path, format: str | None = None,
         dot_path = out.with_suffix(".dot")
         write_atomic(dot_path, graph.source)
         return dot_path, INSTALL_HINT
-    write_atomic(out, graph.pipe(format=format))
+    try:
+        picture = graph.pipe(format=format)
+    except graphviz.CalledProcessError:
+        # dot's ranking can fail on clusters with ordering constraints ("trouble in init_rank"): draw
+        # again without them, and if that fails too, keep the DOT text and say so
+        plain = diagram(network, focus, io, marks, hints=False)
+        try:
+            picture = plain.pipe(format=format)
+        except graphviz.CalledProcessError as err:
+            dot_path = out.with_suffix(".dot")
+            write_atomic(dot_path, plain.source)
+            first = (err.stderr or b"").decode("utf-8", "replace").splitlines()[:1]
+            return dot_path, (f"Graphviz could not lay this diagram out ({first[0] if first else 'dot failed'}); "
+                              f"the DOT text is in {dot_path}")
+    write_atomic(out, picture)
     return out, None

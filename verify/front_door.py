@@ -147,7 +147,7 @@ def not_applicable(ts: TransitionSystem, properties: Sequence[Property]) -> dict
     property over steps on a network that declares none."""
     return {p.name: PropertyResult(p.name, p.doc, None, vacuous=NO_STEP, level=p.level,
                                    how="decided before the search, from the compiled system's facts")
-            for p in properties if p.kind == "liveness" and not ts.facts.steps}
+            for p in properties if p.kind == "liveness" and p.goal is None and not ts.facts.steps}
 
 
 def _in_order(properties: Sequence[Property], answered: dict[str, PropertyResult],

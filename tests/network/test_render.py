@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from conftest import need_binary, run_gaitnet
+from conftest import ROOT, need_binary, run_gaitnet
+from gaitnet.network.fileformat import loads
 from gaitnet.network import LinkKind, NetworkError, dante2, diagram, render
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -114,3 +115,41 @@ def test_without_graphviz_the_dot_is_written_with_a_hint(tmp_path):
     assert result.returncode == 0
     assert "apt-get install graphviz" in result.stderr
     assert (tmp_path / "d.dot").read_text().startswith("digraph")
+
+
+def test_a_45_behavior_diagram_fits_one_screen(tmp_path):
+    """The Brooks walker (45 behaviors, 25 of them enabled by the operator) draws within twice a
+    1920x1080 screen's area, no side more than twice the other: supervisor links are marks, frames
+    sit side by side. The picture is kept in out/test-artifacts for a person to look at, and the
+    browser test opens it."""
+    need_binary("dot", "graphviz")
+    out = tmp_path / "brooks.svg"
+    assert run_gaitnet("render", str(ROOT / "examples" / "brooks-walker.yaml"), "-o", str(out)).returncode == 0
+    root = ET.parse(out).getroot()
+    width, height = (float(root.get(k).rstrip("pt")) * 96 / 72 for k in ("width", "height"))
+    assert width * height <= 2 * 1920 * 1080 and max(width, height) <= 2 * min(width, height), (width, height)
+    behaviors = {n.name for n in loads((ROOT / "examples" / "brooks-walker.yaml").read_text(), "x").behaviors()}
+    assert behaviors <= set(svg_nodes(out))
+    edges = svg_edges(out)
+    assert not any(source == "operator" for source, _, _ in edges)     # bundled into the '+' marks
+    artifacts = ROOT / "out" / "test-artifacts"
+    artifacts.mkdir(parents=True, exist_ok=True)
+    (artifacts / "brooks-walker.svg").write_bytes(out.read_bytes())
+
+
+def test_pulse_links_are_dashed_and_level_links_solid(tmp_path):
+    net = dante2()
+    source = diagram(net).source
+    modes = {}
+    for link in net.links():
+        if link.kind.is_signal and link.source != "operator":
+            modes[(link.source, link.port)] = net.type_of(link.source).output(link.port).mode.value
+    assert modes[("raise_legs", "go")] == "pulse" and modes[("free_foot[0]", "freeing")] == "level"
+    lines = [l for l in source.splitlines() if "->" in l and "invis" not in l and "exhibit" in l or "inhibit" in l]
+    checked = 0
+    for line in lines:
+        port = re.search(r"link ([^ ]+) -(?:exhibit|inhibit)-> [^ ]+ \((\w+)\)", line)
+        if port:
+            assert ("dashed" in line) == (modes[(port.group(1), port.group(2))] == "pulse"), line
+            checked += 1
+    assert checked > 40

@@ -365,6 +365,15 @@ def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], lim
     from .liveness import check_walk_liveness
     if not exhausted:
         return PropertyResult(prop.name, prop.doc, None)
+    if prop.goal is not None:                   # a recurrence of a state: the reference decides it
+        found = check_walk_liveness(ts, set(), limits.max_states, goal=prop.goal)
+        if found.holds is False:
+            return PropertyResult(prop.name, prop.doc, False, found.stem + found.cycle,
+                                  loop_start=len(found.stem) - 1,
+                                  note="decided by the Python reference" if core == "compiled" else "")
+        return PropertyResult(prop.name, prop.doc, found.holds, note=found.reason or (
+            "decided by the Python reference (the compiled core decides the recurrence of steps)"
+            if core == "compiled" else ""))
     use_native = native.fits(ts) and (core == "compiled" or (core == "auto" and native.available()))
     found = None
     if step_commands and use_native:

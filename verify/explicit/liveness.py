@@ -24,6 +24,7 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 
+from ...semantics.expr import Expr, guard_function
 from ...semantics.system import FAULT, TransitionSystem
 
 from ..results import state_limit
@@ -39,19 +40,29 @@ class LivenessResult:
     reason: str = ""
 
 
-def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_states: int | None = None) -> LivenessResult:
-    if not step_commands:
-        return LivenessResult(None, 0, reason="the network has no step-completing command (no lower_legs)")
+def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_states: int | None = None,
+                        goal: Expr | None = None) -> LivenessResult:
+    """Steps recur (``step_commands``), or, with ``goal``, a state where ``goal`` holds recurs: the
+    same search, where an edge into a goal state counts as progress, as a step edge does, so a
+    violation is a weakly fair cycle all of whose states miss the goal."""
+    if not step_commands and goal is None:
+        return LivenessResult(None, 0, reason="the network declares no step")
     graph = _graph(ts, max_states)
     if isinstance(graph, LivenessResult):
         return graph
     states, parent, edges = graph
     n = len(states)
+    good = None
+    if goal is not None:
+        holds = guard_function(goal, "goal")
+        good = [bool(holds(s)) for s in states]
+    progress = (lambda cmd, w: cmd in step_commands) if good is None else \
+        (lambda cmd, w: cmd in step_commands or good[w])
     faults = {i for i, c in enumerate(ts.commands) if c.klass == FAULT}     # the environment's: not fair
-    comp, components = _stepless_components(edges, step_commands)
+    comp, components = _stepless_components(edges, step_commands, good)
     for c, members in enumerate(components):
         inside = [(v, cmd, w) for v in members for cmd, w in edges[v]
-                  if comp[w] == c and cmd not in step_commands]
+                  if comp[w] == c and not progress(cmd, w)]
         if not inside:
             continue
         always = set(cmd for cmd, _ in edges[members[0]]) - faults
@@ -93,9 +104,11 @@ def _graph(ts: TransitionSystem, max_states: int | None):
     return states, parent, edges
 
 
-def _stepless_components(edges: list[list[tuple[int, int]]], step_commands: set[int]):
-    """The strongly connected components of the graph without the step-completing edges
-    (iterative Tarjan): each state's component, and the components' members."""
+def _stepless_components(edges: list[list[tuple[int, int]]], step_commands: set[int],
+                         good: list[bool] | None = None):
+    """The strongly connected components of the graph without the step-completing edges (and,
+    with ``good``, without the edges into good states) (iterative Tarjan): each state's
+    component, and the components' members."""
     n = len(edges)
     index = [-1] * n
     low = [0] * n
@@ -117,7 +130,7 @@ def _stepless_components(edges: list[list[tuple[int, int]]], step_commands: set[
                 poll()
             v, i = work[-1]
             succ = edges[v]
-            while i < len(succ) and succ[i][0] in step_commands:
+            while i < len(succ) and (succ[i][0] in step_commands or (good is not None and good[succ[i][1]])):
                 i += 1
             if i < len(succ):
                 work[-1] = (v, i + 1)

@@ -152,6 +152,11 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
             raise wrong("it does not say where its cycle starts")
         if states[start] != states[-1]:
             raise wrong(f"the state after step {start} is not its last state (no cycle)")
+        if prop.goal is not None:
+            if any(evaluate(prop.goal, s) for s in states[start + 1:]):
+                raise wrong("a state of its cycle satisfies what must recur")
+            return (f"steps {start + 1}..{len(states) - 1} form a cycle in no state of which it holds: {name} "
+                    "fails (the cycle's weak fairness is the checker's verdict, not re-checked here)")
         commands = [ts.command_index[line["transition"]] for line in _event_lines(run)][start:]
         if any(c in step_commands for c in commands):
             raise wrong("its cycle completes a step")

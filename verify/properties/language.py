@@ -106,4 +106,12 @@ def _from_spec(spec: PropertySpec, network: Network, ts: TransitionSystem, taken
             return Property(spec.name, words, None, kind="bound", level=LEVEL, source=entry, symmetric=False)
         after = fault_commands(ts, spec.after, at("bound.after")) if spec.after else ()
         return bound(spec.name, words, during, after, entry)
-    raise PropertyError(f"unknown property kind '{spec.kind}'", entry=entry, fix="use always, never, response or bound")
+    if spec.kind == "recurs":
+        parts = per_leg(spec.expr, network, ts, at("recurs"))
+        if WHOLE_ROBOT not in parts:
+            raise PropertyError("a recurrence is about the whole robot: [*] would ask each leg's in turn",
+                                entry=at("recurs"), fix="name the legs, e.g. recurs: \"leg.h[0] > 0\"")
+        return Property(spec.name, words, None, kind="liveness", level=LEVEL, source=entry, symmetric=False,
+                        goal=parts[WHOLE_ROBOT])
+    raise PropertyError(f"unknown property kind '{spec.kind}'", entry=entry,
+                        fix="use always, never, response, bound or recurs")

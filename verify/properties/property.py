@@ -36,6 +36,7 @@ class Property:
     within: int | None = None      # leads-to: the deadline in ticks (None: eventually)
     source: str = ""               # where the user wrote it ("properties[2] (bump-clear)", "--response ...")
     spec: PropertySpec | None = None  # the user's text, which a counterexample's claim carries
+    goal: Expr | None = None       # liveness: the state that must recur (None: a step, walk-liveness)
 
     def constant_reason(self) -> str | None:
         """Why the property is vacuous before any search, or None: its expression is a constant."""

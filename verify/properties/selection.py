@@ -24,7 +24,7 @@ from .language import from_spec
 from .library import DEFAULT, LIBRARY, library_property
 from .property import Property, PropertyError
 
-COMMAND_LINE_NAME = re.compile(r"^(?P<kind>always|never|response|bound)-[1-9][0-9]{0,5}$")
+COMMAND_LINE_NAME = re.compile(r"^(?P<kind>always|never|response|bound|recurs)-[1-9][0-9]{0,5}$")
 
 
 @dataclass(frozen=True)

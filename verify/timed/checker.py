@@ -421,6 +421,11 @@ def _walk_liveness(run: _Runner, ts: TransitionSystem, p: Property, found: _Foun
     lets time diverge, or one is confirmed on the exact graph."""
     results = found.results
     how_sym = f", {run.zsym.describe()}" if run.zsym is not None else ""
+    if p.goal is not None:
+        results[p.name] = _result(p.name, p.doc, None, "undecided: the timed checker decides the recurrence of "
+                                  "steps (walk-liveness) only; gaitnet check without --timed decides this one")
+        results[p.name].not_decided_by = "the timed checker"
+        return
     if run.backend != "compiled":
         results[p.name] = _result(p.name, p.doc, None, "undecided: the timed liveness search needs "
                                   "the compiled core (install a C compiler, e.g. apt-get install gcc)")

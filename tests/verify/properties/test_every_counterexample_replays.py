@@ -1,5 +1,5 @@
 """Every counterexample any back end writes replays with its claim confirmed: each property kind
-(library, always, never, response, bound, walk-liveness) on every back end that produces one, on
+(library, always, never, response, recurs, walk-liveness; a bound is a sup, with no counterexample) on every back end that produces one, on
 networks of three shapes (Dante II with a link removed, the guide's two-legged shuffler, the
 hexapod with a prowl that never lets it walk)."""
 
@@ -34,6 +34,8 @@ CASES = {
                           ("--faults", "0", "--response", "leg.h[0] > 0 --> leg.h[0] == 0 within 0.1s")),
     "shuffler-library": (lambda t: str(ROOT / "examples/guide/shuffler.yaml"), ("--faults", "0", "--property", "static-stability")),
     "hexapod-liveness": (_stuck_hexapod, ("--faults", "0", "--property", "walk-liveness")),
+    "hexapod-recurs": (_stuck_hexapod, ("--faults", "0", "--recurs", "leg.h[0] > 0")),
+    "shuffler-recurs": (lambda t: str(ROOT / "examples/guide/shuffler.yaml"), ("--faults", "1", "--recurs", "leg.gap[0] > 0")),
     "hexapod-never": (_stuck_hexapod, ("--faults", "1", "--never", "leg.gap[0] > 0")),
 }
 
