@@ -262,6 +262,13 @@ class CoSimulation:
         self.turn_rate = math.radians(float(self.model.stated["turn_rate"].value))
         self.q = 0
         self.monitors = [(n, guard_function(library_property(n, network, self.ts).expr, n)) for n in MONITORED]
+        # the file's own state properties (always, never) are monitored beside the library's
+        from ..properties.language import from_spec
+        for spec in network.properties:
+            if spec.kind in ("always", "never"):
+                own = from_spec(spec, network, self.ts)
+                if own.expr is not None and own.constant_reason() is None:
+                    self.monitors.append((own.name, guard_function(own.expr, own.name)))
         self.posture_vars = {bit: ix.get(f"posture.{bit}") for bit in ("roll_error", "pitch_error", "clearance_error")}
 
     # sensed readings -> the abstract plant's variables (plant.sensing)

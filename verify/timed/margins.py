@@ -167,7 +167,7 @@ class MarginSearch:
             elif verdict in ("holds", "fails"):
                 good, bad = (d, end) if holds_at_default else (end, d)
             else:
-                margin.note = f"{verdict} at {parameter.text(end)}"
+                good, bad = self._below_the_cut(margin, parameter, holds_at_default, end, verdict)
         while not margin.note and good is not None and bad is not None and bad - good > 1:
             mid = (good + bad) // 2
             verdict = self._verdict(margin, parameter, mid)
@@ -183,6 +183,27 @@ class MarginSearch:
             margin.proof = self.probe(parameter, good)
         if bad is not None:
             margin.counterexample = self.probe(parameter, bad)
+
+    def _below_the_cut(self, margin: Margin, parameter: Parameter, holds_at_default: bool, cut: int,
+                       verdict: str) -> tuple[int | None, int | None]:
+        """The check at the far end was cut short: search between the default and the cut for the
+        last value with the default's verdict (and, if one turns up, a value with the other), so a
+        margin cut at its top still says how far it is known to reach."""
+        known, want = parameter.default, "holds" if holds_at_default else "fails"
+        other = "fails" if holds_at_default else "holds"
+        while abs(cut - known) > 1:
+            mid = (known + cut) // 2
+            seen = self._verdict(margin, parameter, mid)
+            if seen == want:
+                known = mid
+            elif seen == other:
+                return (known, mid) if holds_at_default else (mid, known)
+            else:
+                cut = mid
+        margin.note = (f"{verdict} at {parameter.text(cut)}; the largest value decided below it is "
+                       f"{parameter.text(known)}" if holds_at_default else
+                       f"{verdict} at {parameter.text(cut)}; the smallest value decided above it is {parameter.text(known)}")
+        return (known, None) if holds_at_default else (None, known)
 
     def _verdict(self, margin: Margin, parameter: Parameter, value: int) -> str:
         verdict = str(self.probe(parameter, value).verdict(margin.property))

@@ -100,3 +100,24 @@ def test_timed_frame_safety_survives_exactly_one_latency_and_its_counterexample_
     trace.write_text(counterexample_run(tfs, _plant, "0.1.0").text)
     got = subprocess.run([sys.executable, "-m", "gaitnet", "replay", str(trace)], capture_output=True, text=True)
     assert got.returncode == 0 and "6 ticks, more than the frame bound of 5" in got.stdout, got.stdout + got.stderr
+
+
+@pytest.mark.parametrize("fails_from,cut,want", [(38, 60, (37, 38)), (None, 60, (59, None)), (None, 91, (90, None))])
+def test_a_top_check_cut_short_still_searches_down(fails_from, cut, want):
+    """A check cut short at the top of the range (undecided) does not end the search: the margin is the
+    largest value decided below the cut, and a failure found on the way is bisected as usual. The
+    checker here is the search's injected dependency, answering by the jitter it is asked at."""
+    from gaitnet.verify.results import PropertyResult, Report
+    from gaitnet.verify.timed.margins import MarginSearch, Parameter
+
+    def checker(network, options, asked):
+        percent = round(options.jitter * 100)
+        holds = None if percent >= cut else (False if fails_from is not None and percent >= fails_from else True)
+        return Report([PropertyResult("p", "", holds)], 1, 1, 0.0, 0, holds is not None, "x"), None
+
+    search = MarginSearch(dante2(), CompileOptions(links="delayed", jitter=0.1), checker)
+    parameter = Parameter("jitter", 0, 90, 10, "percent")
+    margin = search.margins(parameter, ["p"])[0]
+    assert (margin.holds_up_to, margin.fails_from) == want
+    if want[1] is None and cut <= 90:
+        assert "undecided" in margin.note and "largest value decided below it" in margin.note
