@@ -89,7 +89,8 @@ def _wiring(r: _Report) -> None:
 def _verdicts(r: _Report) -> None:
     network, out, quick, log, summary, sections = r.network, r.out, r.quick, r.log, r.summary, r.sections
     budgets = (0, 1) if quick else (0, 1, 2)
-    columns, cells, figures = verdict_grid(network, out, "images", 5_000 if quick else 20_000, log, budgets)
+    columns, cells, figures = verdict_grid(network, out, "images", 5_000 if quick else 20_000, log, budgets,
+                                           deep_seconds=QUICK_DEEP_SECONDS if quick else None)
     summary["verdicts"] = {"columns": columns, "cells": cells}
     rows = "".join(f"<tr><td><code>{html.escape(name)}</code><br><span class='note'>"
                    f"{html.escape(meaning(network, name))}</span></td>"

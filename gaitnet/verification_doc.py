@@ -120,7 +120,8 @@ def failure_meaning(network, ts, key: tuple[str, str], path) -> str:
 
 
 def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, budgets=(0, 1, 2),
-                 modes=("atomic", "delayed")) -> tuple[list[str], dict[str, list[str]], list[dict]]:
+                 modes=("atomic", "delayed"), deep_seconds: float | None = None
+                 ) -> tuple[list[str], dict[str, list[str]], list[dict]]:
     """Every library property under each link mode and fault budget: column titles, one text per
     cell, and the first counterexample of each failing property drawn into ``out/image_dir``."""
     columns = [f"{links}, {f} fault{'s' if f != 1 else ''}" for links in modes for f in budgets]
@@ -155,7 +156,8 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
                                         "meaning": failure_meaning(network, ts, key, r.path),
                                         "steps": [ts.commands[c].name for c, _ in r.path[1:]]})
                 elif links == "delayed" and r.name in DEEP:
-                    text = _deep(network, ts, r, symmetry, faults, out, image_dir, drawn, figures)
+                    text = _deep(network, ts, r, symmetry, faults, out, image_dir, drawn, figures,
+                                 deep_seconds or DEEP_SECONDS)
                 else:
                     text = f"undecided (breadth-first search cut at {report.states:,} states)"
                 cells[r.name].append(text)
@@ -292,12 +294,13 @@ DEEP = ("no-deadlock",)      # undecided delayed-link cells that depth-first sea
 DEEP_SECONDS = 60.0
 
 
-def _deep(network, ts, r, symmetry, faults, out: Path, image_dir: str, drawn: set, figures: list) -> str:
+def _deep(network, ts, r, symmetry, faults, out: Path, image_dir: str, drawn: set, figures: list,
+          seconds: float = 60.0) -> str:
     """A cell breadth-first search left undecided, tried by depth-first search (which finds deep
     counterexamples, or decides the property if it exhausts the space within its limits)."""
     from gaitnet.verify.explicit.dfs import check_dfs
     prop = library_property(r.name, network, ts)
-    report = check_dfs(ts, [prop], Limits(timeout=DEEP_SECONDS), None, symmetry)
+    report = check_dfs(ts, [prop], Limits(timeout=seconds), None, symmetry)
     found = report.results[0]
     if found.holds is True:
         return "holds (depth-first, exhaustive)"

@@ -23,9 +23,7 @@ FILE_ORDER = (NodeKind.BEHAVIOR, NodeKind.SENSOR, NodeKind.ACTUATOR, NodeKind.SU
 
 def _rebuilt(network: Network, nodes: list[Node], links: list[Link]) -> Network:
     ordered = [n for kind in FILE_ORDER for n in nodes if n.kind == kind]
-    return validate(Network(network.name, network.robot, network.types, ordered, links,
-                            description=network.description, declared_types=network.declared_types,
-                            variant=network.variant, timing=network.timing, properties=network.properties))
+    return validate(network.rebuilt(nodes=ordered, links=links))
 
 
 def without_link(network: Network, link: Link) -> Network:

@@ -157,6 +157,16 @@ class Network:
                 near.add(link.source)
         return [n.name for n in self.nodes() if n.name in near]
 
+    def rebuilt(self, *, nodes: list[Node] | None = None, links: list[Link] | None = None,
+                timing: Mapping | None = None) -> "Network":
+        """The same network with some parts replaced, every other field carried over (the one place
+        a network is copied, so a field added later cannot be dropped by one of the copies)."""
+        return Network(self.name, self.robot, self.types, self.nodes() if nodes is None else nodes,
+                       self.links() if links is None else links, description=self.description,
+                       declared_types=self.declared_types, variant=self.variant,
+                       timing=self.timing if timing is None else timing, properties=self.properties,
+                       plant=self.plant)
+
     # --- identity ----------------------------------------------------------------
     def _identity(self) -> tuple:
         """What makes two networks the same, from the model's own fields: the same types, robot,

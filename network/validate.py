@@ -184,7 +184,4 @@ def validate(network: Network) -> Network:
             first.message += f" [{len(found) - 1} more problem(s) after this one]"
         raise first
     stated(network)             # a plant quantity stated twice, or two ways, is refused here
-    return Network(network.name, network.robot, network.types, network.nodes(), resolved,
-                   description=network.description, declared_types=network.declared_types,
-                   variant=network.variant, timing=network.timing, properties=network.properties,
-                   plant=network.plant)
+    return network.rebuilt(links=resolved)

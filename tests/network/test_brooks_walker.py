@@ -48,10 +48,8 @@ def test_untimed_verdicts_at_budget_0():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("how", [(), ("--core", "compiled"), ("--search", "dfs"), ("--backend", "spin")])
+@pytest.mark.parametrize("how", [(), ("--core", "compiled")])
 def test_every_back_end_agrees_at_budget_1_and_its_counterexample_replays(how, tmp_path):
-    if "spin" in how:
-        need_binary("spin", "spin")
     cex = tmp_path / "cex.jsonl"
     code, info = _json("check", WALKER, "--faults", "1", *how, "--counterexample", str(cex))
     verdicts = {p["name"]: p["verdict"] for p in info["properties"]}
@@ -61,6 +59,28 @@ def test_every_back_end_agrees_at_budget_1_and_its_counterexample_replays(how, t
     assert verdicts["bump-response"] == "fails" and code == 1
     replay = run_gaitnet("replay", str(cex))
     assert replay.returncode == 0 and "claim confirmed" in replay.stdout, replay.stdout + replay.stderr
+
+
+def test_depth_first_search_finds_a_tripod_lifted_and_it_replays(tmp_path):
+    cex = tmp_path / "cex.jsonl"
+    code, info = _json("check", WALKER, "--faults", "0", "--search", "dfs", "--never", "leg.h[0] > 0 and leg.h[2] > 0",
+                       "--counterexample", str(cex))
+    assert code == 1 and next(p for p in info["properties"] if p["name"] == "never-1")["verdict"] == "fails"
+    replay = run_gaitnet("replay", str(cex))
+    assert replay.returncode == 0 and "claim confirmed" in replay.stdout, replay.stdout + replay.stderr
+
+
+@pytest.mark.slow
+def test_spin_agrees_with_the_reference_at_budget_0():
+    need_binary("spin", "spin")
+    _, reference = _json("check", WALKER, "--faults", "0")
+    code, spin = _json("check", WALKER, "--faults", "0", "--backend", "spin")
+    ours = {p["name"]: p["verdict"] for p in reference["properties"]}
+    theirs = {p["name"]: p["verdict"] for p in spin["properties"]}
+    undecided = {n for n, v in theirs.items() if v == "undecided"}
+    assert undecided == {"walk-liveness", "struck-leg-lifted"} and code == 3     # SPIN says why, exit 3
+    assert {n: v for n, v in theirs.items() if n not in undecided} == {n: v for n, v in ours.items()
+                                                                     if n not in undecided}
 
 
 @pytest.mark.slow

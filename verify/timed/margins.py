@@ -124,10 +124,7 @@ class MarginSearch:
         entries.append({"from": source, "to": target, "signal": port, "latency": [f"{lo_ticks}t", f"{value}t"]})
         timing["links"] = entries
         from ...network.validate import validate
-        net = validate(Network(self.network.name, self.network.robot, self.network.types, self.network.nodes(),
-                               self.network.links(), description=self.network.description,
-                               declared_types=self.network.declared_types, variant=self.network.variant,
-                               timing=timing, properties=self.network.properties))
+        net = validate(self.network.rebuilt(timing=timing))
         return net, self.options
 
     def probe(self, parameter: Parameter, value: int) -> Probe:

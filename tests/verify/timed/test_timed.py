@@ -31,7 +31,7 @@ from gaitnet.verify.timed.search import search
 from gaitnet.verify.timed.zone_graph import TimedView
 
 sys.path.insert(0, str(Path(__file__).parent))
-from timed_models import compiled, dante, hexapod, quick  # noqa: E402
+from timed_models import compiled, dante, hexapod, quick, stalled_hexapod  # noqa: E402
 
 SAFETY = ("frame-safety", "leg-exclusion", "static-stability", "gait-order")
 needs_cc = pytest.mark.skipif(not ccore.available(), reason="no C compiler for the compiled timed core")
@@ -472,7 +472,7 @@ tck_liveness = _needs("tck-liveness")
 def test_tck_liveness_agrees_on_walk_liveness():
     """The zone-graph liveness criterion against TChecker's accepting-cycle search (non-Zeno by a tick gadget)."""
     assert _tck_liveness_case(quick(dante()), "atomic", 0) is True
-    assert _tck_liveness_case(quick(hexapod()), "atomic", 0) is False     # the hexapod's stall is a real cycle
+    assert _tck_liveness_case(quick(stalled_hexapod()), "atomic", 0) is False     # its stall is a real cycle
 
 
 @tck

@@ -28,6 +28,17 @@ def hexapod():
     return load_network(ROOT / "examples" / "hexapod.yaml")
 
 
+def stalled_hexapod():
+    """The hexapod whose prowl never sees anything warm, so it never lets the walk start: its stall is a
+    real cycle (time passes, no step completes)."""
+    from gaitnet.network import loads
+    text = (ROOT / "examples" / "hexapod.yaml").read_text()
+    stalled = text.replace("{from: waiting, to: hunting, delay: 2.0, label: something warm ahead}",
+                           "{from: waiting, to: waiting, delay: 2.0, label: nothing warm ahead}")
+    assert stalled != text
+    return loads(stalled, "stalled-hexapod.yaml")
+
+
 def compiled(network, links="delayed", faults=0, latency=(1, 2), jitter=0.25, stroke_steps=1,
              fault_kinds=("slip", "bump", "crumble")):
     plant = AbstractFramewalker(network, FramewalkerParameters(stroke_steps=stroke_steps))
