@@ -34,6 +34,28 @@ def test_quick_report_on_dante2(tmp_path):
     assert "id='deadlocks'" in page and "images/deadlock-atomic.png" in images and "images/deadlock-delayed.png" in images
 
 
+def test_the_report_on_the_brooks_walker_speaks_of_it_alone(tmp_path):
+    """A network that is not Dante II: the page names only nodes the network has, carries the file's
+    own properties in its verdict tables, and says why the co-simulation did not run."""
+    from conftest import ROOT
+    from gaitnet.network import dante2, load_network
+    walker = load_network(ROOT / "examples" / "brooks-walker.yaml")
+    out = tmp_path / "walker"
+    result = run_gaitnet("report", str(ROOT / "examples" / "brooks-walker.yaml"), "-o", str(out), "--quick")
+    assert result.returncode == 0, result.stderr
+    page = (out / "index.html").read_text()
+    text = re.sub(r"<[^>]+>", " ", page)
+    own = {n.name for n in walker.nodes()}
+    # Dante II's behaviors by name (its posture behaviors are plain words, roll and pitch, that the plant's
+    # posture commands also use, so only the compound names are looked for)
+    for name in {n.name.split("[")[0] for n in dante2().behaviors() if "_" in n.name} - own:
+        assert not re.search(rf"(?<![\w\[]){re.escape(name)}(?![\w\[])", text), name
+    summary = json.loads((out / "summary.json").read_text())
+    for spec in walker.properties:
+        assert spec.name in summary["verdicts"]["cells"] and spec.name in summary["timed_verdicts"]["cells"]
+    assert "Dante II's body" in summary["cosim_not_run"] and "paper: 72 s" not in page
+
+
 def test_report_on_the_example_network(tmp_path):
     from conftest import ROOT
     out = tmp_path / "hex"

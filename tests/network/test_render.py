@@ -153,3 +153,31 @@ def test_pulse_links_are_dashed_and_level_links_solid(tmp_path):
             assert ("dashed" in line) == (modes[(port.group(1), port.group(2))] == "pulse"), line
             checked += 1
     assert checked > 40
+
+
+def test_the_45_behavior_diagram_opens_in_a_real_browser(tmp_path):
+    """Looked at the way a person looks at it: chromium loads the SVG and takes a screenshot of it on a
+    1920x1080 screen, kept in out/test-artifacts."""
+    import subprocess
+    browser = need_binary("chromium", "chromium")
+    need_binary("dot", "graphviz")
+    svg = tmp_path / "brooks.svg"
+    assert run_gaitnet("render", str(ROOT / "examples" / "brooks-walker.yaml"), "-o", str(svg)).returncode == 0
+    page = tmp_path / "page.html"
+    page.write_text(f"<!DOCTYPE html><html><body style='margin:0'><img id='d' src='{svg.name}' "
+                    "style='max-width:100vw;max-height:100vh'><script>window.addEventListener('load',function(){"
+                    "var i=document.getElementById('d');document.body.setAttribute('data-size',"
+                    "i.naturalWidth+'x'+i.naturalHeight);});</script></body></html>")
+    flags = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-sync",
+             "--disable-background-networking", "--disable-component-update",
+             f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000"]
+    dom = subprocess.run(flags + ["--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=300).stdout
+    size = re.search(r'data-size="(\d+)x(\d+)"', dom)
+    assert size and int(size.group(1)) > 0 and int(size.group(2)) > 0, dom[:300]
+    shot = tmp_path / "brooks.png"
+    subprocess.run(flags + ["--window-size=1920,1080", f"--screenshot={shot}", page.as_uri()],
+                   capture_output=True, timeout=300)
+    assert shot.read_bytes()[:4] == b"\x89PNG"
+    artifacts = ROOT / "out" / "test-artifacts"
+    artifacts.mkdir(parents=True, exist_ok=True)
+    (artifacts / "brooks-walker-1920x1080.png").write_bytes(shot.read_bytes())
