@@ -23,6 +23,31 @@ settings.register_profile("ci", deadline=None, derandomize=True,
 settings.load_profile("ci" if os.environ.get("CI") else "default")
 
 
+IDLE_STARTUP_S = 0.6     # `python -m gaitnet --version` on an idle machine of this kind (2 cores)
+_BASELINE: list[float] = []
+
+
+def baseline() -> float:
+    """The interpreter's start-up with gaitnet, measured once in this run (the least of three), in
+    seconds: the yardstick every subprocess limit of the suite is a multiple of, so a busy machine
+    gets proportionally longer limits and no test depends on an absolute wall time."""
+    if not _BASELINE:
+        import time
+        runs = []
+        for _ in range(3):
+            start = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "gaitnet", "--version"], capture_output=True)
+            runs.append(time.perf_counter() - start)
+        _BASELINE.append(min(runs))
+    return _BASELINE[0]
+
+
+def scaled(seconds: float) -> float:
+    """A subprocess limit of ``seconds`` on an idle machine, stretched by how much slower this run's
+    start-up is than an idle one's (never shorter than ``seconds``)."""
+    return seconds * max(1.0, baseline() / IDLE_STARTUP_S)
+
+
 def need_binary(name: str, package: str) -> str:
     path = shutil.which(name)
     if path is None:
@@ -45,7 +70,7 @@ def need_pybullet() -> None:
 def run_gaitnet(*args: str, env: dict | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
     """The real command line in a separate process, as a user runs it."""
     return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True,
-                          env=env, cwd=cwd or ROOT, timeout=120)
+                          env=env, cwd=cwd or ROOT, timeout=scaled(120))
 
 
 def processes_with(words: str) -> list[tuple[int, str]]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from conftest import ROOT, run_gaitnet
+from conftest import ROOT, run_gaitnet, scaled
 
 GUIDE = (ROOT / "docs" / "guide.md").read_text()
 
@@ -45,6 +45,6 @@ def test_the_guides_python_example_runs_as_written():
     import subprocess
     import sys
     block = re.search(r"## From Python.*?```python\n(.*?)```", GUIDE, re.S).group(1)
-    result = subprocess.run([sys.executable, "-c", block], cwd="/", capture_output=True, text=True, timeout=300)
+    result = subprocess.run([sys.executable, "-c", block], cwd="/", capture_output=True, text=True, timeout=scaled(300))
     assert result.returncode == 0, result.stderr[-800:]
     assert "static-stability" in result.stdout and "StopReason.EXHAUSTED" in result.stdout

@@ -11,7 +11,7 @@ import time
 
 import pytest
 
-from conftest import ROOT, need_pybullet, processes_with
+from conftest import ROOT, need_pybullet, processes_with, scaled
 
 
 def _interrupt(*args: str, after: float) -> subprocess.CompletedProcess:
@@ -19,7 +19,7 @@ def _interrupt(*args: str, after: float) -> subprocess.CompletedProcess:
                                stderr=subprocess.PIPE, text=True)
     time.sleep(after)
     process.send_signal(signal.SIGINT)
-    out, err = process.communicate(timeout=120)
+    out, err = process.communicate(timeout=scaled(120))
     return subprocess.CompletedProcess(process.args, process.returncode, out, err)
 
 
@@ -50,7 +50,7 @@ def test_report_interrupted_writes_the_stages_it_finished(tmp_path):
 
 def test_progress_bars_stay_out_of_pipes(tmp_path):
     result = subprocess.run([sys.executable, "-m", "gaitnet", "fuzz", "--seconds", "2", "--save", str(tmp_path)],
-                            cwd=ROOT, capture_output=True, text=True, timeout=120)
+                            cwd=ROOT, capture_output=True, text=True, timeout=scaled(120))
     assert "\r" not in result.stderr and "[#" not in result.stderr
 
 
@@ -76,7 +76,7 @@ def test_simulate_interrupted_writes_the_trace_and_json_of_what_ran(tmp_path):
     info = json.loads(result.stdout)
     assert info["stopped"] == "interrupted (Ctrl-C)" and 0 < info["simulated_seconds"] < 1e6
     again = subprocess.run([sys.executable, "-m", "gaitnet", "replay", str(trace)], cwd=ROOT,
-                           capture_output=True, text=True, timeout=300)
+                           capture_output=True, text=True, timeout=scaled(300))
     assert again.returncode == 0, again.stderr          # what ran is a whole, replayable run
 
 
@@ -91,20 +91,20 @@ def _search_seconds(*args: str) -> float:
     limits below are set from it, so the phase they land in does not depend on the machine's load."""
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "gaitnet", "check", *args, "--property", "frame-safety", "--json"],
-                   cwd=ROOT, capture_output=True, timeout=600)
+                   cwd=ROOT, capture_output=True, timeout=scaled(600))
     return time.perf_counter() - start
 
 
 @pytest.mark.parametrize("core,faults", [("python", "5"), ("auto", "7")])   # auto: the liveness graph in C
 def test_every_limit_bounds_the_liveness_phase_too(core, faults):
     start = time.perf_counter()             # a baseline in the same run: start-up and a trivial answer
-    subprocess.run([sys.executable, "-m", "gaitnet", "validate"], cwd=ROOT, capture_output=True, timeout=300)
+    subprocess.run([sys.executable, "-m", "gaitnet", "validate"], cwd=ROOT, capture_output=True, timeout=scaled(300))
     baseline = time.perf_counter() - start
     limit = max(6.0, round(2 * _search_seconds("--faults", faults, "--core", core) + 1, 1))
     start = time.perf_counter()
     result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", faults, "--timeout", f"{limit:g}",
                              "--core", core, "--property", "walk-liveness", "--json"], cwd=ROOT,
-                            capture_output=True, text=True, timeout=600)
+                            capture_output=True, text=True, timeout=scaled(600))
     elapsed = time.perf_counter() - start
     assert result.returncode == 3, result.stderr
     info = json.loads(result.stdout)
@@ -128,7 +128,7 @@ def test_a_limit_in_every_phase_still_answers_in_json(phase, args, tmp_path):
     if phase == "liveness":                 # past the search, whatever the machine's load
         args = args + ["--timeout", f"{max(3.0, round(2 * _search_seconds('--faults', '4', '--core', 'python') + 1, 1)):g}"]
     result = subprocess.run([sys.executable, "-m", "gaitnet", *args, "--json"], cwd=ROOT, env=env,
-                            capture_output=True, text=True, timeout=600)
+                            capture_output=True, text=True, timeout=scaled(600))
     assert result.returncode in (1, 3) and "Traceback" not in result.stderr, result.stderr
     info = json.loads(result.stdout)
     assert info["complete"] is False and info["stopped"]
@@ -173,7 +173,7 @@ def test_ctrl_c_after_the_answer_does_not_change_the_exit_status():
             except ProcessLookupError:
                 break
             time.sleep(0.0002)
-        out, err = process.communicate(timeout=120)
+        out, err = process.communicate(timeout=scaled(120))
         assert process.returncode == 0, (process.returncode, err[-400:])
         assert "Traceback" not in err and "KeyboardInterrupt" not in err
         assert json.loads(out)["valid"] is True

@@ -7,7 +7,7 @@ import re
 
 import pytest
 
-from conftest import run_gaitnet
+from conftest import run_gaitnet, scaled
 
 pytestmark = pytest.mark.slow
 
@@ -75,13 +75,13 @@ def test_the_report_opens_in_a_real_browser(tmp_path):
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
              f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000"]
     dom = subprocess.run(flags + ["--dump-dom", (out / "index.html").as_uri()], capture_output=True, text=True,
-                         timeout=120).stdout
+                         timeout=scaled(120)).stdout
     assert "id=\"verdicts\"" in dom and "frame-safety" in dom
     loaded = re.search(r'data-images="(\d+)/(\d+)"', dom)
     assert loaded and loaded.group(1) == loaded.group(2) and int(loaded.group(2)) >= 4
     shot = tmp_path / "report.png"
     subprocess.run(flags + ["--window-size=1200,2400", f"--screenshot={shot}", (out / "index.html").as_uri()],
-                   capture_output=True, timeout=120)
+                   capture_output=True, timeout=scaled(120))
     assert shot.read_bytes()[:4] == b"\x89PNG"
     artifacts = ROOT / "out" / "test-artifacts"
     artifacts.mkdir(parents=True, exist_ok=True)

@@ -26,7 +26,7 @@ from pathlib import Path
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from conftest import ROOT, need_binary, run_gaitnet
+from conftest import ROOT, need_binary, run_gaitnet, scaled
 from gaitnet.network import NodeKind, load_network, printable, slug
 
 HERE = Path(__file__).parent
@@ -124,7 +124,7 @@ def test_a_memory_limit_holds_within_ten_percent():
     result = subprocess.run([sys.executable, "-m", "gaitnet", "check", "--faults", "16", "--no-reduce",
                              "--fault-kinds", "slip,bump,crumble,tilt,pitch,sink", "--property", "no-deadlock",
                              "--max-memory", "250", "--json"],
-                            cwd=ROOT, capture_output=True, text=True, timeout=600)
+                            cwd=ROOT, capture_output=True, text=True, timeout=scaled(600))
     peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     assert result.returncode == 3, result.stderr
     info = json.loads(result.stdout)
@@ -138,7 +138,7 @@ def test_broken_pipe_is_quiet():
     process.stdout.readline()
     process.stdout.close()                                   # as `| head -1` does
     err = process.stderr.read().decode()
-    assert process.wait(timeout=60) in (0, 3)
+    assert process.wait(timeout=scaled(60)) in (0, 3)
     assert "Broken pipe" not in err and "Traceback" not in err
 
 

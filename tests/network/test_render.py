@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, need_binary, run_gaitnet
+from conftest import ROOT, need_binary, run_gaitnet, scaled
 from gaitnet.network.fileformat import loads
 from gaitnet.network import LinkKind, NetworkError, dante2, diagram, render
 
@@ -171,12 +171,12 @@ def test_the_45_behavior_diagram_opens_in_a_real_browser(tmp_path):
     flags = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-sync",
              "--disable-background-networking", "--disable-component-update",
              f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000"]
-    dom = subprocess.run(flags + ["--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=300).stdout
+    dom = subprocess.run(flags + ["--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=scaled(300)).stdout
     size = re.search(r'data-size="(\d+)x(\d+)"', dom)
     assert size and int(size.group(1)) > 0 and int(size.group(2)) > 0, dom[:300]
     shot = tmp_path / "brooks.png"
     subprocess.run(flags + ["--window-size=1920,1080", f"--screenshot={shot}", page.as_uri()],
-                   capture_output=True, timeout=300)
+                   capture_output=True, timeout=scaled(300))
     assert shot.read_bytes()[:4] == b"\x89PNG"
     artifacts = ROOT / "out" / "test-artifacts"
     artifacts.mkdir(parents=True, exist_ok=True)

@@ -17,6 +17,7 @@ import shutil
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
+from conftest import scaled
 from gaitnet.semantics.expr import Arith, Cmp, Const, Var, and_, guard_function, not_, or_
 from gaitnet.semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
 from gaitnet.verify.runtime import cbuild, representable
@@ -361,7 +362,7 @@ def test_tchecker_reaches_a_late_wait_exactly_when_the_timed_core_measures_one(d
         return      # no wait, or one without end (the core's cap): nothing finite to compare
     for deadline in sorted({max(got.sup - 1, 0), got.sup}):
         model = to_tchecker(ts, [], False, watches=[Watch("r", trigger, answer, deadline)])
-        late, _ = reach(model, ["late_0"], timeout=120)
+        late, _ = reach(model, ["late_0"], timeout=scaled(120))
         assert late == (got.sup > deadline), (deadline, got.sup)
 
 

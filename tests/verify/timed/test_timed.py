@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import scaled
+
 from gaitnet.network import dante2, loads
 from gaitnet.network.document import network_from_document, network_to_document
 from gaitnet.network.errors import NetworkError
@@ -282,7 +284,7 @@ def test_bad_timing_entries_are_rejected_with_the_entry_and_the_fix(timing, word
 
 def _gaitnet(*args, cwd=None):
     return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True, cwd=cwd,
-                          timeout=900)
+                          timeout=scaled(900))
 
 
 @pytest.mark.parametrize("args", [["--latency", "5t:1t"], ["--latency", "-1"], ["--jitter", "2"],
@@ -374,10 +376,10 @@ def _tck_case(net, links, faults, latency=(1, 2), jitter=0.25, names=SAFETY, fau
     ours = ccore.run(ccore.build(source), 0, None, None, None, False)
     model = to_tchecker(ts, [p.expr for p in props])
     for k, p in enumerate(props):
-        theirs, _ = reach(model, [f"bad_{k}"], timeout=300)
+        theirs, _ = reach(model, [f"bad_{k}"], timeout=scaled(300))
         assert theirs == (k in ours.found), (net.name, links, faults, p.name)
     if deadlock:
-        dead, _ = reach(model, ["dead"], timeout=300)
+        dead, _ = reach(model, ["dead"], timeout=scaled(300))
         assert dead == (ours.deadlock is not None)
     return ours
 
@@ -430,7 +432,7 @@ def test_tchecker_agrees_on_the_hexapod_with_delayed_links_at_the_default_timing
     source = ccore.model_source(ts, [p.expr for p in props], None, 0, None, list(ts.facts.steps))
     ours = ccore.run(ccore.build(source), 0, None, None, None, False)
     assert ours.complete and not ours.found and ours.deadlock is None
-    theirs, stats = reach(to_tchecker(ts, [p.expr for p in props]), ["bad"], timeout=900)
+    theirs, stats = reach(to_tchecker(ts, [p.expr for p in props]), ["bad"], timeout=scaled(900))
     assert theirs is False and int(stats["VISITED_STATES"]) > ours.nodes
 
 
@@ -458,7 +460,7 @@ def _tck_liveness_case(net, links, faults):
     props = [library_property("walk-liveness", net, ts)]
     ours = check_timed(net, ts, props, Limits(), None, steps).results[0]
     assert ours.holds is not None, ours.how
-    cycle, _ = accepting_cycle(to_tchecker(ts, steps=steps), timeout=600)
+    cycle, _ = accepting_cycle(to_tchecker(ts, steps=steps), timeout=scaled(600))
     assert cycle == (not ours.holds), (net.name, links, faults)
     return ours.holds
 
@@ -523,7 +525,7 @@ def test_a_library_callers_ctrl_c_stops_every_side_by_side_search_at_once():
     pressed = time.monotonic()
     proc.send_signal(signal.SIGINT)
     try:
-        out, _ = proc.communicate(timeout=120)
+        out, _ = proc.communicate(timeout=scaled(120))
     finally:
         if proc.poll() is None:            # cut short: its lanes' cores are in groups of their own
             proc.kill()
