@@ -15,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import resource
 import shlex
 import subprocess
@@ -97,7 +98,10 @@ def test_hostile_names_draw_as_text_and_write_only_where_asked(path, tmp_path):
     shown = {n.name for n in network.nodes() if n.kind in (NodeKind.BEHAVIOR, NodeKind.SUPERVISOR)}
     assert len(nodes) == len(shown)                                  # no node was added
     assert not list(svg.iter(f"{ns}image"))                          # and no file embedded
-    assert {"".join(t.text or "" for t in g.iter(f"{ns}text")) for g in nodes} == shown
+    drawn = {"".join(t.text or "" for t in g.iter(f"{ns}text")) for g in nodes}
+    # a supervisor's enable/halt links are marks: ' +' (' -', ' ±') after a name, a legend under the supervisor's
+    names = {re.sub(r" [+\-±]$", "", re.sub(r"\(\+ enables, - halts: \d+ behaviors\)$", "", text)) for text in drawn}
+    assert names == shown
 
 
 def test_special_files_are_refused_not_read(tmp_path):
