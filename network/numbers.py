@@ -103,11 +103,6 @@ def read(value: object, lo: Fraction | int | float, hi: Fraction | int | float, 
                     exclusive_lo=exclusive_lo, whole=whole, fix=fix, error=error)
 
 
-def ticks_of(seconds: Fraction, ticks_per_second: int) -> Fraction:
-    """Seconds as (possibly fractional) ticks, exactly."""
-    return seconds * ticks_per_second
-
-
 def exact(value: int | float | Fraction) -> Fraction:
     """A quantity gaitnet already holds, as the decimal it was written as: a float through its
     shortest round-trip form (``0.15`` is 3/20, not the binary neighbour of 0.15), so that

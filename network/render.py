@@ -127,11 +127,13 @@ def _rank_layers(dot: graphviz.Digraph, network: Network, shown: list[str], ids:
         dot.edge(a, b, style="invis", weight="10", minlen="2")
 
 
-def _node_attrs(network: Network, name: str, focus: str | None, supervised: Mapping[str, str] = {}) -> dict[str, str]:
+def _node_attrs(network: Network, name: str, focus: str | None,
+                supervised: Mapping[str, str] | None = None) -> dict[str, str]:
     """How a node is drawn: its kind's shape and colour, its type and leg as the tooltip, and the
     mark of a supervisor's enable or halt link where those are bundled."""
     text = graphviz.escape
     node = network.node(name)
+    supervised = supervised or {}
     mark = supervised.get(name, "")
     label = name + (f" {mark}" if mark else "")
     if node.kind == NodeKind.SUPERVISOR and supervised:

@@ -125,3 +125,19 @@ def broken_dante(folder: Path) -> str:
     path = folder / "broken.yaml"
     save_network(without_link(net, link), path)
     return str(path)
+
+
+def forge_claim(path: Path, claim: dict, into: Path) -> Path:
+    """The trace at ``path`` with its header's claim replaced by ``claim`` and re-hashed, written to
+    ``into``: what a forger would do, so that replay must find the edit by re-checking, not by hash."""
+    import json
+    from gaitnet.semantics.trace import claim_note, content_sha256
+    lines = path.read_text().splitlines()
+    head = json.loads(lines[0])
+    head["claim"], head["note"] = claim, claim_note(claim)
+    lines[0] = json.dumps(head, sort_keys=True, separators=(",", ":"))
+    end = json.loads(lines[-1])
+    end["end"]["trace_sha256"] = content_sha256(lines[:-1])
+    lines[-1] = json.dumps(end, sort_keys=True, separators=(",", ":"))
+    into.write_text("".join(line + "\n" for line in lines))
+    return into

@@ -21,7 +21,7 @@ from ..network import Network
 from ..semantics.errors import SemanticsError
 from ..semantics.system import TransitionSystem
 from .properties.property import Property
-from .results import Limits, PropertyResult, Report, Stop, StopReason, stopped_report
+from .results import NO_STEP, Limits, PropertyResult, Report, Stop, StopReason, stopped_report
 from .runtime.budget import STOPPED, interrupt_reason
 
 MAX_FAULT_BUDGET = 16       # beyond this the state space is out of reach for an exhaustive check
@@ -135,10 +135,6 @@ def _untimed(ts: TransitionSystem, properties: Sequence[Property], limits: Limit
     from .explicit import bfs
     return bfs.check(ts, properties, limits, progress, symmetry, set(ts.facts.steps), core=options.core,
                      por=options.por)
-
-
-NO_STEP = ("not applicable: the network declares no step (no machine transition is marked step: true and "
-           "no behavior plays the role lower), so no run can complete one (docs/properties.md, walk-liveness)")
 
 
 def not_applicable(ts: TransitionSystem, properties: Sequence[Property]) -> dict[str, PropertyResult]:

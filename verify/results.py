@@ -72,6 +72,8 @@ def reason_of(text: str | None) -> StopReason | None:
 
 
 EXHAUSTED = Stop("state space exhausted", StopReason.EXHAUSTED)
+NO_STEP = ("not applicable: the network declares no step (no machine transition is marked step: true and "
+           "no behavior plays the role lower), so no run can complete one (docs/properties.md, walk-liveness)")
 ALL_FAILED = Stop("every property failed; search stopped", StopReason.ALL_FAILED)
 INTERRUPTED = Stop("interrupted (Ctrl-C)", StopReason.INTERRUPTED)
 

@@ -18,10 +18,10 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from conftest import ROOT, run_gaitnet
+from conftest import ROOT, run_gaitnet, forge_claim
 from gaitnet.network.document import network_from_document
 from gaitnet.semantics.expr import evaluate
-from gaitnet.semantics.trace import FOUND_BY, claim_note, content_sha256, replay
+from gaitnet.semantics.trace import FOUND_BY, replay
 from gaitnet.plant import make_plant
 from gaitnet.verify.properties.library import LIBRARY, library_property
 
@@ -46,18 +46,6 @@ def traces(tmp_path_factory) -> dict[str, Path]:
         again = run_gaitnet("replay", str(paths[name]))
         assert again.returncode == 0 and "claim confirmed" in again.stdout, again.stdout + again.stderr
     return paths
-
-
-def _forge(path: Path, claim: dict, into: Path) -> Path:
-    lines = path.read_text().splitlines()
-    head = json.loads(lines[0])
-    head["claim"], head["note"] = claim, claim_note(claim)
-    lines[0] = json.dumps(head, sort_keys=True, separators=(",", ":"))
-    end = json.loads(lines[-1])
-    end["end"]["trace_sha256"] = content_sha256(lines[:-1])
-    lines[-1] = json.dumps(end, sort_keys=True, separators=(",", ":"))
-    into.write_text("".join(line + "\n" for line in lines))
-    return into
 
 
 def _violated_at_end(path: Path) -> set[str]:
@@ -101,7 +89,7 @@ def test_every_false_edit_of_a_claim_is_refused(traces, tmp_path_factory, which,
     original = json.loads(path.read_text().splitlines()[0])["claim"]
     if claim == original:
         return
-    forged = _forge(path, claim, tmp_path_factory.mktemp("forged") / "t.jsonl")
+    forged = forge_claim(path, claim, tmp_path_factory.mktemp("forged") / "t.jsonl")
     result = run_gaitnet("replay", str(forged))
     assert "Traceback" not in result.stderr
     true_relabel = (set(claim) == set(original) and field == "violates" and "invariant" not in claim
@@ -121,6 +109,6 @@ def test_a_forged_claim_on_a_simulation_is_refused(tmp_path):
     for claim in ({"violates": "static-stability", "invariant": "false"},
                   {"violates": "static-stability", "found_by": "check"},
                   {"violates": "false", "invariant": "false", "found_by": "check"}):
-        forged = _forge(trace, claim, tmp_path / "forged.jsonl")
+        forged = forge_claim(trace, claim, tmp_path / "forged.jsonl")
         result = run_gaitnet("replay", str(forged))
         assert result.returncode == 1 and "claim confirmed" not in result.stdout, result.stdout + result.stderr

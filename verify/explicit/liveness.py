@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from ...semantics.expr import Expr, guard_function
 from ...semantics.system import FAULT, TransitionSystem
 
-from ..results import state_limit
+from ..results import NO_STEP, state_limit
 from ..runtime.budget import poll
 
 
@@ -46,7 +46,7 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
     same search, where an edge into a goal state counts as progress, as a step edge does, so a
     violation is a weakly fair cycle all of whose states miss the goal."""
     if not step_commands and goal is None:
-        return LivenessResult(None, 0, reason="the network declares no step")
+        return LivenessResult(None, 0, reason=NO_STEP)
     graph = _graph(ts, max_states)
     if isinstance(graph, LivenessResult):
         return graph
@@ -56,13 +56,11 @@ def check_walk_liveness(ts: TransitionSystem, step_commands: set[int], max_state
     if goal is not None:
         holds = guard_function(goal, "goal")
         good = [bool(holds(s)) for s in states]
-    progress = (lambda cmd, w: cmd in step_commands) if good is None else \
-        (lambda cmd, w: cmd in step_commands or good[w])
     faults = {i for i, c in enumerate(ts.commands) if c.klass == FAULT}     # the environment's: not fair
     comp, components = _stepless_components(edges, step_commands, good)
     for c, members in enumerate(components):
         inside = [(v, cmd, w) for v in members for cmd, w in edges[v]
-                  if comp[w] == c and not progress(cmd, w)]
+                  if comp[w] == c and not _progress(cmd, w, step_commands, good)]
         if not inside:
             continue
         always = set(cmd for cmd, _ in edges[members[0]]) - faults
@@ -104,6 +102,11 @@ def _graph(ts: TransitionSystem, max_states: int | None):
     return states, parent, edges
 
 
+def _progress(command: int, target: int, step_commands: set[int], good: list[bool] | None) -> bool:
+    """An edge that makes progress: a step, or (for a recurrence) an edge into a state where the goal holds."""
+    return command in step_commands or (good is not None and good[target])
+
+
 def _stepless_components(edges: list[list[tuple[int, int]]], step_commands: set[int],
                          good: list[bool] | None = None):
     """The strongly connected components of the graph without the step-completing edges (and,
@@ -130,7 +133,7 @@ def _stepless_components(edges: list[list[tuple[int, int]]], step_commands: set[
                 poll()
             v, i = work[-1]
             succ = edges[v]
-            while i < len(succ) and (succ[i][0] in step_commands or (good is not None and good[succ[i][1]])):
+            while i < len(succ) and _progress(succ[i][0], succ[i][1], step_commands, good):
                 i += 1
             if i < len(succ):
                 work[-1] = (v, i + 1)

@@ -28,7 +28,7 @@ from typing import Sequence
 from ...semantics.expr import Expr
 from ...semantics.system import FAULT, TransitionSystem
 
-from ..results import ALL_FAILED, EXHAUSTED, Stop, StopReason, memory_limit, state_limit, time_limit
+from ..results import ALL_FAILED, EXHAUSTED, NO_STEP, Stop, StopReason, memory_limit, state_limit, time_limit
 from ..runtime import cbuild, representable
 from ..runtime.budget import LimitReached
 
@@ -202,7 +202,7 @@ class NativeLiveness:
 def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=None) -> NativeLiveness:
     """``verify.liveness.check_walk_liveness`` by the compiled core (the full graph, no symmetry)."""
     if not step_commands:
-        return NativeLiveness(None, 0, reason="the network has no step-completing command (no lower_legs)")
+        return NativeLiveness(None, 0, reason=NO_STEP)
     binary = build(ts, [], [], None, sorted(step_commands))
     max_states = getattr(limits, "max_states", None)
     timeout = getattr(limits, "timeout", None)

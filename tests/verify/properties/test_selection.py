@@ -8,9 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_gaitnet
+from conftest import ROOT, run_gaitnet, forge_claim
 from gaitnet.network.property_specs import RESERVED_NAMES
-from gaitnet.semantics.trace import claim_note, content_sha256
 from gaitnet.verify.properties.library import DEFAULT, LIBRARY
 from gaitnet.verify.properties.selection import Asked, command_line_specs, planned_names
 from gaitnet.verify.timed.observers import BOUND_NAMES
@@ -55,18 +54,6 @@ def test_two_properties_of_one_name_cannot_run_and_the_written_trace_replays(tmp
     assert again.returncode == 0 and "claim confirmed" in again.stdout and "always-1" in again.stdout
 
 
-def _forge(path: Path, claim: dict, into: Path) -> Path:
-    lines = path.read_text().splitlines()
-    head = json.loads(lines[0])
-    head["claim"], head["note"] = claim, claim_note(claim)
-    lines[0] = json.dumps(head, sort_keys=True, separators=(",", ":"))
-    end = json.loads(lines[-1])
-    end["end"]["trace_sha256"] = content_sha256(lines[:-1])
-    lines[-1] = json.dumps(end, sort_keys=True, separators=(",", ":"))
-    into.write_text("".join(line + "\n" for line in lines))
-    return into
-
-
 @pytest.fixture(scope="module")
 def user_trace(tmp_path_factory) -> Path:
     tmp = tmp_path_factory.mktemp("names")
@@ -87,7 +74,7 @@ def user_trace(tmp_path_factory) -> Path:
 ], ids=["library-name-user-text", "file-name-other-text", "file-name-other-kind", "unknown-name",
         "command-line-name-other-kind", "library-name-as-invariant"])
 def test_a_claim_whose_text_is_not_its_names_is_refused(user_trace, tmp_path, claim):
-    forged = _forge(user_trace, claim, tmp_path / "forged.jsonl")
+    forged = forge_claim(user_trace, claim, tmp_path / "forged.jsonl")
     result = run_gaitnet("replay", str(forged))
     assert result.returncode == 1 and "claim" in result.stderr + result.stdout, result.stdout + result.stderr
 
