@@ -412,3 +412,51 @@ def test_a_zone_with_every_command_clock_and_eight_episodes_fits_the_core():
                     None, None, False)
     assert got.nodes >= 2_000 and not got.complete
     assert sorted(got.sups) == list(range(8)) and all(value <= 3 for value, _ in got.sups.values())
+
+
+@needs_cc
+@pytest.mark.slow
+@settings(max_examples=120, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_the_compiled_core_decides_a_recurrence_as_the_python_reference(data):
+    """``recurs``: the compiled core's lasso search over the full graph, with an edge into a goal state
+    as progress, gives the reference's verdict, state count and the same stem and cycle."""
+    from gaitnet.verify.explicit.liveness import check_walk_liveness
+    ts = data.draw(models())
+    goal = data.draw(small_condition(ts))
+    reference = check_walk_liveness(ts, set(), goal=goal)
+    got = native.walk_liveness(ts, [], goal=goal)
+    assert (got.holds, got.states) == (reference.holds, reference.states)
+    if reference.holds is False:
+        assert got.stem == [c for c, _ in reference.stem[1:]] and got.cycle == [c for c, _ in reference.cycle]
+        holds = guard_function(goal)
+        assert not any(holds(s) for _, s in reference.cycle)
+
+
+@needs_cc
+@pytest.mark.slow
+@settings(max_examples=80, deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(st.data())
+def test_a_timed_recurrence_counterexample_is_a_timed_lasso_that_misses_the_goal(data):
+    """The timed core's recurrence: a violation is a run of the timed model (concretized with exact
+    delays by the Python reference) whose repeated part never reaches the goal, closes on the state
+    it left and takes time, so that it can repeat for ever without Zeno behaviour."""
+    from gaitnet.verify.timed.concrete import concretize
+    from gaitnet.verify.timed.modes import Mode
+    ts = data.draw(models())
+    goal = data.draw(small_condition(ts))
+    source = ccore.model_source(ts, [], None, 0, None, goal=goal)
+    got = _answered(ts, [goal], "timed", lambda: ccore.run(ccore.build(source), Mode.EXACT_EQUALITY, None, None,
+                                                           None, False))
+    if got is None or got.live is not False:
+        return
+    stem, cycle = list(got.stem.commands), list(got.cycle or [])
+    timed = concretize(ts, stem + cycle)
+    assert timed is not None and cycle
+    holds = guard_function(goal)
+    assert not any(holds(s) for s in timed.states[len(stem) + 1:])
+    assert timed.states[len(stem)] == timed.states[-1]
+    lap_start = timed.times[len(stem) - 1] if stem else 0
+    assert timed.times[-1] > lap_start or any(ts.commands[c].window[0] >= 1 for c in cycle)

@@ -359,38 +359,33 @@ def _verdicts(plan: _Plan, outcome: _Outcome, limits: Limits, step_commands: set
 
 def _liveness(ts: TransitionSystem, prop: Property, step_commands: set[int], limits: Limits,
               exhausted: bool, core: str = "python") -> PropertyResult:
-    """walk-liveness on the full graph; with core auto a graph past AUTO_HANDOFF states (or any,
-    with core compiled) is built by the compiled core, which gives the same verdict."""
+    """walk-liveness (steps recur) or a recurrence (``prop.goal``: a goal state recurs) on the full
+    graph; with core auto a graph past AUTO_HANDOFF states (or any, with core compiled) is built by
+    the compiled core, which gives the same verdict."""
     from . import native
     from .liveness import check_walk_liveness
     if not exhausted:
         return PropertyResult(prop.name, prop.doc, None)
-    if prop.goal is not None:                   # a recurrence of a state: the reference decides it
-        found = check_walk_liveness(ts, set(), limits.max_states, goal=prop.goal)
-        if found.holds is False:
-            return PropertyResult(prop.name, prop.doc, False, found.stem + found.cycle,
-                                  loop_start=len(found.stem) - 1,
-                                  note="decided by the Python reference" if core == "compiled" else "")
-        return PropertyResult(prop.name, prop.doc, found.holds, note=found.reason or (
-            "decided by the Python reference (the compiled core decides the recurrence of steps)"
-            if core == "compiled" else ""))
-    use_native = native.fits(ts) and (core == "compiled" or (core == "auto" and native.available()))
+    goal = prop.goal
+    steps = set() if goal is not None else step_commands
+    exprs = [goal] if goal is not None else []
+    use_native = native.fits(ts, exprs) and (core == "compiled" or (core == "auto" and native.available()))
     found = None
-    if step_commands and use_native:
+    if (steps or goal is not None) and use_native:
         if core == "auto":
             cap = AUTO_HANDOFF if limits.max_states is None else min(AUTO_HANDOFF, limits.max_states)
-            found = check_walk_liveness(ts, step_commands, cap)
+            found = check_walk_liveness(ts, steps, cap, goal=goal)
             if found.holds is None and (limits.max_states is None or limits.max_states > cap):
                 found = None                        # too big for the interpreter: hand it over
         if found is None:
-            got = native.walk_liveness(ts, sorted(step_commands), limits)
+            got = native.walk_liveness(ts, sorted(steps), limits, goal=goal)
             if got.holds is False:
                 from .runs import rerun
                 path = rerun(ts, got.stem + got.cycle)
                 return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(got.stem))
             return PropertyResult(prop.name, prop.doc, got.holds, note=got.reason)
     if found is None:
-        found = check_walk_liveness(ts, step_commands, limits.max_states)
+        found = check_walk_liveness(ts, steps, limits.max_states, goal=goal)
     if found.holds is False:
         path = found.stem + found.cycle
         return PropertyResult(prop.name, prop.doc, False, path, loop_start=len(found.stem) - 1)

@@ -232,7 +232,12 @@ static int liveness(unsigned long long max_states, double timeout, long max_mb, 
     fclose(stderr);
     if (why) { printf("live 2 %s %zu\n", why, n); return 0; }
     edge_start[n] = (uint32_t)edge_len;
-    /* iterative Tarjan over the edges that complete no step */
+    /* an edge makes progress if it completes a step or (for a recurrence) enters a goal state */
+    uint8_t *is_goal = (uint8_t *)calloc(n ? n : 1, 1);
+    if (!is_goal) fail_memory();
+    if (HAS_GOAL) for (size_t i = 0; i < n; i++) { unpack(store + i * WORDS, s); is_goal[i] = (uint8_t)goal_case(0, s); }
+#define PROGRESS(e) (STEP[edge_cmd[e]] || is_goal[edge_to[e]])
+    /* iterative Tarjan over the edges that make no progress */
     int32_t *index = (int32_t *)malloc(n * sizeof(int32_t)), *low = (int32_t *)malloc(n * sizeof(int32_t));
     int32_t *comp = (int32_t *)malloc(n * sizeof(int32_t));
     uint8_t *on = (uint8_t *)calloc(n, 1);
@@ -251,7 +256,7 @@ static int liveness(unsigned long long max_states, double timeout, long max_mb, 
         stack[sp++] = (uint32_t)root; on[root] = 1;
         while (wp) {
             uint32_t v = wv[wp - 1], i = wi[wp - 1];
-            while (i < edge_start[v + 1] && STEP[edge_cmd[i]]) i++;
+            while (i < edge_start[v + 1] && PROGRESS(i)) i++;
             if (i < edge_start[v + 1]) {
                 wi[wp - 1] = i + 1;
                 uint32_t w = edge_to[i];
@@ -279,7 +284,7 @@ static int liveness(unsigned long long max_states, double timeout, long max_mb, 
                 memset(here, 0, sizeof here);
                 for (uint32_t e = edge_start[u]; e < edge_start[u + 1]; e++) {
                     if (FAIR[edge_cmd[e]]) here[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
-                    if (comp[edge_to[e]] == ncomp && !STEP[edge_cmd[e]]) {
+                    if (comp[edge_to[e]] == ncomp && !PROGRESS(e)) {
                         inner = 1;
                         taken[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
                     }
@@ -301,7 +306,7 @@ static int liveness(unsigned long long max_states, double timeout, long max_mb, 
                 for (;;) {
                     for (uint32_t e = edge_start[from]; e < edge_start[from + 1] && !done; e++) {
                         uint32_t w2 = edge_to[e];
-                        if (comp[w2] != ncomp || STEP[edge_cmd[e]] || back[w2] != 0xFFFFFFFFu) continue;
+                        if (comp[w2] != ncomp || PROGRESS(e) || back[w2] != 0xFFFFFFFFu) continue;
                         back[w2] = from; bcmd[w2] = edge_cmd[e]; queue[qt++] = w2;
                         if (w2 == entry) done = 1;
                     }

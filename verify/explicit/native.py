@@ -53,8 +53,9 @@ def _layout(ts: TransitionSystem) -> list[tuple[int, int, int]]:
 
 
 def model_source(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr],
-                 symmetry=None, steps: Sequence[int] = ()) -> str:
-    """model.h for ``native.c``, every part generated from the IR of ``ts``."""
+                 symmetry=None, steps: Sequence[int] = (), goal: Expr | None = None) -> str:
+    """model.h for ``native.c``, every part generated from the IR of ``ts``; ``goal``, a
+    recurrence's state, is progress for the liveness mode as a step command is."""
     if len(ts.commands) >= 0xFFFF:
         raise ValueError(f"{len(ts.commands):,} commands: the compiled core numbers them in 16 bits")
     layout = _layout(ts)
@@ -89,6 +90,8 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequ
     out.append(cbuild.c_effect(ts))
     out.append(cbuild.c_cases("invariant", invariants, 1))
     out.append(cbuild.c_cases("watch", watches, 0))
+    out.append(cbuild.c_cases("goal_case", [goal] if goal is not None else [], 0))
+    out.append(f"#define HAS_GOAL {int(goal is not None)}")
     if symmetry is not None:
         frames = list(symmetry.frames.values())
         blen = len(next(iter(symmetry.blocks.values())))
@@ -127,11 +130,11 @@ def fits(ts: TransitionSystem, exprs: Sequence[Expr] = ()) -> bool:
 
 
 def build(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], symmetry=None,
-          steps: Sequence[int] = ()) -> Path:
+          steps: Sequence[int] = (), goal: Expr | None = None) -> Path:
     """The core's binary for this model (compiled once; cached by the hash of its source); a model
     whose values the core's 32-bit arithmetic cannot hold is refused (``Unrepresentable``)."""
-    representable.require(ts, list(invariants) + list(watches), "compiled")
-    return cbuild.build(CORE, model_source(ts, invariants, watches, symmetry, steps), "native")
+    representable.require(ts, list(invariants) + list(watches) + ([goal] if goal is not None else []), "compiled")
+    return cbuild.build(CORE, model_source(ts, invariants, watches, symmetry, steps, goal), "native")
 
 
 def search(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[Expr], deadlock: bool,
@@ -199,11 +202,13 @@ class NativeLiveness:
     reason: str = ""
 
 
-def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=None) -> NativeLiveness:
-    """``verify.liveness.check_walk_liveness`` by the compiled core (the full graph, no symmetry)."""
-    if not step_commands:
+def walk_liveness(ts: TransitionSystem, step_commands: Sequence[int], limits=None,
+                  goal: Expr | None = None) -> NativeLiveness:
+    """``verify.liveness.check_walk_liveness`` by the compiled core (the full graph, no symmetry):
+    steps recur, or with ``goal`` a goal state does."""
+    if not step_commands and goal is None:
         return NativeLiveness(None, 0, reason=NO_STEP)
-    binary = build(ts, [], [], None, sorted(step_commands))
+    binary = build(ts, [], [], None, sorted(step_commands), goal)
     max_states = getattr(limits, "max_states", None)
     timeout = getattr(limits, "timeout", None)
     memory = getattr(limits, "max_memory_mb", None)

@@ -22,8 +22,10 @@ paid once), and pan searches. What pan reports is read back into a gaitnet verdi
   property not violated is *undecided*, reported with SPIN's hash factor and the
   coverage estimate it implies. A search cut by pan's depth bound (``-m``) decides
   nothing either.
-* walk-liveness (a fairness question over the whole graph) and bump-response's
-  worst-case time are not asked of SPIN here: they stay undecided, with the reason.
+* walk-liveness and ``recurs`` (recurrences) and responses need weak fairness per
+  command, and SPIN's weak fairness is per process (the export is one process): a
+  never claim would also find cycles that no fair run takes. They stay undecided,
+  with that reason, as do bounds (a sup of time).
 """
 
 from __future__ import annotations
@@ -284,8 +286,11 @@ class _SpinSearch:
             if p.expr is not None or p.kind == "deadlock":
                 self.open.append(i)
             else:
-                why = {"leads-to": "a response needs weak fairness per command, and SPIN's is per process "
-                                   "(the export is one process); use --backend gaitnet",
+                fairness = ("weak fairness per command, and SPIN's is per process (the export is one "
+                            "process, so a never claim would also find cycles no fair run takes); use "
+                            "--backend gaitnet")
+                why = {"leads-to": f"a response needs {fairness}",
+                       "liveness": f"a recurrence (walk-liveness, recurs) needs {fairness}",
                        "bound": "a bound is a sup of time (add --timed)"}.get(
                     p.kind, "not decided by the SPIN back end (use --backend gaitnet)")
                 self.results[i] = PropertyResult(p.name, p.doc, None, note=why, not_decided_by="the SPIN back end")

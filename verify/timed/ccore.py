@@ -40,8 +40,12 @@ CORE = Path(__file__).with_name("core.c")
 
 
 def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Episode | Sequence[Episode] | None,
-                 cap: int, symmetry, step_commands: Sequence[int] = (), windows_at_run: bool = False) -> str:
+                 cap: int, symmetry, step_commands: Sequence[int] = (), windows_at_run: bool = False,
+                 goal: Expr | None = None) -> str:
     """model.h for ``core.c``: every part generated from the IR of ``ts``.
+
+    ``goal``: for a recurrence (``recurs``), the state whose reaching counts as progress in the
+    liveness pass, as a step command's firing does.
 
     ``episode``: one episode to observe, or several (one search then measures each: ``CoreResult.sups``).
 
@@ -66,6 +70,8 @@ def model_source(ts: TransitionSystem, invariants: Sequence[Expr], episode: Epis
     out.append(c_array("unsigned char", "CLK", [not urgent[i] and c.klass != FAULT for i, c in enumerate(ts.commands)]))
     steps = set(step_commands)
     out.append(c_array("unsigned char", "STEP", [i in steps for i in range(n)]))
+    out.append(cbuild.c_cases("goal_case", [goal] if goal is not None else [], 0))
+    out.append(f"#define HAS_GOAL {int(goal is not None)}")
     # the enabled commands as bits, 64 a word: a state enables a few of the model's commands, and the
     # list of them is read a word at a time
     out.append("#define NCW ((NC + 63) / 64 > 0 ? (NC + 63) / 64 : 1)")

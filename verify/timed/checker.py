@@ -90,7 +90,7 @@ class _Runner:
             symmetry = None         # its permutation tables would grow as k! (sound without it, only slower)
         self.zsym = ZoneSymmetry(ts, symmetry) if symmetry is not None else None
         self.steps = sorted(step_commands)
-        exprs = [p.expr for p in properties if p.expr is not None]
+        exprs = [e for p in properties for e in (p.expr, p.goal) if e is not None]
         # a model the compiled core cannot represent exactly is searched by the Python reference
         self.backend = "compiled" if ccore.available() and ccore.fits(ts, exprs) else "python"
         self.searches: list[dict] = []
@@ -118,8 +118,9 @@ class _Runner:
 
     def core(self, mode: Mode, invariants: Sequence[Expr], episode: Episode | Sequence[Episode] | None, start: float,
              stop: bool = False, use_sym: bool = True, fallback: bool = False,
-             budget_floor: int | None = None, split: int | None = None):
-        """``fallback``: an exact search that refines a hull result; it runs within the
+             budget_floor: int | None = None, split: int | None = None, goal: Expr | None = None):
+        """``goal``: a recurrence's state, progress for the liveness pass as a step is.
+        ``fallback``: an exact search that refines a hull result; it runs within the
         user's limits or, where none is given, FALLBACK_MB of memory and FALLBACK_S seconds.
         ``split``: the search gives up once it has this many per cent more zones than discrete states.
         ``episode``: one, or several measured by the one search (``CoreResult.sups``)."""
@@ -127,7 +128,8 @@ class _Runner:
         cap = observer_cap(self.ts)
         sym = self.zsym if use_sym else None
         try:
-            source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True)
+            source = ccore.model_source(self.ts, invariants, episode, cap, sym, self.steps, windows_at_run=True,
+                                        goal=goal)
             binary = ccore.build(source)
         except STOPPED as stop:     # stopped while compiling: this search and every later one report it
             self.stopped = self.stopped or interrupt_reason(stop)
@@ -417,42 +419,45 @@ def _safety_python(run: _Runner, ts: TransitionSystem, properties: Sequence[Prop
 
 
 def _walk_liveness(run: _Runner, ts: TransitionSystem, p: Property, found: _Found, start: float) -> None:
-    """walk-liveness on the zone graph, over non-Zeno runs: no stepless cycle of the hull graph
-    lets time diverge, or one is confirmed on the exact graph."""
+    """walk-liveness, or a recurrence (``p.goal``), on the zone graph over non-Zeno runs: no cycle
+    of the hull graph without progress (a step, or an edge into a goal state) lets time diverge,
+    or one is confirmed on the exact graph. A goal reads the legs by number, so its passes search
+    without symmetry; walk-liveness reuses the properties' hull pass."""
     results = found.results
-    how_sym = f", {run.zsym.describe()}" if run.zsym is not None else ""
-    if p.goal is not None:
-        results[p.name] = _result(p.name, p.doc, None, "undecided: the timed checker decides the recurrence of "
-                                  "steps (walk-liveness) only; gaitnet check without --timed decides this one")
-        results[p.name].not_decided_by = "the timed checker"
-        return
+    progress = "reaches no goal state" if p.goal is not None else "completes no step"
+    without = "without reaching the goal" if p.goal is not None else "without a step"
+    how_sym = f", {run.zsym.describe()}" if run.zsym is not None and p.goal is None else ""
     if run.backend != "compiled":
         results[p.name] = _result(p.name, p.doc, None, "undecided: the timed liveness search needs "
                                   "the compiled core (install a C compiler, e.g. apt-get install gcc)")
+        results[p.name].not_decided_by = "the timed checker"
         return
-    hull = run.hull_edges if run.hull_edges is not None else run.core(Mode.HULL_EDGES, [], None, start)
+    if p.goal is not None:
+        hull = run.core(Mode.HULL_EDGES, [], None, start, use_sym=False, goal=p.goal)
+    else:
+        hull = run.hull_edges if run.hull_edges is not None else run.core(Mode.HULL_EDGES, [], None, start)
     if hull.complete and hull.live:
         results[p.name] = _result(p.name, p.doc, True, "exhaustive: no cycle of the convex-hull zone "
-                                  f"graph completes no step while time diverges{how_sym}")
+                                  f"graph {progress} while time diverges{how_sym}")
         return
-    exact = run.core(Mode.EXACT_EQUALITY, [], None, start, use_sym=False, fallback=True)
+    exact = run.core(Mode.EXACT_EQUALITY, [], None, start, use_sym=False, fallback=True, goal=p.goal)
     if exact.complete and exact.live is None:
-        results[p.name] = _result(p.name, p.doc, None, "undecided: a cycle without a step fires only "
+        results[p.name] = _result(p.name, p.doc, None, f"undecided: a cycle {without} fires only "
                                   "commands whose window starts at 0, and whether time can diverge "
                                   "around it is beyond this criterion (give those commands lo >= 1)")
-        found.cut(Stop("walk-liveness undecided", StopReason.OTHER))
+        found.cut(Stop(f"{p.name} undecided", StopReason.OTHER))
     elif exact.complete and exact.live is False and exact.stem is not None:
         stem = list(exact.stem.commands)
         cycle = list(exact.cycle or [])
         timed = concretize(ts, stem + cycle)
         results[p.name] = _result(p.name, p.doc, False, "exhaustive: exact zone graph has a reachable "
-                                  "cycle without a step in which time diverges", timed,
+                                  f"cycle {without} in which time diverges", timed,
                                   loop_start=len(stem))
     elif exact.complete and exact.live:
         results[p.name] = _result(p.name, p.doc, True, "exhaustive (exact zone graph)")
     else:
         results[p.name] = _result(p.name, p.doc, None, f"undecided: the hull zone graph has a cycle "
-                                  f"without a step and the exact search was cut short ({exact.reason})")
+                                  f"{without} and the exact search was cut short ({exact.reason})")
         found.cut(exact.reason)
 
 

@@ -597,12 +597,14 @@ stopped:
     for (int e = 0; e < NEP; e++) if (sup_node[e] >= 0) { char what[32]; snprintf(what, sizeof what, "sup %d", e); print_path(what, sup[e], (size_t)sup_node[e]); }
 
     if (keep_edges && complete) {
-        /* liveness: Tarjan's SCCs over non-step edges; an SCC with an edge whose command has
+        /* an edge that makes progress: a step, or (for a recurrence) an edge into a goal state */
+#define PROGRESS(e) (STEP[e_cmd[e]] || (HAS_GOAL && goal_case(0, st + (size_t)e_to[e] * W)))
+        /* liveness: Tarjan's SCCs over non-progress edges; an SCC with an edge whose command has
            lo >= 1 lets time diverge around it (each lap waits lo for that command) */
         size_t N = nodes;
         int32_t *first_e = (int32_t *)malloc(sizeof(int32_t) * N), *next_e = (int32_t *)malloc(sizeof(int32_t) * (e_len + 1));
         for (size_t i = 0; i < N; i++) first_e[i] = -1;
-        for (size_t e = 0; e < e_len; e++) if (!STEP[e_cmd[e]]) { next_e[e] = first_e[e_from[e]]; first_e[e_from[e]] = (int32_t)e; }
+        for (size_t e = 0; e < e_len; e++) if (!PROGRESS(e)) { next_e[e] = first_e[e_from[e]]; first_e[e_from[e]] = (int32_t)e; }
         int32_t *index = (int32_t *)malloc(sizeof(int32_t) * N), *low = (int32_t *)malloc(sizeof(int32_t) * N);
         int32_t *comp = (int32_t *)malloc(sizeof(int32_t) * N), *stk = (int32_t *)malloc(sizeof(int32_t) * N);
         int32_t *cs_node = (int32_t *)malloc(sizeof(int32_t) * N), *cs_edge = (int32_t *)malloc(sizeof(int32_t) * N);
@@ -634,7 +636,7 @@ stopped:
             }
         }
         for (size_t e = 0; e < e_len && live_comp < 0; e++) {   /* a timed edge inside one SCC */
-            if (STEP[e_cmd[e]] || comp[e_from[e]] < 0 || comp[e_from[e]] != comp[e_to[e]]) continue;
+            if (PROGRESS(e) || comp[e_from[e]] < 0 || comp[e_from[e]] != comp[e_to[e]]) continue;
             if (LO[e_cmd[e]] >= 1) { live_comp = comp[e_from[e]]; live_edge = (int32_t)e; }
         }
         if (live_comp >= 0) {
@@ -666,7 +668,7 @@ stopped:
                time (each fires at its deadline): the criterion cannot decide that case */
             int maybe = 0;
             for (size_t e = 0; e < e_len && !maybe; e++)
-                if (!STEP[e_cmd[e]] && comp[e_from[e]] >= 0 && comp[e_from[e]] == comp[e_to[e]]
+                if (!PROGRESS(e) && comp[e_from[e]] >= 0 && comp[e_from[e]] == comp[e_to[e]]
                     && CLK[e_cmd[e]] && LO[e_cmd[e]] == 0 && HI[e_cmd[e]] > 0) maybe = 1;
             printf(maybe ? "live 2\n" : "live 1\n");
         }
