@@ -133,6 +133,7 @@ examples:
   gaitnet regress                       # every scenario against its golden metrics
   gaitnet regress my.yaml --scenario flat
   gaitnet regress --update-golden       # after a deliberate change
+  gaitnet regress my.yaml --scenario flat --goldens mine.json --update-golden --reason 'first run'
 the scenarios (each runs in its own process; tolerances are in docs/cosim.md):
 {scenarios}
 exit status: 0 within tolerance, 1 a metric drifted, 2 bad input, 3 interrupted.""",

@@ -5,8 +5,10 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from pathlib import Path
 
 from gaitnet.network import printable, write_atomic
+from gaitnet.network.atomic import check_writable
 from gaitnet.semantics.errors import SemanticsError
 
 from gaitnet.arguments import JOBS
@@ -25,6 +27,10 @@ def add_regress_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--reason", metavar="TEXT",
                    help="with --update-golden: why the goldens change (which fix), kept in each changed "
                         "golden's record with the metrics that moved")
+    p.add_argument("--goldens", metavar="FILE",
+                   help="the goldens file to compare with (and, with --update-golden, to write); default: "
+                        "Dante II's, kept with gaitnet. Give your own network a file of its own: "
+                        "regress mine.yaml --goldens mine-goldens.json --update-golden --reason 'first run'")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON")
 
 
@@ -36,7 +42,20 @@ def run_regress(args: argparse.Namespace) -> int:
         raise SemanticsError("--reason explains an --update-golden", entry="--reason",
                              fix="add --update-golden, or drop --reason")
     network = network_from_arguments(args)
-    goldens = load_goldens()
+    where = Path(args.goldens) if args.goldens else GOLDEN_PATH
+    if args.update_golden:
+        check_writable(str(where))           # before minutes of physics, with the path as given
+    elif args.goldens and not where.is_file():
+        raise SemanticsError(f"{args.goldens}: no such goldens file", entry="--goldens",
+                             fix="give an existing file, or make one with --update-golden")
+    try:
+        goldens = load_goldens(where)
+    except (ValueError, UnicodeDecodeError) as err:
+        raise SemanticsError(f"{printable(str(where))}: not a goldens file ({printable(str(err))})", entry="--goldens",
+                             fix="give a file gaitnet regress --update-golden wrote") from None
+    if not isinstance(goldens, dict) or not all(isinstance(v, dict) for v in goldens.values()):
+        raise SemanticsError(f"{printable(str(where))}: not a goldens file (a JSON object of scenarios expected)",
+                             entry="--goldens", fix="give a file gaitnet regress --update-golden wrote")
     minutes = runs()
     names = args.scenario or list(minutes)
     plan = [SweepRun(name, 0, minutes[name]) for name in names]
@@ -59,7 +78,8 @@ def run_regress(args: argparse.Namespace) -> int:
     for name, info in results.items():
         if not args.update_golden:
             if name not in goldens:
-                drifts.append(f"{name}: no golden stored (run gaitnet regress --update-golden)")
+                drifts.append(f"{name}: no golden stored (run gaitnet regress --update-golden"
+                              + (f" --goldens {printable(args.goldens)})" if args.goldens else ")"))
             else:
                 drifts += compare(name, info, goldens[name])
     if interrupted and args.update_golden:
@@ -67,8 +87,8 @@ def run_regress(args: argparse.Namespace) -> int:
         return CUT_SHORT
     if args.update_golden:
         changed = remade(goldens, results, args.reason)
-        write_atomic(GOLDEN_PATH, json.dumps(goldens, indent=2, sort_keys=True) + "\n")
-        print(f"goldens updated in {GOLDEN_PATH}: {len(changed)} changed"
+        write_atomic(where, json.dumps(goldens, indent=2, sort_keys=True) + "\n")
+        print(f"goldens updated in {printable(str(where))}: {len(changed)} changed"
               + (f" ({', '.join(changed)}), because: {printable(args.reason)}" if changed else ""))
         return HOLDS
     if args.json:

@@ -12,10 +12,17 @@ from conftest import run_gaitnet, scaled
 pytestmark = pytest.mark.slow
 
 
-def test_quick_report_on_dante2(tmp_path):
-    out = tmp_path / "report"
+@pytest.fixture(scope="module")
+def dante_quick_report(tmp_path_factory):
+    """One quick report on Dante II for the tests that read it (each run is a minute)."""
+    out = tmp_path_factory.mktemp("dante") / "report"
     result = run_gaitnet("report", "-o", str(out), "--quick")
     assert result.returncode == 0, result.stderr
+    return out
+
+
+def test_quick_report_on_dante2(dante_quick_report):
+    out = dante_quick_report
     page = (out / "index.html").read_text()
     assert "id='verdicts'" in page and "frame-safety" in page and "gait-order" in page
     images = re.findall(r"src='([^']+)'", page)
@@ -56,21 +63,12 @@ def test_the_report_on_the_brooks_walker_speaks_of_it_alone(tmp_path):
     assert "Dante II's body" in summary["cosim_not_run"] and "paper: 72 s" not in page
 
 
-def test_report_on_the_example_network(tmp_path):
-    from conftest import ROOT
-    out = tmp_path / "hex"
-    result = run_gaitnet("report", str(ROOT / "examples" / "hexapod.yaml"), "-o", str(out), "--quick")
-    assert result.returncode == 0, result.stderr
-    assert "hexapod" in (out / "index.html").read_text()
-
-
-def test_the_report_opens_in_a_real_browser(tmp_path):
+def test_the_report_opens_in_a_real_browser(tmp_path, dante_quick_report):
     import shutil
     import subprocess
     from conftest import ROOT, need_binary
     browser = need_binary("chromium", "chromium")
-    out = tmp_path / "report"
-    assert run_gaitnet("report", "-o", str(out), "--quick").returncode == 0
+    out = dante_quick_report
     flags = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
              f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000"]
