@@ -67,10 +67,17 @@ def need_pybullet() -> None:
         pytest.skip("pybullet not installed (pip install pybullet)")
 
 
+# a command's limit in the suite: long enough for the slowest command on an idle machine many times
+# over (a report is about a minute), scaled by this run's start-up; it catches a hang, not slowness
+COMMAND_LIMIT_S = 120
+REPORT_LIMIT_S = 900
+
+
 def run_gaitnet(*args: str, env: dict | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
     """The real command line in a separate process, as a user runs it."""
+    limit = REPORT_LIMIT_S if args and args[0] in ("report", "regress", "sweep") else COMMAND_LIMIT_S
     return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True,
-                          env=env, cwd=cwd or ROOT, timeout=scaled(120))
+                          env=env, cwd=cwd or ROOT, timeout=scaled(limit))
 
 
 def processes_with(words: str) -> list[tuple[int, str]]:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, broken_dante, need_pybullet, run_gaitnet
+from conftest import REPORT_LIMIT_S, ROOT, broken_dante, need_pybullet, run_gaitnet, scaled
 
 COMMANDS = ("validate", "render", "export", "simulate", "replay", "check", "fuzz", "cosim", "regress", "sweep",
             "margins", "report")
@@ -63,7 +63,8 @@ def _words(example: str, tmp_path) -> list[list[str]]:
                          ids=lambda v: v if isinstance(v, str) else "")
 def test_quick_examples_run(command, example, tmp_path):
     for words in _words(example, tmp_path):
-        done = subprocess.run([sys.executable, "-m", "gaitnet", *words], capture_output=True, text=True, cwd=tmp_path)
+        done = subprocess.run([sys.executable, "-m", "gaitnet", *words], capture_output=True, text=True, cwd=tmp_path,
+                              timeout=scaled(REPORT_LIMIT_S))
         assert done.returncode in (0, 1), (example, done.stderr)     # 1: a property fails, as some examples show
 
 
@@ -72,7 +73,8 @@ def test_quick_examples_run(command, example, tmp_path):
                          ids=lambda v: v if isinstance(v, str) else "")
 def test_longer_examples_run(command, example, tmp_path):
     for words in _words(example, tmp_path):
-        done = subprocess.run([sys.executable, "-m", "gaitnet", *words], capture_output=True, text=True, cwd=tmp_path)
+        done = subprocess.run([sys.executable, "-m", "gaitnet", *words], capture_output=True, text=True, cwd=tmp_path,
+                              timeout=scaled(REPORT_LIMIT_S))
         assert done.returncode in (0, 1), (example, done.stderr)
 
 
@@ -120,7 +122,8 @@ def test_physics_examples_run(command, example, tmp_path):
     packaged = GOLDEN_PATH.read_bytes()
     for words in _words(example, tmp_path):
         words = _physics_words(words, tmp_path)
-        done = subprocess.run([sys.executable, "-m", "gaitnet", *words], capture_output=True, text=True, cwd=tmp_path)
+        done = subprocess.run([sys.executable, "-m", "gaitnet", *words], capture_output=True, text=True, cwd=tmp_path,
+                              timeout=scaled(REPORT_LIMIT_S))
         assert done.returncode in (0, 1), (words, done.stdout[-2000:], done.stderr[-2000:])   # 1: a run tipped, a metric drifted
         assert "Traceback" not in done.stderr
         if words[0] == "report":

@@ -158,18 +158,62 @@ static void print_path(uint32_t i) {
 }
 
 
+/* ---------------------------------------------------------------- parse and limits
+   argv: max_states, timeout (s), max_mb, symmetry, deadlock, stop when every property failed,
+   mode (1: liveness) */
+static struct { unsigned long long max_states; double timeout; long max_mb; int symmetry, deadlock, stop_all, mode; } opt;
+static struct timespec t0;
+
+static int parse(int argc, char **argv) {
+    if (argc < 7) { printf("error usage: core max_states timeout max_mb symmetry deadlock stop_all\n"); return 2; }
+    opt.max_states = strtoull(argv[1], NULL, 10);
+    opt.timeout = atof(argv[2]);
+    opt.max_mb = atol(argv[3]);
+    opt.symmetry = atoi(argv[4]); opt.deadlock = atoi(argv[5]); opt.stop_all = atoi(argv[6]);
+    opt.mode = argc > 7 ? atoi(argv[7]) : 0;
+    return 0;
+}
+
+static double seconds(void) {
+    struct timespec t1;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    return (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
+}
+
+/* after an expansion: the state limit (checked after every expansion: one stores any number of
+   states, so the count can step over every multiple of the period; ``past`` states are allowed
+   before it is passed), then every ``every`` expansions time and memory, then Ctrl-C; NULL while
+   none has passed */
+static const char *limit_passed(size_t head, size_t every, size_t past) {
+    if (opt.max_states && n >= opt.max_states + past) return "states";
+    if ((head & (every - 1)) == 0) {
+        if (opt.timeout > 0 && seconds() > opt.timeout) return "time";
+        if (opt.max_mb > 0 && current_kb() / 1024 > opt.max_mb) return "memory";
+    }
+    return interrupted ? "interrupted" : NULL;
+}
+
+/* the successors of s into t, one by one: a command that leaves a variable's domain is a compiler
+   error, reported and fatal (exit 4) */
+static void successor(int c, const V *s, V *t) {
+    effect(c, s, t);
+    if (!in_domain(t)) { printf("error command %d leaves a variable's domain\n", c); exit(4); }
+}
+
 /* ---------------------------------------------------------------- walk-liveness (mode 1)
  * The same algorithm as liveness.py: the full graph with its edges, Tarjan's components
- * of the edges that complete no step, and the first component (in Tarjan's order) with an
- * inner edge in which every command enabled in all its states labels an inner edge: a
- * weakly fair cycle that completes no step. Output: "live 1", or "live 0" then
- * "stem <length> <commands>" (to the component's first state in breadth-first order) and
- * "cycle <length> <commands>" (a shortest cycle back to it inside the component).
+ * of the edges that make no progress (a step, or for a recurrence an edge into a goal
+ * state), and the first component (in Tarjan's order) with an inner edge in which every
+ * command enabled in all its states labels an inner edge: a weakly fair cycle without
+ * progress. Output: "live 1", or "live 0" then "stem <length> <commands>" (to the
+ * component's first state in breadth-first order) and "cycle <length> <commands>" (a
+ * shortest cycle back to it inside the component).
  */
 #define CW ((NC + 63) / 64)
 
 static uint32_t *edge_start, *edge_to; static uint16_t *edge_cmd;
 static size_t edge_len, edge_cap;
+static uint8_t *is_goal;             /* per state: the recurrence's goal holds there */
 
 static void add_edge(uint32_t to, uint16_t c) {
     if (edge_len == edge_cap) {
@@ -190,17 +234,16 @@ static uint32_t lookup(const uint64_t *p) {
     return 0xFFFFFFFFu;
 }
 
-static int liveness(unsigned long long max_states, double timeout, long max_mb, struct timespec t0) {
+/* the whole reachable graph breadth-first, with every edge; the limit that cut it, or NULL */
+static const char *build_graph(void) {
     V s[W], t[W];
     uint64_t p[WORDS];
     int16_t chosen[NC + 1];
     memcpy(s, INIT, sizeof s);
     pack(s, p);
     insert(p, 0, 0xFFFF);
-    size_t head = 0;
-    edge_start = (uint32_t *)malloc(sizeof(uint32_t) * 1024);
-    size_t start_cap = 1024;
-    const char *why = NULL;
+    size_t head = 0, start_cap = 1024;
+    edge_start = (uint32_t *)malloc(sizeof(uint32_t) * start_cap);
     while (head < n) {
         if (head + 2 > start_cap) {
             start_cap *= 2;
@@ -211,43 +254,92 @@ static int liveness(unsigned long long max_states, double timeout, long max_mb, 
         unpack(store + head * WORDS, s);
         int count = successors(s, chosen);
         for (int j = 0; j < count; j++) {
-            effect(chosen[j], s, t);
-            if (!in_domain(t)) { printf("error command %d leaves a variable's domain\n", chosen[j]); return 4; }
+            successor(chosen[j], s, t);
             pack(t, p);
             uint32_t to = lookup(p);
             if (to == 0xFFFFFFFFu) { insert(p, (uint32_t)head, (uint16_t)chosen[j]); to = (uint32_t)(n - 1); }
             add_edge(to, (uint16_t)chosen[j]);
         }
         head++;
-        if (max_states && n > max_states) { why = "states"; break; }
-        if ((head & 4095) == 0) {
-            struct timespec t1;
-            clock_gettime(CLOCK_MONOTONIC, &t1);
-            double secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
-            if (timeout > 0 && secs > timeout) { why = "time"; break; }
-            if (max_mb > 0 && current_kb() / 1024 > max_mb) { why = "memory"; break; }
-            if (interrupted) { why = "interrupted"; break; }
-        }
+        const char *why = limit_passed(head, 4096, 1);    /* as liveness.py: more than max_states */
+        if (why) return why;
     }
-    fclose(stderr);
-    if (why) { printf("live 2 %s %zu\n", why, n); return 0; }
     edge_start[n] = (uint32_t)edge_len;
-    /* an edge makes progress if it completes a step or (for a recurrence) enters a goal state */
-    uint8_t *is_goal = (uint8_t *)calloc(n ? n : 1, 1);
+    is_goal = (uint8_t *)calloc(n ? n : 1, 1);
     if (!is_goal) fail_memory();
     if (HAS_GOAL) for (size_t i = 0; i < n; i++) { unpack(store + i * WORDS, s); is_goal[i] = (uint8_t)goal_case(0, s); }
+    return NULL;
+}
+
 #define PROGRESS(e) (STEP[edge_cmd[e]] || is_goal[edge_to[e]])
-    /* iterative Tarjan over the edges that make no progress */
+static int32_t *comp;                /* each state's component, once Tarjan's algorithm has closed it */
+
+/* is there a weakly fair cycle inside component c (its m members)? every command enabled in all
+   of its states (faults excepted: the environment's) labels one of its inner edges */
+static int fair_component(int32_t c, const uint32_t *members, size_t m) {
+    uint64_t always[CW], taken[CW], here[CW];
+    int inner = 0;
+    memset(taken, 0, sizeof taken);
+    for (int x = 0; x < CW; x++) always[x] = ~0ULL;
+    for (size_t k = 0; k < m; k++) {
+        uint32_t u = members[k];
+        memset(here, 0, sizeof here);
+        for (uint32_t e = edge_start[u]; e < edge_start[u + 1]; e++) {
+            if (FAIR[edge_cmd[e]]) here[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
+            if (comp[edge_to[e]] == c && !PROGRESS(e)) {
+                inner = 1;
+                taken[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
+            }
+        }
+        for (int x = 0; x < CW; x++) always[x] &= here[x];
+    }
+    for (int x = 0; x < CW && inner; x++) if (always[x] & ~taken[x]) return 0;
+    return inner;
+}
+
+/* the lasso: the stem to entry, then a shortest cycle from entry back to it over component c's
+   inner edges (breadth-first, its scratch arrays reused) */
+static void print_lasso(uint32_t entry, int32_t c, const uint32_t *members, size_t m, uint32_t *back, uint32_t *queue) {
+    printf("live 0\nstem ");
+    print_path(entry);
+    uint16_t *bcmd = (uint16_t *)malloc(n * sizeof(uint16_t));
+    for (size_t k = 0; k < m; k++) back[members[k]] = 0xFFFFFFFFu;
+    size_t qh = 0, qt = 0;
+    int done = 0;
+    for (uint32_t from = entry; ; from = queue[qh++]) {
+        for (uint32_t e = edge_start[from]; e < edge_start[from + 1] && !done; e++) {
+            uint32_t w2 = edge_to[e];
+            if (comp[w2] != c || PROGRESS(e) || back[w2] != 0xFFFFFFFFu) continue;
+            back[w2] = from; bcmd[w2] = edge_cmd[e]; queue[qt++] = w2;
+            if (w2 == entry) done = 1;
+        }
+        if (done || qh == qt) break;
+    }
+    size_t len = 0;
+    uint32_t k2 = entry;
+    do { len++; k2 = back[k2]; } while (k2 != entry);
+    uint16_t *cyc = (uint16_t *)malloc(len * sizeof(uint16_t));
+    size_t at = len;
+    k2 = entry;
+    do { cyc[--at] = bcmd[k2]; k2 = back[k2]; } while (k2 != entry);
+    printf("cycle %zu", len);
+    for (size_t j = 0; j < len; j++) printf(" %u", cyc[j]);
+    printf("\n");
+    free(bcmd); free(cyc);
+}
+
+/* Tarjan's algorithm, iterative, over the edges without progress; each component is tested as it
+   closes, and the first fair one is printed as a lasso. 1: one was found. */
+static int fair_cycle(void) {
     int32_t *index = (int32_t *)malloc(n * sizeof(int32_t)), *low = (int32_t *)malloc(n * sizeof(int32_t));
-    int32_t *comp = (int32_t *)malloc(n * sizeof(int32_t));
     uint8_t *on = (uint8_t *)calloc(n, 1);
     uint32_t *stack = (uint32_t *)malloc(n * sizeof(uint32_t)), *wv = (uint32_t *)malloc(n * sizeof(uint32_t));
     uint32_t *wi = (uint32_t *)malloc(n * sizeof(uint32_t)), *members = (uint32_t *)malloc(n * sizeof(uint32_t));
+    comp = (int32_t *)malloc(n * sizeof(int32_t));
     if (!index || !low || !comp || !on || !stack || !wv || !wi || !members) fail_memory();
     for (size_t i = 0; i < n; i++) index[i] = -1;
     int32_t counter = 0, ncomp = 0;
     size_t sp = 0;
-    uint64_t always[CW], taken[CW], here[CW];
     for (size_t root = 0; root < n; root++) {
         if (index[root] != -1) continue;
         size_t wp = 0;
@@ -271,148 +363,96 @@ static int liveness(unsigned long long max_states, double timeout, long max_mb, 
             if (wp && low[v] < low[wv[wp - 1]]) low[wv[wp - 1]] = low[v];
             if (low[v] != index[v]) continue;
             size_t m = 0;
-            uint32_t w;
-            do { w = stack[--sp]; on[w] = 0; comp[w] = ncomp; members[m++] = w; } while (w != v);
-            /* is there a weakly fair cycle in this component? */
-            int inner = 0;
-            memset(taken, 0, sizeof taken);
-            for (int x = 0; x < CW; x++) always[x] = ~0ULL;
-            uint32_t entry = members[0];
-            for (size_t k = 0; k < m; k++) {
-                uint32_t u = members[k];
-                if (u < entry) entry = u;
-                memset(here, 0, sizeof here);
-                for (uint32_t e = edge_start[u]; e < edge_start[u + 1]; e++) {
-                    if (FAIR[edge_cmd[e]]) here[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
-                    if (comp[edge_to[e]] == ncomp && !PROGRESS(e)) {
-                        inner = 1;
-                        taken[edge_cmd[e] / 64] |= 1ULL << (edge_cmd[e] % 64);
-                    }
-                }
-                for (int x = 0; x < CW; x++) always[x] &= here[x];
-            }
-            int fair = inner;
-            for (int x = 0; x < CW && fair; x++) if (always[x] & ~taken[x]) fair = 0;
-            if (fair) {
-                printf("live 0\nstem ");
-                print_path(entry);
-                /* a shortest cycle from entry back to it over the component's inner edges */
-                uint32_t *back = wv, *queue = wi;        /* reused: the DFS is over */
-                uint16_t *bcmd = (uint16_t *)malloc(n * sizeof(uint16_t));
-                for (size_t k = 0; k < m; k++) back[members[k]] = 0xFFFFFFFFu;
-                size_t qh = 0, qt = 0;
-                int done = 0;
-                uint32_t from = entry;
-                for (;;) {
-                    for (uint32_t e = edge_start[from]; e < edge_start[from + 1] && !done; e++) {
-                        uint32_t w2 = edge_to[e];
-                        if (comp[w2] != ncomp || PROGRESS(e) || back[w2] != 0xFFFFFFFFu) continue;
-                        back[w2] = from; bcmd[w2] = edge_cmd[e]; queue[qt++] = w2;
-                        if (w2 == entry) done = 1;
-                    }
-                    if (done || qh == qt) break;
-                    from = queue[qh++];
-                }
-                size_t len = 0;
-                uint32_t k2 = entry;
-                do { len++; k2 = back[k2]; } while (k2 != entry);
-                uint16_t *cyc = (uint16_t *)malloc(len * sizeof(uint16_t));
-                size_t at = len;
-                k2 = entry;
-                do { cyc[--at] = bcmd[k2]; k2 = back[k2]; } while (k2 != entry);
-                printf("cycle %zu", len);
-                for (size_t j = 0; j < len; j++) printf(" %u", cyc[j]);
-                printf("\n");
-                printf("states %zu\n", n);
-                return 0;
+            uint32_t w, entry = v;
+            do { w = stack[--sp]; on[w] = 0; comp[w] = ncomp; members[m++] = w; if (w < entry) entry = w; } while (w != v);
+            if (fair_component(ncomp, members, m)) {
+                print_lasso(entry, ncomp, members, m, wv, wi);     /* the DFS is over: its arrays are free */
+                return 1;
             }
             ncomp++;
         }
     }
-    printf("live 1\nstates %zu\n", n);
     return 0;
 }
 
-int main(int argc, char **argv) {
-    if (argc < 7) { printf("error usage: core max_states timeout max_mb symmetry deadlock stop_all\n"); return 2; }
-    unsigned long long max_states = strtoull(argv[1], NULL, 10);
-    double timeout = atof(argv[2]);
-    long max_mb = atol(argv[3]);
-    int symmetry = atoi(argv[4]), deadlock = atoi(argv[5]), stop_all = atoi(argv[6]);
-    signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (argc > 7 && atoi(argv[7]) == 1) return liveness(max_states, timeout, max_mb, t0);
+static int liveness(void) {
+    const char *why = build_graph();
+    fclose(stderr);
+    if (why) { printf("live 2 %s %zu\n", why, n); return 0; }
+    if (!fair_cycle()) printf("live 1\n");
+    printf("states %zu\n", n);
+    return 0;
+}
 
+/* ---------------------------------------------------------------- the search (mode 0) */
+static struct {
+    long found[NINV + 1];                /* per invariant: the first state violating it, or -1 */
+    long watch_at[NWATCH + 1], watch_depth[NWATCH + 1];   /* per watch: the first state where it holds */
+    long dead, depth; int nfound, exhausted;
+    unsigned long long transitions; const char *why;
+} res;
+
+/* a state just stored as index i at depth d: the invariants it violates, the watches it meets */
+static void look(const V *s, long i, long d) {
+    for (int k = 0; k < NINV; k++) if (res.found[k] < 0 && !invariant(k, s)) { res.found[k] = i; res.nfound++; }
+    for (int k = 0; k < NWATCH; k++) if (res.watch_at[k] < 0 && watch(k, s)) { res.watch_at[k] = i; res.watch_depth[k] = d; }
+}
+
+static void search(void) {
     V s[W], t[W];
     uint64_t p[WORDS];
     int16_t chosen[NC + 1];
-    long found[NINV + 1];
-    int nfound = 0;
-    long watch_at[NWATCH + 1], watch_depth[NWATCH + 1];
-    long dead = -1;
-    for (int k = 0; k < NINV; k++) found[k] = -1;
-    for (int k = 0; k < NWATCH; k++) watch_at[k] = -1;
-    int wanted = NINV + (deadlock ? 1 : 0);
-
+    int wanted = NINV + (opt.deadlock ? 1 : 0);
     memcpy(s, INIT, sizeof s);
-    if (symmetry) canonical(s);
+    if (opt.symmetry) canonical(s);
     pack(s, p);
     insert(p, 0, 0xFFFF);
-    for (int k = 0; k < NINV; k++) if (!invariant(k, s)) { found[k] = 0; nfound++; }
-    for (int k = 0; k < NWATCH; k++) if (watch(k, s)) { watch_at[k] = 0; watch_depth[k] = 0; }
-
-    const char *why = "exhausted";
-    long depth = 0;
+    look(s, 0, 0);
     size_t head = 0, next_level = 1;
-    unsigned long long transitions = 0;
-    int exhausted = 1;
     while (head < n) {
-        if (stop_all && wanted && nfound + (dead >= 0 ? 1 : 0) == wanted) { why = "failed"; exhausted = 0; break; }
-        if (head == next_level) { depth++; next_level = n; }
+        if (opt.stop_all && wanted && res.nfound + (res.dead >= 0 ? 1 : 0) == wanted) { res.why = "failed"; res.exhausted = 0; return; }
+        if (head == next_level) { res.depth++; next_level = n; }
         unpack(store + head * WORDS, s);
         int count = successors(s, chosen);
-        transitions += (unsigned long long)count;
-        if (count == 0 && deadlock && dead < 0) dead = (long)head;
+        res.transitions += (unsigned long long)count;
+        if (count == 0 && opt.deadlock && res.dead < 0) res.dead = (long)head;
         for (int j = 0; j < count; j++) {
-            int c = chosen[j];
-            effect(c, s, t);
-            if (!in_domain(t)) {
-                printf("error command %d leaves a variable's domain\n", c);
-                return 4;
-            }
-            if (symmetry) canonical(t);
+            successor(chosen[j], s, t);
+            if (opt.symmetry) canonical(t);
             pack(t, p);
-            if (insert(p, (uint32_t)head, (uint16_t)c)) {
-                for (int k = 0; k < NINV; k++)
-                    if (found[k] < 0 && !invariant(k, t)) { found[k] = (long)(n - 1); nfound++; }
-                for (int k = 0; k < NWATCH; k++)
-                    if (watch_at[k] < 0 && watch(k, t)) { watch_at[k] = (long)(n - 1); watch_depth[k] = depth + 1; }
-            }
+            if (insert(p, (uint32_t)head, (uint16_t)chosen[j])) look(t, (long)(n - 1), res.depth + 1);
         }
         head++;
-        /* the state limit after every expansion, the others every 1024: an expansion stores any
-           number of states, so the count can step over every multiple of 1024 */
-        if (max_states && n >= max_states) { why = "states"; exhausted = 0; break; }
-        if ((head & 1023) == 0) {
-            clock_gettime(CLOCK_MONOTONIC, &t1);
-            double secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
-            if (timeout > 0 && secs > timeout) { why = "time"; exhausted = 0; break; }
-            if (max_mb > 0 && current_kb() / 1024 > max_mb) { why = "memory"; exhausted = 0; break; }
-        }
-        if (interrupted) { why = "interrupted"; exhausted = 0; break; }
-        if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %ld\n", n, depth); fflush(stderr); }
+        const char *why = limit_passed(head, 1024, 0);
+        if (why) { res.why = why; res.exhausted = 0; return; }
+        if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %ld\n", n, res.depth); fflush(stderr); }
     }
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    double secs = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) / 1e9;
+}
+
+static void report(void) {
+    double secs = seconds();
     fclose(stderr);
     size_t bytes = store_cap * (WORDS * sizeof(uint64_t) + sizeof(uint32_t) + sizeof(uint16_t))
                    + table_size * sizeof(uint32_t);
-    printf("stats %zu %llu %.6f %ld %d %s %ld %zu\n", n, transitions, secs, depth, exhausted, why, peak_kb(), bytes);
+    printf("stats %zu %llu %.6f %ld %d %s %ld %zu\n", n, res.transitions, secs, res.depth, res.exhausted, res.why,
+           peak_kb(), bytes);
     for (int k = 0; k < NINV; k++)
-        if (found[k] >= 0) { printf("found %d ", k); print_path((uint32_t)found[k]); }
-    if (dead >= 0) { printf("deadlock "); print_path((uint32_t)dead); }
+        if (res.found[k] >= 0) { printf("found %d ", k); print_path((uint32_t)res.found[k]); }
+    if (res.dead >= 0) { printf("deadlock "); print_path((uint32_t)res.dead); }
     for (int k = 0; k < NWATCH; k++)
-        if (watch_at[k] >= 0) { printf("watch %d %ld ", k, watch_depth[k]); print_path((uint32_t)watch_at[k]); }
+        if (res.watch_at[k] >= 0) { printf("watch %d %ld ", k, res.watch_depth[k]); print_path((uint32_t)res.watch_at[k]); }
+}
+
+int main(int argc, char **argv) {
+    int bad = parse(argc, argv);
+    if (bad) return bad;
+    signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (opt.mode == 1) return liveness();
+    for (int k = 0; k < NINV; k++) res.found[k] = -1;
+    for (int k = 0; k < NWATCH; k++) res.watch_at[k] = -1;
+    res.dead = -1; res.exhausted = 1; res.why = "exhausted";
+    search();
+    report();
     return 0;
 }

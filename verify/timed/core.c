@@ -8,7 +8,8 @@
  *
  * Modes: 0 = reachability with zone inclusion (safety, deadlock, sup);
  *        1 = exact zone graph (zone equality) with edges kept, then the liveness
- *            search for a reachable cycle of non-step edges that lets time diverge.
+ *            search for a reachable cycle of edges without progress (a step, or a goal
+ *            state reached) that lets time diverge.
  *        2 = convex hull: one zone per discrete state, widened to the hull of every
  *            zone that reaches it; 3 = the same with edges kept (liveness).
  *        4 = hull outside an observed episode, zone inclusion inside it: the hull
@@ -44,7 +45,8 @@ static void on_signal(int sig) { (void)sig; interrupted = 1; }
 
 /* ---------------------------------------------------------------- growable arrays */
 #define GROW(ptr, cap, need, type) do { if ((need) > (cap)) { size_t nc = (cap) ? (cap) : 1024; \
-    while (nc < (need)) nc *= 2; ptr = (type *)realloc(ptr, nc * sizeof(type)); \
+    while (nc < (need)) { nc *= 2; } \
+    ptr = (type *)realloc(ptr, nc * sizeof(type)); \
     if (!ptr) { printf("error out of memory\n"); exit(3); } cap = nc; } } while (0)
 
 static V *st; static size_t st_cap;                 /* W values per node */
@@ -355,324 +357,437 @@ static const char *limit_passed(void) {
     return NULL;
 }
 
-int main(int argc, char **argv) {
-    int mode = argc > 1 ? atoi(argv[1]) : MODE_EXACT_INCLUSION;
-    long max_states = argc > 2 ? atol(argv[2]) : 0;
-    double timeout = argc > 3 ? atof(argv[3]) : 0;
-    long long max_bytes = argc > 4 ? atoll(argv[4]) * 1024LL * 1024LL : 0;
-    int use_sym = argc > 5 ? atoi(argv[5]) : 1;
-    int stop_when_found = argc > 6 ? atoi(argv[6]) : 0;
+/* ---------------------------------------------------------------- parse
+   argv: mode, max_states, timeout (s), max_mb, symmetry, stop when every watched property failed,
+   budget floor, the window file (a core built with WINDOWS_AT_RUN), split limit */
+static struct { int mode, use_sym, stop_when_found, budget_floor, hull, keep_edges, inclusion; } opt;
+
+#if WINDOWS_AT_RUN
+static int read_windows(const char *path) {
+    FILE *wf = path ? fopen(path, "r") : NULL;
+    if (!wf) { printf("error windows: no window file given\n"); return 2; }
+    for (int c = 0; c < NC; c++)
+        if (fscanf(wf, "%d %d", &LO[c], &HI[c]) != 2 || LO[c] < 0 || HI[c] < LO[c] || HI[c] > (1 << 28)) {
+            printf("error windows: command %d has no valid window\n", c); fclose(wf); return 2; }
+    fclose(wf);
+    return 0;
+}
+#else
+static int read_windows(const char *path) { (void)path; return 0; }
+#endif
+
+static int parse(int argc, char **argv) {
+    opt.mode = argc > 1 ? atoi(argv[1]) : MODE_EXACT_INCLUSION;
+    lim.max_states = argc > 2 ? atol(argv[2]) : 0;
+    lim.timeout = argc > 3 ? atof(argv[3]) : 0;
+    lim.max_bytes = argc > 4 ? atoll(argv[4]) * 1024LL * 1024LL : 0;
+    opt.use_sym = argc > 5 ? atoi(argv[5]) : 1;
+    opt.stop_when_found = argc > 6 ? atoi(argv[6]) : 0;
     /* with a floor, no firing takes the fault budget below it: the sub-model of runs that use at
        most (budget - floor) faults, each of them a run of the whole model */
-    int budget_floor = argc > 7 ? atoi(argv[7]) : -1;
+    opt.budget_floor = argc > 7 ? atoi(argv[7]) : -1;
     /* a split limit K > 0 gives up once there are K % more zones than discrete states (past a
        quarter million zones): a search whose exact part splits that much would rather not be run */
-    long split_limit = argc > 9 ? atol(argv[9]) : 0;
-    if (WINDOWS_AT_RUN) {   /* every command's window, read from the file argv[8] names */
-        FILE *wf = argc > 8 ? fopen(argv[8], "r") : NULL;
-        if (!wf) { printf("error windows: no window file given\n"); return 2; }
-        for (int c = 0; c < NC; c++)
-            if (fscanf(wf, "%d %d", &LO[c], &HI[c]) != 2 || LO[c] < 0 || HI[c] < LO[c] || HI[c] > (1 << 28)) {
-                printf("error windows: command %d has no valid window\n", c); fclose(wf); return 2; }
-        fclose(wf);
-    }
-    signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
-    t0 = now();
-    lim.max_states = max_states; lim.timeout = timeout; lim.max_bytes = max_bytes; lim.split = split_limit;
-    setvbuf(stdout, NULL, _IOFBF, 1 << 16);
-    table_grow();
+    lim.split = argc > 9 ? atol(argv[9]) : 0;
+    opt.hull = opt.mode == MODE_HULL || opt.mode == MODE_HULL_EDGES || opt.mode == MODE_EXACT_IN_EPISODE;
+    opt.keep_edges = opt.mode == MODE_EXACT_EQUALITY || opt.mode == MODE_HULL_EDGES;
+    opt.inclusion = opt.mode == MODE_EXACT_INCLUSION || opt.mode == MODE_EXACT_IN_EPISODE;
+    return WINDOWS_AT_RUN ? read_windows(argc > 8 ? argv[8] : NULL) : 0;
+}
 
-    V s[W], t[W]; uint64_t en[NCW], ent[NCW];
-    uint16_t act[64], tact[64]; B z[ZCELLS], z2[ZCELLS], z3[ZCELLS];
-    uint8_t legmap[NLEGS > 0 ? NLEGS : 1];
-    for (int i = 0; i < W; i++) s[i] = INIT[i];
-    guards(s, en);
-    int na = 0, anyurg = 0;
-    for (int c = 0; c < NC; c++) if ((en[c >> 6] >> (c & 63)) & 1) { if (CLK[c] && na < MAXACT) act[na++] = (uint16_t)c; else if (CLK[c]) na = MAXACT + 1; if (URG[c]) anyurg = 1; }
-    if (na > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
-    /* the initial nodes: an episode whose start holds in the initial state runs from time 0 (as the
-       witness and the exported watchers take it), one node per combination of the episodes' tags */
-    int8_t tg[NEPS]; memset(tg, 0, NEPS);
-    {
-        int8_t choice[NEPS][MAXTAGS + 1]; int nchoice[NEPS], at[NEPS];
-        for (int e = 0; e < NEPS; e++) {
-            nchoice[e] = 0; at[e] = 0;
+/* ---------------------------------------------------------------- what the search finds */
+static struct {
+    int32_t found[NINV + 1];             /* per invariant: the first node violating it, or -1 */
+    int32_t deadlock;                    /* the first node without an enabled command, or -1 */
+    long sup[NEPS]; int32_t sup_node[NEPS];   /* per episode: the largest observer clock and where */
+    long transitions; int nfound, complete; const char *reason;
+    unsigned long work, next_poll;       /* successors and chain steps: what a limit is polled by */
+} res;
+
+/* a limit passed: the search stops where it is, even inside an expansion, and says which (the
+   state limit at every unit of work, the others every POLL_EVERY units) */
+static int poll_stop(void) {
+    if (++res.work >= res.next_poll || (lim.max_states && (long)nodes >= lim.max_states)) {
+        res.next_poll = res.work + POLL_EVERY;
+        const char *why = limit_passed();
+        if (why) { res.complete = 0; res.reason = why; return 1; }
+    }
+    return 0;
+}
+
+/* a node is looked at when it is made and when its zone grows: the invariants it violates, and
+   the observer clock's bound of every episode running in it */
+static void look(size_t id) {
+    const V *ls = st + id * W;
+    for (int k = 0; k < NINV; k++) if (res.found[k] < 0 && !invariant(k, ls)) { res.found[k] = (int32_t)id; res.nfound++; }
+    const int8_t *lt = tagv + id * NEPS;
+    int dd = zone_dim(id), row = nact[id];
+    for (int e = 0; e < NEP; e++) if (lt[e]) {
+        B top = zones[z_off[id] + (size_t)(++row) * (dd + 1)];
+        if (top > res.sup[e]) { res.sup[e] = top; res.sup_node[e] = (int32_t)id; }
+    }
+}
+
+/* ---------------------------------------------------------------- next tags
+   Each episode's possible tags in a new node: after a firing of c from s to t, its running tag
+   unless it ends in t, else the tags that start (every one and none, when it branches on which to
+   watch); for an initial node (c < 0, t the initial state), the tags whose start holds there. A
+   node is made for every combination, the last episode's tag varying fastest. */
+typedef struct { int8_t choice[NEPS][MAXTAGS + 1]; int n[NEPS], at[NEPS]; } Tags;
+
+static void next_tags(const int8_t *tg, int c, const V *s, const V *t, Tags *x) {
+    for (int e = 0; e < NEPS; e++) {
+        int cur = (e < NEP && tg) ? tg[e] : 0;
+        x->n[e] = 0; x->at[e] = 0;
+        if (e < NEP && cur && obs_ends(e, cur, t)) cur = 0;
+        if (e < NEP && cur == 0) {
             int8_t started[MAXTAGS]; int ns = 0;
-            if (e < NEP) for (int q = 0; q < NOBS_TAGS[e]; q++) if (obs_init(e, OBS_TAGS[e][q], s)) started[ns++] = (int8_t)OBS_TAGS[e][q];
-            if (ns && OBS_BRANCH[e]) { choice[e][nchoice[e]++] = 0; for (int q = 0; q < ns; q++) choice[e][nchoice[e]++] = started[q]; }
-            else if (ns) choice[e][nchoice[e]++] = started[0];
-            else choice[e][nchoice[e]++] = 0;
-        }
-        for (int more = 1; more; ) {
-            int8_t itg[NEPS];
-            for (int e = 0; e < NEPS; e++) itg[e] = choice[e][at[e]];
-            for (int e = NEPS - 1; ; e--) {
-                if (e < 0) { more = 0; break; }
-                if (++at[e] < nchoice[e]) break;
-                at[e] = 0;
+            for (int q = 0; q < NOBS_TAGS[e]; q++) {
+                int tag = OBS_TAGS[e][q];
+                if (c < 0 ? obs_init(e, tag, t) : obs_start(e, tag, c, s, t)) started[ns++] = (int8_t)tag;
             }
-            int n0 = na + nrun(itg), nn = n0;
-            for (int i = 0; i < (n0 + 1) * (n0 + 1); i++) z[i] = 0;
-            if (!anyurg) {
-                B bnd[MAXDIM]; for (int i = 0; i < n0; i++) bnd[i] = i < na ? HI[act[i]] : OBS_CAP;
-                up(z, n0); upper_bounds(z, n0, bnd);
-            }
-            V s0[W]; memcpy(s0, s, sizeof(V) * W);
-            uint16_t a0[64]; memcpy(a0, act, sizeof(uint16_t) * na);
-            for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
-#if NFRAMES > 0
-            if (use_sym) canonical(s0, itg, &nn, a0, z, legmap, ~0ULL);
-#endif
-            size_t slot;
-            if (table_find(s0, itg, &slot) >= 0) continue;     /* the same node by the symmetry */
-            size_t nid = add_node(s0, itg, nn, a0, na, z, -1, -1, 0, legmap);
-            table[slot] = (int32_t)nid;
-            if (++table_used * 2 > table_size) table_grow();
-            enqueue((int32_t)nid);
+            if (ns && OBS_BRANCH[e]) { x->choice[e][x->n[e]++] = 0; for (int q = 0; q < ns; q++) x->choice[e][x->n[e]++] = started[q]; }
+            else if (ns) x->choice[e][x->n[e]++] = started[0];
         }
+        if (!x->n[e]) x->choice[e][x->n[e]++] = (int8_t)cur;
     }
+}
 
-    int32_t found[NINV + 1]; for (int k = 0; k < NINV + 1; k++) found[k] = -1;
-    int32_t deadlock = -1; long sup[NEPS]; int32_t sup_node[NEPS];
-    for (int e = 0; e < NEPS; e++) { sup[e] = -1; sup_node[e] = -1; }
-    long transitions = 0; size_t head = 0; int complete = 1; const char *reason = "zone graph exhausted";
-    int watches = NINV;
-    unsigned long work = 0, next_poll = POLL_EVERY;   /* successors and chain steps: what a limit is polled by */
-    int nfound = 0;
+static void tags_now(const Tags *x, int8_t *out) { for (int e = 0; e < NEPS; e++) out[e] = x->choice[e][x->at[e]]; }
 
-/* a limit passed: the search stops where it is, even inside an expansion, and says which (the state
-   limit, a compare, at every unit of work) */
-#define POLL() do { if (++work >= next_poll || (lim.max_states && (long)nodes >= lim.max_states)) { next_poll = work + POLL_EVERY; \
-        const char *why = limit_passed(); if (why) { complete = 0; reason = why; goto stopped; } } } while (0)
-#define LOOK(id) do { \
-        const V *ls = st + (size_t)(id) * W; \
-        for (int k = 0; k < NINV; k++) if (found[k] < 0 && !invariant(k, ls)) { found[k] = (int32_t)(id); nfound++; } \
-        const int8_t *lt = tagv + (size_t)(id) * NEPS; int dd = zone_dim(id), row = nact[id]; \
-        for (int e = 0; e < NEP; e++) if (lt[e]) { B top = zones[z_off[id] + (size_t)(++row) * (dd + 1)]; \
-            if (top > sup[e]) { sup[e] = top; sup_node[e] = (int32_t)(id); } } \
-    } while (0)
-    for (size_t i = 0; i < nodes; i++) LOOK(i);
+static int tags_advance(Tags *x) {      /* the next combination; 0 after the last */
+    for (int e = NEPS - 1; e >= 0; e--) {
+        if (++x->at[e] < x->n[e]) return 1;
+        x->at[e] = 0;
+    }
+    return 0;
+}
 
-    int hull = (mode == MODE_HULL || mode == MODE_HULL_EDGES || mode == MODE_EXACT_IN_EPISODE);
-    int keep_edges = (mode == MODE_EXACT_EQUALITY || mode == MODE_HULL_EDGES);
-    int inclusion = (mode == MODE_EXACT_INCLUSION || mode == MODE_EXACT_IN_EPISODE);
+/* the clocks of the enabled commands that have one (in command order), and whether one is urgent */
+static int active_clocks(const int16_t *on, int nen, uint16_t *act, int *urgent) {
+    int na = 0;
+    *urgent = 0;
+    for (int i = 0; i < nen; i++) {
+        int c = on[i];
+        if (CLK[c]) {
+            if (na == MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
+            act[na++] = (uint16_t)c;
+        }
+        if (URG[c]) *urgent = 1;
+    }
+    return na;
+}
+
+/* ---------------------------------------------------------------- initial nodes
+   An episode whose start holds in the initial state runs from time 0 (as the witness and the
+   exported watchers take it): one node per combination of the episodes' tags. */
+static void initial_nodes(void) {
+    V s[W]; uint64_t en[NCW]; int16_t on[NC > 0 ? NC : 1]; uint16_t act[64];
+    for (int i = 0; i < W; i++) s[i] = (V)INIT[i];
+    guards(s, en);
+    int anyurg, na = active_clocks(on, enabled_list(en, on), act, &anyurg);
+    Tags x; next_tags(NULL, -1, s, s, &x);
+    do {
+        int8_t itg[NEPS]; tags_now(&x, itg);
+        int n0 = na + nrun(itg), nn = n0;
+        B z[ZCELLS];
+        for (int i = 0; i < (n0 + 1) * (n0 + 1); i++) z[i] = 0;
+        if (!anyurg) {
+            B bnd[MAXDIM]; for (int i = 0; i < n0; i++) bnd[i] = i < na ? HI[act[i]] : OBS_CAP;
+            up(z, n0); upper_bounds(z, n0, bnd);
+        }
+        V s0[W]; memcpy(s0, s, sizeof(V) * W);
+        uint16_t a0[64]; memcpy(a0, act, sizeof(uint16_t) * na);
+        uint8_t legmap[NLEGS > 0 ? NLEGS : 1];
+        for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
+#if NFRAMES > 0
+        if (opt.use_sym) canonical(s0, itg, &nn, a0, z, legmap, ~0ULL);
+#endif
+        size_t slot;
+        if (table_find(s0, itg, &slot) >= 0) continue;     /* the same node by the symmetry */
+        size_t nid = add_node(s0, itg, nn, a0, na, z, -1, -1, 0, legmap);
+        table[slot] = (int32_t)nid;
+        if (++table_used * 2 > table_size) table_grow();
+        enqueue((int32_t)nid);
+    } while (tags_advance(&x));
+}
+
+/* ---------------------------------------------------------------- expand
+   The node being expanded, as each firing from it reads it. */
+static struct {
+    size_t id; V s[W]; int8_t tg[NEPS]; uint64_t en[NCW];
+    int na, n; uint16_t act[64];
+    int opos[NEPS];                 /* each running episode's clock in the zone */
+    int pos[NC > 0 ? NC : 1];       /* each command's clock in the zone (0: none) */
+    B z[ZCELLS];
+} from;
+
+/* a successor's node: a new one, or one whose zone covers (inclusion), equals, or in the hull
+   modes absorbs it; the edge kept where the mode keeps edges. 1: a limit stopped the search. */
+static int store_successor(int c, V *cs, int8_t *ctg, int cn, uint16_t *cact, int tna, B *z3, uint8_t *legmap) {
+    size_t slot; int32_t first = table_find(cs, ctg, &slot);
+    int len = (cn + 1) * (cn + 1);
+    if (first >= 0) {
+        if (opt.hull && (opt.mode != MODE_EXACT_IN_EPISODE || nrun(ctg) == 0)) {     /* one zone per discrete state: widen to the hull */
+            B *old = zones + z_off[first];
+            int grew = 0;
+            for (int i = 0; i < len; i++) if (z3[i] > old[i]) { old[i] = z3[i]; grew = 1; }
+            if (opt.keep_edges) add_edge((int32_t)from.id, first, c);
+            if (grew) { if (!queued[first]) enqueue(first); look((size_t)first); }
+            return 0;
+        }
+        for (int32_t o = first; o >= 0; o = same_next[o]) {
+            if (poll_stop()) return 1;
+            int covered = opt.inclusion ? alive[o] && includes(zones + z_off[o], z3, len)
+                                        : memcmp(zones + z_off[o], z3, sizeof(B) * len) == 0;
+            if (covered) {
+                if (opt.keep_edges) add_edge((int32_t)from.id, o, c);
+                return 0;
+            }
+        }
+        if (opt.inclusion)
+            for (int32_t o = first; o >= 0; o = same_next[o]) {
+                if (poll_stop()) return 1;
+                if (alive[o] && includes(z3, zones + z_off[o], len)) alive[o] = 0;
+            }
+    }
+    size_t nid = add_node(cs, ctg, cn, cact, tna, z3, (int32_t)from.id, c, depth[from.id] + 1, legmap);
+    if (first >= 0) { same_next[nid] = same_next[first]; same_next[first] = (int32_t)nid; }
+    else {
+        table[slot] = (int32_t)nid;
+        if (++table_used * 2 > table_size) table_grow();
+    }
+    if (opt.keep_edges) add_edge((int32_t)from.id, (int32_t)nid, c);
+    enqueue((int32_t)nid);
+    look(nid);
+    return 0;
+}
+
+/* the successor of a firing of c (zone zc, state t) with the episodes' tags ntg: its zone is the
+   clocks that stay, the new ones at 0, let time pass up to every window's hi (none past an urgent
+   command); then its canonical form under the leg symmetry. 1: a limit stopped the search. */
+static int successor(int c, const B *zc, const V *t, const uint16_t *tact, int tna, int turg, const int8_t *ntg) {
+    B z3[ZCELLS];
+    int src[66 + NEPS], k = 1; src[0] = 0;
+    for (int i = 0; i < tna; i++) src[k++] = (tact[i] != c) ? from.pos[tact[i]] : 0;
+    for (int e = 0; e < NEP; e++) if (ntg[e]) src[k++] = (from.tg[e] && ntg[e] == from.tg[e]) ? from.opos[e] : 0;
+    rebuild(zc, from.n, src, k, z3);
+    int tn = k - 1;
+    if (!turg) {
+        B bnd[66 + NEPS];
+        for (int i = 0; i < tna; i++) bnd[i] = HI[tact[i]];
+        for (int i = tna; i < tn; i++) bnd[i] = OBS_CAP;
+        up(z3, tn); upper_bounds(z3, tn, bnd);
+        if (empty(z3)) return 0;
+    }
+    res.transitions++;
+    if (poll_stop()) return 1;
+    V cs[W]; memcpy(cs, t, sizeof(V) * W);
+    uint16_t cact[64]; memcpy(cact, tact, sizeof(uint16_t) * tna);
+    int8_t ctg[NEPS]; memcpy(ctg, ntg, NEPS);
+    int cn = tn;
+    uint8_t legmap[NLEGS > 0 ? NLEGS : 1];
+    for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
+#if NFRAMES > 0
+    if (opt.use_sym) {
+        /* the frames the firing wrote to, and those of legs an episode began or stopped watching:
+           every other frame is as sorted as in the stored node it came from */
+        uint64_t frames = FRAME_TOUCH[c];
+        for (int e = 0; e < NEP; e++) if (from.tg[e] != ctg[e]) {
+            frames |= from.tg[e] > 0 ? FRAME_BIT(from.tg[e] - 1) : 0;
+            frames |= ctg[e] > 0 ? FRAME_BIT(ctg[e] - 1) : 0;
+        }
+        canonical(cs, ctg, &cn, cact, z3, legmap, frames);
+    }
+#endif
+    return store_successor(c, cs, ctg, cn, cact, tna, z3, legmap);
+}
+
+/* a firing of c from the node: the zone where c's lo has passed, the state after it, the clocks
+   the enabled commands then run, and a successor per combination of tags. 1: stopped. */
+static int fire(int c) {
+    const B *zc = from.z;       /* the zone the firing leaves from: a copy only when its lo constrains it */
+    B z2[ZCELLS];
+    if (from.pos[c] && LO[c]) {
+        memcpy(z2, from.z, sizeof(B) * (from.n + 1) * (from.n + 1));
+        constrain(z2, from.n, 0, from.pos[c], -LO[c]);
+        if (empty(z2)) return 0;
+        zc = z2;
+    }
+    V t[W]; effect(c, from.s, t);
+    if (opt.budget_floor >= 0 && BUDGET >= 0 && (int)t[BUDGET] < opt.budget_floor) return 0;
+    uint64_t ent[NCW]; guards_after(c, t, from.en, ent);
+    int16_t ton[NC > 0 ? NC : 1]; uint16_t tact[64];
+    int turg, tna = active_clocks(ton, enabled_list(ent, ton), tact, &turg);
+    Tags x; next_tags(from.tg, c, from.s, t, &x);
+    do {
+        int8_t ntg[NEPS]; tags_now(&x, ntg);
+        if (successor(c, zc, t, tact, tna, turg, ntg)) return 1;
+    } while (tags_advance(&x));
+    return 0;
+}
+
+static int expand(size_t id) {
+    from.id = id;
+    memcpy(from.s, st + id * W, sizeof(V) * W);
+    memcpy(from.tg, tagv + id * NEPS, NEPS);
+    from.na = nact[id];
+    memcpy(from.act, acts + act_off[id], sizeof(uint16_t) * from.na);
+    from.n = from.na + nrun(from.tg);
+    for (int e = 0, p = from.na; e < NEPS; e++) from.opos[e] = (e < NEP && from.tg[e]) ? ++p : 0;
+    memcpy(from.z, zones + z_off[id], sizeof(B) * (from.n + 1) * (from.n + 1));
+    guards(from.s, from.en);
+    int16_t on[NC > 0 ? NC : 1];
+    int urg = 0, nen = enabled_list(from.en, on);
+    for (int i = 0; i < nen; i++) if (URG[on[i]]) urg = 1;
+    if (!nen && res.deadlock < 0) res.deadlock = (int32_t)id;
+    memset(from.pos, 0, sizeof(from.pos));     /* 0: no clock (a command enabled only after the firing) */
+    for (int i = 0; i < from.na; i++) from.pos[from.act[i]] = i + 1;
+    for (int ci = 0; ci < nen; ci++) {
+        if (urg && !URG[on[ci]]) continue;
+        if (fire(on[ci])) return 1;
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------------- the search */
+static void search(void) {
+    size_t head = 0;
     while (head < queue_len) {
-        if (stop_when_found && watches && nfound == watches) { complete = 0; reason = "every watched property failed; search stopped"; break; }
+        if (opt.stop_when_found && NINV && res.nfound == NINV) {
+            res.complete = 0; res.reason = "every watched property failed; search stopped"; return; }
         size_t id = (size_t)queue[head++];
         queued[id] = 0;
-        if (!alive[id] && inclusion) continue;
-        memcpy(s, st + id * W, sizeof(V) * W);
-        memcpy(tg, tagv + id * NEPS, NEPS);
-        na = nact[id];
-        memcpy(act, acts + act_off[id], sizeof(uint16_t) * na);
-        int n = na + nrun(tg), m = n + 1;
-        int opos[NEPS];             /* each running episode's clock in this zone */
-        for (int e = 0, p = na; e < NEPS; e++) opos[e] = (e < NEP && tg[e]) ? ++p : 0;
-        memcpy(z, zones + z_off[id], sizeof(B) * m * m);
-        guards(s, en);
-        int16_t on[NC > 0 ? NC : 1], ton[NC > 0 ? NC : 1];
-        int urg = 0, nen = enabled_list(en, on);
-        for (int i = 0; i < nen; i++) if (URG[on[i]]) urg = 1;
-        if (!nen && deadlock < 0) deadlock = (int32_t)id;
-        int pos[NC > 0 ? NC : 1]; memset(pos, 0, sizeof(pos));     /* 0: no clock (a command enabled only after the firing) */
-        for (int i = 0; i < na; i++) pos[act[i]] = i + 1;
-        for (int ci = 0; ci < nen; ci++) {
-            int c = on[ci];
-            if (urg && !URG[c]) continue;
-            const B *zc = z;        /* the zone the firing leaves from: a copy only when its lo constrains it */
-            if (pos[c] && LO[c]) {
-                memcpy(z2, z, sizeof(B) * m * m);
-                constrain(z2, n, 0, pos[c], -LO[c]); if (empty(z2)) continue;
-                zc = z2;
-            }
-            effect(c, s, t);
-            if (budget_floor >= 0 && BUDGET >= 0 && (int)t[BUDGET] < budget_floor) continue;
-            guards_after(c, t, en, ent);
-            int tna = 0, turg = 0;
-            int tnen = enabled_list(ent, ton);
-            for (int di = 0; di < tnen; di++) { int d = ton[di]; if (CLK[d] && tna < MAXACT) tact[tna++] = (uint16_t)d; else if (CLK[d]) tna = MAXACT + 1; if (URG[d]) turg = 1; }
-            if (tna > MAXACT) { printf("error clocks more than %d clocks active at once\n", MAXACT); fflush(stdout); exit(5); }
-            /* each episode's tags after the firing: its running one unless it ends; else the ones that
-               start (all of them and none, when it branches on which to watch) */
-            int8_t choice[NEPS][MAXTAGS + 1]; int nchoice[NEPS], at[NEPS];
-            for (int e = 0; e < NEPS; e++) {
-                int cur = e < NEP ? tg[e] : 0;
-                nchoice[e] = 0; at[e] = 0;
-                if (e < NEP && cur && obs_ends(e, cur, t)) cur = 0;
-                if (e < NEP && cur == 0) {
-                    int8_t started[MAXTAGS]; int ns = 0;
-                    for (int q = 0; q < NOBS_TAGS[e]; q++) if (obs_start(e, OBS_TAGS[e][q], c, s, t)) started[ns++] = (int8_t)OBS_TAGS[e][q];
-                    if (ns && OBS_BRANCH[e]) { choice[e][nchoice[e]++] = 0; for (int q = 0; q < ns; q++) choice[e][nchoice[e]++] = started[q]; }
-                    else if (ns) choice[e][nchoice[e]++] = started[0];
-                }
-                if (!nchoice[e]) choice[e][nchoice[e]++] = (int8_t)cur;
-            }
-            for (int more = 1; more; ) {
-                int8_t ntg[NEPS];
-                for (int e = 0; e < NEPS; e++) ntg[e] = choice[e][at[e]];
-                for (int e = NEPS - 1; ; e--) {         /* the next combination (the last episode fastest) */
-                    if (e < 0) { more = 0; break; }
-                    if (++at[e] < nchoice[e]) break;
-                    at[e] = 0;
-                }
-                int src[66 + NEPS], k = 1; src[0] = 0;
-                for (int i = 0; i < tna; i++) src[k++] = (tact[i] != c) ? pos[tact[i]] : 0;
-                for (int e = 0; e < NEP; e++) if (ntg[e]) src[k++] = (tg[e] && ntg[e] == tg[e]) ? opos[e] : 0;
-                rebuild(zc, n, src, k, z3);
-                int tn = k - 1;
-                if (!turg) {
-                    B bnd[66 + NEPS];
-                    for (int i = 0; i < tna; i++) bnd[i] = HI[tact[i]];
-                    for (int i = tna; i < tn; i++) bnd[i] = OBS_CAP;
-                    up(z3, tn); upper_bounds(z3, tn, bnd);
-                    if (empty(z3)) continue;
-                }
-                transitions++;
-                POLL();
-                V cs[W]; memcpy(cs, t, sizeof(V) * W);
-                uint16_t cact[64]; memcpy(cact, tact, sizeof(uint16_t) * tna);
-                int8_t ctg[NEPS]; memcpy(ctg, ntg, NEPS);
-                int cn = tn;
-                for (int l = 0; l < NLEGS; l++) legmap[l] = (uint8_t)l;
-#if NFRAMES > 0
-                if (use_sym) {
-                    /* the frames the firing wrote to, and those of legs an episode began or stopped
-                       watching: every other frame is as sorted as in the stored node it came from */
-                    uint64_t frames = FRAME_TOUCH[c];
-                    for (int e = 0; e < NEP; e++) if (tg[e] != ctg[e]) {
-                        frames |= tg[e] > 0 ? FRAME_BIT(tg[e] - 1) : 0;
-                        frames |= ctg[e] > 0 ? FRAME_BIT(ctg[e] - 1) : 0;
-                    }
-                    canonical(cs, ctg, &cn, cact, z3, legmap, frames);
-                }
-#endif
-                size_t slot; int32_t first = table_find(cs, ctg, &slot);
-                int len = (cn + 1) * (cn + 1);
-                int32_t target = -1;
-                if (first >= 0) {
-                    int covered = 0;
-                    if (hull && (mode != MODE_EXACT_IN_EPISODE || nrun(ctg) == 0)) {     /* one zone per discrete state: widen to the hull */
-                        B *old = zones + z_off[first];
-                        int grew = 0;
-                        for (int i = 0; i < len; i++) if (z3[i] > old[i]) { old[i] = z3[i]; grew = 1; }
-                        if (keep_edges) add_edge((int32_t)id, first, c);
-                        if (grew) { if (!queued[first]) enqueue(first); LOOK(first); }
-                        continue;
-                    }
-                    for (int32_t o = first; o >= 0; o = same_next[o]) {
-                        POLL();
-                        if (inclusion) {
-                            if (alive[o] && includes(zones + z_off[o], z3, len)) { covered = 1; target = o; break; }
-                        } else if (memcmp(zones + z_off[o], z3, sizeof(B) * len) == 0) { covered = 1; target = o; break; }
-                    }
-                    if (covered) {
-                        if (keep_edges) add_edge((int32_t)id, target, c);
-                        continue;
-                    }
-                    if (inclusion)
-                        for (int32_t o = first; o >= 0; o = same_next[o]) {
-                            POLL();
-                            if (alive[o] && includes(z3, zones + z_off[o], len)) alive[o] = 0;
-                        }
-                }
-                size_t nid = add_node(cs, ctg, cn, cact, tna, z3, (int32_t)id, c, depth[id] + 1, legmap);
-                if (first >= 0) { same_next[nid] = same_next[first]; same_next[first] = (int32_t)nid; }
-                else {
-                    table[slot] = (int32_t)nid;
-                    if (++table_used * 2 > table_size) table_grow();
-                }
-                if (keep_edges) add_edge((int32_t)id, (int32_t)nid, c);
-                enqueue((int32_t)nid);
-                LOOK(nid);
-            }
-        }
+        if (!alive[id] && opt.inclusion) continue;
+        if (expand(id)) return;
         if ((head & 65535) == 0) { fprintf(stderr, "progress %zu %d %.1f\n", nodes, depth[id], now() - t0); fflush(stderr); }
-        POLL();
+        if (poll_stop()) return;
     }
-stopped:
-    double secs = now() - t0;
-    printf("stats %zu %zu %ld %.3f %d %s\n", nodes, table_used, transitions, secs, complete, reason);
-    for (int k = 0; k < NINV; k++) if (found[k] >= 0) print_path("found", k, (size_t)found[k]);
-    if (deadlock >= 0) print_path("deadlock", 0, (size_t)deadlock);
-    for (int e = 0; e < NEP; e++) if (sup_node[e] >= 0) { char what[32]; snprintf(what, sizeof what, "sup %d", e); print_path(what, sup[e], (size_t)sup_node[e]); }
+}
 
-    if (keep_edges && complete) {
-        /* an edge that makes progress: a step, or (for a recurrence) an edge into a goal state */
+/* ---------------------------------------------------------------- report */
+static void report(void) {
+    double secs = now() - t0;
+    printf("stats %zu %zu %ld %.3f %d %s\n", nodes, table_used, res.transitions, secs, res.complete, res.reason);
+    for (int k = 0; k < NINV; k++) if (res.found[k] >= 0) print_path("found", k, (size_t)res.found[k]);
+    if (res.deadlock >= 0) print_path("deadlock", 0, (size_t)res.deadlock);
+    for (int e = 0; e < NEP; e++) if (res.sup_node[e] >= 0) {
+        char what[32]; snprintf(what, sizeof what, "sup %d", e);
+        print_path(what, res.sup[e], (size_t)res.sup_node[e]);
+    }
+}
+
+/* ---------------------------------------------------------------- liveness
+   Over the kept edges: Tarjan's strongly connected components of the edges that make no
+   progress (a step, or for a recurrence an edge into a goal state); a component with an inner
+   edge whose command has lo >= 1 lets time diverge around it (each lap waits lo for that
+   command): a run that never progresses. */
 #define PROGRESS(e) (STEP[e_cmd[e]] || (HAS_GOAL && goal_case(0, st + (size_t)e_to[e] * W)))
-        /* liveness: Tarjan's SCCs over non-progress edges; an SCC with an edge whose command has
-           lo >= 1 lets time diverge around it (each lap waits lo for that command) */
-        size_t N = nodes;
-        int32_t *first_e = (int32_t *)malloc(sizeof(int32_t) * N), *next_e = (int32_t *)malloc(sizeof(int32_t) * (e_len + 1));
-        for (size_t i = 0; i < N; i++) first_e[i] = -1;
-        for (size_t e = 0; e < e_len; e++) if (!PROGRESS(e)) { next_e[e] = first_e[e_from[e]]; first_e[e_from[e]] = (int32_t)e; }
-        int32_t *index = (int32_t *)malloc(sizeof(int32_t) * N), *low = (int32_t *)malloc(sizeof(int32_t) * N);
-        int32_t *comp = (int32_t *)malloc(sizeof(int32_t) * N), *stk = (int32_t *)malloc(sizeof(int32_t) * N);
-        int32_t *cs_node = (int32_t *)malloc(sizeof(int32_t) * N), *cs_edge = (int32_t *)malloc(sizeof(int32_t) * N);
-        uint8_t *on = (uint8_t *)calloc(N, 1);
-        for (size_t i = 0; i < N; i++) { index[i] = -1; comp[i] = -1; }
-        int32_t idx = 0, sp = 0, ncomp = 0, live_comp = -1; int32_t live_edge = -1;
-        for (size_t root = 0; root < N; root++) {
-            if (index[root] >= 0) continue;
-            int32_t csp = 0; cs_node[csp] = (int32_t)root; cs_edge[csp] = first_e[root]; csp++;
-            index[root] = low[root] = idx++; stk[sp++] = (int32_t)root; on[root] = 1;
-            while (csp > 0) {
-                int32_t v = cs_node[csp - 1], e = cs_edge[csp - 1];
-                if (e >= 0) {
-                    cs_edge[csp - 1] = next_e[e];
-                    int32_t w = e_to[e];
-                    if (index[w] < 0) {
-                        index[w] = low[w] = idx++; stk[sp++] = w; on[w] = 1;
-                        cs_node[csp] = w; cs_edge[csp] = first_e[w]; csp++;
-                    } else if (on[w] && index[w] < low[v]) low[v] = index[w];
-                } else {
-                    csp--;
-                    if (csp > 0) { int32_t u = cs_node[csp - 1]; if (low[v] < low[u]) low[u] = low[v]; }
-                    if (low[v] == index[v]) {
-                        int32_t w;
-                        do { w = stk[--sp]; on[w] = 0; comp[w] = ncomp; } while (w != v);
-                        ncomp++;
-                    }
-                }
+static int32_t *first_e, *next_e, *comp;    /* non-progress edges per node, as linked lists; each node's component */
+
+static void components(void) {
+    size_t N = nodes;
+    first_e = (int32_t *)malloc(sizeof(int32_t) * N); next_e = (int32_t *)malloc(sizeof(int32_t) * (e_len + 1));
+    for (size_t i = 0; i < N; i++) first_e[i] = -1;
+    for (size_t e = 0; e < e_len; e++) if (!PROGRESS(e)) { next_e[e] = first_e[e_from[e]]; first_e[e_from[e]] = (int32_t)e; }
+    int32_t *index = (int32_t *)malloc(sizeof(int32_t) * N), *low = (int32_t *)malloc(sizeof(int32_t) * N);
+    int32_t *stk = (int32_t *)malloc(sizeof(int32_t) * N);
+    int32_t *cs_node = (int32_t *)malloc(sizeof(int32_t) * N), *cs_edge = (int32_t *)malloc(sizeof(int32_t) * N);
+    uint8_t *on = (uint8_t *)calloc(N, 1);
+    comp = (int32_t *)malloc(sizeof(int32_t) * N);
+    for (size_t i = 0; i < N; i++) { index[i] = -1; comp[i] = -1; }
+    int32_t idx = 0, sp = 0, ncomp = 0;
+    for (size_t root = 0; root < N; root++) {            /* iterative: a call stack of (node, next edge) */
+        if (index[root] >= 0) continue;
+        int32_t csp = 0; cs_node[csp] = (int32_t)root; cs_edge[csp] = first_e[root]; csp++;
+        index[root] = low[root] = idx++; stk[sp++] = (int32_t)root; on[root] = 1;
+        while (csp > 0) {
+            int32_t v = cs_node[csp - 1], e = cs_edge[csp - 1];
+            if (e >= 0) {
+                cs_edge[csp - 1] = next_e[e];
+                int32_t w = e_to[e];
+                if (index[w] < 0) {
+                    index[w] = low[w] = idx++; stk[sp++] = w; on[w] = 1;
+                    cs_node[csp] = w; cs_edge[csp] = first_e[w]; csp++;
+                } else if (on[w] && index[w] < low[v]) low[v] = index[w];
+                continue;
             }
-        }
-        for (size_t e = 0; e < e_len && live_comp < 0; e++) {   /* a timed edge inside one SCC */
-            if (PROGRESS(e) || comp[e_from[e]] < 0 || comp[e_from[e]] != comp[e_to[e]]) continue;
-            if (LO[e_cmd[e]] >= 1) { live_comp = comp[e_from[e]]; live_edge = (int32_t)e; }
-        }
-        if (live_comp >= 0) {
-            /* the cycle: from e_to back to e_from inside the SCC (BFS), then the edge itself */
-            int32_t src = e_to[live_edge], dst = e_from[live_edge];
-            int32_t *prev = (int32_t *)malloc(sizeof(int32_t) * N); for (size_t i = 0; i < N; i++) prev[i] = -2;
-            int32_t *q = (int32_t *)malloc(sizeof(int32_t) * N); size_t qh = 0, qt = 0;
-            q[qt++] = src; prev[src] = -1;
-            while (qh < qt && prev[dst] == -2) {
-                int32_t v = q[qh++];
-                for (int32_t e = first_e[v]; e >= 0; e = next_e[e]) {
-                    int32_t w = e_to[e];
-                    if (comp[w] == live_comp && prev[w] == -2) { prev[w] = e; q[qt++] = w; }
-                }
+            csp--;
+            if (csp > 0) { int32_t u = cs_node[csp - 1]; if (low[v] < low[u]) low[u] = low[v]; }
+            if (low[v] == index[v]) {
+                int32_t w;
+                do { w = stk[--sp]; on[w] = 0; comp[w] = ncomp; } while (w != v);
+                ncomp++;
             }
-            if (src == dst) prev[dst] = -1;
-            print_path("stem", 0, (size_t)src);
-            /* cycle edges from src to dst, then dst -> src */
-            int32_t chain[1 << 16]; int cl = 0;
-            for (int32_t v = dst; v != src && cl < (1 << 16) - 1; v = e_from[prev[v]]) chain[cl++] = prev[v];
-            printf("cycle %d", cl + 1);
-            for (int i = cl - 1; i >= 0; i--) printf(" %d:%d", e_cmd[chain[i]], e_to[chain[i]]);
-            printf(" %d:%d\n", e_cmd[live_edge], e_to[live_edge]);
-            for (int i = cl - 1; i >= 0; i--) { printf("perm %d ", e_to[chain[i]]); for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[(size_t)e_to[chain[i]] * NLEGS + l]); printf("\n"); }
-            printf("perm %d ", e_to[live_edge]); for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[(size_t)e_to[live_edge] * NLEGS + l]); printf("\n");
-            printf("live 0\n");
-        } else {
-            /* no lap is sure to take time; a lap of commands with lo = 0 < hi may still take
-               time (each fires at its deadline): the criterion cannot decide that case */
-            int maybe = 0;
-            for (size_t e = 0; e < e_len && !maybe; e++)
-                if (!PROGRESS(e) && comp[e_from[e]] >= 0 && comp[e_from[e]] == comp[e_to[e]]
-                    && CLK[e_cmd[e]] && LO[e_cmd[e]] == 0 && HI[e_cmd[e]] > 0) maybe = 1;
-            printf(maybe ? "live 2\n" : "live 1\n");
         }
     }
+    free(index); free(low); free(stk); free(cs_node); free(cs_edge); free(on);
+}
+
+static int inner(size_t e) { return !PROGRESS(e) && comp[e_from[e]] >= 0 && comp[e_from[e]] == comp[e_to[e]]; }
+
+static void print_perm(int32_t node) {
+    printf("perm %d ", node);
+    for (int l = 0; l < NLEGS; l++) printf("%s%d", l ? "," : "", permv[(size_t)node * NLEGS + l]);
+    printf("\n");
+}
+
+/* the lasso through a timed inner edge: the stem to its target, then inside the component back to
+   its source (breadth-first), then the edge itself; each cycle node's leg permutation */
+static void print_lasso(int32_t live_edge) {
+    size_t N = nodes;
+    int32_t live_comp = comp[e_from[live_edge]];
+    int32_t src = e_to[live_edge], dst = e_from[live_edge];
+    int32_t *prev = (int32_t *)malloc(sizeof(int32_t) * N); for (size_t i = 0; i < N; i++) prev[i] = -2;
+    int32_t *q = (int32_t *)malloc(sizeof(int32_t) * N); size_t qh = 0, qt = 0;
+    q[qt++] = src; prev[src] = -1;
+    while (qh < qt && prev[dst] == -2) {
+        int32_t v = q[qh++];
+        for (int32_t e = first_e[v]; e >= 0; e = next_e[e]) {
+            int32_t w = e_to[e];
+            if (comp[w] == live_comp && prev[w] == -2) { prev[w] = e; q[qt++] = w; }
+        }
+    }
+    if (src == dst) prev[dst] = -1;
+    print_path("stem", 0, (size_t)src);
+    static int32_t chain[1 << 16]; int cl = 0;
+    for (int32_t v = dst; v != src && cl < (1 << 16) - 1; v = e_from[prev[v]]) chain[cl++] = prev[v];
+    printf("cycle %d", cl + 1);
+    for (int i = cl - 1; i >= 0; i--) printf(" %d:%d", e_cmd[chain[i]], e_to[chain[i]]);
+    printf(" %d:%d\n", e_cmd[live_edge], e_to[live_edge]);
+    for (int i = cl - 1; i >= 0; i--) print_perm(e_to[chain[i]]);
+    print_perm(e_to[live_edge]);
+    free(prev); free(q);
+}
+
+/* "live 0" with the lasso, "live 1", or "live 2": no lap is sure to take time, but a lap of commands
+   with lo = 0 < hi may (each fires at its deadline), which this criterion cannot decide */
+static void liveness(void) {
+    components();
+    for (size_t e = 0; e < e_len; e++)
+        if (inner(e) && LO[e_cmd[e]] >= 1) { print_lasso((int32_t)e); printf("live 0\n"); return; }
+    int maybe = 0;
+    for (size_t e = 0; e < e_len && !maybe; e++)
+        if (inner(e) && CLK[e_cmd[e]] && LO[e_cmd[e]] == 0 && HI[e_cmd[e]] > 0) maybe = 1;
+    printf(maybe ? "live 2\n" : "live 1\n");
+}
+
+int main(int argc, char **argv) {
+    int bad = parse(argc, argv);
+    if (bad) return bad;
+    signal(SIGINT, on_signal); signal(SIGTERM, on_signal);
+    t0 = now();
+    setvbuf(stdout, NULL, _IOFBF, 1 << 16);
+    table_grow();
+    for (int k = 0; k < NINV + 1; k++) res.found[k] = -1;
+    res.deadlock = -1;
+    for (int e = 0; e < NEPS; e++) { res.sup[e] = -1; res.sup_node[e] = -1; }
+    res.complete = 1; res.reason = "zone graph exhausted"; res.next_poll = POLL_EVERY;
+    initial_nodes();
+    for (size_t i = 0; i < nodes; i++) look(i);
+    search();
+    report();
+    if (opt.keep_edges && res.complete) liveness();
     printf("end\n");
     return 0;
 }
