@@ -13,8 +13,8 @@ from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.trace import path_trace
 from gaitnet.verify.front_door import CheckOptions, Engine, check, require_checkable_budget
 from gaitnet.verify.properties.evidence import Claim
-from gaitnet.verify.properties.invariants import invariant, names_for_invariants
-from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
+from gaitnet.verify.properties.invariants import names_for_invariants
+from gaitnet.verify.properties.library import LIBRARY
 from gaitnet.verify.results import Limits, Report
 from gaitnet.verify.runtime.progress import Progress
 

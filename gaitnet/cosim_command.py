@@ -47,8 +47,6 @@ def add_cosim_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_cosim(args: argparse.Namespace) -> int:
     require_pybullet("cosim")
-    if not 0 < args.minutes <= 600:
-        raise SemanticsError("--minutes must be between 0 and 600", entry="--minutes", fix="e.g. --minutes 5")
     if args.gui and not os.environ.get("DISPLAY"):
         raise SemanticsError("--gui needs a display and none is set (DISPLAY is empty)", entry="--gui",
                              fix="run without --gui and use --plot, or run on a desktop session")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from gaitnet.network import DEFAULT_VARIANT, VARIANTS, Network, NetworkError, dante2, load_network
+from gaitnet.semantics.context import TICKS_PER_SECOND
 
 
 def add_network_arguments(parser: argparse.ArgumentParser) -> None:
@@ -85,9 +86,9 @@ def timing_fields(args: argparse.Namespace, latency_default: str | None = None,
         from gaitnet.semantics.errors import SemanticsError
         raise SemanticsError(f"--jitter {jitter} is outside 0..1", entry="--jitter",
                              fix="give a fraction of the nominal time, e.g. 0.1 for +-10 %")
-    lo, hi = window.ticks(600)
-    fields = {"latency": hi / 600 if window.hi_ticks is not None else window.hi,
+    lo, hi = window.ticks(TICKS_PER_SECOND)
+    fields = {"latency": hi / TICKS_PER_SECOND if window.hi_ticks is not None else window.hi,
               "jitter": jitter, "latency_given": given}
     if not window.is_point:
-        fields["latency_min"] = lo / 600 if window.lo_ticks is not None else window.lo
+        fields["latency_min"] = lo / TICKS_PER_SECOND if window.lo_ticks is not None else window.lo
     return fields

@@ -11,6 +11,7 @@ from gaitnet.exitcodes import CUT_SHORT, HOLDS
 from gaitnet.network import printable, write_atomic
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions
+from gaitnet.semantics.context import TICKS_PER_SECOND
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.verify.properties.library import DEFAULT, LIBRARY
 from gaitnet.verify.results import Limits
@@ -45,7 +46,7 @@ def add_margins_arguments(p: argparse.ArgumentParser) -> None:
 def _ticks(text: str) -> int:
     from gaitnet.network.timing import parse_window
     window = parse_window(text, "--max-latency")
-    hi = window.ticks(600)[1]
+    hi = window.ticks(TICKS_PER_SECOND)[1]
     if not 1 <= hi <= 6000:
         raise SemanticsError(f"--max-latency {text} is outside 1 tick .. 10 s", entry="--max-latency",
                              fix="give seconds, e.g. 0.2, or ticks, e.g. 120t")

@@ -68,7 +68,7 @@ def run_validate(args: argparse.Namespace) -> int:
           f"{l['senses']} senses and {l['commands']} commands links")
     defaulted = [name for name, q in info["plant"].items() if q["source"] == "default"]
     print(f"  plant: {len(info['plant']) - len(defaulted)} of {len(info['plant'])} quantities stated by the file"
-          + (f"; defaulted (docs/file-format.md, \"The plant\"): " +
+          + ("; defaulted (docs/file-format.md, \"The plant\"): " +
              ", ".join(f"{n} {info['plant'][n]['value']:g}{(' ' + info['plant'][n]['unit']) if info['plant'][n]['unit'] else ''}"
                        for n in defaulted) if defaulted else ""))
     print(f"  faults the environment may inject: {', '.join(info['plant_faults']) or 'none'}")

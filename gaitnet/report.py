@@ -22,6 +22,7 @@ from pathlib import Path
 from gaitnet.network import NetworkError, fingerprint, printable, render, write_atomic
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions
+from gaitnet.semantics.context import TICKS_PER_SECOND
 from gaitnet.semantics.policy import FIFO
 from gaitnet.semantics.schedule import ScheduledFault
 from gaitnet.semantics.trace import run_traced
@@ -43,6 +44,8 @@ td.holds { background: #e8f5e9; } td.fails { background: #ffebee; font-weight: b
 td.vacuous { background: #eceff1; font-style: italic; }
 img { max-width: 100%; border: 1px solid #eee; } .note { color: #555; font-size: 0.9em; }
 """
+
+SIMULATED_S = 600          # the report's simulation: ten minutes of walking on the abstract plant
 
 
 # records on the page how many of its images a browser actually decoded (for the browser test)
@@ -136,7 +139,7 @@ def _margins(r: _Report) -> None:
     from gaitnet.verify.timed.margins import run_margins
     network, out, quick, summary, sections = r.network, r.out, r.quick, r.summary, r.sections
     faults = 0 if quick else 1
-    options = CompileOptions(links="delayed", latency=5 / 600, latency_min=1 / 600, jitter=0.1, faults=faults)
+    options = CompileOptions(links="delayed", latency=5 / TICKS_PER_SECOND, latency_min=1 / TICKS_PER_SECOND, jitter=0.1, faults=faults)
     result = run_margins(network, options, lambda n: AbstractFramewalker(n, FramewalkerParameters()), DEFAULT,
                          max_latency=60 if quick else 120, max_jitter=90, per_link=quick,
                          limits=Limits(timeout=60 if quick else 300))
@@ -218,7 +221,7 @@ def _simulation(r: _Report) -> None:
     slip_leg, bump_leg = legs[-3 % len(legs)], legs[-2 % len(legs)] if len(legs) > 1 else legs[0]
     faults = [ScheduledFault(30.0, "slip", slip_leg), ScheduledFault(100.0, "bump", bump_leg)]
     samples: list = []
-    run = run_traced(network, plant, CompileOptions(faults=2), FIFO(), faults, until=600 * 600,
+    run = run_traced(network, plant, CompileOptions(faults=2), FIFO(), faults, until=SIMULATED_S * TICKS_PER_SECOND,
                      tool_version=__version__, on_event=lambda e, s: samples.append((e.time, s)),
                      stop=stop_check())
     samples.insert(0, (0, run.system.initial))
@@ -226,12 +229,12 @@ def _simulation(r: _Report) -> None:
              plant.timings()["lift_height"], f"{network.name}: ten minutes, a slip at 30 s and a bump at 100 s")
     write_atomic(out / "simulation.jsonl", run.text)
     period = run.result.step_period()
-    summary["simulation"] = {"steps": run.result.steps, "seconds_per_step": period / 600 if period else None,
+    summary["simulation"] = {"steps": run.result.steps, "seconds_per_step": period / TICKS_PER_SECOND if period else None,
                              "trace": "simulation.jsonl", "trace_sha256": run.sha256}
     stepless = "" if run.system.facts.steps else (" (the network declares no step, so none is counted: "
                                                    "docs/file-format.md)")
-    sections.append(f"<h2>Simulation</h2><p>{run.result.steps} steps in 600 s{stepless}"
-                    + (f", {period / 600:.1f} s a step" + (" (paper: 72 s)" if is_builtin_dante(network) else "")
+    sections.append(f"<h2>Simulation</h2><p>{run.result.steps} steps in {SIMULATED_S} s{stepless}"
+                    + (f", {period / TICKS_PER_SECOND:.1f} s a step" + (" (paper: 72 s)" if is_builtin_dante(network) else "")
                        if period else "")
                     + ". The trace is <code>simulation.jsonl</code>; <code>gaitnet replay simulation.jsonl"
                     "</code> re-executes it.</p><img src='simulation.png' alt='simulation'>")

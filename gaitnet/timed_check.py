@@ -94,8 +94,8 @@ def _json(report: Report, ts, options: CompileOptions, trace: str | None, plot: 
             sups.append(entry)
     windows = sorted({c.window for c in ts.commands if c.klass == "link"})
     return {"timed": True, "properties": props, "sup": sups, "complete": report.complete,
-            "stopped": report.reason, "zones": report.zones, "discrete_states": report.discrete,
-            "transitions": report.transitions, "seconds": round(report.seconds, 3), "backend": report.backend,
+            "stopped": report.reason, "zones": report.states, "discrete_states": report.discrete,
+            "transitions": report.transitions, "seconds": round(report.seconds, 3), "backend": report.core,
             "searches": report.searches, "reductions": report.reductions, "notes": report.notes,
             "frame_bound_ticks": report.bound_ticks, "link_windows_ticks": [list(w) for w in windows],
             "options": options.as_dict(), "counterexample_trace": trace, "plot": plot}
@@ -108,8 +108,8 @@ def _print(report: Report, ts, network: Network, options: CompileOptions, trace:
     lo, hi = options.latency_window
     print(f"{name}: timed model, {options.links} links (latency {lo * 1000:g}-{hi * 1000:g} ms), motions "
           f"+-{options.jitter * 100:g} %, fault budget {options.faults}")
-    print(f"  {report.zones:,} symbolic states ({report.discrete:,} discrete), {report.seconds:.1f} s, "
-          f"{report.backend} core; reductions: {', '.join(report.reductions) or 'none'}")
+    print(f"  {report.states:,} symbolic states ({report.discrete:,} discrete), {report.seconds:.1f} s, "
+          f"{report.core} core; reductions: {', '.join(report.reductions) or 'none'}")
     for note in report.notes:
         print(f"  note: {note}")
     if not report.complete:

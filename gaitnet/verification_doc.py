@@ -20,6 +20,7 @@ from pathlib import Path
 from gaitnet.network import dante2, write_atomic
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.semantics.context import TICKS_PER_SECOND
 from gaitnet.network import fingerprint
 from gaitnet.network.dante2 import VARIANTS
 from gaitnet.verify.front_door import CheckOptions, Engine, check as check_at_the_door
@@ -84,7 +85,7 @@ FAILURE_MEANING = {
 
 
 def system(network, links: str, faults: int, timed: bool = False):
-    timing = {"latency_min": 1 / 600, "jitter": 0.1} if timed else {}
+    timing = {"latency_min": 1 / TICKS_PER_SECOND, "jitter": 0.1} if timed else {}
     return compile_network(network, AbstractFramewalker(network),
                            CompileOptions(links=links, faults=faults, fault_kinds=KINDS, **timing))
 
@@ -180,7 +181,7 @@ def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
         ts = system(network, links, faults, timed=True)
         props = select(network, ts, Asked())
         report = check_at_the_door(network, ts, props, Limits(), CheckOptions(engine=Engine.TIMED, bounds=tuple(wanted)))
-        log(f"  timed, {links} links, {faults} faults: {report.zones:,} symbolic states, "
+        log(f"  timed, {links} links, {faults} faults: {report.states:,} symbolic states, "
             f"{time.perf_counter() - start:.1f} s")
         tps = ts.ticks_per_second
         for r in report.results:

@@ -20,6 +20,8 @@ import enum
 from dataclasses import dataclass, field
 from typing import Protocol, Sequence
 
+from ..semantics.context import TICKS_PER_SECOND
+
 
 class StopReason(enum.Enum):
     """Why a search ended."""
@@ -180,7 +182,7 @@ class Report:
     discrete: int = 0                        # discrete states under the zones
     searches: list[dict] = field(default_factory=list)
     bound_ticks: int | None = None
-    ticks_per_second: int = 600
+    ticks_per_second: int = TICKS_PER_SECOND
     notes: list[str] = field(default_factory=list)      # how the work was done, where it matters (a cheaper compile)
 
     @property
@@ -216,15 +218,6 @@ class Report:
     @property
     def vacuous(self) -> list[PropertyResult]:
         return [r for r in self.properties if r.verdict == "vacuous"]
-
-    # the timed engine's words for the same fields
-    @property
-    def zones(self) -> int:
-        return self.states
-
-    @property
-    def backend(self) -> str:
-        return self.core
 
 
 def stopped_report(properties: Sequence[Asked], reason: str, core: str = "python") -> Report:

@@ -136,4 +136,4 @@ def require(ts: TransitionSystem, exprs: Sequence[Expr], backend: str) -> None:
     why = problem(ts, exprs, backend)
     if why is not None:
         raise Unrepresentable(f"{NAMES[backend]} cannot represent this model exactly: {why}",
-                              entry=f"--backend/--core", fix=WHO_CAN.get(backend, "use another back end"))
+                              entry="--backend/--core", fix=WHO_CAN.get(backend, "use another back end"))

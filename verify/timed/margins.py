@@ -33,11 +33,10 @@ from dataclasses import dataclass, field, replace
 from typing import Callable, Sequence
 
 from ...network import Network
-from ...semantics.context import CompileOptions
+from ...semantics.context import TICKS_PER_SECOND, CompileOptions
 from ...semantics.system import TransitionSystem
 from ..results import Limits, PropertyResult, Report
 
-TPS = 600
 
 
 @dataclass(frozen=True)
@@ -55,7 +54,7 @@ class Parameter:
             return "-"
         if self.unit == "percent":
             return f"{value} %"
-        return f"{value * 1000 / TPS:.4g} ms ({value}t)"
+        return f"{value * 1000 / TICKS_PER_SECOND:.4g} ms ({value}t)"
 
 
 @dataclass
@@ -114,13 +113,13 @@ class MarginSearch:
         """The network and options of the model at ``value`` of ``parameter``."""
         lo_s = (self.options.latency_min if self.options.latency_min is not None else self.options.latency)
         if parameter.name == "latency":
-            return self.network, replace(self.options, latency=value / TPS, latency_min=lo_s, latency_given=True)
+            return self.network, replace(self.options, latency=value / TICKS_PER_SECOND, latency_min=lo_s, latency_given=True)
         if parameter.name == "jitter":
             return self.network, replace(self.options, jitter=value / 100)
         source, port, target = link_parts(parameter.name)
         timing = dict(self.network.timing)
         entries = [e for e in timing.get("links", []) if (e["from"], e["to"], e.get("signal")) != (source, target, port)]
-        lo_ticks = round(lo_s * TPS)
+        lo_ticks = round(lo_s * TICKS_PER_SECOND)
         entries.append({"from": source, "to": target, "signal": port, "latency": [f"{lo_ticks}t", f"{value}t"]})
         timing["links"] = entries
         from ...network.validate import validate

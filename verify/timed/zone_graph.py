@@ -28,6 +28,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
+from ...semantics.context import TICKS_PER_SECOND
 from ...semantics.system import FAULT, TransitionSystem
 
 from . import dbm
@@ -50,7 +51,7 @@ class Observer:
     start: Callable[[tuple, int, tuple], Sequence[int]]
     ends: Callable[[int, tuple], bool]
     branch: bool = False
-    cap: int = 3_600 * 600
+    cap: int = 3_600 * TICKS_PER_SECOND
     initial: Callable[[tuple], Sequence[int]] = lambda state: ()     # tags of episodes under way at the start
 
 
