@@ -490,7 +490,7 @@ def test_tchecker_agrees_on_a_planted_violation():
 
 
 LIBRARY_CTRL_C = """
-import signal, time
+import signal, threading, time
 # Python's own Ctrl-C, whatever the test runner left: a parent that ignores SIGINT (pytest-xdist's
 # workers) passes that on, and Python then installs no KeyboardInterrupt handler
 signal.signal(signal.SIGINT, signal.default_int_handler)
@@ -503,9 +503,23 @@ from gaitnet.verify.timed.checker import check_timed
 net = dante2()
 ts = compile_network(net, AbstractFramewalker(net), CompileOptions(links="delayed", faults=2))
 props = [library_property(n, net, ts) for n in ("frame-safety", "walk-liveness")]
+
+
+class Told:     # says when a second lane's core reports progress: both lanes are inside a search then
+    def __init__(self):
+        self.lanes, self.lock = set(), threading.Lock()
+
+    def update(self, states, depth):
+        with self.lock:
+            if threading.get_ident() not in self.lanes:
+                self.lanes.add(threading.get_ident())
+                if len(self.lanes) == 2:
+                    print("both lanes searching", flush=True)
+
+
 print("searching", flush=True)
 try:
-    check_timed(net, ts, props, Limits(), None, list(ts.facts.steps))
+    check_timed(net, ts, props, Limits(), None, list(ts.facts.steps), progress=Told())
 except KeyboardInterrupt:
     print("interrupted", flush=True)
 """
@@ -521,7 +535,7 @@ def test_a_library_callers_ctrl_c_stops_every_side_by_side_search_at_once():
     import time
     proc = subprocess.Popen([sys.executable, "-c", LIBRARY_CTRL_C], stdout=subprocess.PIPE, text=True)
     assert proc.stdout.readline().strip() == "searching"
-    time.sleep(8)                                  # both lanes are inside a search by now
+    assert proc.stdout.readline().strip() == "both lanes searching"     # each lane's core has reported
     pressed = time.monotonic()
     proc.send_signal(signal.SIGINT)
     try:
