@@ -34,7 +34,7 @@ import numpy as np
 
 from ...network import Network, fingerprint
 from ...plant.framewalker import AbstractFramewalker
-from ...plant.physical import PHYSICS_HZ, PhysicalFramewalker
+from ...plant.physical import PHYSICS_HZ, PhysicalFramewalker, Readings
 from ...plant.posture import PostureSensing, PostureSettings
 from ...plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension, within_travel
 from ...plant.sensing import SensingMap, SensingThresholds, stroke_position
@@ -235,7 +235,7 @@ class CoSimulation:
         self.frames = list(network.robot.frames)
         ix = self.ts.index
         self.var = {name: ix[name] for name in ix}
-        self.S = self.ts.variables[ix["frame.stroke"]].domain - 1
+        self.stroke_top = self.ts.variables[ix["frame.stroke"]].domain - 1    # the stroke's last level
         # the variables the sensing map writes, looked up once
         self.leg_vars = [(leg, ix[f"leg.h[{leg}]"], ix[f"leg.gap[{leg}]"], ix[f"leg.bump[{leg}]"])
                          for leg in network.robot.legs]
@@ -257,10 +257,10 @@ class CoSimulation:
         # turning: the joint runs between -turn (the outer end) and +turn (the inner end) at
         # turn_frame's rate, so the body's heading changes by ``turn`` every step and the joint's
         # ±7.5° is the parameter's limit, as the catalog says
-        self.K = self.ts.variables[ix["frame.turn"]].domain - 1
+        self.turn_top = self.ts.variables[ix["frame.turn"]].domain - 1
         self.turn_inner = math.radians(float(self.model.stated["turn"].value))   # the joint at the inner end
         self.turn_rate = math.radians(float(self.model.stated["turn_rate"].value))
-        self.q = 0
+        self.turn_level = 0          # the abstract plant's turn position: 0 outer end, turn_top inner end
         self.monitors = [(n, guard_function(library_property(n, network, self.ts).expr, n)) for n in MONITORED]
         # the file's own state properties (always, never) are monitored beside the library's
         from ..properties.language import from_spec
@@ -272,7 +272,7 @@ class CoSimulation:
         self.posture_vars = {bit: ix.get(f"posture.{bit}") for bit in ("roll_error", "pitch_error", "clearance_error")}
 
     # sensed readings -> the abstract plant's variables (plant.sensing)
-    def quantize(self, r) -> dict[int, int]:
+    def quantize(self, r: Readings) -> dict[int, int]:
         values = {}
         loaded = []
         self.bumped, self.in_contact = {}, {}
@@ -287,14 +287,14 @@ class CoSimulation:
             values[bump] = reading.bump
             self.bumped[leg] = bool(reading.bump)
             self.in_contact[leg] = reading.contact and recovering(leg)
-        values[self.stroke_var] = stroke_position(r.stroke, HALF_STEP, self.S)
-        if self.K:
+        values[self.stroke_var] = stroke_position(r.stroke, HALF_STEP, self.stroke_top)
+        if self.turn_top:
             # the turn position moves in the abstract plant only when a turn completes
             if abs(r.turn - self.turn_inner) < 0.002:
-                self.q = self.K
+                self.turn_level = self.turn_top
             elif abs(r.turn + self.turn_inner) < 0.002:
-                self.q = 0
-            values[self.var["frame.turn"]] = self.q
+                self.turn_level = 0
+            values[self.var["frame.turn"]] = self.turn_level
         extensions = {leg: extension(self.robot, r.extension[leg]) for leg in self.legs}
         bits = self.posture.update(r.roll_deg, r.foot_in_body, extensions, loaded)
         if self.pitch_capped:
@@ -369,7 +369,7 @@ class CoSimulation:
             w.drive(-self.drive_speed, r.stroke)
         else:
             w.drive(0.0, r.stroke)
-        if self.K:
+        if self.turn_top:
             goal = (self.turn_inner if self.commanded(bits, "turn_drive", f"advance_{inner}") else
                     -self.turn_inner if self.commanded(bits, "turn_drive", f"advance_{outer}") else None)
             if goal is not None and abs(goal - r.turn) >= 0.002:
@@ -488,7 +488,7 @@ class CoSimulation:
         """Put the drives at their start, pretension the tether, stand the robot up; its heading and
         place when the walk begins."""
         w.drive(0.0, w.sense().stroke)
-        if self.K:
+        if self.turn_top:
             w.set_turn(-self.turn_inner)     # the abstract plant starts at the outer end of the turn
         w.update_tether(w.sense().pitch_deg, pretension=True)
         self.stand(w)

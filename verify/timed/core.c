@@ -6,15 +6,16 @@
  * both give the same node counts and verdicts. Output is line-oriented text that
  * ccore.py reads back (docs/verification.md, "Timed verification").
  *
- * Modes: 0 = reachability with zone inclusion (safety, deadlock, sup);
- *        1 = exact zone graph (zone equality) with edges kept, then the liveness
- *            search for a reachable cycle of edges without progress (a step, or a goal
- *            state reached) that lets time diverge.
- *        2 = convex hull: one zone per discrete state, widened to the hull of every
- *            zone that reaches it; 3 = the same with edges kept (liveness).
- *        4 = hull outside an observed episode, zone inclusion inside it: the hull
- *            before an episode covers every way into it, and the exact zones while
- *            it lasts keep the clock differences that decide how long it can last.
+ * Modes (named in modes.py, which model.h's MODE_ definitions come from):
+ *   MODE_EXACT_INCLUSION: reachability with zone inclusion (safety, deadlock, sup);
+ *   MODE_EXACT_EQUALITY: the exact zone graph (zone equality) with edges kept, then the
+ *     liveness search for a reachable cycle of edges without progress (a step, or a goal
+ *     state reached) that lets time diverge;
+ *   MODE_HULL: one zone per discrete state, widened to the hull of every zone that
+ *     reaches it; MODE_HULL_EDGES: the same with edges kept (liveness);
+ *   MODE_EXACT_IN_EPISODE: the hull outside an observed episode, zone inclusion inside
+ *     it: the hull before an episode covers every way into it, and the exact zones while
+ *     it lasts keep the clock differences that decide how long it can last.
  *
  * Episodes: NEP observed at once, each with its own tag (0: not running; leg + 1 or -1: which
  * episode runs) and, while it runs, its own observer clock after the commands' clocks, in

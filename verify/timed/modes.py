@@ -1,8 +1,8 @@
 """The searches the timed core runs, named once for the Python side and the generated C.
 
-``ccore.model_source`` writes ``c_definitions()`` into every ``model.h``, so ``core.c``
-tests ``MODE_HULL`` where it used to test ``2``; the Python side passes a ``Mode``.
-A new mode is added here, and nowhere else gets a number.
+``ccore.model_source`` writes ``c_definitions()`` into every ``model.h``: ``core.c`` tests
+``MODE_HULL`` and the Python side passes a ``Mode``, so the numbers live here alone and a
+new mode is added here.
 """
 
 from __future__ import annotations
