@@ -176,61 +176,9 @@ def reads(e: Expr) -> frozenset[int]:
     return frozenset(out)
 
 
-class PythonSource:
-    """Turns expressions into Python source over the state tuple ``s``.
-
-    Subexpressions listed in ``shared`` are computed once into locals named ``x0``, ``x1``...;
-    their assignments collect in ``lines`` in dependency order (the successor function puts
-    them before its tests). With nothing shared this is plain translation (``to_python``).
-    """
-
-    def __init__(self, shared: frozenset | set = frozenset()) -> None:
-        self.shared = shared
-        self.names: dict[Expr, str] = {}
-        self.lines: list[str] = []
-
-    def value(self, e: Expr) -> str:
-        """Source for ``e`` as an integer-valued expression."""
-        if e in self.names:
-            return self.names[e]
-        if isinstance(e, Const):
-            return str(int(e.value))
-        if isinstance(e, Var):
-            return f"s[{int(e.index)}]"
-        if isinstance(e, Not):
-            text = f"(not {self.truth(e.arg)})"
-        elif isinstance(e, And):
-            text = "(" + " and ".join(self.truth(a) for a in e.args) + ")"
-        elif isinstance(e, Or):
-            text = "(" + " or ".join(self.truth(a) for a in e.args) + ")"
-        elif isinstance(e, Cmp):
-            assert e.op in CMP_OPS
-            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
-        elif isinstance(e, Arith):
-            assert e.op in ("+", "-")
-            text = f"({self.value(e.left)} {e.op} {self.value(e.right)})"
-        elif isinstance(e, Ite):
-            text = f"({self.value(e.then)} if {self.truth(e.cond)} else {self.value(e.other)})"
-        else:
-            raise TypeError(f"not an expression: {e!r}")
-        if e in self.shared:
-            name = f"x{len(self.names)}"
-            self.lines.append(f"    {name} = {text}")
-            self.names[e] = name
-            return name
-        return text
-
-    def truth(self, e: Expr) -> str:
-        """Source whose value is a Python bool, so 'and'/'or' yield 0 or 1 and never an operand."""
-        if isinstance(e, (Not, And, Or, Cmp)):
-            return self.value(e)
-        if isinstance(e, Const):
-            return "True" if e.value else "False"
-        return f"({self.value(e)} != 0)"
-
-
 def to_python(e: Expr) -> str:
     """Python source for ``e`` over the state tuple ``s`` (values, not just truth)."""
+    from .printer import PythonSource       # the printer is built on this module's classes
     return PythonSource().value(e)
 
 

@@ -16,7 +16,8 @@ from __future__ import annotations
 from collections import Counter
 from typing import Callable, Sequence
 
-from .expr import Const, Expr, PythonSource, Var, children
+from .expr import Const, Expr, Var, children
+from .printer import PythonSource
 
 
 def _shared(roots: Sequence[Expr]) -> set[Expr]:

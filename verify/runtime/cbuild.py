@@ -21,7 +21,8 @@ from pathlib import Path
 from typing import Sequence
 
 from ...network import NetworkError, printable
-from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.expr import Expr
+from ...semantics.printer import C, Printer, slot
 
 from ..results import Stop, StopReason, reason_of
 from . import processes
@@ -62,21 +63,7 @@ def available() -> bool:
 
 def c_expr(e: Expr, s: str = "s") -> str:
     """An IR expression as a C expression over the array ``s`` (the IR has no other names)."""
-    if isinstance(e, Const):
-        return str(int(e.value))
-    if isinstance(e, Var):
-        return f"{s}[{e.index}]"
-    if isinstance(e, Not):
-        return f"!({c_expr(e.arg, s)})"
-    if isinstance(e, And):
-        return "(" + " && ".join(c_expr(a, s) for a in e.args) + ")"
-    if isinstance(e, Or):
-        return "(" + " || ".join(c_expr(a, s) for a in e.args) + ")"
-    if isinstance(e, (Cmp, Arith)):
-        return f"({c_expr(e.left, s)} {e.op} {c_expr(e.right, s)})"
-    if isinstance(e, Ite):
-        return f"({c_expr(e.cond, s)} ? {c_expr(e.then, s)} : {c_expr(e.other, s)})"
-    raise TypeError(f"not an expression: {e!r}")
+    return Printer(C, slot(s)).value(e)
 
 
 def c_array(ctype: str, name: str, values: Sequence[int]) -> str:

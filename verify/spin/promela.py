@@ -18,7 +18,8 @@ from __future__ import annotations
 import re
 from typing import Sequence
 
-from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var, any_of
+from ...semantics.expr import Expr, any_of
+from ...semantics.printer import PROMELA, Printer, named
 from ...semantics.system import TransitionSystem
 
 from ..properties.property import Property
@@ -44,23 +45,7 @@ def _ident(name: str) -> str:
 
 
 def expression(e: Expr, names: Sequence[str]) -> str:
-    if isinstance(e, Const):
-        return str(int(e.value))
-    if isinstance(e, Var):
-        return names[e.index]
-    if isinstance(e, Not):
-        return f"!({expression(e.arg, names)})"
-    if isinstance(e, And):
-        return "(" + " && ".join(expression(a, names) for a in e.args) + ")"
-    if isinstance(e, Or):
-        return "(" + " || ".join(expression(a, names) for a in e.args) + ")"
-    if isinstance(e, Cmp):
-        return f"({expression(e.left, names)} {e.op} {expression(e.right, names)})"
-    if isinstance(e, Arith):
-        return f"({expression(e.left, names)} {e.op} {expression(e.right, names)})"
-    if isinstance(e, Ite):
-        return f"({expression(e.cond, names)} -> {expression(e.then, names)} : {expression(e.other, names)})"
-    raise TypeError(f"not an expression: {e!r}")
+    return Printer(PROMELA, named(names)).value(e)
 
 
 # With ``switchable``, each invariant's assertion can be switched off when pan starts

@@ -15,51 +15,24 @@ import tempfile
 from pathlib import Path
 from typing import Sequence
 
-from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.expr import Expr
+from ...semantics.printer import TCHECKER, Printer, named
 from ...semantics.system import TransitionSystem
 
 from ..runtime import processes
 from .automata import Automata, Edge, automata, ident
 
 
-class _Printer:
+class _Printer(Printer):
+    """TChecker's expressions: integer terms (``term``) and conditions (``test``), which its
+    language keeps apart (no ``||``, no boolean inside a term)."""
+
     def __init__(self, names: Sequence[str]) -> None:
+        super().__init__(TCHECKER, named(names))
         self.names = names
 
     def term(self, e: Expr) -> str:
-        """An integer term (booleans are 0 or 1)."""
-        if isinstance(e, Const):
-            return str(int(e.value))
-        if isinstance(e, Var):
-            return self.names[e.index]
-        if isinstance(e, Arith):
-            return f"({self.term(e.left)} {e.op} {self.term(e.right)})"
-        if isinstance(e, Ite):
-            return f"(if {self.test(e.cond)} then {self.term(e.then)} else {self.term(e.other)})"
-        return f"(if {self.test(e)} then 1 else 0)"
-
-    def test(self, e: Expr) -> str:
-        """A TChecker expression (a conjunction of atomic expressions) true when ``e`` is."""
-        if isinstance(e, Const):
-            return "1 == 1" if e.value else "1 == 0"
-        if isinstance(e, Var):
-            return f"{self.names[e.index]} != 0"
-        if isinstance(e, Cmp):
-            return f"{self.term(e.left)} {e.op} {self.term(e.right)}"
-        if isinstance(e, And):
-            return " && ".join(self.test(a) for a in e.args)
-        if isinstance(e, Not):
-            return f"{self.term(e.arg)} == 0"
-        if isinstance(e, Or):
-            inner = "0"
-            for a in reversed(e.args):
-                inner = f"(if {self.test(a)} then 1 else {inner})"
-            return f"{inner} != 0"
-        if isinstance(e, Arith):
-            return f"{self.term(e)} != 0"
-        if isinstance(e, Ite):
-            return f"{self.term(e)} != 0"
-        raise TypeError(repr(e))
+        return self.value(e)
 
 
 def print_tchecker(net: Automata) -> str:

@@ -16,39 +16,26 @@ from __future__ import annotations
 from typing import Sequence
 from xml.sax.saxutils import escape
 
-from ...semantics.expr import And, Arith, Cmp, Const, Expr, Ite, Not, Or, Var
+from ...semantics.expr import Expr
+from ...semantics.printer import UPPAAL, Printer, named
 from ...semantics.system import TransitionSystem
 
 from .automata import Automata, automata
 
 
-class _C:
+class _C(Printer):
     """UPPAAL's C-like expressions (booleans are ints: ``!``, ``&&``, ``||``, ``?:``)."""
 
     def __init__(self, names: Sequence[str]) -> None:
+        super().__init__(UPPAAL, named(names))
         self.names = names
 
     def __call__(self, e: Expr) -> str:
-        if isinstance(e, Const):
-            return str(int(e.value))
-        if isinstance(e, Var):
-            return self.names[e.index]
-        if isinstance(e, Not):
-            return f"!({self(e.arg)})"
-        if isinstance(e, (And, Or)):
-            joint = " && " if isinstance(e, And) else " || "
-            return "(" + joint.join(self.truth(a) for a in e.args) + ")"
-        if isinstance(e, (Cmp, Arith)):
-            return f"({self(e.left)} {e.op} {self(e.right)})"
-        if isinstance(e, Ite):
-            return f"({self.truth(e.cond)} ? {self(e.then)} : {self(e.other)})"
-        raise TypeError(repr(e))
+        return self.value(e)
 
     def truth(self, e: Expr) -> str:
         """``e`` as a condition (an integer term compared with 0)."""
-        if isinstance(e, (Var, Arith, Const, Ite)):
-            return f"({self(e)} != 0)"
-        return self(e)
+        return self.test(e)
 
 
 def _edge(c, e, fn: str, ids: dict[str, str], functions: list[str]) -> str:
