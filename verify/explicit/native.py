@@ -151,17 +151,7 @@ def search(ts: TransitionSystem, invariants: Sequence[Expr], watches: Sequence[E
 
 
 def _records(out: str, status: int | None):
-    """The core's output lines as word lists; an ``error`` line raises (MemoryError for status 3)."""
-    for line in out.splitlines():
-        parts = line.split()
-        if not parts:
-            continue
-        if parts[0] == "error":
-            words = " ".join(parts[1:])
-            if status == 3:
-                raise MemoryError(f"the compiled core: {words}")
-            raise RuntimeError(f"the compiled core: {words} (exit {status})")
-        yield parts
+    return cbuild.core_records(out, status, "the compiled core")
 
 
 def _parse(out: str, status: int | None, limits, cut: str | None) -> NativeResult:

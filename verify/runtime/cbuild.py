@@ -243,6 +243,25 @@ def build(core: Path, source: str, kind: str) -> Path:
     return binary
 
 
+def core_records(out: str, status: int | None, what: str, refusal=None):
+    """A compiled core's output lines as word lists: the one reader of the line protocol both cores
+    speak (``stats``, ``found``, ... and ``error``). An ``error`` line ends the reading: exit status
+    3 is memory (``MemoryError``), 5 a model past what the core holds (``refusal(words)`` gives the
+    caller's ``Unrepresentable``), any other a ``RuntimeError`` with the status."""
+    for line in out.splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "error":
+            words = " ".join(parts[1:])
+            if status == 3:
+                raise MemoryError(f"{what}: {words}")
+            if status == 5 and refusal is not None:
+                raise refusal(words)
+            raise RuntimeError(f"{what}: {words} (exit {status})")
+        yield parts
+
+
 def run_core(args: Sequence[str], progress=None) -> tuple[str, str, int | None, str | None]:
     """Run a compiled core: (stdout, stderr, exit status, the limit that stopped it or None).
 

@@ -52,6 +52,7 @@ from ..runtime.budget import STOPPED, LimitReached, interrupt_reason, poll
 from ..runtime.cbuild import (CompileStopped, ToolchainError, cache_root, compile_c, compiler, install,
                               private_dir, trusted)
 from ..results import Limits, PropertyResult, Report, Stop, StopReason, reason_of, time_limit, vacuity
+from .pan_output import PanStats, read_pan
 from .promela import to_promela
 from ..properties.property import Property
 from ..explicit.runs import rerun
@@ -201,26 +202,20 @@ def run_pan(model: str, ts: TransitionSystem, options: SpinOptions, deadlock: bo
         seconds = time.perf_counter() - start
         if done.stopped is not None:        # pan prints its statistics on SIGINT; a cut search decides nothing
             raise _Cut(done.stopped, out)
-        incomplete = _incomplete(out, max_memory_mb)
-        stored = re.search(r"(\d+) states, stored", out)
-        errors = re.search(r"errors: (\d+)", out)
-        if stored is None or errors is None:
+        pan = read_pan(out)
+        incomplete = _incomplete(pan, max_memory_mb)
+        if pan.stored is None or pan.errors is None:
             if incomplete is not None:
                 raise _Cut(incomplete, out)
             raise RuntimeError(f"pan gave no statistics (exit {done.returncode}): {printable(out[-1500:])}")
-        errors = int(errors.group(1))
-        if not errors and incomplete is not None:
+        if not pan.errors and incomplete is not None:
             raise _Cut(incomplete, out)
-        transitions = re.search(r"(\d+) transitions", out)
-        depth = re.search(r"depth reached (\d+)", out)
-        factor = re.search(r"hash factor: ([\d.e+]+)", out)
-        trail = _trail_commands(spin, work, _option_lines(model, ts)) if errors else None
-    return PanRun(int(stored.group(1)), int(transitions.group(1)) if transitions else 0,
-                  int(depth.group(1)) if depth else 0, errors > 0, "max search depth too small" in out,
-                  float(factor.group(1)) if factor else None, seconds, trail, out)
+        trail = _trail_commands(spin, work, _option_lines(model, ts)) if pan.errors else None
+    return PanRun(pan.stored, pan.transitions, pan.depth, pan.errors > 0, pan.depth_too_small,
+                  pan.hash_factor, seconds, trail, out)
 
 
-def _incomplete(out: str, max_memory_mb: int | None) -> Stop | None:
+def _incomplete(pan: PanStats, max_memory_mb: int | None) -> Stop | None:
     """Why pan's own report says its search did not cover the state space, or None.
 
     pan stops at its memory bound (-DMEMLIM) or when malloc fails and still prints
@@ -228,10 +223,10 @@ def _incomplete(out: str, max_memory_mb: int | None) -> Stop | None:
     stopped at its first error also says "Search not completed": the caller decides that
     case by the error, which is re-executed.) The depth bound is reported separately.
     """
-    if "reached -DMEMLIM bound" in out or "out of memory" in out:
+    if pan.out_of_memory:
         return Stop(f"memory limit ({max_memory_mb} MB) reached in SPIN's search" if max_memory_mb else
                     "SPIN's verifier ran out of memory", StopReason.MEMORY_LIMIT)
-    if "Search not completed" in out and "max search depth too small" not in out:
+    if pan.not_completed and not pan.depth_too_small:
         return Stop("SPIN's verifier did not complete its search (pan: Search not completed)", StopReason.OTHER)
     return None
 

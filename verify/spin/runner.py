@@ -8,7 +8,6 @@ stored-state count and whether an assertion failed or an invalid end state
 
 from __future__ import annotations
 
-import re
 import shutil
 import tempfile
 import time
@@ -16,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..runtime import processes
+from .pan_output import read_pan
 from ..runtime.budget import LimitReached
 
 
@@ -66,17 +66,10 @@ def run_spin(model: str, depth: int = 1_000_000, workdir: str | Path | None = No
         done = _step(args, tmp, check=False)
         end = time.perf_counter()
     out = done.stdout
-    if "Search not completed" in out and "errors: 0" in out:
+    pan = read_pan(out)
+    if pan.stored is None or pan.errors is None or (pan.not_completed and pan.errors == 0):
         raise RuntimeError(f"pan did not complete its search: {out[-1000:]}")
-    stored = int(re.search(r"(\d+) states, stored", out).group(1))
-    transitions = re.search(r"(\d+) transitions", out)
-    errors = int(re.search(r"errors: (\d+)", out).group(1))
-    equivalent = re.search(r"([\d.]+)\s+equivalent memory usage for states", out)
-    total = re.search(r"([\d.]+)\s+total actual memory usage", out)
-    elapsed = re.search(r"pan: elapsed time ([\d.e+-]+) seconds", out)
-    return SpinResult(stored, int(transitions.group(1)) if transitions else 0, errors,
-                      "assertion violated" in out, "invalid end state" in out,
+    return SpinResult(pan.stored, pan.transitions, pan.errors, pan.assertion_violated, pan.invalid_end_state,
                       end - start, end - search_start, out,
-                      float(equivalent.group(1)) * 2**20 / max(stored, 1) if equivalent else None,
-                      float(total.group(1)) if total else None,
-                      float(elapsed.group(1)) if elapsed else None)
+                      pan.state_mb * 2**20 / max(pan.stored, 1) if pan.state_mb is not None else None,
+                      pan.total_mb, pan.elapsed)

@@ -342,15 +342,11 @@ def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None,
         if held is not None:
             Path(held).unlink(missing_ok=True)
     result = None
-    for line in out.splitlines():
-        parts = line.split()
-        if not parts:
-            continue
-        if parts[0] == "error":
-            if len(parts) > 1 and parts[1] == "clocks":
-                raise Unrepresentable(f"the compiled timed core cannot represent this model: {' '.join(parts[2:])}",
-                                      entry="--timed", fix="fewer commands with a delay window enabled at once")
-            raise MemoryError(f"the timed core: {' '.join(parts[1:])}")
+
+    def refusal(words: str) -> Unrepresentable:         # "clocks more than N clocks active at once"
+        return Unrepresentable(f"the compiled timed core cannot represent this model: {words.partition(' ')[2]}",
+                               entry="--timed", fix="fewer commands with a delay window enabled at once")
+    for parts in cbuild.core_records(out, status, "the timed core", refusal):
         if parts[0] == "stats":
             said = " ".join(parts[6:])
             result = CoreResult(int(parts[1]), int(parts[2]), int(parts[3]), float(parts[4]), parts[5] == "1",

@@ -82,3 +82,16 @@ def test_the_untimed_core_is_strict_c99(name, tmp_path):
         folder = tmp_path / str(k)
         folder.mkdir()
         _compile(native.CORE, source, folder)
+
+
+def test_a_core_refusal_reaches_the_caller_as_unrepresentable():
+    """The one reader of the cores' line protocol: the timed core's 'error clocks' (exit 5) is a model
+    it cannot hold, refused with the reason, never a crash or a MemoryError."""
+    from gaitnet.semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
+    from gaitnet.verify.runtime.representable import Unrepresentable
+    variables = tuple(Variable(f"v{i}", 2, 0, "p") for i in range(64))
+    commands = tuple(Command(f"c{i}", "p", BEHAVIOR, Cmp("==", Var(i), Const(0)), ((i, Const(1)),), 1, None, 2)
+                     for i in range(64))
+    ts = TransitionSystem(variables, commands, {}, {}, "many-clocks", "none", 10)
+    with pytest.raises(Unrepresentable, match="more than 62 clocks active at once"):
+        ccore.run(ccore.build(ccore.model_source(ts, [], None, 0, None)), 0, None, None, None, False)
