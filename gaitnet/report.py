@@ -34,6 +34,7 @@ from gaitnet.loading import has_pybullet, network_from_arguments
 from gaitnet.plots import plot_path, plot_run
 from gaitnet.progress import ProgressBar
 from gaitnet.verification_doc import deadlock_grid, is_builtin_dante, meaning, timed_grid, verdict_grid
+from gaitnet.verify.properties.evidence import TIMED_FRAME_SAFETY
 
 STYLE = """
 body { font-family: Helvetica, Arial, sans-serif; margin: 2em auto; max-width: 1150px; color: #222; }
@@ -158,7 +159,7 @@ def _margins(r: _Report) -> None:
              f"held to {result.frame_bound} ticks throughout. {result.probes} checks, {result.seconds:.0f} s.</p>"
              f"<table id='margins'><tr><th>property</th><th>link latency</th><th>motion jitter</th></tr>"
              f"{''.join(rows)}</table>"]
-    tfs = next((m for m in result.margins if m.property == "timed-frame-safety" and m.parameter.name == "latency"),
+    tfs = next((m for m in result.margins if m.property == TIMED_FRAME_SAFETY and m.parameter.name == "latency"),
                None)
     if tfs is not None and tfs.holds_up_to is not None:
         parts.append(f"<p>For the robot: the body is never driven for longer than {result.frame_bound} ticks "

@@ -13,6 +13,7 @@ from gaitnet.semantics.system import TransitionSystem
 from gaitnet.semantics.trace import timed_trace
 from gaitnet.verify.properties.evidence import Claim
 from gaitnet.verify.results import PropertyResult, Report
+from gaitnet.verify.properties.evidence import TIMED_FRAME_SAFETY
 
 
 def _seconds(ticks: int | None, tps: int) -> float | None:
@@ -37,7 +38,7 @@ def report_timed(args: argparse.Namespace, network: Network, plant, ts: Transiti
         samples = [(0, ts.initial)]
         claim = Claim.of_counterexample(first.name, args.invariant, "check --timed", first.loop_start,
                                         (specs or {}).get(first.name))
-        if first.name == "timed-frame-safety":
+        if first.name == TIMED_FRAME_SAFETY:
             claim = Claim(first.name, "check --timed", frame_bound=report.bound_ticks)
         run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__, claim=claim.as_dict(),
                           on_event=lambda e, s: samples.append((e.time, s)) and None)

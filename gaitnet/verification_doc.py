@@ -32,6 +32,7 @@ from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
 from gaitnet.verify.explicit.symmetry import leg_symmetry
 
 from gaitnet.plots import plot_path
+from gaitnet.verify.properties.evidence import TIMED_FRAME_SAFETY
 
 KINDS = ("slip", "bump", "crumble")
 MEANING = {
@@ -165,7 +166,7 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
     return columns, cells, figures
 
 
-TIMED_NAMES = DEFAULT + ("timed-frame-safety",)
+TIMED_NAMES = DEFAULT + (TIMED_FRAME_SAFETY,)
 BOUNDS = ("bump-clear", "unsafe-motion", "slip-stop")
 
 
@@ -173,7 +174,7 @@ def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
     """The timed model (latency 1 tick to one sensing period, motions +-10 %) per fault budget:
     column titles, one text per property cell, one per bound cell."""
     columns = [f"timed, {links}, {f} fault{'s' if f != 1 else ''}" for f in budgets]
-    cells: dict[str, list[str]] = {n: [] for n in (*property_names(network), "timed-frame-safety")}
+    cells: dict[str, list[str]] = {n: [] for n in (*property_names(network), TIMED_FRAME_SAFETY)}
     wanted = list(bounds)
     bounds: dict[str, list[str]] = {n: [] for n in wanted}
     for faults in budgets:

@@ -48,6 +48,7 @@ from .observers import episodes, observer
 from .search import search
 from .symmetry import ZoneSymmetry
 from .zone_graph import TimedView
+from ..properties.evidence import TIMED_FRAME_SAFETY
 
 
 def _result(name: str, doc: str, holds: bool | None, how: str, run: Timed | None = None, **more) -> PropertyResult:
@@ -793,15 +794,15 @@ def _timed_frame_safety(ts: TransitionSystem, unsafe: PropertyResult, bound: int
            "latency bound) while a supporting foot is unloaded or a free foot is freeing")
     if unsafe.value_ticks is None:
         if unsafe.never_happens:
-            return _result("timed-frame-safety", doc, True, "exhaustive: the hazard never occurs")
-        return _result("timed-frame-safety", doc, None, f"undecided: {unsafe.how}")
+            return _result(TIMED_FRAME_SAFETY, doc, True, "exhaustive: the hazard never occurs")
+        return _result(TIMED_FRAME_SAFETY, doc, None, f"undecided: {unsafe.how}")
     if unsafe.lower_ticks is not None and unsafe.lower_ticks <= bound < unsafe.value_ticks:
-        return _result("timed-frame-safety", doc, None, f"undecided: the hazard lasts between "
+        return _result(TIMED_FRAME_SAFETY, doc, None, f"undecided: the hazard lasts between "
                        f"{unsafe.lower_ticks} and {unsafe.value_ticks} ticks")
     if unsafe.value_ticks <= bound:
-        return _result("timed-frame-safety", doc, True, f"exhaustive: the hazard lasts at most "
+        return _result(TIMED_FRAME_SAFETY, doc, True, f"exhaustive: the hazard lasts at most "
                        f"{unsafe.value_ticks} ticks in every timed run ({unsafe.how})",
                        value_ticks=unsafe.value_ticks)
     held = unsafe.lower_ticks if unsafe.lower_ticks else unsafe.value_ticks
-    return _result("timed-frame-safety", doc, False, f"exhaustive: a timed run keeps the hazard for "
+    return _result(TIMED_FRAME_SAFETY, doc, False, f"exhaustive: a timed run keeps the hazard for "
                    f"{held} ticks", unsafe.run, value_ticks=unsafe.value_ticks)

@@ -36,6 +36,7 @@ from ...network import Network
 from ...semantics.context import TICKS_PER_SECOND, CompileOptions
 from ...semantics.system import TransitionSystem
 from ..results import Limits, PropertyResult, Report
+from ..properties.evidence import TIMED_FRAME_SAFETY
 
 
 
@@ -263,7 +264,7 @@ def compiled_checker(plant_factory, property_names: Sequence[str], frame_bound: 
     def check(network: Network, options: CompileOptions, asked: Sequence[str] | None) -> tuple[Report, TransitionSystem]:
         ts = compile_network(network, plant_factory(network), options)
         keep = set(asked) if asked is not None else None
-        if keep is not None and "timed-frame-safety" in keep:
+        if keep is not None and TIMED_FRAME_SAFETY in keep:
             keep.add("frame-safety")        # timed-frame-safety is decided with frame-safety
         properties = [library_property(n, network, ts) for n in property_names if keep is None or n in keep]
         properties += [from_spec(spec, network, ts) for spec in network.properties if keep is None or spec.name in keep]
@@ -349,7 +350,7 @@ def counterexample_run(margin: Margin, plant_factory, version: str):
         return None
     spec = next((s for s in probe.network.properties if s.name == margin.property), None)
     claim = Claim.of_counterexample(margin.property, [], "check --timed", None, spec)
-    if margin.property == "timed-frame-safety":
+    if margin.property == TIMED_FRAME_SAFETY:
         claim = Claim(margin.property, "check --timed", frame_bound=probe.report.bound_ticks)
     firings = list(zip(result.run.commands, result.run.times))
     return timed_trace(probe.network, plant_factory(probe.network), probe.ts, probe.options, firings,
