@@ -7,16 +7,15 @@ run by the engine and the checker, printed for SPIN (Promela) and shown to a
 user. Expressions are immutable trees; the constructors below fold constants,
 so inlining the exhibition rule through a network leaves small guards.
 
-``to_python`` turns an expression into Python source over a state tuple ``s``.
-The source is made only from integers, variable indices and a fixed set of
-operators, never from user text, so compiling it is safe; see
-``compile_function``.
+Printing it for each language is ``printer.py``'s; running it in Python is
+``functions.py``'s (source made only from integers, variable indices and a
+fixed set of operators, never from user text, so compiling it is safe).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Iterable
+from typing import Iterable
 
 
 class Expr:
@@ -176,12 +175,6 @@ def reads(e: Expr) -> frozenset[int]:
     return frozenset(out)
 
 
-def to_python(e: Expr) -> str:
-    """Python source for ``e`` over the state tuple ``s`` (values, not just truth)."""
-    from .printer import PythonSource       # the printer is built on this module's classes
-    return PythonSource().value(e)
-
-
 def children(e: Expr) -> tuple[Expr, ...]:
     if isinstance(e, Not):
         return (e.arg,)
@@ -214,30 +207,3 @@ def evaluate(e: Expr, s: tuple[int, ...]) -> int:
     if isinstance(e, Ite):
         return evaluate(e.then, s) if evaluate(e.cond, s) else evaluate(e.other, s)
     raise TypeError(f"not an expression: {e!r}")
-
-
-def compile_function(source: str, name: str) -> Callable:
-    """Compile generated source (integers, indices and fixed operators only) to a function."""
-    code = compile(source, f"<gaitnet {name}>", "eval")
-    return eval(code, {"__builtins__": {}, "bool": bool, "int": int}, {})  # noqa: S307 - generated, never user text
-
-
-def guard_function(e: Expr, name: str = "guard") -> Callable[[tuple[int, ...]], bool]:
-    return compile_function(f"lambda s: bool({to_python(e)})", name)
-
-
-def bits_function(exprs: list[Expr], name: str = "bits") -> Callable[[tuple[int, ...]], tuple[bool, ...]]:
-    """One function evaluating many guards on a state at once (one call instead of many)."""
-    return compile_function("lambda s: (" + "".join(f"bool({to_python(e)}), " for e in exprs) + ")", name)
-
-
-def value_function(e: Expr, name: str = "value") -> Callable[[tuple[int, ...]], int]:
-    return compile_function(f"lambda s: int({to_python(e)})", name)
-
-
-def update_function(assignments: dict[int, Expr], width: int,
-                    name: str = "effect") -> Callable[[tuple[int, ...]], tuple[int, ...]]:
-    """A function computing the successor state: all assignments read the old state."""
-    parts = [f"int({to_python(assignments[i])})" if i in assignments else f"s[{i}]"
-             for i in range(width)]
-    return compile_function("lambda s: (" + ", ".join(parts) + ",)", name)

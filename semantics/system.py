@@ -19,7 +19,8 @@ import json
 from dataclasses import dataclass, field
 from typing import Callable, Mapping, Sequence
 
-from .expr import Expr, guard_function, reads, update_function, value_function
+from .expr import Expr, reads
+from .functions import guard_function, update_function, value_function
 
 BEHAVIOR, LINK, PLANT, FAULT = "behavior", "link", "plant", "fault"
 PRIORITY = {BEHAVIOR: 0, LINK: 1, PLANT: 2, FAULT: 3}

@@ -7,8 +7,8 @@ from hypothesis import given, strategies as st
 
 from gaitnet.semantics.condition import parse_condition
 from gaitnet.semantics.errors import ConditionError
-from gaitnet.semantics.expr import (Const, Var, and_, arith, cmp, evaluate, guard_function, ite, not_, or_,
-                                    reads, update_function, value_function)
+from gaitnet.semantics.expr import Const, Var, and_, arith, cmp, evaluate, ite, not_, or_, reads
+from gaitnet.semantics.functions import guard_function, update_function, value_function
 
 WIDTH = 4
 leaves = st.one_of(st.integers(0, 3).map(Const), st.integers(0, WIDTH - 1).map(lambda i: Var(i)))

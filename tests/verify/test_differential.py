@@ -18,7 +18,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from conftest import scaled
-from gaitnet.semantics.expr import Arith, Cmp, Const, Var, and_, guard_function, not_, or_
+from gaitnet.semantics.expr import Arith, Cmp, Const, Var, and_, not_, or_
+from gaitnet.semantics.functions import guard_function
 from gaitnet.semantics.system import BEHAVIOR, Command, TransitionSystem, Variable
 from gaitnet.verify.runtime import cbuild, representable
 from gaitnet.verify.explicit import native

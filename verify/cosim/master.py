@@ -41,7 +41,8 @@ from ...plant.sensing import SensingMap, SensingThresholds, stroke_position
 from ...semantics.compile import CompileOptions, compile_network
 from ...semantics.engine import Engine
 from ...semantics.errors import SemanticsError
-from ...semantics.expr import FALSE, bits_function, guard_function
+from ...semantics.expr import FALSE
+from ...semantics.functions import bits_function, guard_function
 
 from ..runtime.budget import ctrl_c_pending
 from ...network.edits import with_params

@@ -19,7 +19,8 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ...semantics.expr import Const, Expr, Var, any_of, cmp, guard_function
+from ...semantics.expr import Const, Expr, Var, any_of, cmp
+from ...semantics.functions import guard_function
 from ...semantics.system import TransitionSystem
 
 from ..runtime.budget import STOPPED, Deadline, interrupt_reason, poll

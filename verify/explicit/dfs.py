@@ -19,7 +19,7 @@ from __future__ import annotations
 import time
 from typing import Sequence
 
-from ...semantics.expr import guard_function
+from ...semantics.functions import guard_function
 from ...semantics.system import TransitionSystem
 
 from ..runtime.budget import STOPPED, Deadline, interrupt_reason, poll

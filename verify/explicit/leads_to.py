@@ -25,7 +25,7 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Callable
 
-from ...semantics.expr import guard_function
+from ...semantics.functions import guard_function
 from ...semantics.system import FAULT, TransitionSystem
 
 from ..properties.property import Property

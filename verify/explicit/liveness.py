@@ -24,7 +24,8 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 
-from ...semantics.expr import Expr, guard_function
+from ...semantics.expr import Expr
+from ...semantics.functions import guard_function
 from ...semantics.system import FAULT, TransitionSystem
 
 from ..results import NO_STEP, state_limit

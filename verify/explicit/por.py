@@ -48,7 +48,8 @@ from __future__ import annotations
 
 from typing import Iterable, Sequence
 
-from ...semantics.expr import And, Expr, guard_function, reads
+from ...semantics.expr import And, Expr, reads
+from ...semantics.functions import guard_function
 from ...semantics.system import TransitionSystem
 
 

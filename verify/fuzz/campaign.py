@@ -18,7 +18,7 @@ from hypothesis import HealthCheck, Phase, given, seed as hypothesis_seed, setti
 from ...network import Network
 from ...semantics.compile import CompileOptions, compile_network
 from ...semantics.engine import Engine, RunEnd
-from ...semantics.expr import guard_function
+from ...semantics.functions import guard_function
 from ...semantics.plant_interface import PlantModel
 from ...semantics.policy import External
 from ...semantics.trace import Run, run_traced

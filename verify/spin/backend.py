@@ -42,7 +42,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
-from ...semantics.expr import guard_function, not_
+from ...semantics.expr import not_
+from ...semantics.functions import guard_function
 from ...semantics.system import TransitionSystem
 
 from ...network import printable

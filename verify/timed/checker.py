@@ -33,7 +33,8 @@ from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 from ...network import Network
-from ...semantics.expr import Expr, guard_function, not_
+from ...semantics.expr import Expr, not_
+from ...semantics.functions import guard_function
 from ...semantics.system import TransitionSystem
 from ..results import INTERRUPTED, PropertyResult, Report, Stop, StopReason, reason_of, vacuity
 from ..properties.property import Property

@@ -27,7 +27,7 @@ BOUND_NAMES = ("bump-clear", "unsafe-motion", "slip-stop")     # every bound ``e
 
 def observer(episode: Episode, ts: TransitionSystem, cap: int) -> Observer:
     """The Python search's observer for ``episode`` (the compiled core generates the same tests)."""
-    from ...semantics.expr import guard_function
+    from ...semantics.functions import guard_function
     starts = {tag: guard_function(episode.starts(tag), f"{episode.name}[{tag}]") for tag in episode.during}
     ends = {tag: guard_function(episode.ends(tag), f"{episode.name}[{tag}]") for tag in episode.during}
     after = frozenset(episode.after)

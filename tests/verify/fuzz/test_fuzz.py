@@ -14,7 +14,7 @@ from gaitnet.network import LinkKind, dante2, dumps
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.engine import Engine
-from gaitnet.semantics.expr import guard_function
+from gaitnet.semantics.functions import guard_function
 from gaitnet.semantics.policy import External
 from gaitnet.semantics.schedule import ScheduledFault
 from gaitnet.verify.explicit.bfs import check

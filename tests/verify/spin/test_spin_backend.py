@@ -16,7 +16,7 @@ from conftest import need_binary, run_gaitnet
 from gaitnet.network import dante2
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.expr import guard_function
+from gaitnet.semantics.functions import guard_function
 from gaitnet.verify.results import Limits
 from gaitnet.verify.explicit.bfs import check
 from gaitnet.verify.properties.library import library_property

@@ -18,7 +18,7 @@ from gaitnet.network.document import network_from_document, network_to_document
 from gaitnet.network.errors import NetworkError
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.expr import guard_function
+from gaitnet.semantics.functions import guard_function
 from gaitnet.semantics.policy import FIFO
 from gaitnet.semantics.timing import Drawn
 from gaitnet.semantics.trace import read_trace, replay, run_traced, timed_trace
