@@ -193,9 +193,9 @@ static const char *limit_passed(size_t head, size_t every, size_t past) {
     return interrupted ? "interrupted" : NULL;
 }
 
-/* the successors of s into t, one by one: a command that leaves a variable's domain is a compiler
+/* command c's successor of s into t: a command that leaves a variable's domain is a compiler
    error, reported and fatal (exit 4) */
-static void successor(int c, const V *s, V *t) {
+static void apply_command(int c, const V *s, V *t) {
     effect(c, s, t);
     if (!in_domain(t)) { printf("error command %d leaves a variable's domain\n", c); exit(4); }
 }
@@ -254,7 +254,7 @@ static const char *build_graph(void) {
         unpack(store + head * WORDS, s);
         int count = successors(s, chosen);
         for (int j = 0; j < count; j++) {
-            successor(chosen[j], s, t);
+            apply_command(chosen[j], s, t);
             pack(t, p);
             uint32_t to = lookup(p);
             if (to == 0xFFFFFFFFu) { insert(p, (uint32_t)head, (uint16_t)chosen[j]); to = (uint32_t)(n - 1); }
@@ -417,7 +417,7 @@ static void search(void) {
         res.transitions += (unsigned long long)count;
         if (count == 0 && opt.deadlock && res.dead < 0) res.dead = (long)head;
         for (int j = 0; j < count; j++) {
-            successor(chosen[j], s, t);
+            apply_command(chosen[j], s, t);
             if (opt.symmetry) canonical(t);
             pack(t, p);
             if (insert(p, (uint32_t)head, (uint16_t)chosen[j])) look(t, (long)(n - 1), res.depth + 1);

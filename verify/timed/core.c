@@ -683,11 +683,14 @@ static void report(void) {
    progress (a step, or for a recurrence an edge into a goal state); a component with an inner
    edge whose command has lo >= 1 lets time diverge around it (each lap waits lo for that
    command): a run that never progresses. */
-#define PROGRESS(e) (STEP[e_cmd[e]] || (HAS_GOAL && goal_case(0, st + (size_t)e_to[e] * W)))
+static uint8_t *is_goal;                    /* per node: the recurrence's goal holds in its state */
+#define PROGRESS(e) (STEP[e_cmd[e]] || is_goal[e_to[e]])
 static int32_t *first_e, *next_e, *comp;    /* non-progress edges per node, as linked lists; each node's component */
 
 static void components(void) {
     size_t N = nodes;
+    is_goal = (uint8_t *)calloc(N ? N : 1, 1);     /* the goal read once per node, not once per edge */
+    if (HAS_GOAL) for (size_t i = 0; i < N; i++) is_goal[i] = (uint8_t)goal_case(0, st + i * W);
     first_e = (int32_t *)malloc(sizeof(int32_t) * N); next_e = (int32_t *)malloc(sizeof(int32_t) * (e_len + 1));
     for (size_t i = 0; i < N; i++) first_e[i] = -1;
     for (size_t e = 0; e < e_len; e++) if (!PROGRESS(e)) { next_e[e] = first_e[e_from[e]]; first_e[e_from[e]] = (int32_t)e; }
