@@ -42,7 +42,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from gaitnet.network import dante2  # noqa: E402
 from gaitnet.plant import AbstractFramewalker  # noqa: E402
 from gaitnet.semantics.compile import CompileOptions, compile_network  # noqa: E402
-from gaitnet.verify.explicit.bfs import check  # noqa: E402
+from gaitnet.verify.explicit.bfs import check_bfs  # noqa: E402
 from gaitnet.verify.spin.promela import to_promela  # noqa: E402
 from gaitnet.verify.properties.library import library_property  # noqa: E402
 
@@ -56,7 +56,7 @@ def measure(faults: int) -> dict:
     start = time.perf_counter()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
     props = [library_property(n, net, ts) for n in SAFETY]
-    report = check(ts, props)   # reductions off, as SPIN with -DNOREDUCE
+    report = check_bfs(ts, props)   # reductions off, as SPIN with -DNOREDUCE
     ours = time.perf_counter() - start
     model = to_promela(ts, props)
     spin = run_spin(model)
@@ -80,7 +80,7 @@ def measure_core(faults: int, python: bool) -> dict:
     net = dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=faults))
     props = [library_property("frame-safety", net, ts)]
-    compiled = check(ts, props, core="compiled")
+    compiled = check_bfs(ts, props, core="compiled")
     spin = run_spin(to_promela(ts, props), deadlock=False, safety=True)
     if spin.stored != compiled.states or (spin.errors == 0) != compiled.all_hold:
         raise SystemExit(f"disagreement at budget {faults}: SPIN {spin.stored} states, gaitnet {compiled.states}")
@@ -93,7 +93,7 @@ def measure_core(faults: int, python: bool) -> dict:
     row["throughput_ratio"] = round(row["compiled_states_per_s"] / spin_rate, 2)
     row["memory_ratio"] = round(row["compiled_bytes_per_state"] / max(row["spin_bytes_per_state"], 1e-9), 2)
     if python:
-        reference = check(ts, props, core="python")
+        reference = check_bfs(ts, props, core="python")
         if reference.states != compiled.states:
             raise SystemExit(f"the cores disagree at budget {faults}: {reference.states} vs {compiled.states}")
         row["python_states_per_s"] = round(reference.states / reference.seconds)

@@ -32,7 +32,7 @@ from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.expr import And, Arith, Cmp, Const, Ite, Not, Or, Var
 from gaitnet.semantics.printer import C, PROMELA, PYTHON, TCHECKER, UPPAAL, Printer, PythonSource, named, slot
 from gaitnet.verify.explicit import native
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.explicit.symmetry import leg_symmetry
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.results import Limits
@@ -162,7 +162,7 @@ def _untimed(out: dict, captured: _Captured, key: str, net, links: str, faults: 
         symmetry = leg_symmetry(net, ts, props) if reduce else None
         if reduce and symmetry is None:
             continue
-        check(ts, props, Limits(max_states=300_000), None, symmetry, set(ts.facts.steps), core="compiled")
+        check_bfs(ts, props, Limits(max_states=300_000), None, symmetry, set(ts.facts.steps), core="compiled")
         out[f"native/{key}/{reduce}"] = captured.take()
     if ts.facts.steps:
         try:

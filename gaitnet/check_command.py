@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import argparse
-import json
-import sys
 
 from gaitnet.network import printable, write_atomic
 from gaitnet.plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.trace import path_trace
-from gaitnet.verify.front_door import CheckOptions, Engine, check, require_checkable_budget
+from gaitnet.verify.front_door import CheckOptions, check, require_checkable_budget
 from gaitnet.verify.properties.evidence import Claim
 from gaitnet.verify.properties.invariants import names_for_invariants
 from gaitnet.verify.properties.library import LIBRARY
@@ -21,9 +19,11 @@ from gaitnet.verify.runtime.progress import Progress
 from gaitnet import __version__
 from gaitnet.arguments import (DEPTH, FAULT_BUDGET, MAX_MEMORY, MAX_STATES, SPIN_BITS, SPIN_CORES,
                                STROKE_STEPS, TIMEOUT)
-from gaitnet.exitcodes import BAD_INPUT, CUT_SHORT, FAILS, HOLDS
+from gaitnet.check_ending import end_check
+from gaitnet.exitcodes import HOLDS
 from gaitnet.loading import (TIMED_JITTER, TIMED_LATENCY, add_timing_arguments, fault_kinds_from,
                              network_from_arguments, timing_fields)
+from gaitnet.network.property_specs import KINDS as SPEC_KINDS
 
 LONG_PATH = 60    # a counterexample longer than this prints its first and last 30 steps
 
@@ -137,12 +137,10 @@ def _options(args: argparse.Namespace) -> CompileOptions:
 
 def check_options(args: argparse.Namespace) -> CheckOptions:
     """The command line's choices as the library's options (the library decides what combines)."""
-    engine = Engine.TIMED if args.timed else Engine.SPIN if args.backend == "spin" else \
-        Engine.DFS if args.search == "dfs" else Engine.BFS
     bounds = tuple(name.strip() for given in args.sup for name in given.split(",") if name.strip()) or None
-    return CheckOptions(engine=engine, core=args.core, por=args.por, reduce=not args.no_reduce, depth=args.depth,
-                        shorten=args.shorten, spin_bitstate=args.spin_bitstate, spin_cores=args.spin_cores,
-                        bounds=bounds, search=args.search)
+    return CheckOptions.asked(args.timed, args.backend, args.search, core=args.core, por=args.por,
+                              reduce=not args.no_reduce, depth=args.depth, shorten=args.shorten,
+                              spin_bitstate=args.spin_bitstate, spin_cores=args.spin_cores, bounds=bounds)
 
 
 def describe_step(ts, command, before, after) -> str:
@@ -156,7 +154,7 @@ def asked(args: argparse.Namespace):
     """What the command line asks a check for (the rule that picks the properties is the library's)."""
     from gaitnet.verify.properties.selection import Asked
     return Asked(tuple(args.property), tuple(args.invariant),
-                 tuple((kind, text) for kind in ("always", "never", "response", "bound", "recurs")
+                 tuple((kind, text) for kind in SPEC_KINDS
                        for text in getattr(args, kind)), bool(args.all))
 
 
@@ -191,38 +189,22 @@ def run_check(args: argparse.Namespace) -> int:
         return report_timed(args, network, plant, ts, options, check(network, ts, properties, limits, how, progress),
                             specs)
     report = check(network, ts, properties, limits, how, progress)
-    failing = [r for r in report.results if r.holds is False]
-    first = min(failing, key=lambda r: r.depth or 0) if failing else None
+    first = report.counterexample()
     plot = args.plot if (args.plot and first is not None) else None
     if plot:
         from gaitnet.plots import plot_path
         plot_path(network, ts, first.path, args.plot, f"{network.name}: counterexample to {first.name}",
                   first.loop_start)
-    counterexample_path = None
-    unwritten: list[str] = []
-    if args.counterexample and failing:
-        claim = Claim.of_counterexample(first.name, args.invariant, "check", first.loop_start, specs.get(first.name))
-        run = path_trace(network, plant, ts, options, first.path, __version__, claim=claim.as_dict())
-        try:
-            write_atomic(args.counterexample, run.text)
-            counterexample_path = args.counterexample
-        except OSError as err:      # the verdict is still printed; the missing file is reported after it
-            unwritten.append(f"cannot write the counterexample {args.counterexample}: {err.strerror or err} "
-                             "(fix: check the path and its permissions)")
-    if args.json:
-        info = _json(report, ts, options, counterexample_path)
-        info["plot"] = plot
-        if unwritten:
-            info["errors"] = unwritten
-        print(json.dumps(info, indent=2))
-    else:
-        _print(report, ts, network, options, counterexample_path, plot)
-    if unwritten:
-        print(f"gaitnet check: {printable(unwritten[0])}", file=sys.stderr)
-        return BAD_INPUT
-    if report.any_fails or (args.strict and report.vacuous):
-        return FAILS
-    return HOLDS if report.complete and report.all_decided else CUT_SHORT
+
+    def trace_text() -> str:
+        claim = Claim.of_result(first, report.bound_ticks, args.invariant, "check", specs.get(first.name))
+        return path_trace(network, plant, ts, options, first.path, __version__, claim=claim.as_dict()).text
+
+    def document(written: str | None) -> dict:
+        return {**_json(report, ts, options, written), "plot": plot}
+
+    return end_check(args, report, trace_text if first is not None else None, document,
+                     lambda written: _print(report, ts, network, options, written, plot))
 
 
 def _json(report: Report, ts, options: CompileOptions, counterexample: str | None) -> dict:
@@ -274,7 +256,7 @@ def _print(report: Report, ts, network, options: CompileOptions, counterexample:
         print(f"  search incomplete: {report.reason}")
     for r in report.results:
         searched = r.not_decided_by is None        # a search that was cut short, not one never run
-        verdict = {"holds": "holds", "fails": "FAILS", "undecided": "not violated so far" if searched else "UNDECIDED",
+        verdict = {"holds": "holds", "fails": "FAILS", "undecided": "UNDECIDED (no violation in the part searched)" if searched else "UNDECIDED",
                    "vacuous": f"VACUOUS: {r.vacuous}"}[r.verdict]
         print(f"  {r.name:<18} {verdict}" + (f" ({r.note})" if r.note else ""))
         if r.antecedent_depth is not None and r.verdict != "fails":

@@ -11,10 +11,9 @@ from gaitnet.network import printable, slug, write_atomic
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions
 from gaitnet.semantics.errors import SemanticsError
-from gaitnet.verify.results import Limits
 
 DEFAULT_SECONDS = 60.0        # a campaign given neither --seconds nor --examples
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.front_door import reachable_states
 from gaitnet.verify.fuzz.campaign import PROFILES, FuzzTarget, campaign
 from gaitnet.verify.properties.library import DEFAULT
 
@@ -59,8 +58,7 @@ def run_fuzz(args: argparse.Namespace) -> int:
     reachable = None
     if not args.no_coverage and args.links == "atomic":
         seconds = campaign_seconds(args)
-        full = check(target.ts, [], Limits(max_states=2_000_000, timeout=seconds))
-        reachable = full.states if full.complete else None
+        reachable = reachable_states(target.network, target.ts, seconds)
     info = {"schedules": report.runs, "seconds": round(report.seconds, 3),
             "schedules_per_second": round(report.rate), "distinct_states": len(report.visited),
             "reachable_states": reachable,

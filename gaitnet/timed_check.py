@@ -3,17 +3,15 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 from gaitnet import __version__
-from gaitnet.exitcodes import CUT_SHORT, FAILS, HOLDS
-from gaitnet.network import Network, printable, write_atomic
+from gaitnet.check_ending import end_check
+from gaitnet.network import Network, printable
 from gaitnet.semantics.compile import CompileOptions
 from gaitnet.semantics.system import TransitionSystem
 from gaitnet.semantics.trace import timed_trace
 from gaitnet.verify.properties.evidence import Claim
-from gaitnet.verify.results import PropertyResult, Report
-from gaitnet.verify.properties.evidence import TIMED_FRAME_SAFETY
+from gaitnet.verify.results import PropertyResult, Report, ResultKind
 
 
 def _seconds(ticks: int | None, tps: int) -> float | None:
@@ -30,34 +28,25 @@ def _commands(ts: TransitionSystem, r: PropertyResult) -> list[dict] | None:
 def report_timed(args: argparse.Namespace, network: Network, plant, ts: TransitionSystem, options: CompileOptions,
                  report: Report, specs: dict | None = None) -> int:
     """Print a timed check's report (and write its counterexample and timeline); the exit status."""
-    failing = [r for r in report.properties if r.holds is False and r.run is not None]
-    first = min(failing, key=lambda r: len(r.run.commands)) if failing else None
-    trace_path = None
+    first = report.counterexample()
+    run = None
     if first is not None and (args.counterexample or args.plot):
         firings = list(zip(first.run.commands, first.run.times))
         samples = [(0, ts.initial)]
-        claim = Claim.of_counterexample(first.name, args.invariant, "check --timed", first.loop_start,
-                                        (specs or {}).get(first.name))
-        if first.name == TIMED_FRAME_SAFETY:
-            claim = Claim(first.name, "check --timed", frame_bound=report.bound_ticks)
+        claim = Claim.of_result(first, report.bound_ticks, args.invariant, "check --timed",
+                                (specs or {}).get(first.name))
         run = timed_trace(network, plant, ts, options, firings, first.run.end, __version__, claim=claim.as_dict(),
                           on_event=lambda e, s: samples.append((e.time, s)) and None)
         if run.result.state != first.run.states[-1]:
             raise RuntimeError("the engine's re-execution of the timed counterexample ends elsewhere")
-        if args.counterexample:
-            write_atomic(args.counterexample, run.text)
-            trace_path = args.counterexample
         if args.plot:
             from gaitnet.plots import plot_run
             plot_run(network, ts, samples, max(first.run.end, 1), args.plot,
                      plant.timings()["lift_height"], f"{network.name}: timed counterexample to {first.name}")
-    if args.json:
-        print(json.dumps(_json(report, ts, options, trace_path, args.plot if first else None), indent=2))
-    else:
-        _print(report, ts, network, options, trace_path, args.plot if first else None)
-    if report.any_fails or (getattr(args, "strict", False) and report.vacuous):
-        return FAILS
-    return HOLDS if report.complete and report.all_decided else CUT_SHORT
+    plot = args.plot if first else None
+    return end_check(args, report, (lambda: run.text) if run is not None else None,
+                     lambda written: _json(report, ts, options, written, plot),
+                     lambda written: _print(report, ts, network, options, written, plot))
 
 
 def _json(report: Report, ts, options: CompileOptions, trace: str | None, plot: str | None) -> dict:
@@ -65,7 +54,7 @@ def _json(report: Report, ts, options: CompileOptions, trace: str | None, plot: 
     props, sups = [], []
     for r in report.results:
         entry = {"name": r.name, "doc": r.doc, "how": r.how}
-        if r.kind == "property":
+        if r.kind == ResultKind.PROPERTY:
             entry["holds"] = None if r.vacuous else r.holds
             entry["verdict"] = r.verdict
             if r.vacuous:
@@ -116,7 +105,7 @@ def _print(report: Report, ts, network: Network, options: CompileOptions, trace:
     if not report.complete:
         print(f"  not every verdict was decided: {report.reason}")
     for r in report.results:
-        if r.kind != "property":
+        if r.kind != ResultKind.PROPERTY:
             continue
         verdict = {"holds": "holds", "fails": "FAILS", "undecided": "undecided", "vacuous": "VACUOUS"}[r.verdict]
         print(f"  {r.name:<19} {verdict:<9} {r.vacuous or r.how}")
@@ -131,7 +120,7 @@ def _print(report: Report, ts, network: Network, options: CompileOptions, trace:
                 print(f"    {k:>4}. t={t / tps:>9.4f} s  {ts.commands[c].name}")
     print("  bounds (sup, computed with clocks):")
     for r in report.results:
-        if r.kind != "bound":
+        if r.kind != ResultKind.BOUND:
             continue
         if r.value_ticks is None:
             print(f"    {r.name:<15} {r.note or r.how}")

@@ -23,13 +23,11 @@ from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.context import TICKS_PER_SECOND
 from gaitnet.network import fingerprint
 from gaitnet.network.dante2 import VARIANTS
-from gaitnet.verify.front_door import CheckOptions, Engine, check as check_at_the_door
-from gaitnet.verify.results import Limits, StopReason
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.front_door import CheckOptions, Checker, check as check_at_the_door
+from gaitnet.verify.results import Limits, ResultKind, StopReason
 from gaitnet.verify.explicit.mutation import mutants
 from gaitnet.verify.properties.selection import Asked, select
 from gaitnet.verify.properties.library import DEFAULT, LIBRARY, library_property
-from gaitnet.verify.explicit.symmetry import leg_symmetry
 
 from gaitnet.plots import plot_path
 from gaitnet.verify.properties.evidence import TIMED_FRAME_SAFETY
@@ -136,7 +134,6 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
             ts = system(network, links, faults)
             props = select(network, ts, Asked())          # the library's defaults and the file's own
             limit = None if links == "atomic" else delayed_states
-            symmetry = leg_symmetry(network, ts, [p for p in props if p.kind != "liveness"])
             report = check_at_the_door(network, ts, props, Limits(max_states=limit), CheckOptions())
             if report.stop is StopReason.INTERRUPTED:
                 raise KeyboardInterrupt   # the checker kept its partial search; the grid stops here
@@ -158,7 +155,7 @@ def verdict_grid(network, out: Path, image_dir: str, delayed_states: int, log, b
                                         "meaning": failure_meaning(network, ts, key, r.path),
                                         "steps": [ts.commands[c].name for c, _ in r.path[1:]]})
                 elif links == "delayed" and r.name in DEEP:
-                    text = _deep(network, ts, r, symmetry, faults, out, image_dir, drawn, figures,
+                    text = _deep(network, ts, r, faults, out, image_dir, drawn, figures,
                                  deep_seconds or DEEP_SECONDS)
                 else:
                     text = f"undecided (breadth-first search cut at {report.states:,} states)"
@@ -181,17 +178,17 @@ def timed_grid(network, log, budgets=(0, 1, 2), links="delayed", bounds=BOUNDS):
         start = time.perf_counter()
         ts = system(network, links, faults, timed=True)
         props = select(network, ts, Asked())
-        report = check_at_the_door(network, ts, props, Limits(), CheckOptions(engine=Engine.TIMED, bounds=tuple(wanted)))
+        report = check_at_the_door(network, ts, props, Limits(), CheckOptions(checker=Checker.TIMED, bounds=tuple(wanted)))
         log(f"  timed, {links} links, {faults} faults: {report.states:,} symbolic states, "
             f"{time.perf_counter() - start:.1f} s")
         tps = ts.ticks_per_second
         for r in report.results:
-            if r.kind == "property" and r.name in cells:
+            if r.kind == ResultKind.PROPERTY and r.name in cells:
                 text = r.verdict
                 if r.run is not None:
                     text += f" ({len(r.run.commands)} steps, {r.run.end / tps:.3f} s)"
                 cells[r.name].append(text)
-            elif r.kind == "bound" and r.name in bounds:
+            elif r.kind == ResultKind.BOUND and r.name in bounds:
                 if r.value_ticks is None:
                     bounds[r.name].append(r.note or "-")
                 elif r.lower_ticks == 0:
@@ -247,19 +244,19 @@ def deadlock_grid(network, log, atomic=range(5), delayed=range(3), deep_seconds:
     where it holds), delayed links depth-first (the deadlocks lie far beyond breadth-first reach).
     One entry per cell: links, faults, how it was decided, the verdict in words, the system and
     the counterexample path (None where it holds or is undecided)."""
-    from gaitnet.verify.explicit.dfs import check_dfs
     cells = []
     for links, faults in [("atomic", f) for f in atomic] + [("delayed", f) for f in delayed]:
         ts = system(network, links, faults)
         prop = library_property("no-deadlock", network, ts)
-        symmetry = leg_symmetry(network, ts, [prop])
         start = time.perf_counter()
-        reduced = ", symmetry-reduced" if symmetry is not None else ""
         if links == "atomic":
-            report, how = check(ts, [prop], Limits(), None, symmetry), "breadth-first, exhaustive" + reduced
+            report = check_at_the_door(network, ts, [prop], Limits(), CheckOptions())
+            how = "breadth-first, exhaustive"
         else:
-            report, how = (check_dfs(ts, [prop], Limits(timeout=deep_seconds or DEEP_SECONDS), None, symmetry),
-                           "depth-first" + reduced)
+            report = check_at_the_door(network, ts, [prop], Limits(timeout=deep_seconds or DEEP_SECONDS),
+                                       CheckOptions(checker=Checker.DFS))
+            how = "depth-first"
+        how += ", symmetry-reduced" if _symmetry_reduced(report) else ""
         r = report.results[0]
         log(f"  no-deadlock, {links} links, {faults} faults: {r.verdict}, {time.perf_counter() - start:.1f} s")
         verdict = {"holds": f"holds ({report.states:,} states)", "fails": f"fails ({r.depth} steps)"}.get(
@@ -267,6 +264,11 @@ def deadlock_grid(network, log, atomic=range(5), delayed=range(3), deep_seconds:
         cells.append({"links": links, "faults": faults, "how": how, "verdict": verdict, "system": ts,
                       "path": r.path if r.holds is False else None})
     return cells
+
+
+def _symmetry_reduced(report) -> bool:
+    """The front door applied the leg symmetry (its reductions say so)."""
+    return any(step.startswith("symmetry:") for step in report.reductions)
 
 
 def deadlock_findings(out: Path, log) -> list[str]:
@@ -296,13 +298,12 @@ DEEP = ("no-deadlock",)      # undecided delayed-link cells that depth-first sea
 DEEP_SECONDS = 60.0
 
 
-def _deep(network, ts, r, symmetry, faults, out: Path, image_dir: str, drawn: set, figures: list,
+def _deep(network, ts, r, faults, out: Path, image_dir: str, drawn: set, figures: list,
           seconds: float = 60.0) -> str:
     """A cell breadth-first search left undecided, tried by depth-first search (which finds deep
     counterexamples, or decides the property if it exhausts the space within its limits)."""
-    from gaitnet.verify.explicit.dfs import check_dfs
     prop = library_property(r.name, network, ts)
-    report = check_dfs(ts, [prop], Limits(timeout=seconds), None, symmetry)
+    report = check_at_the_door(network, ts, [prop], Limits(timeout=seconds), CheckOptions(checker=Checker.DFS))
     found = report.results[0]
     if found.holds is True:
         return "holds (depth-first, exhaustive)"

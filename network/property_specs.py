@@ -27,6 +27,7 @@ over every leg, its bound the worst leg's.
 
 from __future__ import annotations
 
+import enum
 import math
 import re
 from fractions import Fraction
@@ -36,9 +37,22 @@ from typing import Any, Mapping
 from .errors import SchemaError
 from .numbers import split
 from .safe_text import printable, suggest
+from .timing import TICKS_PER_SECOND
 
-KINDS = ("always", "never", "response", "bound", "recurs")
-STATE_KINDS = ("always", "never", "recurs")     # one state expression each
+
+
+class SpecKind(enum.StrEnum):
+    """A property's kind as the file or the command line writes it (its key: ``always: EXPR``)."""
+
+    ALWAYS = "always"
+    NEVER = "never"
+    RESPONSE = "response"
+    BOUND = "bound"
+    RECURS = "recurs"
+
+
+KINDS = tuple(SpecKind)
+STATE_KINDS = (SpecKind.ALWAYS, SpecKind.NEVER, SpecKind.RECURS)     # one state expression each
 RESPONSE_KEYS = ("when", "then", "within")
 BOUND_KEYS = ("while", "after")
 ENTRY_KEYS = ("name", "doc", *KINDS)
@@ -59,8 +73,9 @@ ARROW = "-->"
 
 
 @dataclass(frozen=True)
-class Deadline:
-    """A response's ``within``: seconds, or whole ticks where written with ``t``."""
+class ResponseDeadline:
+    """A response's ``within``: seconds, or whole ticks where written with ``t`` (``seconds`` is then
+    their length at the default tick rate; ``in_ticks`` reads the ticks as written)."""
 
     seconds: float
     ticks: int | None = None
@@ -78,11 +93,11 @@ class PropertySpec:
     """One property as written: its kind and its expressions, still text."""
 
     name: str
-    kind: str                          # always, never, response or bound
+    kind: SpecKind
     expr: str = ""                     # always, never: the state expression; bound: ``while``
     when: str = ""                     # response
     then: str = ""                     # response
-    within: Deadline | None = None     # response (None: eventually)
+    within: ResponseDeadline | None = None     # response (None: eventually)
     after: tuple[str, ...] = ()        # bound: fault kinds that begin the measure
     doc: str = ""
     entry: str = ""                    # where it was written, for errors ("properties[2] (bump-clear)")
@@ -93,9 +108,9 @@ class PropertySpec:
 
     def as_text(self) -> str:
         """The spec in the command line's form (``--always``, ``--response``...)."""
-        if self.kind == "response":
+        if self.kind == SpecKind.RESPONSE:
             return f"{self.when} {ARROW} {self.then}" + (f" within {self.within.text()}" if self.within else "")
-        if self.kind == "bound" and self.after:
+        if self.kind == SpecKind.BOUND and self.after:
             return f"{self.expr} after {','.join(self.after)}"
         return self.expr
 
@@ -104,8 +119,8 @@ class PropertySpec:
         if self.doc:
             out["doc"] = self.doc
         if self.kind in STATE_KINDS:
-            out[self.kind] = self.expr
-        elif self.kind == "response":
+            out[self.kind.value] = self.expr
+        elif self.kind == SpecKind.RESPONSE:
             body: dict[str, Any] = {"when": self.when, "then": self.then}
             if self.within is not None:
                 body["within"] = self.within.text()
@@ -118,7 +133,7 @@ class PropertySpec:
         return out
 
 
-def parse_deadline(value: object, entry: str, source: str | None = None) -> Deadline:
+def parse_deadline(value: object, entry: str, source: str | None = None) -> ResponseDeadline:
     """``0.5s``, ``500ms``, ``300t`` (ticks) or a number of seconds; more than 0, at most an hour.
 
     Read exactly (``network.numbers``): ``1e400t`` is out of range, never an infinity."""
@@ -136,18 +151,18 @@ def parse_deadline(value: object, entry: str, source: str | None = None) -> Dead
     shown = printable(str(value))[:40]
     in_hour = "give a deadline of at least a microsecond (or 1t) and at most an hour"
     if unit == "t":
-        if not 0 < number <= MAX_DEADLINE_S * 600:
-            raise SchemaError(f"the deadline '{shown}' is outside (0, {MAX_DEADLINE_S * 600:g} ticks]", entry=entry,
+        if not 0 < number <= MAX_DEADLINE_S * TICKS_PER_SECOND:
+            raise SchemaError(f"the deadline '{shown}' is outside (0, {MAX_DEADLINE_S * TICKS_PER_SECOND:g} ticks]", entry=entry,
                               source=source, fix=in_hour)
         if number.denominator != 1:
             raise SchemaError(f"'{shown}' is not a whole number of ticks", entry=entry, source=source,
                               fix="write ticks as whole numbers, e.g. 300t")
-        return Deadline(int(number) / 600, int(number))
+        return ResponseDeadline(int(number) / TICKS_PER_SECOND, int(number))
     seconds = number / 1000 if unit == "ms" else number
     if not MIN_DEADLINE_S <= seconds <= MAX_DEADLINE_S:
         raise SchemaError(f"the deadline '{shown}' is outside (0, {MAX_DEADLINE_S:g} s]", entry=entry,
                           source=source, fix=in_hour)
-    return Deadline(float(seconds))
+    return ResponseDeadline(float(seconds))
 
 
 def _expression(value: object, entry: str, source: str | None) -> str:
@@ -191,7 +206,7 @@ def parse_entry(raw: object, index: int, source: str | None = None) -> PropertyS
         raise SchemaError("a property has exactly one of always, never, response, bound, recurs"
                           + (f" (found {', '.join(kinds)})" if kinds else ""), entry=entry, source=source,
                           fix="write one kind per entry, e.g. '- always: EXPR'")
-    kind = kinds[0]
+    kind = SpecKind(kinds[0])
     name = _name(raw["name"], f"{entry}.name", source) if "name" in raw else f"property-{index}"
     entry = f"{entry} ({name})"
     doc = raw.get("doc", "")
@@ -200,7 +215,7 @@ def parse_entry(raw: object, index: int, source: str | None = None) -> PropertyS
     body = raw[kind]
     if kind in STATE_KINDS:
         return PropertySpec(name, kind, expr=_expression(body, f"{entry}.{kind}", source), doc=doc, entry=entry)
-    if kind == "response":
+    if kind == SpecKind.RESPONSE:
         body = _fields(body, RESPONSE_KEYS, f"{entry}.response", source)
         for key in ("when", "then"):
             if key not in body:
@@ -264,11 +279,14 @@ def parse_option(kind: str, text: str, index: int) -> PropertySpec:
     ``--response 'P --> Q [within 0.5s]'`` or ``--bound 'P [after slip,crumble]'``."""
     entry = f"--{kind}"
     name = f"{kind}-{index}"
+    if kind not in KINDS:
+        raise SchemaError(f"unknown property kind {kind!r}", entry=entry, fix=f"use one of {', '.join(KINDS)}")
+    kind = SpecKind(kind)
     if not isinstance(text, str) or not text.strip():
         raise SchemaError("an empty property", entry=entry, fix="give an expression in quotes")
     if kind in STATE_KINDS:
         return PropertySpec(name, kind, expr=_expression(text, entry, None), entry=f"{entry} {printable(text)[:60]!r}")
-    if kind == "response":
+    if kind == SpecKind.RESPONSE:
         if text.count(ARROW) != 1:
             raise SchemaError(f"a response is written 'P {ARROW} Q within 0.5s'", entry=entry,
                               fix=f"separate the trigger and the answer with '{ARROW}' (once)")
@@ -280,12 +298,10 @@ def parse_option(kind: str, text: str, index: int) -> PropertySpec:
             rest = rest[:m.start()]
         return PropertySpec(name, kind, when=_expression(when, entry, None), then=_expression(rest, entry, None),
                             within=within, entry=f"{entry} {printable(text)[:60]!r}")
-    if kind == "bound":
-        after: tuple[str, ...] = ()
-        m = re.search(r"\s+after\s+([a-z_,\s]+)$", text)
-        if m:
-            after = _after(m.group(1), entry, None)
-            text = text[:m.start()]
-        return PropertySpec(name, kind, expr=_expression(text, entry, None), after=after,
-                            entry=f"{entry} {printable(text)[:60]!r}")
-    raise SchemaError(f"unknown property kind {kind!r}", entry=entry, fix=f"use one of {', '.join(KINDS)}")
+    after: tuple[str, ...] = ()          # the kind left is a bound
+    m = re.search(r"\s+after\s+([a-z_,\s]+)$", text)
+    if m:
+        after = _after(m.group(1), entry, None)
+        text = text[:m.start()]
+    return PropertySpec(name, kind, expr=_expression(text, entry, None), after=after,
+                        entry=f"{entry} {printable(text)[:60]!r}")

@@ -15,6 +15,7 @@ from .errors import SchemaError
 from .numbers import split, whole_ticks
 from .safe_text import printable
 
+TICKS_PER_SECOND = 600   # the default tick rate: the least common multiple of 120 Hz sensing and 150 Hz servo loops
 MAX_SECONDS = 86_400.0   # a window longer than a day is a mistake, not a latency
 
 
@@ -60,7 +61,7 @@ def _bound(text: str, entry: str, source: str | None, ticks_per_second: int) -> 
 
 
 def parse_window(value: object, entry: str, source: str | None = None,
-                 ticks_per_second: int = 600) -> Window:
+                 ticks_per_second: int = TICKS_PER_SECOND) -> Window:
     """A window from ``"LO:HI"``, ``"S"``, a number, or a two-item list ``[LO, HI]``."""
     if isinstance(value, bool):
         raise SchemaError(f"a latency is a time, not {value!r}", entry=entry, source=source,

@@ -30,7 +30,7 @@ from .servo import TrapezoidalProfile
 from .terrain import Rock, Terrain
 from .tether import Tether, TetherParameters
 
-__all__ = ["PHYSICS_HZ", "Command", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth", "replay_open_loop"]
+__all__ = ["PHYSICS_HZ", "ActuatorCommand", "PhysicalFramewalker", "Readings", "Rock", "Terrain", "Truth", "replay_open_loop"]
 
 MOTOR, FORCE, RESET = "motor", "force", "reset"   # what a tape holds: motor commands, the tether, joint resets
 PHYSICS_HZ = 120      # one physics step per sensing tick; 240 Hz gives the same metrics (docs/cosim.md)
@@ -43,7 +43,7 @@ POSITION, VELOCITY, HOLD = "position", "velocity", "hold"
 
 
 @dataclass(frozen=True)
-class Command:
+class ActuatorCommand:
     """What an actuator was last told, as the caller asked it (a position is kept as requested, even
     past the joint's travel, so that a monitor can compare the request with what the joint did).
 
@@ -99,7 +99,7 @@ class Truth:
     body: tuple[float, float, float]            # midway between the frames' centres
     support_pitch_deg: float = 0.0              # against the plane of the feet carrying load
     # per actuator ("leg_0".."leg_7", "stroke", "turn"): the last command, the joint's position and speed
-    commands: dict[str, Command] = field(default_factory=dict)
+    commands: dict[str, ActuatorCommand] = field(default_factory=dict)
     joints: dict[str, tuple[float, float]] = field(default_factory=dict)
     # per robot link other than a foot ("outer_frame", "carriage", "inner_frame") touching terrain or a
     # rock: the normal force (N) and where (world)
@@ -134,7 +134,7 @@ class PhysicalFramewalker:
         self._load_robot(robot, start_roll_deg)
         self.targets = {leg: pb.getJointState(self.body, j, physicsClientId=c)[0] for leg, j in self.leg_joint.items()}
         self.holds: dict[str, float | None] = {}   # per drive joint: where it was stopped and is held
-        self.commands: dict[str, Command] = {}     # per actuator, what it was last told (``Command``)
+        self.commands: dict[str, ActuatorCommand] = {}     # per actuator, what it was last told (``ActuatorCommand``)
         # the base's and every link's mass, in the order of ``[-1] + joints`` (the centre of mass needs them)
         self.masses = [pb.getDynamicsInfo(self.body, i, physicsClientId=c)[0] for i in [-1] + list(self.joints.values())]
         self.mass = sum(self.masses)
@@ -290,7 +290,7 @@ class PhysicalFramewalker:
         """Hold the leg on its target (a profile under way finishes first)."""
         previous = self.commands.get(f"leg_{leg}")
         if previous is None or previous.kind != POSITION or leg not in self.profiles:
-            self.commands[f"leg_{leg}"] = Command(HOLD, self.targets[leg])
+            self.commands[f"leg_{leg}"] = ActuatorCommand(HOLD, self.targets[leg])
         if leg in self.profiles:
             self.goals[leg] = (self.targets[leg], self.goals.get(leg, (0.0, 0.2))[1])
         else:
@@ -306,12 +306,12 @@ class PhysicalFramewalker:
         if position is None:
             position = pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
         self.targets[leg] = position
-        self.commands[f"leg_{leg}"] = Command(VELOCITY, velocity, abs(velocity), force)
+        self.commands[f"leg_{leg}"] = ActuatorCommand(VELOCITY, velocity, abs(velocity), force)
 
     def set_leg_target(self, leg: int, position: float, speed: float) -> None:
         """Move the leg to ``position`` along a trapezoidal profile; a position past the leg's travel
         is brought inside it (``robot.within_travel``) and recorded as asked."""
-        self.commands[f"leg_{leg}"] = Command(POSITION, position, speed)
+        self.commands[f"leg_{leg}"] = ActuatorCommand(POSITION, position, speed)
         self.targets[leg] = position = within_travel(self.robot, position)
         if leg not in self.profiles:
             now = self.pb.getJointState(self.body, self.leg_joint[leg], physicsClientId=self.client)[0]
@@ -329,11 +329,11 @@ class PhysicalFramewalker:
     def _run_or_hold(self, joint: str, velocity: float, position: float) -> None:
         pb, j = self.pb, self.joints[joint]
         if velocity:
-            self.commands[joint] = Command(VELOCITY, velocity, abs(velocity), 40000.0)
+            self.commands[joint] = ActuatorCommand(VELOCITY, velocity, abs(velocity), 40000.0)
             self.holds[joint] = None
             self._command(j, pb.VELOCITY_CONTROL, targetVelocity=velocity, force=40000)
         elif self.holds.get(joint) is None:
-            self.commands[joint] = Command(HOLD, position)
+            self.commands[joint] = ActuatorCommand(HOLD, position)
             self.holds[joint] = position
             self._command(j, pb.POSITION_CONTROL, targetPosition=position, maxVelocity=0.05, force=40000)
 

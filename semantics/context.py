@@ -17,10 +17,10 @@ from .errors import SemanticsError
 from .expr import FALSE, Expr, Var, any_of
 from .system import Command, Variable
 from ..network.numbers import whole_ticks
+from ..network.timing import TICKS_PER_SECOND
 from .timing import jittered
 
 
-TICKS_PER_SECOND = 600          # the least common multiple of 120 Hz sensing and 150 Hz servo loops
 SENSING_HZ, SERVO_HZ = 120, 150
 LINK_MODES = ("atomic", "delayed")
 BUDGET_VARIABLE = "env.faults"  # the faults the environment may still inject (absent with no budget)

@@ -1,7 +1,7 @@
 """Verification of a compiled network: one front door over engines in layers.
 
-    from gaitnet.verify import check, CheckOptions, Engine, Limits
-    report = check(network, ts, properties, Limits(timeout=60), CheckOptions(engine=Engine.TIMED))
+    from gaitnet.verify import check, CheckOptions, Checker, Limits
+    report = check(network, ts, properties, Limits(timeout=60), CheckOptions(checker=Checker.TIMED))
 
 The layers, each a sub-package that imports only from the ones before it:
 
@@ -23,7 +23,7 @@ The layers, each a sub-package that imports only from the ones before it:
 Imports ``gaitnet.network``, ``gaitnet.semantics`` and ``gaitnet.plant`` only.
 """
 
-from .front_door import CheckOptions, Engine, check
+from .front_door import CheckOptions, Checker, check
 from .results import Limits, PropertyResult, Report, Stop, StopReason, verdict
 
-__all__ = ["CheckOptions", "Engine", "Limits", "PropertyResult", "Report", "Stop", "StopReason", "check", "verdict"]
+__all__ = ["CheckOptions", "Checker", "Limits", "PropertyResult", "Report", "Stop", "StopReason", "check", "verdict"]

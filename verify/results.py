@@ -23,6 +23,21 @@ from typing import Protocol, Sequence
 from ..semantics.context import TICKS_PER_SECOND
 
 
+class Outcome(enum.Enum):
+    """What a check's report comes to as a whole, the one rule every check command exits by."""
+
+    HOLDS = "holds"            # every property decided, none fails (and, strictly, none vacuous)
+    FAILS = "fails"            # a property fails (or, strictly, one is vacuous)
+    UNDECIDED = "undecided"    # none fails, but a search was cut short or a verdict is missing
+
+
+class ResultKind(enum.StrEnum):
+    """A result answers a property (a verdict) or, from the timed engine, a bound (a value)."""
+
+    PROPERTY = "property"
+    BOUND = "bound"
+
+
 class StopReason(enum.Enum):
     """Why a search ended."""
 
@@ -134,7 +149,7 @@ class PropertyResult:
 
     name: str
     doc: str
-    holds: bool | None                       # None: not violated, but the search was cut short
+    holds: bool | None                       # None: undecided (cut short, or not decided by the back end)
     path: Path | None = None                 # a counterexample, from the initial state
     loop_start: int | None = None            # liveness: the path from this index on repeats forever
     worst_seconds: float | None = None       # response: the worst-case time (as UPPAAL's sup)
@@ -148,7 +163,7 @@ class PropertyResult:
     # the timed engine's
     how: str = ""                            # how the verdict or bound was reached, in words
     run: object | None = None                # a timed counterexample or witness (timed.concrete.Timed)
-    kind: str = "property"                   # property, or bound (a sup)
+    kind: ResultKind = ResultKind.PROPERTY
     value_ticks: int | None = None           # a bound's value
     lower_ticks: int | None = None           # a bound known only within [lower, value]
     speed: float | None = None               # the drive's speed, to express a bound as a distance
@@ -157,6 +172,13 @@ class PropertyResult:
     @property
     def depth(self) -> int | None:
         return None if self.path is None else len(self.path) - 1
+
+    @property
+    def steps(self) -> int | None:
+        """The length of its evidence in firings: a timed run's, else the path's (None: no evidence)."""
+        if self.run is not None:
+            return len(self.run.commands)
+        return self.depth
 
     @property
     def verdict(self) -> str:
@@ -191,11 +213,11 @@ class Report:
 
     @property
     def properties(self) -> list[PropertyResult]:
-        return [r for r in self.results if r.kind == "property"]
+        return [r for r in self.results if r.kind == ResultKind.PROPERTY]
 
     @property
     def bounds(self) -> list[PropertyResult]:
-        return [r for r in self.results if r.kind == "bound"]
+        return [r for r in self.results if r.kind == ResultKind.BOUND]
 
     @property
     def all_decided(self) -> bool:
@@ -218,6 +240,19 @@ class Report:
     @property
     def vacuous(self) -> list[PropertyResult]:
         return [r for r in self.properties if r.verdict == "vacuous"]
+
+    def outcome(self, strict: bool = False) -> Outcome:
+        """Fails if any property fails (strictly: or says nothing, being vacuous); holds only when the
+        search was complete and every property decided; undecided otherwise."""
+        if self.any_fails or (strict and self.vacuous):
+            return Outcome.FAILS
+        return Outcome.HOLDS if self.complete and self.all_decided else Outcome.UNDECIDED
+
+    def counterexample(self) -> PropertyResult | None:
+        """The failing property whose evidence is shown and written: the one with the fewest steps
+        (the first in the report's order on a tie), among those that carry a path or a timed run."""
+        shown = [r for r in self.properties if r.holds is False and r.steps is not None]
+        return min(shown, key=lambda r: r.steps) if shown else None
 
 
 def stopped_report(properties: Sequence[Asked], reason: str, core: str = "python") -> Report:

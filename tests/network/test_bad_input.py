@@ -8,7 +8,6 @@ the loader.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest

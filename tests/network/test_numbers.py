@@ -22,7 +22,7 @@ from hypothesis import given, settings, strategies as st
 
 from conftest import ROOT
 from gaitnet.network import numbers
-from gaitnet.network.errors import NetworkError, SchemaError
+from gaitnet.network.errors import SchemaError
 
 HOSTILE = ["1e400", "-1e400", "nan", "-nan", "inf", "-inf", "Infinity", str(2 ** 63), str(-(2 ** 63)),
            "1e999", "9" * 60, "0x10", "1_000", "", " ", "1e", "--1", "1e-400t", "1e400t", "1e400ms"]

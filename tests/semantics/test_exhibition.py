@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from gaitnet.network import NetworkBuilder, NodeKind, NodeType, OutputPort, LinkKind, SignalMode
+from gaitnet.network import NetworkBuilder
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.errors import SemanticsError

@@ -10,7 +10,6 @@ from conftest import run_gaitnet
 from gaitnet.network import loads
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import compile_network
-from gaitnet.semantics.engine import Engine
 
 # A "cautious" contact behavior of the user's own: it lowers an unloaded foot like
 # contact_foot, but also pauses the body while the foot is anywhere but down.

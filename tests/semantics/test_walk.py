@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import pytest
 
 from gaitnet.network import dante2
 from gaitnet.plant import AbstractFramewalker

@@ -24,10 +24,11 @@ from gaitnet.semantics.system import BEHAVIOR, Command, TransitionSystem, Variab
 from gaitnet.verify.runtime import cbuild, representable
 from gaitnet.verify.explicit import native
 from gaitnet.verify.results import Limits, StopReason
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.properties.property import Property
 from gaitnet.verify.runtime.representable import Unrepresentable
 from gaitnet.verify.timed import ccore
+from gaitnet.verify.timed.modes import Mode
 from gaitnet.verify.timed.search import search
 from gaitnet.verify.timed.zone_graph import TimedView
 
@@ -99,7 +100,7 @@ def _drawn(data):
     ts = data.draw(models())
     exprs = data.draw(st.lists(invariants(ts), min_size=1, max_size=3))
     props = _props(exprs)
-    return ts, exprs, props, check(ts, props, core="python")
+    return ts, exprs, props, check_bfs(ts, props, core="python")
 
 
 def _answered(ts, exprs, backend: str, run):
@@ -132,7 +133,7 @@ def quick_builds(monkeypatch, tmp_path_factory):
 @given(st.data())
 def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
     ts, exprs, props, reference = _drawn(data)
-    got = _answered(ts, exprs, "compiled", lambda: check(ts, props, core="compiled"))
+    got = _answered(ts, exprs, "compiled", lambda: check_bfs(ts, props, core="compiled"))
     if got is not None:
         assert _verdicts(got) == _verdicts(reference)
         assert (got.states, got.complete) == (reference.states, reference.complete)
@@ -140,7 +141,7 @@ def test_compiled_cores_agree_with_the_python_reference_or_refuse(data):
     reference = search(TimedView(ts), [guard_function(e) for e in exprs], deadlock=True)
     assert reference.complete
     got = _answered(ts, exprs, "timed", lambda: ccore.run(ccore.build(ccore.model_source(ts, exprs, None, 0, None)),
-                                                          0, None, None, None, False))
+                                                          Mode.EXACT_INCLUSION, None, None, None, False))
     if got is not None:
         assert sorted(got.found) == sorted(reference.found)
         assert (got.deadlock is None) == (reference.deadlock is None)
@@ -166,12 +167,12 @@ def test_a_literal_past_64_bits_is_refused_by_every_fast_back_end():
                           (Command("inc", "p", BEHAVIOR, Cmp("<", Var(0, "x"), Const(2)),
                                    ((0, Arith("+", Var(0, "x"), Const(1))),), 1),), {}, {}, "t", "none", 10)
     huge = Cmp("!=", Var(0, "x"), Const(2**64 + 2))      # truncated to 64 bits it would read x != 2
-    assert check(ts, _props([huge]), core="python").results[0].holds is True
+    assert check_bfs(ts, _props([huge]), core="python").results[0].holds is True
     for backend in ("compiled", "timed", "spin"):
         assert representable.problem(ts, [huge], backend) is not None
     if cbuild.available():
         with pytest.raises(Unrepresentable):
-            check(ts, _props([huge]), core="compiled")
+            check_bfs(ts, _props([huge]), core="compiled")
         with pytest.raises(Unrepresentable):
             ccore.model_source(ts, [huge], None, 0, None)
     assert native.fits(ts, []) and not native.fits(ts, [huge])
@@ -188,7 +189,7 @@ def test_a_machine_of_300_locations_is_stored_wide_enough_by_the_timed_core():
                           (Command("next", "p", BEHAVIOR, Cmp("<", Var(0, "loc"), Const(299)),
                                    ((0, Arith("+", Var(0, "loc"), Const(1))),), 1),), {}, {}, "t", "none", 10)
     never_299 = Cmp("!=", Var(0, "loc"), Const(299))
-    got = ccore.run(ccore.build(ccore.model_source(ts, [never_299], None, 0, None)), 0, None, None, None, False)
+    got = ccore.run(ccore.build(ccore.model_source(ts, [never_299], None, 0, None)), Mode.EXACT_INCLUSION, None, None, None, False)
     assert 0 in got.found
     assert "typedef uint16_t V;" in ccore.model_source(ts, [never_299], None, 0, None)
 
@@ -203,7 +204,7 @@ def test_vacuity_is_the_same_whichever_checker_searched():
                            Command("idle", "p", BEHAVIOR, Cmp("==", y, Const(0)), ((1, Const(0)),), 1, None, 2)),
                           {}, {}, "t", "none", 10)
     prop = Property("y-stays", "", Cmp("!=", y, Const(2)), antecedent=Cmp("==", y, Const(1)))
-    assert check(ts, [prop], core="python").results[0].verdict == "vacuous"
+    assert check_bfs(ts, [prop], core="python").results[0].verdict == "vacuous"
     timed = check_timed(None, ts, [prop], Limits(), bounds=())
     assert [r.verdict for r in timed.results if r.kind == "property"] == ["vacuous"]
     if shutil.which("spin") and cbuild.available():

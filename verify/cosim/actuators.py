@@ -4,7 +4,7 @@ A leg told to rise that sits at its joint limit, a leg told to seek the ground
 that cannot extend any further, a drive told to run whose frame is held by a
 rock: in each the controller believes a motion is under way that the physics
 does not make. This monitor reads only the plant's record of what each
-actuator was told (``plant.physical.Command``: a position, a velocity, or a
+actuator was told (``plant.physical.ActuatorCommand``: a position, a velocity, or a
 hold) and the joints' positions, and reports an actuator that is commanded to
 move and does not:
 
@@ -29,7 +29,7 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
-from ...plant.physical import Command, Truth
+from ...plant.physical import ActuatorCommand, Truth
 from .findings import Finding
 
 __all__ = ["ActuatorMonitor", "StuckRule"]
@@ -89,7 +89,7 @@ class ActuatorMonitor:
                 track.stuck = self._finding(name, then, command, position, s)
                 self.findings.append(track.stuck)
 
-    def _wanted(self, name: str, command: Command, position: float, s: Truth) -> int:
+    def _wanted(self, name: str, command: ActuatorCommand, position: float, s: Truth) -> int:
         if command.kind == "position":
             error = command.value - position
             reach = self.rule.reach_rad if name == "turn" else self.rule.reach_m
@@ -110,7 +110,7 @@ class ActuatorMonitor:
             track.stuck.details["lasted_s"] = round(now - track.stuck.t, 3)
             track.stuck = None
 
-    def _finding(self, name: str, since: float, command: Command, position: float, s: Truth) -> Finding:
+    def _finding(self, name: str, since: float, command: ActuatorCommand, position: float, s: Truth) -> Finding:
         low, high = self.limits[name]
         unit = "rad" if name == "turn" else "m"
         at_limit = ("at its lower limit" if position <= low + 0.005 else

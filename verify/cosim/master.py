@@ -54,6 +54,7 @@ from .bumps import BumpMonitor
 from .faults import TetherCut
 from .settling import SettlingMonitor
 from .truth import TruthMonitors
+from ...network.property_specs import SpecKind
 
 __all__ = ["SCENARIOS", "CoSimulation", "CosimResult", "Scenario", "SENSING_HZ"]
 
@@ -266,7 +267,7 @@ class CoSimulation:
         # the file's own state properties (always, never) are monitored beside the library's
         from ..properties.language import from_spec
         for spec in network.properties:
-            if spec.kind in ("always", "never"):
+            if spec.kind in (SpecKind.ALWAYS, SpecKind.NEVER):
                 own = from_spec(spec, network, self.ts)
                 if own.expr is not None and own.constant_reason() is None:
                     self.monitors.append((own.name, guard_function(own.expr, own.name)))

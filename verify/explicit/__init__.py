@@ -9,8 +9,8 @@ a found path through the transition system, and ``mutation`` the analysis of
 which properties catch which removed link.
 """
 
-from .bfs import AUTO_HANDOFF, CORES, check
+from .bfs import AUTO_HANDOFF, CORES, check_bfs
 from .dfs import check_dfs
 from .symmetry import LegSymmetry, leg_symmetry
 
-__all__ = ["AUTO_HANDOFF", "CORES", "LegSymmetry", "check", "check_dfs", "leg_symmetry"]
+__all__ = ["AUTO_HANDOFF", "CORES", "LegSymmetry", "check_bfs", "check_dfs", "leg_symmetry"]

@@ -25,7 +25,7 @@ from ...semantics.system import TransitionSystem
 
 from ..runtime.budget import STOPPED, Deadline, interrupt_reason, poll
 from ..runtime.budget import passed as limit_check
-from ..properties.property import Property
+from ..properties.property import Property, PropertyKind
 from ..results import (ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, StopReason, reason_of,
                        time_limit, vacuity)
 from ..runtime.progress import Progress
@@ -35,7 +35,7 @@ AUTO_HANDOFF = 50_000     # core="auto": the Python search hands a model this la
 CORES = ("auto", "python", "compiled")
 
 
-def check(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
+def check_bfs(ts: TransitionSystem, properties: Sequence[Property], limits: Limits | None = None,
           progress: Progress | None = None, symmetry=None, step_commands: set[int] | None = None,
           core: str = "auto", por: bool = False) -> Report:
     """Explore every reachable state of ``ts`` and decide each property.
@@ -95,11 +95,11 @@ class _Plan:
         self.core = "python"            # set by check(): which core the phases after the search may use
         self.canon = symmetry.canonical if symmetry is not None else (lambda s: s)
         self.invariants = [i for i, p in enumerate(properties) if p.expr is not None]
-        self.deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
-        self.liveness = [i for i, p in enumerate(properties) if p.kind == "liveness"]
-        self.response = [i for i, p in enumerate(properties) if p.kind == "response"]
-        self.leads_to = [i for i, p in enumerate(properties) if p.kind == "leads-to"]    # decided on the full graph
-        self.bounds = [i for i, p in enumerate(properties) if p.kind == "bound"]         # need clocks
+        self.deadlock = [i for i, p in enumerate(properties) if p.kind == PropertyKind.DEADLOCK]
+        self.liveness = [i for i, p in enumerate(properties) if p.kind == PropertyKind.LIVENESS]
+        self.response = [i for i, p in enumerate(properties) if p.kind == PropertyKind.RESPONSE]
+        self.leads_to = [i for i, p in enumerate(properties) if p.kind == PropertyKind.LEADS_TO]    # decided on the full graph
+        self.bounds = [i for i, p in enumerate(properties) if p.kind == PropertyKind.BOUND]         # need clocks
         # each property's antecedent, watched until some state satisfies it (then its depth is kept)
         self.antecedents = [i for i, p in enumerate(properties)
                             if p.antecedent is not None and p.constant_reason() is None]

@@ -26,7 +26,7 @@ from ..runtime.budget import STOPPED, Deadline, interrupt_reason, poll
 from ..runtime.budget import passed as limit_check
 from ..results import ALL_FAILED, EXHAUSTED, Limits, PropertyResult, Report, Stop, StopReason, vacuity
 from ..runtime.progress import Progress
-from ..properties.property import Property
+from ..properties.property import Property, PropertyKind
 
 DEFAULT_DEPTH = 100_000
 
@@ -66,8 +66,8 @@ class _DepthFirst:
         self.canon = symmetry.canonical if symmetry is not None else (lambda s: s)
         self.invariants = [(i, guard_function(p.expr, p.name)) for i, p in enumerate(properties)
                            if p.expr is not None]
-        self.deadlock = [i for i, p in enumerate(properties) if p.kind == "deadlock"]
-        self.undecidable = [i for i, p in enumerate(properties) if p.expr is None and p.kind != "deadlock"]
+        self.deadlock = [i for i, p in enumerate(properties) if p.kind == PropertyKind.DEADLOCK]
+        self.undecidable = [i for i, p in enumerate(properties) if p.expr is None and p.kind != PropertyKind.DEADLOCK]
         self.watching = {i: guard_function(p.antecedent, f"{p.name} antecedent") for i, p in enumerate(properties)
                          if p.antecedent is not None and p.constant_reason() is None}
         self.reached: dict[int, int] = {}

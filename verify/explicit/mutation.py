@@ -3,7 +3,7 @@
 A property library is only as good as the wiring faults it catches. Removing
 each exhibit and inhibit link of a network in turn, and checking the mutant,
 shows which links each property depends on; ``docs/verification.md`` holds the
-table for Dante II and ``tests/verify/explicit/test_mutations.py`` pins the links that
+table for Dante II and ``tests/verify/explicit/test_mutation.py`` pins the links that
 must be caught.
 """
 
@@ -16,9 +16,10 @@ from ...network import Link, Network
 from ...network.edits import without_link
 
 from ..results import Limits
-from .bfs import check
+from .bfs import check_bfs
 from ..properties.library import library_property
 from .symmetry import leg_symmetry
+from ..properties.property import PropertyKind
 
 
 @dataclass
@@ -36,8 +37,8 @@ def mutants(network: Network, compile_system: Callable, names: Sequence[str],
         mutant = without_link(network, link)
         ts = compile_system(mutant)
         props = [library_property(n, mutant, ts) for n in names]
-        symmetry = leg_symmetry(mutant, ts, [p for p in props if p.kind != "liveness"])
-        report = check(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps))
+        symmetry = leg_symmetry(mutant, ts, [p for p in props if p.kind != PropertyKind.LIVENESS])
+        report = check_bfs(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps))
         results.append(MutantResult(link, [r.name for r in report.results if r.holds is False],
                                     [r.name for r in report.results if r.holds is None], report.states))
     return results

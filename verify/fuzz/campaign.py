@@ -24,7 +24,7 @@ from ...semantics.policy import External
 from ...semantics.trace import Run, run_traced
 
 from ..runtime.budget import ctrl_c_pending
-from ..properties.property import Property
+from ..properties.property import Property, PropertyKind
 from .strategies import Schedule, schedules
 
 PROFILES = {"dev": {"batch": 200, "derandomize": False},
@@ -68,7 +68,7 @@ class FuzzTarget:
         self.network, self.plant, self.options = network, plant, options
         self.ts = compile_network(network, plant, options)
         self.properties = [p for p in properties if p.expr is not None]
-        self.deadlock = any(p.kind == "deadlock" for p in properties)
+        self.deadlock = any(p.kind == PropertyKind.DEADLOCK for p in properties)
         self.monitors = [(p.name, guard_function(p.expr, p.name)) for p in self.properties]
         self.horizon = horizon
         self.until = round(horizon * self.ts.ticks_per_second)
@@ -88,9 +88,9 @@ class FuzzTarget:
         from ..properties.selection import Asked, select
         target = cls(network, plant, options, [], horizon)
         chosen = select(network, target.ts, Asked(names=tuple(names)))
-        target.deadlock = any(p.kind == "deadlock" for p in chosen)
+        target.deadlock = any(p.kind == PropertyKind.DEADLOCK for p in chosen)
         target.unmonitored = [(p.name, _why_unmonitored(p)) for p in chosen
-                              if p.expr is None and p.kind != "deadlock"]
+                              if p.expr is None and p.kind != PropertyKind.DEADLOCK]
         target.vacuous = [(p.name, p.constant_reason()) for p in chosen
                           if p.expr is not None and p.constant_reason()]
         target.properties = [p for p in chosen if p.expr is not None and not p.constant_reason()]
@@ -257,10 +257,10 @@ def _search(target: FuzzTarget, strategy, config: dict, report: CampaignReport, 
 
 def _why_unmonitored(prop: Property) -> str:
     """Why a run's states cannot show ``prop`` violated: a fuzzer sees finite runs, one state at a time."""
-    if prop.kind == "liveness":
+    if prop.kind == PropertyKind.LIVENESS:
         return "a liveness property needs the whole state graph: gaitnet check decides it"
-    if prop.kind in ("leads-to", "response"):
+    if prop.kind in (PropertyKind.LEADS_TO, PropertyKind.RESPONSE):
         return "a response is decided by gaitnet check (with its deadline, by check --timed)"
-    if prop.kind == "bound":
+    if prop.kind == PropertyKind.BOUND:
         return "a bound is a sup over every timed run: gaitnet check --timed computes it"
     return f"a {prop.kind} property is decided by gaitnet check"

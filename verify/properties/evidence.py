@@ -22,6 +22,7 @@ from ...network.property_specs import RESERVED_NAMES
 from .library import LIBRARY, library_property
 from .invariants import invariant
 from .selection import COMMAND_LINE_NAME
+from .property import PropertyKind
 
 # which kind of run each finder records, as the trace's policy names it
 POLICY_OF = {"check": "path", "check --timed": "scripted", "fuzz": "external"}
@@ -72,6 +73,16 @@ class Claim:
         if spec is not None:
             return cls(name, found_by, False, loop_start, spec.to_document())
         return cls(name, found_by, name in user_invariants and name not in LIBRARY, loop_start)
+
+    @classmethod
+    def of_result(cls, result, bound_ticks: int | None, user_invariants: list[str], found_by: str,
+                  spec=None) -> "Claim":
+        """The claim of a report's counterexample (a ``PropertyResult``): the timed checker's own
+        frame-safety claims a duration against the frame bound its report proved (``bound_ticks``);
+        every other property claims as ``of_counterexample`` says."""
+        if result.name == TIMED_FRAME_SAFETY:
+            return cls(result.name, found_by, frame_bound=bound_ticks)
+        return cls.of_counterexample(result.name, user_invariants, found_by, result.loop_start, spec)
 
     @classmethod
     def parse(cls, raw: object) -> "Claim":
@@ -135,17 +146,17 @@ def confirm(network, run: Run, claim: dict | Claim, step_commands: set[int], pol
     final = run.result.state
     wrong = lambda why: ReplayMismatch(f"the trace claims a counterexample to {name}, but {why}",
                                        entry="line 1: claim", fix="the trace was edited; re-record it")
-    if prop.kind == "leads-to":
+    if prop.kind == PropertyKind.LEADS_TO:
         return _confirm_unanswered(prop, run, claim.loop_starts_after_step, wrong)
-    if claim.loop_starts_after_step is not None and prop.kind != "liveness":
+    if claim.loop_starts_after_step is not None and prop.kind != PropertyKind.LIVENESS:
         raise wrong("a cycle start belongs to a liveness counterexample only")
-    if claim.loop_starts_after_step is None and prop.kind == "liveness":
+    if claim.loop_starts_after_step is None and prop.kind == PropertyKind.LIVENESS:
         raise wrong("it does not say where its cycle starts (a liveness counterexample is a stem and a cycle)")
-    if prop.kind == "deadlock":
+    if prop.kind == PropertyKind.DEADLOCK:
         if ts.successors(final):
             raise wrong("its last state has successors (it is not a deadlock)")
         return f"its last state has no successor: {name} fails"
-    if prop.kind == "liveness":
+    if prop.kind == PropertyKind.LIVENESS:
         start = claim.loop_starts_after_step
         states = run.states
         if states is None or not 0 <= start < len(states) - 1:

@@ -20,12 +20,12 @@ from dataclasses import replace
 from typing import Mapping, Sequence
 
 from ...network import Network
-from ...network.property_specs import EACH_LEG, PropertySpec
+from ...network.property_specs import EACH_LEG, PropertySpec, SpecKind
 from ...semantics.expr import Expr, and_, not_
 from ...semantics.system import TransitionSystem
 from .episode import WHOLE_ROBOT, Episode
 from .invariants import expression
-from .property import Property, PropertyError
+from .property import Property, PropertyError, PropertyKind
 
 LEVEL = "user"
 
@@ -46,7 +46,7 @@ def response(name: str, doc: str, trigger: Mapping[int, Expr], answer: Mapping[i
     """Every state where ``trigger`` holds is followed by one where ``answer`` holds (within
     ``within`` ticks): a leads-to, measured as the episode "triggered, not yet answered"."""
     episode = Episode(name, doc, dict(trigger), branch=len(trigger) > 1, speed=speed, until=dict(answer))
-    return Property(name, doc, None, kind="leads-to", level=LEVEL, episode=episode, within=within, source=source,
+    return Property(name, doc, None, kind=PropertyKind.LEADS_TO, level=LEVEL, episode=episode, within=within, source=source,
                     symmetric=False)
 
 
@@ -54,7 +54,7 @@ def bound(name: str, doc: str, during: Mapping[int, Expr], after: Sequence[int] 
           speed: float | None = None, level: str = LEVEL) -> Property:
     """The sup of how long ``during`` holds without a break (from one of ``after``'s firings, if given)."""
     episode = Episode(name, doc, dict(during), tuple(after), branch=len(during) > 1, speed=speed)
-    return Property(name, doc, None, kind="bound", level=level, episode=episode, source=source, symmetric=False)
+    return Property(name, doc, None, kind=PropertyKind.BOUND, level=level, episode=episode, source=source, symmetric=False)
 
 
 def fault_commands(ts: TransitionSystem, kinds: Sequence[str], entry: str) -> tuple[int, ...]:
@@ -83,12 +83,12 @@ def _from_spec(spec: PropertySpec, network: Network, ts: TransitionSystem, taken
     def at(field: str) -> str:          # a file's entry names the field; an option is its own entry
         return entry if entry.startswith("--") else f"{entry}.{field}"
 
-    if spec.kind in ("always", "never"):
+    if spec.kind in (SpecKind.ALWAYS, SpecKind.NEVER):
         parts = per_leg(spec.expr, network, ts, at(spec.kind))
         body = and_(*parts.values())
-        expr = body if spec.kind == "always" else and_(*(not_(e) for e in parts.values()))
+        expr = body if spec.kind == SpecKind.ALWAYS else and_(*(not_(e) for e in parts.values()))
         return Property(spec.name, words, expr, level=LEVEL, source=entry, symmetric=False)
-    if spec.kind == "response":
+    if spec.kind == SpecKind.RESPONSE:
         trigger = per_leg(spec.when, network, ts, at("response.when"))
         answer = per_leg(spec.then, network, ts, at("response.then"))
         if set(trigger) != set(answer):
@@ -99,19 +99,19 @@ def _from_spec(spec: PropertySpec, network: Network, ts: TransitionSystem, taken
                                     entry=entry, fix="write [*] in 'when' (and in 'then' where it is about the leg)")
         within = spec.within.in_ticks(ts.ticks_per_second) if spec.within is not None else None
         return response(spec.name, words, trigger, answer, within, entry)
-    if spec.kind == "bound":
+    if spec.kind == SpecKind.BOUND:
         during = per_leg(spec.expr, network, ts, at("bound.while"))
         if spec.after and not any(c.fault for c in ts.commands):
             # no fault can strike (budget 0): the measure never starts, as the built-in slip-stop's
-            return Property(spec.name, words, None, kind="bound", level=LEVEL, source=entry, symmetric=False)
+            return Property(spec.name, words, None, kind=PropertyKind.BOUND, level=LEVEL, source=entry, symmetric=False)
         after = fault_commands(ts, spec.after, at("bound.after")) if spec.after else ()
         return bound(spec.name, words, during, after, entry)
-    if spec.kind == "recurs":
+    if spec.kind == SpecKind.RECURS:
         parts = per_leg(spec.expr, network, ts, at("recurs"))
         if WHOLE_ROBOT not in parts:
             raise PropertyError("a recurrence is about the whole robot: [*] would ask each leg's in turn",
                                 entry=at("recurs"), fix="name the legs, e.g. recurs: \"leg.h[0] > 0\"")
-        return Property(spec.name, words, None, kind="liveness", level=LEVEL, source=entry, symmetric=False,
+        return Property(spec.name, words, None, kind=PropertyKind.LIVENESS, level=LEVEL, source=entry, symmetric=False,
                         goal=parts[WHOLE_ROBOT])
     raise PropertyError(f"unknown property kind '{spec.kind}'", entry=entry,
                         fix="use always, never, response, bound or recurs")

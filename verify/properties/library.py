@@ -21,7 +21,7 @@ from ...network import Network
 from ...network.kinds import NodeKind
 from ...semantics.expr import FALSE, Const, Expr, Var, and_, any_of, cmp, eq, not_, or_
 from ...semantics.system import TransitionSystem
-from .property import Property, PropertyError
+from .property import Property, PropertyError, PropertyKind
 
 
 def observed(ts: TransitionSystem, name: str) -> Expr:
@@ -226,7 +226,8 @@ LIBRARY: dict[str, Entry] = {
                            _bumped_while_stepping, "controller", "no behavior plays the role step-reflex",
                            "a leg bumped while its step reflex exhibits"),
 }
-KINDS = {"no-deadlock": "deadlock", "walk-liveness": "liveness", "bump-response": "response"}
+KINDS = {"no-deadlock": PropertyKind.DEADLOCK, "walk-liveness": PropertyKind.LIVENESS,
+         "bump-response": PropertyKind.RESPONSE}
 DEFAULT = ("physical-frame-safety", "physical-leg-exclusion", "static-stability", "frame-safety", "leg-exclusion",
            "gait-order", "no-deadlock", "walk-liveness", "bump-response")
 
@@ -239,7 +240,7 @@ def library_property(name: str, network: Network, ts: TransitionSystem) -> Prope
                             f"known: {', '.join(LIBRARY)}; or write --invariant 'EXPR'")
     entry = LIBRARY[name]
     return Property(name, entry.doc, None if entry.build is None else entry.build(network, ts),
-                    kind=KINDS.get(name, "invariant"),
+                    kind=KINDS.get(name, PropertyKind.INVARIANT),
                     antecedent=None if entry.antecedent is None else entry.antecedent(network, ts),
                     level=entry.level, needs=entry.needs, about=entry.about)
 

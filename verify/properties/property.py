@@ -3,12 +3,24 @@ with the situation it is about (so that "never arises" is reported as vacuous)."
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass
 
 from ...semantics.errors import SemanticsError
 from ...semantics.expr import Const, Expr
 from ...network.property_specs import PropertySpec
 from .episode import Episode
+
+
+class PropertyKind(enum.StrEnum):
+    """What a property asks, which decides which search can answer it."""
+
+    INVARIANT = "invariant"      # an expression true in every reachable state
+    DEADLOCK = "deadlock"        # every reachable state has a successor
+    LIVENESS = "liveness"        # a step (or the goal) recurs on every fair run
+    RESPONSE = "response"        # the library's bump-response: an invariant with a worst-case time
+    LEADS_TO = "leads-to"        # every trigger is answered (within a deadline, in the timed model)
+    BOUND = "bound"              # a sup of how long an episode lasts (timed only)
 
 
 @dataclass(frozen=True)
@@ -27,7 +39,7 @@ class Property:
     doc: str
     expr: Expr | None = None       # None for structural properties (no-deadlock, walk-liveness)
     symmetric: bool = True         # invariant under swapping legs within a frame and the frames
-    kind: str = "invariant"        # invariant, deadlock, liveness, response, leads-to or bound
+    kind: PropertyKind = PropertyKind.INVARIANT
     antecedent: Expr | None = None
     level: str = "controller"      # physical, controller or structural
     needs: str = ""                # what the network must have for the property to say anything

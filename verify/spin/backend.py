@@ -55,7 +55,7 @@ from ..runtime.cbuild import (CompileStopped, ToolchainError, cache_root, compil
 from ..results import Limits, PropertyResult, Report, Stop, StopReason, reason_of, time_limit, vacuity
 from .pan_output import PanStats, read_pan
 from .promela import to_promela
-from ..properties.property import Property
+from ..properties.property import Property, PropertyKind
 from ..explicit.runs import rerun
 from .runner import SpinUnavailable
 
@@ -279,15 +279,15 @@ class _SpinSearch:
         self.results: dict[int, PropertyResult] = {}
         self.open: list[int] = []
         for i, p in enumerate(properties):
-            if p.expr is not None or p.kind == "deadlock":
+            if p.expr is not None or p.kind == PropertyKind.DEADLOCK:
                 self.open.append(i)
             else:
                 fairness = ("weak fairness per command, and SPIN's is per process (the export is one "
                             "process, so a never claim would also find cycles no fair run takes); use "
                             "--backend gaitnet")
-                why = {"leads-to": f"a response needs {fairness}",
-                       "liveness": f"a recurrence (walk-liveness, recurs) needs {fairness}",
-                       "bound": "a bound is a sup of time (add --timed)"}.get(
+                why = {PropertyKind.LEADS_TO: f"a response needs {fairness}",
+                       PropertyKind.LIVENESS: f"a recurrence (walk-liveness, recurs) needs {fairness}",
+                       PropertyKind.BOUND: "a bound is a sup of time (add --timed)"}.get(
                     p.kind, "not decided by the SPIN back end (use --backend gaitnet)")
                 self.results[i] = PropertyResult(p.name, p.doc, None, note=why, not_decided_by="the SPIN back end")
         # the export does not assert the initial state: gaitnet does
@@ -322,7 +322,7 @@ class _SpinSearch:
             if remaining is not None and remaining <= 0:
                 self.complete, self.reason = False, time_limit(limits.timeout)
                 return
-            deadlock = any(properties[i].kind == "deadlock" for i in self.open)
+            deadlock = any(properties[i].kind == PropertyKind.DEADLOCK for i in self.open)
             off = [k for (kind, i), k in self.number.items()
                    if (i not in self.open if kind == "p" else i not in self.watching)]
             run = run_pan(self.model, ts, options, deadlock, remaining, limits.max_memory_mb, off)
@@ -346,7 +346,7 @@ class _SpinSearch:
             self.reason = Stop(f"bitstate search (partial): SPIN's hash factor {run.hash_factor:g}"
                                + (f", estimated coverage {100 * cover:.4f} %" if cover is not None else ""),
                                StopReason.PARTIAL)
-            self.partial_note = "not violated in a partial (bitstate) search"
+            self.partial_note = "a partial (bitstate) search found no violation"
 
     def _settle(self, path: list) -> None:
         """What a pan trail, re-executed, shows: the properties it violates, the antecedents it reaches."""
@@ -385,4 +385,4 @@ class _SpinSearch:
 
 def _violated(ts: TransitionSystem, p: Property, state: tuple[int, ...]) -> bool:
     return (p.expr is not None and not guard_function(p.expr, p.name)(state)) or \
-        (p.kind == "deadlock" and not ts.successors(state))
+        (p.kind == PropertyKind.DEADLOCK and not ts.successors(state))

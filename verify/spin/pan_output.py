@@ -45,7 +45,7 @@ def read_pan(out: str) -> PanStats:
         total_mb=_number(r"([\d.]+)\s+total actual memory usage", out, float),
         elapsed=_number(r"pan: elapsed time ([\d.e+-]+) seconds", out, float),
         assertion_violated="assertion violated" in out,
-        invalid_end_state="invalid end state" in out,
+        invalid_end_state=re.search(r"pan:\d+: invalid end state", out) is not None,   # not the "invalid end states +" of its summary
         depth_too_small="max search depth too small" in out,
         not_completed="Search not completed" in out,
         out_of_memory="reached -DMEMLIM bound" in out or "out of memory" in out)

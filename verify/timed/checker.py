@@ -36,8 +36,8 @@ from ...network import Network
 from ...semantics.expr import Expr, not_
 from ...semantics.functions import guard_function
 from ...semantics.system import TransitionSystem
-from ..results import INTERRUPTED, PropertyResult, Report, Stop, StopReason, reason_of, vacuity
-from ..properties.property import Property
+from ..results import INTERRUPTED, PropertyResult, reason_of, Report, ResultKind, Stop, StopReason, vacuity
+from ..properties.property import Property, PropertyKind
 from ..properties.value_sets import can_hold, possible_values
 
 from ..runtime.budget import STOPPED, Deadline, available_mb, interrupt_reason, limit_passed
@@ -213,18 +213,18 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
         else:
             _safety_python(lane, ts, properties, limits, progress, found)
         for p in properties:
-            if p.kind == "liveness":
+            if p.kind == PropertyKind.LIVENESS:
                 _walk_liveness(lane, ts, p, found, start)
 
     plan = _bound_plan(network, ts, bounds)
-    users = [p for p in properties if p.kind in ("leads-to", "bound")]      # the property language's
+    users = [p for p in properties if p.kind in (PropertyKind.LEADS_TO, PropertyKind.BOUND)]      # the property language's
     plan += [(p.name, p.episode) for p in users]
     frame = frame_bound if frame_bound is not None else latency_bound(ts)
     enough: dict[str, int] = {}         # the threshold each bound's verdict is drawn against
     if verdicts_only:
         if "frame-safety" in [p.name for p in properties]:
             enough["unsafe-motion"] = frame
-        enough.update({p.name: p.within for p in users if p.kind == "leads-to" and p.within is not None})
+        enough.update({p.name: p.within for p in users if p.kind == PropertyKind.LEADS_TO and p.within is not None})
     groups = _groups(plan)
     workers = _lanes(run, limits, 1 + len(groups))
     free = available_mb()
@@ -266,10 +266,10 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
     for p in users:
         got = by_name[p.name]
         got.doc = p.doc
-        results[p.name] = _leads_to(p, got) if p.kind == "leads-to" else got
+        results[p.name] = _leads_to(p, got) if p.kind == PropertyKind.LEADS_TO else got
     bound_results = bound_results[:len(bound_results) - len(users)]
-    ordered = [results[p.name] for p in properties if p.name in results and p.kind != "bound"]
-    bound_results += [results[p.name] for p in users if p.kind == "bound"]
+    ordered = [results[p.name] for p in properties if p.name in results and p.kind != PropertyKind.BOUND]
+    bound_results += [results[p.name] for p in users if p.kind == PropertyKind.BOUND]
     sets = possible_values(ts)      # where the search could not tell: a sound over-approximation
     for p in properties:
         if p.name in results and results[p.name].holds is not False and p.episode is None:
@@ -286,7 +286,7 @@ def _check_timed(network: Network, ts: TransitionSystem, properties: Sequence[Pr
                     complete, reason, [run.zsym.describe()] if run.zsym else [], run.backend, timed=True,
                     discrete=found.discrete, searches=run.searches, bound_ticks=frame,
                     ticks_per_second=ts.ticks_per_second)
-    if any(r.kind == "property" and r.holds is None for r in report.results):
+    if any(r.kind == ResultKind.PROPERTY and r.holds is None for r in report.results):
         report.complete = False
     return report
 
@@ -303,12 +303,12 @@ def _safety_compiled(run: _Runner, ts: TransitionSystem, properties: Sequence[Pr
     hull's violation is not a real timed run."""
     invariants = [p for p in properties if p.expr is not None]
     watched = _watched(properties)
-    want_deadlock = any(p.kind == "deadlock" for p in properties)
+    want_deadlock = any(p.kind == PropertyKind.DEADLOCK for p in properties)
     results, antecedent = found.results, found.antecedent
     how_sym = f", {run.zsym.describe()}" if run.zsym is not None else ""
     # with walk-liveness to decide too, the one hull pass keeps its edges and answers both: the same
     # graph, explored in the same order, so the same zones, verdicts and counterexamples
-    mode = Mode.HULL_EDGES if any(p.kind == "liveness" for p in properties) else Mode.HULL
+    mode = Mode.HULL_EDGES if any(p.kind == PropertyKind.LIVENESS for p in properties) else Mode.HULL
     first = run.core(mode, [p.expr for p in invariants] + [not_(p.antecedent) for p in watched], None, start)
     run.hull_edges = first if mode == Mode.HULL_EDGES else None
     for w, p in enumerate(watched):          # an antecedent watched as the invariant "not antecedent"
@@ -335,7 +335,7 @@ def _safety_compiled(run: _Runner, ts: TransitionSystem, properties: Sequence[Pr
         else:
             undecided.append(k)
     if want_deadlock:
-        dl = [p for p in properties if p.kind == "deadlock"][0]
+        dl = [p for p in properties if p.kind == PropertyKind.DEADLOCK][0]
         if first.deadlock is None:
             results[dl.name] = _result(dl.name, dl.doc, True if first.complete else None,
                                        f"exhaustive (convex-hull zone graph{how_sym})" if first.complete
@@ -358,7 +358,7 @@ def _refine_exactly(run: _Runner, ts: TransitionSystem, properties: Sequence[Pro
     results = found.results
     exact = run.core(Mode.EXACT_INCLUSION, [p.expr for p in invariants], None, start, stop=True, fallback=True)
     for k in undecided:
-        p = invariants[k] if k >= 0 else [q for q in properties if q.kind == "deadlock"][0]
+        p = invariants[k] if k >= 0 else [q for q in properties if q.kind == PropertyKind.DEADLOCK][0]
         path = exact.found.get(k) if k >= 0 else exact.deadlock
         if path is not None:
             timed = concretize(ts, _real_path(ts, run.zsym, path))
@@ -378,7 +378,7 @@ def _safety_python(run: _Runner, ts: TransitionSystem, properties: Sequence[Prop
     """Invariants and no-deadlock by the Python search of the exact zone graph."""
     invariants = [p for p in properties if p.expr is not None]
     watched = _watched(properties)
-    want_deadlock = any(p.kind == "deadlock" for p in properties)
+    want_deadlock = any(p.kind == PropertyKind.DEADLOCK for p in properties)
     results, antecedent = found.results, found.antecedent
     how_sym = f", {run.zsym.describe()}" if run.zsym is not None else ""
     view = TimedView(ts)
@@ -410,7 +410,7 @@ def _safety_python(run: _Runner, ts: TransitionSystem, properties: Sequence[Prop
                                       f"exhaustive (exact zone graph{how_sym})" if res.complete
                                       else f"search cut short: {res.reason}")
     for p in properties:
-        if p.kind == "deadlock":
+        if p.kind == PropertyKind.DEADLOCK:
             if res.deadlock is not None:
                 results[p.name] = _result(p.name, p.doc, False, "exhaustive: exact zone graph",
                                           concretize(ts, real(res.deadlock)))
@@ -530,7 +530,7 @@ def _within_cap(result: PropertyResult, cap: int) -> PropertyResult:
 def _bound_named(run: _Runner, ts: TransitionSystem, name: str, episode: Episode | None,
                  start: float, enough: int | None = None) -> PropertyResult:
     if episode is None:
-        return _result(name, "", None, "not defined for this network", kind="bound",
+        return _result(name, "", None, "not defined for this network", kind=ResultKind.BOUND,
                        note="the network has no such episode")
     return _bound(run, ts, episode, start, enough)
 
@@ -587,7 +587,7 @@ def _measured(episode: Episode, how: str, run: Timed | None = None, upper: int |
     (None with an upper: the upper is attained, the bound exact). Every verdict drawn from a bound
     reads these two, so a cut search's largest value is a lower bound here, never an upper one."""
     return _result(episode.name, episode.doc, None, how, run, value_ticks=upper, lower_ticks=lower,
-                   kind="bound", speed=episode.speed, **more)
+                   kind=ResultKind.BOUND, speed=episode.speed, **more)
 
 
 def _cut(episode: Episode, reason: str, run: Timed | None, attained: int | None) -> PropertyResult:
@@ -762,7 +762,7 @@ def _leads_to(p: Property, wait: PropertyResult) -> PropertyResult:
     longer (that run is the counterexample), and is undecided when the bound is a range across it.
     A wait at the observer's cap has no upper bound here (``_within_cap``)."""
     hi, lo = wait.value_ticks, wait.lower_ticks
-    common = dict(kind="property", value_ticks=hi, lower_ticks=lo, level=p.level)
+    common = dict(kind=ResultKind.PROPERTY, value_ticks=hi, lower_ticks=lo, level=p.level)
     if wait.never_happens:
         return _result(p.name, p.doc, True, "exhaustive: the trigger never holds unanswered in any timed run",
                        vacuous="its trigger never holds without its answer in any timed run", **common)

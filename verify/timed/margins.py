@@ -349,9 +349,7 @@ def counterexample_run(margin: Margin, plant_factory, version: str):
     if result is None or result.run is None:
         return None
     spec = next((s for s in probe.network.properties if s.name == margin.property), None)
-    claim = Claim.of_counterexample(margin.property, [], "check --timed", None, spec)
-    if margin.property == TIMED_FRAME_SAFETY:
-        claim = Claim(margin.property, "check --timed", frame_bound=probe.report.bound_ticks)
+    claim = Claim.of_result(result, probe.report.bound_ticks, [], "check --timed", spec)
     firings = list(zip(result.run.commands, result.run.times))
     return timed_trace(probe.network, plant_factory(probe.network), probe.ts, probe.options, firings,
                        result.run.end, version, claim=claim.as_dict())

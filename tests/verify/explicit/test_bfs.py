@@ -7,11 +7,11 @@ import json
 import pytest
 
 from conftest import HOLD, without, run_gaitnet
-from gaitnet.network import LinkKind, dante2, dumps, loads
+from gaitnet.network import dante2, dumps
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.verify.results import Limits
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.properties.property import PropertyError
 from gaitnet.verify.properties.invariants import invariant
@@ -19,7 +19,7 @@ from gaitnet.verify.properties.invariants import invariant
 def verdicts(network, faults=1, kinds=("slip", "bump", "crumble"), links="atomic", names=DEFAULT, limits=None):
     ts = compile_network(network, AbstractFramewalker(network), CompileOptions(links=links, faults=faults,
                                                                                fault_kinds=kinds))
-    report = check(ts, [library_property(n, network, ts) for n in names], limits,
+    report = check_bfs(ts, [library_property(n, network, ts) for n in names], limits,
                    step_commands=set(ts.facts.steps))
     return ts, report, {r.name: r for r in report.results}
 
@@ -113,7 +113,7 @@ def test_user_invariants():
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=1, fault_kinds=("slip",)))
     ok = invariant("not (exhibits.move_frame and not loaded[5] and not exhibits.free_foot[5])", net, ts)
     bad = invariant("at(raise_legs, idle_inner)", net, ts)
-    report = check(ts, [ok, bad])
+    report = check_bfs(ts, [ok, bad])
     assert [x.holds for x in report.results] == [True, False]
     with pytest.raises(PropertyError):
         library_property("frame-safty", net, ts)

@@ -12,7 +12,7 @@ from gaitnet.network import dante2, load_network
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.verify.results import Limits
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.explicit.dfs import check_dfs
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.explicit.symmetry import leg_symmetry
@@ -36,7 +36,7 @@ def test_dfs_and_bfs_agree(name, network, faults, reduce):
                          CompileOptions(faults=faults))
     props = [library_property(n, network, ts) for n in SAFETY]
     symmetry = leg_symmetry(network, ts, props) if reduce else None
-    bfs = check(ts, props, Limits(), None, symmetry)
+    bfs = check_bfs(ts, props, Limits(), None, symmetry)
     for shorten in (False, True):
         dfs = check_dfs(ts, props, Limits(), None, symmetry, shorten=shorten)
         for a, b in zip(bfs.results, dfs.results):

@@ -20,7 +20,7 @@ from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.verify.explicit import native
 from gaitnet.verify.results import Limits
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.explicit.mutation import without_link
 from gaitnet.verify.explicit.runs import rerun
 from gaitnet.verify.properties.library import DEFAULT, library_property
@@ -48,8 +48,8 @@ def _both(net, options: CompileOptions, reduce: bool, max_states: int | None = N
     ts = compile_network(net, AbstractFramewalker(net), options)
     props = [library_property(n, net, ts) for n in names]
     symmetry = leg_symmetry(net, ts, props) if reduce else None
-    python = check(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps), core="python")
-    compiled = check(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps),
+    python = check_bfs(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps), core="python")
+    compiled = check_bfs(ts, props, Limits(max_states=max_states), None, symmetry, set(ts.facts.steps),
                      core="compiled")
     assert compiled.core == "compiled" and python.core == "python"
     assert _signature(compiled) == _signature(python)
@@ -93,7 +93,7 @@ def test_large_model_verdicts_and_store():
     net = dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=5))
     props = [library_property(n, net, ts) for n in ("frame-safety", "static-stability", "no-deadlock")]
-    report = check(ts, props, core="compiled")
+    report = check_bfs(ts, props, core="compiled")
     assert report.complete and report.states > 1_000_000
     assert [r.verdict for r in report.results] == ["holds", "fails", "fails"]
     assert report.store_bytes / report.states < 100
@@ -106,17 +106,17 @@ def test_auto_hands_a_large_model_to_the_compiled_core():
     net = dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=3))
     props = [library_property("frame-safety", net, ts)]
-    assert check(ts, props, core="auto").core == "compiled"          # 118,000 states
+    assert check_bfs(ts, props, core="auto").core == "compiled"          # 118,000 states
     small = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=0))
-    assert check(small, [library_property("frame-safety", net, small)], core="auto").core == "python"
+    assert check_bfs(small, [library_property("frame-safety", net, small)], core="auto").core == "python"
 
 
 def test_a_time_limit_stops_the_compiled_core():
     net = dante2()
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(links="delayed", faults=2))
     props = [library_property("no-deadlock", net, ts)]
-    check(ts, props, Limits(max_states=10), core="compiled")         # the same binary, built outside the limit
-    report = check(ts, props, Limits(timeout=1.0), core="compiled")
+    check_bfs(ts, props, Limits(max_states=10), core="compiled")         # the same binary, built outside the limit
+    report = check_bfs(ts, props, Limits(timeout=1.0), core="compiled")
     assert not report.complete and report.reason == "time limit (1 s) reached"
     assert report.results[0].holds is None and report.seconds < 3 * 1.0     # stopped near its limit
 
@@ -163,6 +163,6 @@ def test_check_hands_a_large_liveness_graph_to_the_compiled_core():
     ts = compile_network(net, AbstractFramewalker(net), CompileOptions(faults=3))
     props = [library_property("walk-liveness", net, ts)]
     steps = set(ts.facts.steps)
-    auto = check(ts, props, step_commands=steps, symmetry=leg_symmetry(net, ts, props))
-    python = check(ts, props, step_commands=steps, core="python")
+    auto = check_bfs(ts, props, step_commands=steps, symmetry=leg_symmetry(net, ts, props))
+    python = check_bfs(ts, props, step_commands=steps, core="python")
     assert auto.results[0].verdict == python.results[0].verdict == "holds"

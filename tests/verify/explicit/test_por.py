@@ -18,7 +18,7 @@ from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.expr import reads
 from gaitnet.verify.results import Limits
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.explicit.por import StubbornSets, visible_variables
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.properties.invariants import invariant
@@ -32,8 +32,8 @@ SAFETY = tuple(n for n in DEFAULT if n != "walk-liveness")
 def _compare(net, options, names=SAFETY, max_states=None, extra=()):
     ts = compile_network(net, AbstractFramewalker(net), options)
     props = [library_property(n, net, ts) for n in names] + [invariant(e, net, ts) for e in extra]
-    full = check(ts, props, Limits(max_states=max_states), core="python")
-    reduced = check(ts, props, Limits(max_states=max_states), core="python", por=True)
+    full = check_bfs(ts, props, Limits(max_states=max_states), core="python")
+    reduced = check_bfs(ts, props, Limits(max_states=max_states), core="python", por=True)
     assert reduced.states <= full.states or not full.complete
     for f, r in zip(full.results, reduced.results):
         if full.complete and reduced.complete:

@@ -7,11 +7,11 @@ import json
 import pytest
 
 from conftest import run_gaitnet
-from gaitnet.network import LinkKind, dante2
+from gaitnet.network import dante2
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.verify.results import Limits
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.properties.invariants import invariant
 from gaitnet.verify.explicit.symmetry import leg_symmetry
@@ -31,7 +31,7 @@ def test_reduced_and_full_searches_agree(faults):
     props = [library_property(n, net, ts) for n in DEFAULT if n != "walk-liveness"]
     sym = leg_symmetry(net, ts, props)
     assert sym is not None and set(sym.frames) == {"inner", "outer"}
-    full, reduced = check(ts, props), check(ts, props, symmetry=sym)
+    full, reduced = check_bfs(ts, props), check_bfs(ts, props, symmetry=sym)
     assert [r.holds for r in full.results] == [r.holds for r in reduced.results]
     assert reduced.states < full.states
     assert reduced.reductions and not full.reductions
@@ -51,7 +51,7 @@ def test_every_state_maps_to_a_reachable_canonical_state():
                 seen.add(t)
                 queue.append(t)
     orbits = {sym.canonical(s) for s in seen}
-    assert orbits <= seen and len(orbits) == check(ts, props, symmetry=sym).states
+    assert orbits <= seen and len(orbits) == check_bfs(ts, props, symmetry=sym).states
 
 
 def test_a_leg_specific_invariant_switches_the_reduction_off():
@@ -66,7 +66,7 @@ def test_an_asymmetric_wiring_keeps_only_the_symmetric_frame():
     props = [library_property("frame-safety", broken, ts)]
     sym = leg_symmetry(broken, ts, props)
     assert sym is not None and set(sym.frames) == {"inner"}
-    report = check(ts, props, symmetry=sym)
+    report = check_bfs(ts, props, symmetry=sym)
     path = report.results[0].path
     assert report.results[0].holds is False
     # the reduced search's counterexample is a real run of the system
@@ -80,7 +80,7 @@ def test_delayed_links_reduce_and_still_find_the_race():
     props = [library_property("leg-exclusion", net, ts)]
     sym = leg_symmetry(net, ts, props)
     assert sym is not None
-    report = check(ts, props, Limits(max_states=20_000), symmetry=sym)
+    report = check_bfs(ts, props, Limits(max_states=20_000), symmetry=sym)
     assert report.results[0].holds is False and report.results[0].depth == 4
 
 

@@ -13,7 +13,7 @@ from gaitnet.network import dante2
 from gaitnet.network.property_specs import parse_option
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.verify.front_door import CheckOptions, Engine, check
+from gaitnet.verify.front_door import CheckOptions, Checker, check
 from gaitnet.verify.properties.invariants import invariant
 from gaitnet.verify.properties.language import from_spec
 from gaitnet.verify.timed import ccore
@@ -63,7 +63,7 @@ def test_an_untimed_response_holds_or_fails_with_a_fair_lasso_the_replay_confirm
 def test_a_bound_needs_clocks_and_the_untimed_checkers_say_so():
     net, ts = _system(1)
     b = from_spec(parse_option("bound", "frame.stroke > 0", 1), net, ts)
-    for options in (CheckOptions(), CheckOptions(engine=Engine.DFS)):
+    for options in (CheckOptions(), CheckOptions(checker=Checker.DFS)):
         r = check(net, ts, [b], options=options).results[0]
         assert r.holds is None and r.not_decided_by
 

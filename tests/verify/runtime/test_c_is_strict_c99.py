@@ -19,6 +19,7 @@ from gaitnet.verify.explicit.symmetry import leg_symmetry
 from gaitnet.verify.properties.library import DEFAULT, library_property
 from gaitnet.verify.runtime import cbuild
 from gaitnet.verify.timed import ccore
+from gaitnet.verify.timed.modes import Mode
 from gaitnet.verify.timed.checker import observer_cap
 from gaitnet.verify.timed.observers import episodes
 from gaitnet.verify.timed.symmetry import ZoneSymmetry
@@ -94,4 +95,4 @@ def test_a_core_refusal_reaches_the_caller_as_unrepresentable():
                      for i in range(64))
     ts = TransitionSystem(variables, commands, {}, {}, "many-clocks", "none", 10)
     with pytest.raises(Unrepresentable, match="more than 62 clocks active at once"):
-        ccore.run(ccore.build(ccore.model_source(ts, [], None, 0, None)), 0, None, None, None, False)
+        ccore.run(ccore.build(ccore.model_source(ts, [], None, 0, None)), Mode.EXACT_INCLUSION, None, None, None, False)

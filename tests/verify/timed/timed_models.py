@@ -2,12 +2,20 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
+
+import pytest
+
+from conftest import scaled
 
 from gaitnet.network import dante2, load_network
 from gaitnet.network.document import network_from_document, network_to_document
 from gaitnet.plant import AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
+from gaitnet.verify.properties.library import library_property
+from gaitnet.verify.timed import ccore
 
 ROOT = Path(__file__).resolve().parents[3]
 FAST = {"free_foot": {"lift_height": 0.01, "raise_speed": 0.5}, "contact_foot": {"lower_speed": 0.5},
@@ -49,3 +57,18 @@ def compiled(network, links="delayed", faults=0, latency=(1, 2), jitter=0.25, st
 
 def dante():
     return dante2()
+
+
+SAFETY = ("frame-safety", "leg-exclusion", "static-stability", "gait-order")
+needs_cc = pytest.mark.skipif(not ccore.available(), reason="no C compiler for the compiled timed core")
+
+
+def props_of(net, ts, names=SAFETY):
+    """The library properties ``names`` on ``ts``."""
+    return [library_property(n, net, ts) for n in names]
+
+
+def gaitnet(*args, cwd=None):
+    """``python -m gaitnet ARGS``, its output captured (a limit scaled to the machine's pace)."""
+    return subprocess.run([sys.executable, "-m", "gaitnet", *args], capture_output=True, text=True, cwd=cwd,
+                          timeout=scaled(900))

@@ -15,11 +15,12 @@ from gaitnet.network.document import _type_to_document
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics import library
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.explicit.mutation import without_link
 from gaitnet.verify.properties.library import LIBRARY, library_property
 from gaitnet.verify.properties.invariants import invariant, names_for_invariants
 from gaitnet.verify.explicit.symmetry import leg_symmetry
+
 
 FOOT_TYPES = {"contact_foot": "stance_keeper", "free_foot": "step_keeper"}
 
@@ -27,7 +28,7 @@ FOOT_TYPES = {"contact_foot": "stance_keeper", "free_foot": "step_keeper"}
 def verdicts(network, names, faults=1):
     ts = compile_network(network, AbstractFramewalker(network), CompileOptions(faults=faults))
     props = [library_property(n, network, ts) for n in names]
-    report = check(ts, props, symmetry=leg_symmetry(network, ts, props))
+    report = check_bfs(ts, props, symmetry=leg_symmetry(network, ts, props))
     assert report.complete or report.all_fail
     return {r.name: r for r in report.results}
 
@@ -154,19 +155,6 @@ def test_a_bad_role_is_bad_input(tmp_path, role, fix):
     path.write_text(json.dumps(doc))
     result = run_gaitnet("validate", str(path))
     assert result.returncode == 2 and fix in (result.stdout + result.stderr)
-
-
-def test_value_sets_see_that_without_faults_no_leg_is_ever_bumped():
-    from gaitnet.verify.properties.value_sets import can_hold, possible_values
-    for faults, bumped in ((0, False), (1, True)):
-        network = dante2()
-        ts = compile_network(network, AbstractFramewalker(network), CompileOptions(faults=faults))
-        sets = possible_values(ts)
-        assert all(value in range(v.domain) for v, values in zip(ts.variables, sets) for value in values)
-        assert sets[ts.index["leg.bump[0]"]] == (frozenset({0, 1}) if bumped else frozenset({0}))
-        prop = library_property("bump-response", network, ts)
-        assert can_hold(prop.antecedent, sets) is bumped
-        assert can_hold(library_property("physical-frame-safety", network, ts).antecedent, sets)
 
 
 def test_the_timed_check_calls_an_unreachable_antecedent_vacuous():

@@ -12,9 +12,9 @@ from conftest import need_binary
 from gaitnet.network import dante2
 from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.spin.promela import to_promela
-from gaitnet.verify.properties.library import DEFAULT, library_property
+from gaitnet.verify.properties.library import library_property
 from gaitnet.verify.spin.runner import run_spin
 
 from conftest import HOLD, without
@@ -29,7 +29,7 @@ def both(network, faults, kinds=("slip", "bump", "crumble"), names=SAFETY):
     need_binary("spin", "spin")
     ts = compile_network(network, AbstractFramewalker(network), CompileOptions(faults=faults, fault_kinds=kinds))
     props = [library_property(n, network, ts) for n in names]
-    return check(ts, props), run_spin(to_promela(ts, props))
+    return check_bfs(ts, props), run_spin(to_promela(ts, props))
 
 
 @pytest.mark.parametrize("faults", [0, 1, 2])

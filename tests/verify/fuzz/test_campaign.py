@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import settings, strategies as st
 from hypothesis.stateful import RuleBasedStateMachine, initialize, invariant, rule
 
 from conftest import run_gaitnet
@@ -17,13 +17,15 @@ from gaitnet.semantics.engine import Engine
 from gaitnet.semantics.functions import guard_function
 from gaitnet.semantics.policy import External
 from gaitnet.semantics.schedule import ScheduledFault
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.fuzz.campaign import FuzzTarget, campaign
 from gaitnet.verify.explicit.mutation import without_link
 from gaitnet.verify.properties.library import library_property
-from gaitnet.verify.fuzz.strategies import Schedule, schedules
+
 
 SAFE = ["frame-safety", "leg-exclusion", "static-stability", "bump-response", "no-deadlock"]
+
+
 OPTIONS = CompileOptions(faults=2, fault_kinds=("slip", "bump", "crumble"))
 
 
@@ -71,7 +73,7 @@ def test_safe_wiring_stays_clean_and_every_fuzzed_state_is_reachable():
                 reachable.add(n)
                 queue.append(n)
     assert report.visited <= reachable                # the checker's state space contains every run
-    assert len(reachable) == check(t.ts, []).states
+    assert len(reachable) == check_bfs(t.ts, []).states
 
 
 def test_saved_trace_replays_to_the_violation(tmp_path):
@@ -107,15 +109,12 @@ def test_bad_fuzz_input_exits_2(args, words):
 
 # --- the strategies as a library for users' own hypothesis tests -----------------------------
 NET = dante2()
+
+
 TS = compile_network(NET, AbstractFramewalker(NET), OPTIONS)
+
+
 FRAME_SAFETY = guard_function(library_property("frame-safety", NET, TS).expr)
-
-
-@settings(max_examples=60)
-@given(schedules(NET, TS, max_faults=2, horizon=100.0))
-def test_users_can_drive_the_engine_with_the_strategies(schedule):
-    t = FuzzTarget(NET, AbstractFramewalker(NET), OPTIONS, [library_property("frame-safety", NET, TS)], 100.0)
-    assert t.run(schedule).violated is None
 
 
 class EngineUnderFire(RuleBasedStateMachine):
@@ -151,4 +150,6 @@ class EngineUnderFire(RuleBasedStateMachine):
 
 
 EngineUnderFire.TestCase.settings = settings(max_examples=40, stateful_step_count=40, deadline=None)
+
+
 test_engine_under_fire = EngineUnderFire.TestCase

@@ -18,7 +18,7 @@ from gaitnet.plant import AbstractFramewalker
 from gaitnet.semantics.compile import CompileOptions, compile_network
 from gaitnet.semantics.functions import guard_function
 from gaitnet.verify.results import Limits
-from gaitnet.verify.explicit.bfs import check
+from gaitnet.verify.explicit.bfs import check_bfs
 from gaitnet.verify.properties.library import library_property
 from gaitnet.verify.spin.backend import SpinOptions, check_spin, coverage_estimate
 
@@ -35,7 +35,7 @@ def _model(faults: int, links: str = "atomic"):
 
 def test_verdicts_states_and_runs_agree_with_gaitnet():
     _, ts, props = _model(4)
-    ours = check(ts, props)
+    ours = check_bfs(ts, props)
     spin = check_spin(ts, props)
     assert spin.core == "spin" and spin.complete
     assert [r.verdict for r in spin.results] == [r.verdict for r in ours.results] == ["holds", "fails", "fails"]
@@ -127,7 +127,7 @@ def test_same_verdicts_as_the_native_checker(name, net, options):
     from gaitnet.verify.properties.library import DEFAULT
     ts = compile_network(net, AbstractFramewalker(net), options)
     props = [library_property(n, net, ts) for n in DEFAULT if n != "walk-liveness"]
-    ours = check(ts, props)
+    ours = check_bfs(ts, props)
     spin = check_spin(ts, props, options=SpinOptions(optimize="-O0"))
     assert ours.complete and spin.complete
     assert [(r.name, r.holds) for r in spin.results] == [(r.name, r.holds) for r in ours.results]
@@ -146,10 +146,10 @@ def test_vacuity_is_decided_as_the_built_in_search_decides_it():
     """At fault budget 0 no leg is ever bumped: bump-response is vacuous whichever back end searched."""
     net, ts, _ = _model(0)
     props = [library_property(n, net, ts) for n in ("bump-response", "gait-order", "frame-safety")]
-    ours, spin = check(ts, props), check_spin(ts, props)
+    ours, spin = check_bfs(ts, props), check_spin(ts, props)
     assert [r.verdict for r in spin.results] == [r.verdict for r in ours.results]
     assert spin.results[0].verdict == "vacuous"
     # with a fault the antecedent is reached, and SPIN's run to it is what says so
     net, ts, _ = _model(1)
     props = [library_property("bump-response", net, ts)]
-    assert check_spin(ts, props).results[0].verdict == check(ts, props).results[0].verdict == "holds"
+    assert check_spin(ts, props).results[0].verdict == check_bfs(ts, props).results[0].verdict == "holds"

@@ -20,11 +20,11 @@ def compile_with_faults(network):
 
 
 def test_the_turning_network_is_frame_safe():
-    from gaitnet.verify.explicit.bfs import check
+    from gaitnet.verify.explicit.bfs import check_bfs
     from gaitnet.verify.properties.library import library_property
     ts = compile_with_faults(TURNING)
     assert "turn_drive: advance inner" in ts.command_index
-    assert check(ts, [library_property("frame-safety", TURNING, ts)]).results[0].holds is True
+    assert check_bfs(ts, [library_property("frame-safety", TURNING, ts)]).results[0].holds is True
 
 
 @pytest.mark.slow
