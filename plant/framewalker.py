@@ -42,6 +42,13 @@ LEG_COMMANDS = ("up", "down", "roll", "pitch", "clearance")
 POSTURE = (("roll", "roll_error", "tilt"), ("pitch", "pitch_error", "pitch"),
            ("clearance", "clearance_error", "sink"))
 FAULT_KINDS = ("slip", "bump", "crumble", "tilt", "pitch", "sink")
+# The plant's own variables, named here once: the co-simulation writes them from the physics by these names.
+STROKE, TURN = "frame.stroke", "frame.turn"
+
+
+def leg_variables(leg: int) -> tuple[str, str, str]:
+    """The names of a leg's height, gap and bump variables."""
+    return f"leg.h[{leg}]", f"leg.gap[{leg}]", f"leg.bump[{leg}]"
 
 
 @dataclass(frozen=True)
@@ -119,11 +126,12 @@ class AbstractFramewalker:
     # --- state ---------------------------------------------------------------------------
     def declare(self, ctx: CompileContext) -> None:
         for leg in self.legs:
-            self.vars[f"h{leg}"] = ctx.declare(f"leg.h[{leg}]", 3, 0, f"leg[{leg}]", ("down", "clear", "high"))
-            self.vars[f"gap{leg}"] = ctx.declare(f"leg.gap[{leg}]", 3, 0, f"leg[{leg}]")
-            self.vars[f"bump{leg}"] = ctx.declare(f"leg.bump[{leg}]", 2, 0, f"leg[{leg}]")
-        self.vars["p"] = ctx.declare("frame.stroke", self.p.stroke_steps + 1, 0, "drive")
-        self.vars["q"] = ctx.declare("frame.turn", self.turn_steps + 1, 0, "turn_drive")
+            height, gap, bump = leg_variables(leg)
+            self.vars[f"h{leg}"] = ctx.declare(height, 3, 0, f"leg[{leg}]", ("down", "clear", "high"))
+            self.vars[f"gap{leg}"] = ctx.declare(gap, 3, 0, f"leg[{leg}]")
+            self.vars[f"bump{leg}"] = ctx.declare(bump, 2, 0, f"leg[{leg}]")
+        self.vars["p"] = ctx.declare(STROKE, self.p.stroke_steps + 1, 0, "drive")
+        self.vars["q"] = ctx.declare(TURN, self.turn_steps + 1, 0, "turn_drive")
         for _, error, _ in POSTURE:
             self.vars[error] = ctx.declare(f"posture.{error}", 2, 0, "posture")
 

@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...network import Network, fingerprint
-from ...plant.framewalker import AbstractFramewalker
+from ...plant.framewalker import STROKE, TURN, AbstractFramewalker, leg_variables
 from ...plant.physical import PHYSICS_HZ, PhysicalFramewalker, Readings
 from ...plant.posture import PostureSensing, PostureSettings
 from ...plant.robot import INNER_LEGS, OUTER_LEGS, RobotParameters, extension, within_travel
@@ -237,11 +237,10 @@ class CoSimulation:
         self.frames = list(network.robot.frames)
         ix = self.ts.index
         self.var = {name: ix[name] for name in ix}
-        self.stroke_top = self.ts.variables[ix["frame.stroke"]].domain - 1    # the stroke's last level
+        self.stroke_top = self.ts.variables[ix[STROKE]].domain - 1    # the stroke's last level
         # the variables the sensing map writes, looked up once
-        self.leg_vars = [(leg, ix[f"leg.h[{leg}]"], ix[f"leg.gap[{leg}]"], ix[f"leg.bump[{leg}]"])
-                         for leg in network.robot.legs]
-        self.stroke_var = ix["frame.stroke"]
+        self.leg_vars = [(leg, *(ix[name] for name in leg_variables(leg))) for leg in network.robot.legs]
+        self.stroke_var = ix[STROKE]
         self.raising: dict[int, float] = {}
         self.planted: set[int] = set()     # legs commanded down that found their load and now hold
         self.sensing = SensingMap(self.legs, SensingThresholds(self.contact_force, self.bump_force, self.lift,
@@ -259,7 +258,7 @@ class CoSimulation:
         # turning: the joint runs between -turn (the outer end) and +turn (the inner end) at
         # turn_frame's rate, so the body's heading changes by ``turn`` every step and the joint's
         # ±7.5° is the parameter's limit, as the catalog says
-        self.turn_top = self.ts.variables[ix["frame.turn"]].domain - 1
+        self.turn_top = self.ts.variables[ix[TURN]].domain - 1
         self.turn_inner = math.radians(float(self.model.stated["turn"].value))   # the joint at the inner end
         self.turn_rate = math.radians(float(self.model.stated["turn_rate"].value))
         self.turn_level = 0          # the abstract plant's turn position: 0 outer end, turn_top inner end
@@ -296,7 +295,7 @@ class CoSimulation:
                 self.turn_level = self.turn_top
             elif abs(r.turn + self.turn_inner) < 0.002:
                 self.turn_level = 0
-            values[self.var["frame.turn"]] = self.turn_level
+            values[self.var[TURN]] = self.turn_level
         extensions = {leg: extension(self.robot, r.extension[leg]) for leg in self.legs}
         bits = self.posture.update(r.roll_deg, r.foot_in_body, extensions, loaded)
         if self.pitch_capped:

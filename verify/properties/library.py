@@ -19,6 +19,7 @@ from typing import Callable
 
 from ...network import Network
 from ...network.kinds import NodeKind
+from ...plant.framewalker import STROKE
 from ...semantics.expr import FALSE, Const, Expr, Var, and_, any_of, cmp, eq, not_, or_
 from ...semantics.system import TransitionSystem
 from .property import Property, PropertyError, PropertyKind
@@ -136,10 +137,10 @@ def gait_order(network: Network, ts: TransitionSystem) -> Expr:
     at_most_one = and_(*(not_(and_(a, b)) for k, a in enumerate(phases) for b in phases[k + 1:]))
     # lower_legs acts on the sensed end of the stroke, so it may start in the instant move_frame
     # signals done; before the end of the stroke the two never overlap
-    stroke = ts.index.get("frame.stroke")
+    stroke = ts.index.get(STROKE)
     if stroke is not None:
         end = ts.variables[stroke].domain - 1
-        var = Var(stroke, "frame.stroke")
+        var = Var(stroke, STROKE)
         at_end = or_(eq(var, 0), eq(var, end))
         at_most_one = and_(at_most_one, or_(not_(and_(moving, lowering)), at_end))
     frames = list(network.robot.frames)

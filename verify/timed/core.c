@@ -20,7 +20,7 @@
  * Episodes: NEP observed at once, each with its own tag (0: not running; leg + 1 or -1: which
  * episode runs) and, while it runs, its own observer clock after the commands' clocks, in
  * episode order. One search so measures several bounds; a state's key is its variables and
- * every episode's tag, and in mode 4 the zones are exact while any of them runs.
+ * every episode's tag, and in MODE_EXACT_IN_EPISODE the zones are exact while any of them runs.
  */
 #define _POSIX_C_SOURCE 199309L   /* clock_gettime under -std=c99 */
 #include <stdint.h>
