@@ -12,7 +12,10 @@ pybullet, one Dask worker) and prints one row per ratio:
 * the untimed compiled core against SPIN: states per second (goal >= 0.5) and
   time to verdict (goal > 1);
 * the engine against SimPy (goal >= 1.0);
-* fuzzing, schedules per second (goal >= 500).
+* fuzzing, schedules per second (goal >= 500);
+* framewalkers of 4 to 16 legs (``scaling.py``): the unreduced compiled core against SPIN
+  (states per second, goal >= 0.5) and the growth of compile seconds per command from the
+  smallest to the largest (goal <= 1.0: compile cost no faster than the model).
 
 A benchmark that cannot run here (a missing anchor) is a row that says why.
 ``--quick`` shortens every run (for a look, not for the record).
@@ -84,6 +87,21 @@ def rows(quick: bool) -> list[dict]:
                 ratio is not None and ratio > 1, "SPIN's generate, compile and search")
     else:
         row("compiled core / SPIN", None, ">= 0.5", None, "SPIN", why)
+    scaling, why = _run("scaling.py", *(["--quick"] if quick else []))
+    if scaling is not None:
+        first, last = scaling[0], scaling[-1]
+        for r in scaling:
+            if "throughput_ratio" in r:
+                row(f"framewalker {r['legs']} legs, {r['faults']} faults: unreduced core / SPIN, states per second",
+                    r["throughput_ratio"], ">= 0.5", r["throughput_ratio"] >= 0.5, "SPIN on the same export",
+                    f"{r['full']['states']:,} states; with symmetry {r['symmetry']['states']:,}")
+        growth = round(last["compile_ms_per_command"] / max(first["compile_ms_per_command"], 1e-9), 2)
+        row(f"compile seconds per command, {last['legs']} legs / {first['legs']} legs", growth, "<= 1.0",
+            growth <= 1.0, "the same core's compile on the smaller model",
+            f"{first['commands']} -> {last['commands']} commands, {first['compile_seconds']:g} -> "
+            f"{last['compile_seconds']:g} s (bench/scaling.py prints the whole table)")
+    else:
+        row("framewalker scaling", None, "-", None, "SPIN", why)
     engine, why = _run("engine.py", "--hours", "10" if quick else "60", "--repeat", "1" if quick else "3")
     if engine is not None:
         row("engine / SimPy, events per second", engine["ratio"], ">= 1.0", engine["ratio"] >= 1.0, "SimPy")

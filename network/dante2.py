@@ -29,10 +29,11 @@ def leg_name(kind: str, leg: int) -> str:
     return f"{kind}[{leg}]"
 
 
-def _base(builder: NetworkBuilder) -> None:
+def _base(builder: NetworkBuilder, frames: dict[str, tuple[int, ...]] = FRAMES) -> None:
     b = builder
+    legs = tuple(leg for members in frames.values() for leg in members)
     b.supervisor("operator")
-    for leg in LEGS:
+    for leg in legs:
         b.sensor(leg_name("load", leg), "load_cell", leg)
         b.sensor(leg_name("strain", leg), "strain_gauge", leg)
         b.sensor(leg_name("extension", leg), "leg_encoder", leg)
@@ -41,9 +42,9 @@ def _base(builder: NetworkBuilder) -> None:
     b.sensor("inclinometer", "inclinometer").sensor("tension", "tether_tension")
     b.actuator("drive", "drive").actuator("turn_drive", "turn_drive").actuator("winch", "winch")
 
-    for leg in LEGS:
+    for leg in legs:
         b.behavior(leg_name("contact_foot", leg), "contact_foot", leg)
-    for leg in LEGS:
+    for leg in legs:
         b.behavior(leg_name("free_foot", leg), "free_foot", leg)
     for name in ("raise_legs", "move_frame", "turn_frame", "lower_legs", "sit_still", "clearance"):
         b.behavior(name, name)
@@ -53,7 +54,7 @@ def _base(builder: NetworkBuilder) -> None:
     b.behavior("roll", "roll", tolerance=1.5).behavior("pitch", "pitch", tolerance=1.0)
 
     # stand: innate, so the operator holds every contact_foot enabled
-    for leg in LEGS:
+    for leg in legs:
         cf, ff = leg_name("contact_foot", leg), leg_name("free_foot", leg)
         b.exhibit("operator", cf, "enable")
         b.inhibit(cf, "move_frame", "lowering").inhibit(cf, "turn_frame", "lowering")
@@ -71,7 +72,7 @@ def _base(builder: NetworkBuilder) -> None:
         b.exhibit("operator", name, "enable")
     b.inhibit("clearance", "roll", "out_of_bounds").inhibit("clearance", "pitch", "out_of_bounds")
 
-    for leg in LEGS:
+    for leg in legs:
         load, strain, ext, servo = (leg_name(k, leg) for k in ("load", "strain", "extension", "leg"))
         cf, ff = leg_name("contact_foot", leg), leg_name("free_foot", leg)
         b.senses(load, cf).senses(ext, cf).commands(cf, servo)
@@ -120,4 +121,18 @@ def dante2(variant: str = DEFAULT_VARIANT) -> Network:
                              description=f"Dante II gait controller (Wettergreen, Pangels, Bares); {doc}")
     _base(builder)
     extend(builder)
+    return builder.build()
+
+
+def framewalker(legs: int) -> Network:
+    """Dante II's wiring for a framewalker of ``legs`` legs, two frames of ``legs / 2`` each (the
+    family the scaling benchmark measures the checkers on: 8 legs is the built-in network's wiring)."""
+    if legs < 2 or legs % 2:
+        raise ValidationError(f"a framewalker has an even number of legs, at least 2, not {legs}", entry="legs",
+                              fix="give 4, 6, 8, ... legs")
+    half = legs // 2
+    frames = {"inner": tuple(range(half)), "outer": tuple(range(half, legs))}
+    builder = NetworkBuilder(f"framewalker{legs}", frames,
+                             description=f"Dante II's gait wiring on {legs} legs (two frames of {half})")
+    _base(builder, frames)
     return builder.build()

@@ -99,13 +99,13 @@ class Margin:
                 "checked": [[v, verdict] for v, verdict in self.checked]}
 
 
-Checker = Callable[[Network, CompileOptions, "Sequence[str] | None"], tuple[Report, TransitionSystem]]
+ModelCheck = Callable[[Network, CompileOptions, "Sequence[str] | None"], tuple[Report, TransitionSystem]]   # the timed check at given options
 
 
 class MarginSearch:
     """Probes a parameter's values (each check once, memoized) and finds every property's margin."""
 
-    def __init__(self, network: Network, options: CompileOptions, checker: Checker) -> None:
+    def __init__(self, network: Network, options: CompileOptions, checker: ModelCheck) -> None:
         self.network, self.options, self.checker = network, options, checker
         self.probes: dict[tuple[str, int], Probe] = {}
         self.asked: list[str] | None = None     # the properties every later probe checks (None: all)
@@ -252,7 +252,7 @@ class MarginsResult:
 
 
 def compiled_checker(plant_factory, property_names: Sequence[str], frame_bound: int, limits: Limits,
-                     progress=None) -> Checker:
+                     progress=None) -> ModelCheck:
     """A checker of the timed model of a network at given options: the library's properties named
     and the file's own, timed-frame-safety against ``frame_bound`` ticks (fixed: see the module)."""
     from ...semantics.compile import compile_network
@@ -261,7 +261,7 @@ def compiled_checker(plant_factory, property_names: Sequence[str], frame_bound: 
     from ..properties.library import library_property
     from .checker import check_timed
 
-    def check(network: Network, options: CompileOptions, asked: Sequence[str] | None) -> tuple[Report, TransitionSystem]:
+    def check_at(network: Network, options: CompileOptions, asked: Sequence[str] | None) -> tuple[Report, TransitionSystem]:
         ts = compile_network(network, plant_factory(network), options)
         keep = set(asked) if asked is not None else None
         if keep is not None and TIMED_FRAME_SAFETY in keep:
@@ -272,7 +272,7 @@ def compiled_checker(plant_factory, property_names: Sequence[str], frame_bound: 
         report = check_timed(network, ts, properties, limits, symmetry, ts.facts.steps, progress,
                              bounds=["unsafe-motion"], frame_bound=frame_bound, verdicts_only=True)
         return report, ts
-    return check
+    return check_at
 
 
 def run_margins(network: Network, options: CompileOptions, plant_factory, property_names: Sequence[str],

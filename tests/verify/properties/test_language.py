@@ -118,5 +118,5 @@ def test_a_users_bump_response_gives_the_built_in_bump_clear_number(network):
 def _retyped():
     """Dante II with its foot behaviors of user-declared types (the built-in machines, roles declared)."""
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
-    from test_properties import retyped
+    from test_library import retyped
     return retyped(roles=True)
