@@ -9,7 +9,7 @@ VENV   ?= .venv
 PYTHON ?= python3
 OUT    ?= out
 BIN    := $(VENV)/bin
-JOBS   ?= 2          # test processes (pytest-xdist; an idle one takes tests from a busy one); JOBS=0 runs in one
+JOBS   ?= 2          # test processes (pytest-xdist, one file per process at a time); JOBS=0 runs in one
 STAMP  := $(VENV)/.gaitnet-installed
 
 .PHONY: setup demo test fast bench clean
@@ -40,7 +40,7 @@ demo: setup
 # pytest exits 5 when it collects no test; that is not a failure of the suite.
 test: setup
 	@bash .ci/tchecker
-	@PATH="$$PATH:$$HOME/.local/bin" $(BIN)/python -m pytest -m "slow or exhaustive or pybullet or not slow" -p no:cacheprovider -n $(JOBS) --dist worksteal $(PYTEST_ARGS); \
+	@PATH="$$PATH:$$HOME/.local/bin" $(BIN)/python -m pytest -m "slow or exhaustive or pybullet or not slow" -p no:cacheprovider -n $(JOBS) --dist loadfile $(PYTEST_ARGS); \
 	  rc=$$?; if [ $$rc -eq 5 ]; then echo "pytest collected no tests"; rc=0; fi; exit $$rc
 
 fast: setup

@@ -20,7 +20,7 @@ budget, in one run:
 
 A search that a limit stops says so (``cut``, with the states it stored): the table
 never shows a count for a search that did not finish.
-Usage: python bench/scaling.py [--legs 4 6 8 ...] [--faults 0 1 2] [--seconds S] [--quick] [--json]
+Usage: python bench/scaling.py [--legs 4 6 8 ...] [--faults 0 1 2] [--seconds S] [--spin-seconds S] [--quick] [--json]
 """
 
 from __future__ import annotations
@@ -125,7 +125,7 @@ def _timed(legs: int, faults: int, seconds: float) -> dict:
     return row
 
 
-def measure(legs_list, budgets, seconds: float, timed_budgets) -> list[dict]:
+def measure(legs_list, budgets, seconds: float, timed_budgets, spin_seconds: float) -> list[dict]:
     rows = []
     for legs in legs_list:
         for faults in budgets:
@@ -133,7 +133,7 @@ def measure(legs_list, budgets, seconds: float, timed_budgets) -> list[dict]:
             row = {"legs": legs, "faults": faults, "commands": len(ts.commands), **_compile(ts, props)}
             row["symmetry"] = _core(ts, props, leg_symmetry(net, ts, props), seconds)
             row["full"] = _core(ts, props, None, seconds)
-            row["spin"] = _spin(ts, props, seconds)
+            row["spin"] = _spin(ts, props, spin_seconds)
             full, spin = row["full"], row["spin"]
             if full["complete"] and "states" in spin:
                 if spin["states"] != full["states"]:
@@ -182,12 +182,14 @@ def main(argv=None) -> int:
     parser.add_argument("--faults", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--timed-faults", type=int, nargs="+", default=[0, 1])
     parser.add_argument("--seconds", type=float, default=60.0, help="each search's limit (default 60)")
+    parser.add_argument("--spin-seconds", type=float, default=180.0,
+                        help="SPIN's limit, generation and compilation of pan included (default 180)")
     parser.add_argument("--quick", action="store_true", help="4 and 8 legs, budgets 0 and 1, 10 s a search")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     if args.quick:
-        args.legs, args.faults, args.timed_faults, args.seconds = [4, 8], [0, 1], [0], 10.0
-    rows = measure(args.legs, args.faults, args.seconds, set(args.timed_faults))
+        args.legs, args.faults, args.timed_faults, args.seconds, args.spin_seconds = [4, 8], [0, 1], [0], 10.0, 60.0
+    rows = measure(args.legs, args.faults, args.seconds, set(args.timed_faults), args.spin_seconds)
     print(json.dumps(rows, indent=2) if args.json else table(rows))
     return 0
 

@@ -13,6 +13,8 @@ import argparse
 import sys
 from typing import Callable
 
+from gaitnet.plant.framewalker import MAX_RESOLUTION
+
 MAX_DIGITS = 40          # no option needs more digits than this; longer text is refused unparsed
 
 
@@ -40,7 +42,7 @@ class _UsageError(argparse.ArgumentTypeError):
 DEPTH = bounded(int, 1, 10**8, "a depth bound (whole steps)")
 SEED = bounded(int, 0, 2**63 - 1, "a whole-number seed")
 FAULT_BUDGET = bounded(int, 0, 16, "a fault budget (a whole number)")
-STROKE_STEPS = bounded(int, 1, 64, "a whole number of drive motions per step")
+STROKE_STEPS = bounded(int, 1, MAX_RESOLUTION, "a whole number of drive motions per step")
 MAX_STATES = bounded(int, 1, 10**12, "a whole number of states")
 SPIN_BITS = bounded(int, 10, 40, "a bit-array size exponent (2^N bits; 10 to 40)")
 SPIN_CORES = bounded(int, 1, 64, "a number of cores")

@@ -7,7 +7,6 @@ import argparse
 from gaitnet.network import printable, write_atomic
 from gaitnet.plant import FAULT_KINDS, AbstractFramewalker, FramewalkerParameters
 from gaitnet.semantics.compile import CompileOptions, compile_network
-from gaitnet.semantics.errors import SemanticsError
 from gaitnet.semantics.trace import path_trace
 from gaitnet.verify.front_door import CheckOptions, check, require_checkable_budget
 from gaitnet.verify.properties.evidence import Claim
@@ -167,8 +166,6 @@ def asked_properties(args: argparse.Namespace, network, ts) -> list:
 def run_check(args: argparse.Namespace) -> int:
     network = network_from_arguments(args)
     options = _options(args)
-    if args.stroke_steps is not None and not 1 <= args.stroke_steps <= 64:
-        raise SemanticsError("--stroke-steps must be between 1 and 64", entry="--stroke-steps", fix="try 4")
     plant = AbstractFramewalker(network, FramewalkerParameters(stroke_steps=args.stroke_steps))
     ts = compile_network(network, plant, options)
     if args.list_names:

@@ -59,9 +59,6 @@ def run_simulate(args: argparse.Namespace) -> int:
     _check_number(args.seconds, "--seconds", 0, "give a simulated time in seconds, e.g. --seconds 600")
     _check_number(args.events, "--events", 0, "give a whole number of events")
     _check_number(args.steps, "--steps", 0, "give a whole number of steps")
-    if args.stroke_steps is not None and not 1 <= args.stroke_steps <= 64:
-        raise ScheduleError("--stroke-steps must be between 1 and 64", entry="--stroke-steps",
-                            fix="give e.g. --stroke-steps 4")
     network = network_from_arguments(args)
     plant = AbstractFramewalker(network, FramewalkerParameters(stroke_steps=args.stroke_steps))
     legs = network.robot.legs

@@ -1,6 +1,6 @@
 """Writes docs/verification.md: what the paper's design does and does not guarantee.
 
-    python -m gaitnet.verification_doc [--out docs] [--delayed-states N]
+    python -m gaitnet.verification_doc [--out docs] [--delayed-states N] [--scaling bench/scaling-rows.json --scaling-seconds 20]
 
 It checks every library property of the built-in Dante II network under atomic
 and delayed links and fault budgets 0, 1 and 2, draws the first counterexample
@@ -12,6 +12,7 @@ current code, so the page can be regenerated whenever the semantics change.
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import sys
 import time
@@ -401,14 +402,76 @@ MUTATIONS_TEXT = (
 )
 
 
+def growth(rows: list[dict], part: str) -> dict[int, tuple[float, float]]:
+    """Per fault budget, between the smallest and the largest framewalker whose ``part`` search
+    finished: the factor and the increment of the states per added pair of legs (geometric and
+    arithmetic means), the two readings of exponential and of linear growth."""
+    out: dict[int, tuple[float, float]] = {}
+    for faults in sorted({r["faults"] for r in rows}):
+        done = [r for r in rows if r["faults"] == faults and r[part].get("complete") and r[part].get("states")]
+        if len(done) >= 2 and done[-1]["legs"] > done[0]["legs"]:
+            pairs = (done[-1]["legs"] - done[0]["legs"]) / 2
+            first, last = done[0][part]["states"], done[-1][part]["states"]
+            out[faults] = (round((last / first) ** (1 / pairs), 2), round((last - first) / pairs))
+    return out
+
+
+def scaling_section(rows: list[dict], seconds: float) -> list[str]:
+    """The section on how the cost grows, from ``bench/scaling.py --json``'s rows (each search
+    limited to ``seconds``)."""
+    def cell(part: dict, key: str) -> str:
+        if "cut" in part:
+            return "cut" + (f" ({part['states']:,})" if part.get("states") else "")
+        value = part.get(key)
+        return "-" if value is None else f"{value:,}" if isinstance(value, int) else f"{value:g}"
+    text = ["| legs | budget | commands | states, symmetry | states, full | s, full | SPIN s to verdict | "
+            "compile s | ms a command | timed zones | timed s | tck-reach s |", "|" + "---|" * 12]
+    for r in rows:
+        timed = r.get("timed") or {}
+        tck = timed.get("tchecker") or {}
+        text.append(f"| {r['legs']} | {r['faults']} | {r['commands']} | {cell(r['symmetry'], 'states')} | "
+                    f"{cell(r['full'], 'states')} | {cell(r['full'], 'seconds')} | "
+                    f"{cell(r['spin'], 'seconds_to_verdict')} | {r['compile_seconds']:g} | "
+                    f"{r['compile_ms_per_command']:g} | {cell(timed, 'zones') if timed else ''} | "
+                    f"{cell(timed, 'seconds') if timed else ''} | {cell(tck, 'seconds') if timed else ''} |")
+    full, reduced = growth(rows, "full"), growth(rows, "symmetry")
+    legs = sorted({r["legs"] for r in rows})
+    small, large = min(rows, key=lambda r: r["commands"]), max(rows, key=lambda r: r["commands"])
+    added = round(1000 * (large["compile_seconds"] - small["compile_seconds"])
+                  / max(large["commands"] - small["commands"], 1), 1)
+    factors = ", ".join(f"x{full[f][0]:g} at budget {f}" for f in full)
+    steps = ", ".join(f"+{reduced[f][1]:,.0f} at budget {f}" for f in reduced)
+    return [
+        f"Framewalkers of {', '.join(map(str, legs))} legs with Dante II's wiring (`network.dante2.framewalker`),",
+        "atomic links, every fault kind, frame-safety as the property (it holds, so every search is the",
+        f"whole space), measured by `python bench/scaling.py --seconds {seconds:g}` in one run on this machine",
+        f"kind (2 cores). Every search had {seconds:g} s; *cut* is a search that did not finish in it (SPIN's",
+        "time to verdict includes generating and compiling its verifier, which is what runs out first).",
+        "",
+        *text,
+        "",
+        "**How it grows.** Unreduced, the reachable states roughly double with each added pair of legs",
+        f"({factors}, per pair): while a frame is lifted or lowered, each of its legs' contact and free",
+        "behaviors act in their own order, so the states count which of the frame's legs have already",
+        "acted, an exponential in the legs of a frame, times what the faults add. With the leg symmetry",
+        "only how many legs of each frame have acted (and been struck) matters, and the growth is linear",
+        f"({steps} states per pair of legs): the reduction is what keeps larger robots checkable. The",
+        "compiled core's compile time grows no faster than the model: a fixed part (the search itself)",
+        f"plus about {added:g} ms for each command the model adds ({small['compile_seconds']:g} s for "
+        f"{small['commands']} commands, {large['compile_seconds']:g} s for {large['commands']}). The timed column is the whole timed check",
+        "at budget 0 and 1 (zones, with the symmetry where the timing allows it) and tck-reach on its",
+        "export, given the same time.",
+    ]
+
+
 def _page(delayed_states: int, table: list[str], figures: list[str], turning: list[str], timed: list[str],
-          mutations: list[str], deadlocks: list[str]) -> str:
+          mutations: list[str], deadlocks: list[str], scaling: list[str] | None = None) -> str:
     """The page: the generated tables between the texts that say how to read them."""
     meaning = [f"| `{n}` | {LIBRARY[n].doc} | {MEANING[n]} |" for n in DEFAULT]
     text = "\n".join([
         "# What the Dante II design guarantees",
         "",
-        "This page is generated by `python -m gaitnet.verification_doc` from the current code; do not edit it",
+        "This page is generated by `python -m gaitnet.verification_doc --scaling ROWS.json` from the current code; do not edit it",
         "by hand. It checks the built-in Dante II network (docs/dante2.md) composed with the abstract",
         "framewalker (docs/semantics.md §3), under both link modes and fault budgets 0, 1 and 2 (faults: slip,",
         "bump, crumble), with every property of docs/properties.md. Atomic-link searches are exhaustive (with",
@@ -456,6 +519,7 @@ def _page(delayed_states: int, table: list[str], figures: list[str], turning: li
         "",
         *mutations,
         "",
+        *(["## How the cost grows with the robot", "", *scaling, ""] if scaling else []),
     ])
     return text
 
@@ -467,8 +531,12 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default="docs", help="the docs folder (default docs)")
     parser.add_argument("--delayed-states", type=int, default=10_000_000,
                         help="state limit for the untimed delayed-link searches (default 10000000; the compiled core stores a state in a few dozen bytes)")
+    parser.add_argument("--scaling", metavar="JSON", help="the rows of `bench/scaling.py --json`, for the section "
+                        "on how the cost grows (left out without it)")
+    parser.add_argument("--scaling-seconds", type=float, default=60.0, help="the --seconds those rows were measured with")
     args = parser.parse_args(argv)
     out = Path(args.out)
+    scaling = scaling_section(json.loads(Path(args.scaling).read_text()), args.scaling_seconds) if args.scaling else None
     log = lambda text: print(text, file=sys.stderr)
     log("verdicts:")
     table, figures = verdict_table(out, args.delayed_states, log)
@@ -480,7 +548,7 @@ def main(argv=None) -> int:
     mutations = mutation_table(log)
     log("deadlocks:")
     deadlocks = deadlock_findings(out, log)
-    text = _page(args.delayed_states, table, figures, turning, timed, mutations, deadlocks)
+    text = _page(args.delayed_states, table, figures, turning, timed, mutations, deadlocks, scaling)
     write_atomic(out / "verification.md", text)
     log(f"wrote {out / 'verification.md'}")
     return 0

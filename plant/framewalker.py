@@ -42,6 +42,7 @@ LEG_COMMANDS = ("up", "down", "roll", "pitch", "clearance")
 POSTURE = (("roll", "roll_error", "tilt"), ("pitch", "pitch_error", "pitch"),
            ("clearance", "clearance_error", "sink"))
 FAULT_KINDS = ("slip", "bump", "crumble", "tilt", "pitch", "sink")
+MAX_RESOLUTION = 64     # drive motions a step: past it the stroke's states are finer than any sensor reads
 # The plant's own variables, named here once: the co-simulation writes them from the physics by these names.
 STROKE, TURN = "frame.stroke", "frame.turn"
 
@@ -58,6 +59,12 @@ class FramewalkerParameters:
     stroke_steps: int | None = None     # resolution S of the stroke: drive motions per step
     turn_steps: int | None = None       # resolution K of the turn, when the turn is not 0
     posture_seconds: float | None = None
+
+    def __post_init__(self) -> None:
+        for name, value in (("stroke_steps", self.stroke_steps), ("turn_steps", self.turn_steps)):
+            if value is not None and not 1 <= value <= MAX_RESOLUTION:
+                raise SemanticsError(f"--{name.replace('_', '-')} must be between 1 and {MAX_RESOLUTION}",
+                                     entry=f"--{name.replace('_', '-')}", fix="try 4")
 
 
 class AbstractFramewalker:

@@ -175,11 +175,7 @@ def _parse(out: str, status: int | None, limits, cut: str | None) -> NativeResul
         elif parts[0] == "watch":
             result.watched[int(parts[1])] = (int(parts[2]), [int(x) for x in parts[4:]])
     if result is None:
-        if cut is not None:
-            raise LimitReached(cut)
-        if status == -9:                # killed from outside with no word: the kernel's out-of-memory killer
-            raise MemoryError("the compiled core was killed (signal 9), most likely out of memory")
-        raise RuntimeError(f"the compiled core gave no result (exit {status})")
+        cbuild.no_result("the compiled core", status, cut)
     return result
 
 

@@ -262,6 +262,16 @@ def core_records(out: str, status: int | None, what: str, refusal=None):
         yield parts
 
 
+def no_result(what: str, status: int | None, cut, err: str = ""):
+    """Why a core that printed no result line ended: the limit that cut it (``LimitReached``), the
+    kernel's out-of-memory killer (``MemoryError``), or a failure with its exit status."""
+    if cut is not None:
+        raise LimitReached(cut)
+    if status == -9:                # killed from outside with no word: the kernel's out-of-memory killer
+        raise MemoryError(f"{what} was killed (signal 9), most likely out of memory")
+    raise RuntimeError(f"{what} gave no result (exit {status})" + (f": {err[-500:]}" if err else ""))
+
+
 def run_core(args: Sequence[str], progress=None) -> tuple[str, str, int | None, str | None]:
     """Run a compiled core: (stdout, stderr, exit status, the limit that stopped it or None).
 

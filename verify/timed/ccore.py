@@ -25,7 +25,7 @@ from ..results import Stop, StopReason
 from .modes import Mode, c_definitions
 from ..runtime import cbuild
 from ..runtime.representable import Unrepresentable, require, window_problem
-from ..runtime.budget import LimitReached, poll
+from ..runtime.budget import poll
 from ..runtime.cbuild import available, c_array, c_expr, compiler  # noqa: F401 - the names callers use
 from ..properties.episode import Episode
 from .symmetry import LEG
@@ -366,11 +366,7 @@ def run(binary: Path, mode: Mode, max_states: int | None, timeout: float | None,
         elif parts[0] == "live":
             result.live = {"0": False, "1": True}.get(parts[1])     # 2: undecided (lo = 0 commands)
     if result is None:
-        if cut is not None:
-            raise LimitReached(cut)
-        if status == -9:                # killed from outside with no word: the kernel's out-of-memory killer
-            raise MemoryError("the timed core was killed (signal 9), most likely out of memory")
-        raise RuntimeError(f"the timed core gave no result (exit {status}): {err[-500:]}")
+        cbuild.no_result("the timed core", status, cut, err)
     if cut is not None and not result.complete:
         result.reason = cut
     return result
