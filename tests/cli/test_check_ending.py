@@ -18,7 +18,7 @@ def _report(*results: PropertyResult, complete: bool = True) -> Report:
     return Report(list(results), 10, 20, 0.1, 3, complete, "exhausted")
 
 
-def _args(tmp_path, counterexample=None, json_out=True, strict=False):
+def _args(counterexample=None, json_out=True, strict=False):
     return argparse.Namespace(counterexample=counterexample, json=json_out, strict=strict)
 
 
@@ -30,7 +30,7 @@ def test_the_status_is_the_report_s_outcome(tmp_path, capsys, strict):
              (_report(PropertyResult("a", "", False, path=[(None, (0,))])), FAILS),
              (_report(PropertyResult("a", "", None, vacuous="never reached")), FAILS if strict else HOLDS)]
     for report, status in cases:
-        assert end_check(_args(tmp_path, strict=strict), report, None, lambda w: {}, lambda w: None) == status
+        assert end_check(_args(strict=strict), report, None, lambda w: {}, lambda w: None) == status
     capsys.readouterr()
 
 
@@ -38,14 +38,14 @@ def test_an_unwritable_counterexample_is_reported_after_the_verdicts_with_exit_2
     (tmp_path / "plain").write_text("")
     target = tmp_path / "plain" / "cex.jsonl"          # its "folder" is a file when the trace is written
     report = _report(PropertyResult("a", "", False, path=[(None, (0,))]))
-    status = end_check(_args(tmp_path, str(target)), report, lambda: "trace\n",
+    status = end_check(_args(str(target)), report, lambda: "trace\n",
                        lambda written: {"verdicts": ["a fails"], "counterexample_trace": written}, lambda w: None)
     out, err = capsys.readouterr()
     document = json.loads(out)
     assert status == BAD_INPUT and document["verdicts"] == ["a fails"] and document["counterexample_trace"] is None
     assert "cannot write the counterexample" in document["errors"][0] and str(target) in err and "fix:" in err
     written = tmp_path / "cex.jsonl"
-    assert end_check(_args(tmp_path, str(written)), report, lambda: "trace\n", lambda w: {"at": w},
+    assert end_check(_args(str(written)), report, lambda: "trace\n", lambda w: {"at": w},
                      lambda w: None) == FAILS
     assert written.read_text() == "trace\n" and json.loads(capsys.readouterr().out)["at"] == str(written)
 
